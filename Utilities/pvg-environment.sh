@@ -1,0 +1,60 @@
+# Sourced by run.sh, test.sh and benchmark.sh: installs what is missing, configures and builds.
+#
+# Everything PVG needs comes from Debian's packages by name. The build goes to build/ (or
+# $PVG_BUILD_DIR) with ccache, so a second run only rebuilds what changed.
+
+PVG_SOURCE_DIR=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+PVG_BUILD_DIR=${PVG_BUILD_DIR:-$PVG_SOURCE_DIR/build}
+PVG_JOBS=${PVG_JOBS:-$(nproc 2>/dev/null || echo 2)}
+
+# Build tools, libraries, rendering without a screen, and the real data sets tests read.
+PVG_PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libvtk9-dev python3-vtk9 python3-dev python3-numpy
+  libinsighttoolkit5-dev libcgal-dev libeigen3-dev nlohmann-json3-dev
+  qt6-base-dev libqt6opengl6-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth libgl1-mesa-dri mesa-utils
+  insighttoolkit5-examples python-nibabel-doc
+)
+
+pvg_log() { printf '\033[1m[pvg]\033[0m %s\n' "$*" >&2; }
+
+pvg_missing_packages() {
+  local missing=() p
+  for p in "${PVG_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  printf '%s\n' "${missing[@]}"
+}
+
+pvg_install_packages() {
+  local missing
+  mapfile -t missing < <(pvg_missing_packages)
+  [ ${#missing[@]} -eq 0 ] && return 0
+  pvg_log "installing ${#missing[@]} Debian package(s): ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  # The package lists may be stale or absent on a fresh machine; refresh once when needed.
+  if ! $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"; then
+    $sudo apt-get update -q
+    $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+}
+
+pvg_configure_and_build() {
+  export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache}
+  # Share cache hits between build folders of one checkout (and clones at other paths).
+  export CCACHE_BASEDIR=$PVG_SOURCE_DIR
+  export CCACHE_NOHASHDIR=1
+  if [ ! -f "$PVG_BUILD_DIR/build.ninja" ]; then
+    pvg_log "configuring in $PVG_BUILD_DIR"
+    cmake -S "$PVG_SOURCE_DIR" -B "$PVG_BUILD_DIR" -G Ninja \
+      -DCMAKE_BUILD_TYPE=Release \
+      -DPython3_EXECUTABLE=/usr/bin/python3 \
+      "$@" || return 1
+  fi
+  pvg_log "building with $PVG_JOBS job(s)"
+  cmake --build "$PVG_BUILD_DIR" --parallel "$PVG_JOBS"
+}
