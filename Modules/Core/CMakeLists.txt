@@ -1,0 +1,34 @@
+# PVG::Core: strokes and cameras, the sweep surface of a stroke, JSON formats, volume and mesh IO.
+set(classes
+  vtkPVGStroke
+  vtkPVGStrokeSweep)
+
+# Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
+set(sources
+  pvgCamera.cxx
+  pvgError.cxx
+  pvgJsonFormats.cxx
+  pvgStrokeGeometry.cxx
+  pvgSweepLattice.cxx
+  pvgDataLocator.cxx
+  pvgAtomicFile.cxx)
+set(headers
+  pvgCamera.h
+  pvgError.h
+  pvgJsonFormats.h
+  pvgStrokeGeometry.h
+  pvgSweepLattice.h
+  pvgDataLocator.h
+  pvgAtomicFile.h
+  ${CMAKE_CURRENT_BINARY_DIR}/pvgConfigure.h)
+
+configure_file(pvgConfigure.h.in pvgConfigure.h @ONLY)
+
+vtk_module_add_module(PVG::Core
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers})
+
+# JSON and ITK stay private: only pvgJsonFormats.cxx and pvgVolumeIO.cxx include them.
+vtk_module_link(PVG::Core PRIVATE nlohmann_json::nlohmann_json ${ITK_LIBRARIES})
+vtk_module_include(PVG::Core PRIVATE ${ITK_INCLUDE_DIRS})

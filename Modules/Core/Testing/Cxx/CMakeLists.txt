@@ -1,0 +1,15 @@
+# Unit tests of PVG::Core's plain C++ cores and filters (GoogleTest, label "unit").
+add_executable(PVGCoreUnitTests
+  TestAtomicFile.cxx
+  TestCamera.cxx
+  TestJsonFormats.cxx
+  TestStrokeGeometry.cxx
+  TestStrokeSweep.cxx)
+target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
+  GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PVGCoreUnitTests MODULES VTK::RenderingOpenGL2)
+gtest_discover_tests(PVGCoreUnitTests
+  TEST_PREFIX "Core."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit ENVIRONMENT "PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
