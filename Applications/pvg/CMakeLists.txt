@@ -1,0 +1,11 @@
+# The `pvg` command-line tool: one pvg<Name>Command.cxx per subcommand.
+add_executable(pvg
+  pvg.cxx
+  pvgCommandLine.cxx
+  pvgRenderCommand.cxx)
+target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering
+  VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
+target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+vtk_module_autoinit(TARGETS pvg MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

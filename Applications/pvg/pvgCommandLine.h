@@ -1,0 +1,55 @@
+/**
+ * @file pvgCommandLine.h
+ * @brief A small parser for `pvg` subcommand arguments: positionals and --options.
+ *
+ * Options are declared with whether they take a value; `--name value` and `--name=value` are
+ * both accepted. Unknown options, missing values and wrong positional counts raise
+ * pvg::InputError with a one-line message naming the option.
+ */
+#ifndef pvgCommandLine_h
+#define pvgCommandLine_h
+
+#include "pvgCommand.h"
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace pvg
+{
+namespace cli
+{
+class ParsedArguments
+{
+public:
+  /// `valued` options take a value, `flags` do not. Throws pvg::InputError.
+  ParsedArguments(const Arguments& args, const std::set<std::string>& valued,
+    const std::set<std::string>& flags);
+
+  const std::vector<std::string>& Positionals() const { return this->Positional; }
+  bool Has(const std::string& option) const;
+  std::optional<std::string> Value(const std::string& option) const;
+  /// The value parsed as a number; throws pvg::InputError naming the option if it is not one.
+  std::optional<double> Number(const std::string& option) const;
+  /// "WxH" parsed into two positive integers; throws pvg::InputError otherwise.
+  std::optional<std::pair<int, int>> Size(const std::string& option) const;
+  bool WantsHelp() const { return this->Help; }
+
+  /// Throws pvg::InputError unless the number of positionals lies in [min, max].
+  void ExpectPositionals(std::size_t min, std::size_t max, const std::string& what) const;
+
+private:
+  std::vector<std::string> Positional;
+  std::map<std::string, std::string> Values;
+  std::set<std::string> Flags;
+  bool Help = false;
+};
+
+/// Prints "pvg: MESSAGE" on stderr as one line.
+void PrintError(const std::string& message);
+}
+}
+
+#endif
