@@ -1,0 +1,435 @@
+#include "pvgStudioMainWindow.h"
+
+#include "pvgAnatomicalView.h"
+#include "pvgAtomicFile.h"
+#include "pvgError.h"
+#include "pvgQVTKOpenGLWidget.h"
+#include "pvgStudioScene.h"
+#include "pvgTransferFunctionPresetFile.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QStatusBar>
+#include <QUrl>
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+namespace pvg
+{
+namespace
+{
+// The built-in mode: look at the data with the trackball camera, no panel.
+class InspectWorkflow : public StudioWorkflow
+{
+public:
+  QString name() const override { return QStringLiteral("Inspect"); }
+};
+
+QString Capitalized(const std::string& text)
+{
+  QString result = QString::fromStdString(text);
+  if (!result.isEmpty())
+  {
+    result[0] = result[0].toUpper();
+  }
+  return result;
+}
+
+QString Number(double value)
+{
+  return QString::number(value, 'g', 4);
+}
+}
+
+struct StudioMainWindow::Private
+{
+  vtkSmartPointer<vtkInteractorStyleTrackballCamera> CameraStyle =
+    vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  std::vector<std::unique_ptr<StudioWorkflow>> Workflows;
+  std::vector<QWidget*> Panels; // per workflow, created on first activation (may stay null)
+  std::vector<bool> PanelsMade;
+  std::size_t Active = 0;
+  bool AnyActive = false;
+};
+
+StudioMainWindow::StudioMainWindow(QWidget* parent)
+  : QMainWindow(parent)
+  , Scene(std::make_unique<StudioScene>())
+  , Internals(std::make_unique<Private>())
+{
+  this->setWindowTitle(QStringLiteral("PVG Studio"));
+  this->setAcceptDrops(true);
+
+  this->View = new QVTKOpenGLWidget(this);
+  this->View->renderWindow()->AddRenderer(this->Scene->renderer());
+  this->View->interactor()->SetInteractorStyle(this->Internals->CameraStyle);
+  this->setCentralWidget(this->View);
+
+  this->Dock = new QDockWidget(this);
+  this->Dock->setObjectName(QStringLiteral("WorkflowDock"));
+  this->Dock->setAllowedAreas(Qt::LeftDockWidgetArea | Qt::RightDockWidgetArea);
+  this->addDockWidget(Qt::RightDockWidgetArea, this->Dock);
+  this->Dock->hide();
+
+  this->FileLabel = new QLabel(this);
+  this->DimensionsLabel = new QLabel(this);
+  this->SpacingLabel = new QLabel(this);
+  this->RangeLabel = new QLabel(this);
+  this->PresetLabel = new QLabel(this);
+  for (QLabel* label :
+    { this->FileLabel, this->DimensionsLabel, this->SpacingLabel, this->RangeLabel,
+      this->PresetLabel })
+  {
+    label->setContentsMargins(6, 0, 6, 0);
+    this->statusBar()->addPermanentWidget(label);
+  }
+
+  this->createMenus();
+  this->addWorkflow(std::make_unique<InspectWorkflow>());
+  this->activateWorkflow(QStringLiteral("Inspect"));
+  this->updateStatus();
+}
+
+StudioMainWindow::~StudioMainWindow()
+{
+  if (this->Internals->AnyActive)
+  {
+    this->Internals->Workflows[this->Internals->Active]->deactivate(*this);
+  }
+}
+
+void StudioMainWindow::createMenus()
+{
+  QMenu* file = this->menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open..."), QKeySequence::Open, this, &StudioMainWindow::openFileDialog);
+  file->addAction(tr("Save &screenshot..."), QKeySequence(tr("Ctrl+Shift+S")), this,
+    &StudioMainWindow::saveScreenshotDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  this->PresetMenu = this->menuBar()->addMenu(tr("&Transfer function"));
+  this->PresetGroup = new QActionGroup(this);
+  for (const std::string& name : ShippedPresetNames())
+  {
+    QAction* action = this->PresetMenu->addAction(QString::fromStdString(name));
+    action->setCheckable(true);
+    action->setData(QString::fromStdString(name));
+    this->PresetGroup->addAction(action);
+    QObject::connect(action, &QAction::triggered, this,
+      [this, name]() { this->setPreset(QString::fromStdString(name)); });
+  }
+  this->PresetMenu->addSeparator();
+  this->PresetMenu->addAction(
+    tr("&Load preset file..."), this, &StudioMainWindow::loadPresetFileDialog);
+
+  QMenu* view = this->menuBar()->addMenu(tr("&View"));
+  this->ViewGroup = new QActionGroup(this);
+  int shortcut = 1;
+  for (const std::string& name : AnatomicalViewNames())
+  {
+    QAction* action = view->addAction(Capitalized(name));
+    action->setCheckable(true);
+    action->setData(QString::fromStdString(name));
+    action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(shortcut++)));
+    this->ViewGroup->addAction(action);
+    QObject::connect(action, &QAction::triggered, this,
+      [this, name]() { this->setView(QString::fromStdString(name)); });
+  }
+  view->addSeparator();
+  view->addAction(tr("&Reset view"), QKeySequence(tr("Ctrl+0")), this, [this]() {
+    const QSize size = this->viewPixelSize();
+    this->Scene->resetView(size.width(), size.height());
+    this->requestRender();
+  });
+
+  this->WorkflowMenu = this->menuBar()->addMenu(tr("&Workflow"));
+  this->WorkflowGroup = new QActionGroup(this);
+}
+
+QSize StudioMainWindow::viewPixelSize() const
+{
+  const qreal ratio = this->View->devicePixelRatioF();
+  return QSize(static_cast<int>(std::lround(this->View->width() * ratio)),
+    static_cast<int>(std::lround(this->View->height() * ratio)));
+}
+
+bool StudioMainWindow::openFile(const QString& path)
+{
+  try
+  {
+    this->Scene->open(path.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(QString::fromStdString(OneLine(e.what())));
+    return false;
+  }
+  this->LastDirectory = QFileInfo(path).absolutePath();
+  const QSize size = this->viewPixelSize();
+  this->Scene->resetView(size.width(), size.height());
+  this->setWindowTitle(QStringLiteral("%1 - PVG Studio").arg(QFileInfo(path).fileName()));
+  this->updateStatus();
+  if (this->Internals->AnyActive)
+  {
+    this->Internals->Workflows[this->Internals->Active]->dataChanged(*this);
+  }
+  this->requestRender();
+  return true;
+}
+
+bool StudioMainWindow::setPreset(const QString& nameOrPath)
+{
+  try
+  {
+    this->Scene->setPreset(nameOrPath.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(QString::fromStdString(OneLine(e.what())));
+    this->updatePresetMenu(); // the check mark goes back to the preset in use
+    return false;
+  }
+  this->updateStatus();
+  this->requestRender();
+  return true;
+}
+
+bool StudioMainWindow::setView(const QString& view)
+{
+  const QSize size = this->viewPixelSize();
+  try
+  {
+    this->Scene->setView(view.toStdString(), size.width(), size.height());
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(QString::fromStdString(OneLine(e.what())));
+    return false;
+  }
+  for (QAction* action : this->ViewGroup->actions())
+  {
+    action->setChecked(action->data().toString().toStdString() == this->Scene->viewName());
+  }
+  this->requestRender();
+  return true;
+}
+
+void StudioMainWindow::addWorkflow(std::unique_ptr<StudioWorkflow> workflow)
+{
+  const std::size_t index = this->Internals->Workflows.size();
+  QAction* action = this->WorkflowMenu->addAction(workflow->name());
+  action->setCheckable(true);
+  this->WorkflowGroup->addAction(action);
+  QObject::connect(
+    action, &QAction::triggered, this, [this, index]() { this->activateWorkflowAt(index); });
+  this->Internals->Workflows.push_back(std::move(workflow));
+  this->Internals->Panels.push_back(nullptr);
+  this->Internals->PanelsMade.push_back(false);
+}
+
+bool StudioMainWindow::activateWorkflow(const QString& name)
+{
+  for (std::size_t i = 0; i < this->Internals->Workflows.size(); ++i)
+  {
+    if (this->Internals->Workflows[i]->name() == name)
+    {
+      this->activateWorkflowAt(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+void StudioMainWindow::activateWorkflowAt(std::size_t index)
+{
+  Private& d = *this->Internals;
+  if (d.AnyActive && d.Active == index)
+  {
+    return;
+  }
+  if (d.AnyActive)
+  {
+    d.Workflows[d.Active]->deactivate(*this);
+    if (d.Panels[d.Active])
+    {
+      d.Panels[d.Active]->hide();
+    }
+  }
+  StudioWorkflow& workflow = *d.Workflows[index];
+  if (!d.PanelsMade[index])
+  {
+    d.Panels[index] = workflow.createPanel(this->Dock);
+    d.PanelsMade[index] = true;
+  }
+  if (QWidget* panel = d.Panels[index])
+  {
+    this->Dock->setWidget(panel); // the dock owns the panel from now on
+    this->Dock->setWindowTitle(workflow.name());
+    panel->show();
+    this->Dock->show();
+  }
+  else
+  {
+    this->Dock->hide();
+  }
+  vtkInteractorObserver* style = workflow.interactorStyle();
+  this->View->interactor()->SetInteractorStyle(
+    style ? style : static_cast<vtkInteractorObserver*>(d.CameraStyle));
+  d.Active = index;
+  d.AnyActive = true;
+  this->WorkflowGroup->actions().at(static_cast<int>(index))->setChecked(true);
+  workflow.activate(*this);
+  this->requestRender();
+}
+
+void StudioMainWindow::requestRender()
+{
+  this->View->render();
+}
+
+void StudioMainWindow::showStatus(const QString& message)
+{
+  this->statusBar()->showMessage(message, 10000);
+}
+
+void StudioMainWindow::reportError(const QString& message)
+{
+  this->LastError = message;
+  this->statusBar()->showMessage(message, 15000);
+  if (!this->Batch)
+  {
+    QMessageBox::warning(this, tr("PVG Studio"), message);
+  }
+}
+
+void StudioMainWindow::updatePresetMenu()
+{
+  const QString current = QString::fromStdString(this->Scene->presetName());
+  for (QAction* action : this->PresetGroup->actions())
+  {
+    action->setChecked(action->data().toString() == current);
+  }
+}
+
+void StudioMainWindow::updateStatus()
+{
+  const StudioScene::Info& info = this->Scene->info();
+  if (info.What == StudioScene::Kind::None)
+  {
+    this->FileLabel->setText(tr("No data: File > Open, or drop a file here"));
+    for (QLabel* label :
+      { this->DimensionsLabel, this->SpacingLabel, this->RangeLabel, this->PresetLabel })
+    {
+      label->clear();
+      label->hide();
+    }
+    return;
+  }
+  this->FileLabel->setText(QFileInfo(QString::fromStdString(info.Path)).fileName());
+  this->FileLabel->setToolTip(QString::fromStdString(info.Path));
+  this->DimensionsLabel->setText(QString::fromStdString(DescribeDimensions(info)));
+  this->DimensionsLabel->show();
+  const bool volume = info.What == StudioScene::Kind::Volume;
+  this->SpacingLabel->setVisible(volume);
+  this->RangeLabel->setVisible(volume);
+  this->PresetLabel->setVisible(volume);
+  if (volume)
+  {
+    this->SpacingLabel->setText(tr("spacing %1 x %2 x %3")
+                                  .arg(Number(info.Spacing[0]), Number(info.Spacing[1]),
+                                    Number(info.Spacing[2])));
+    this->RangeLabel->setText(
+      tr("range %1 .. %2").arg(Number(info.ScalarRange[0]), Number(info.ScalarRange[1])));
+    this->PresetLabel->setText(
+      tr("preset %1").arg(QString::fromStdString(this->Scene->presetName())));
+  }
+  this->updatePresetMenu();
+}
+
+void StudioMainWindow::openFileDialog()
+{
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open volume or mesh"),
+    this->LastDirectory,
+    tr("Volumes and meshes (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.vtk *.slc *.vtp "
+       "*.stl *.obj *.ply *.off);;All files (*)"));
+  if (!path.isEmpty())
+  {
+    this->openFile(path);
+  }
+}
+
+void StudioMainWindow::loadPresetFileDialog()
+{
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function preset"),
+    this->LastDirectory, tr("ParaView presets (*.json);;All files (*)"));
+  if (!path.isEmpty())
+  {
+    this->setPreset(path);
+  }
+}
+
+void StudioMainWindow::saveScreenshotDialog()
+{
+  QString path = QFileDialog::getSaveFileName(
+    this, tr("Save screenshot of the view"), this->LastDirectory, tr("PNG images (*.png)"));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  if (!path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive))
+  {
+    path += QStringLiteral(".png");
+  }
+  try
+  {
+    AtomicFile file(path.toStdString());
+    if (!this->View->grabFrame().save(QString::fromStdString(file.TemporaryPath()), "PNG"))
+    {
+      throw Error(path.toStdString() + ": cannot write the image");
+    }
+    file.Commit();
+    this->showStatus(tr("Saved %1").arg(path));
+  }
+  catch (const std::exception& e)
+  {
+    this->reportError(QString::fromStdString(OneLine(e.what())));
+  }
+}
+
+void StudioMainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  const QMimeData* mime = event->mimeData();
+  if (mime->hasUrls() && !mime->urls().isEmpty() && mime->urls().first().isLocalFile())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void StudioMainWindow::dropEvent(QDropEvent* event)
+{
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.first().isLocalFile())
+  {
+    event->acceptProposedAction();
+    // Open after the drop returns: a message box inside the drop would block the source.
+    const QString path = urls.first().toLocalFile();
+    QMetaObject::invokeMethod(
+      this, [this, path]() { this->openFile(path); }, Qt::QueuedConnection);
+  }
+}
+}

@@ -1,0 +1,113 @@
+#include "pvgStudioOptions.h"
+
+#include "pvgAnatomicalView.h"
+#include "pvgError.h"
+
+#include <QRegularExpression>
+
+namespace pvg
+{
+QString StudioUsage()
+{
+  return QStringLiteral(
+    "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--size WxH]\n"
+    "                  [--screenshot OUT.png]\n"
+    "\n"
+    "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
+    "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left.\n"
+    "\n"
+    "  FILE               .nii .nii.gz .nrrd .nhdr .mha .mhd .vti .vtk .slc, a DICOM folder,\n"
+    "                     or a mesh: .vtp .stl .obj .ply .off\n"
+    "  --preset NAME|FILE transfer function: a shipped preset name or a ParaView preset JSON\n"
+    "  --view VIEW        left, right, anterior, posterior, superior or inferior (left)\n"
+    "  --size WxH         window size in pixels (1100x800)\n"
+    "  --screenshot OUT   render the window once, write it to OUT (PNG) and quit\n"
+    "  --help             this text\n"
+    "\n"
+    "Bad input exits with status 2 and one line on stderr (in --screenshot mode).\n");
+}
+
+namespace
+{
+QString ValueOf(const QStringList& arguments, int& i, const QString& option)
+{
+  const QString& argument = arguments.at(i);
+  const int equals = argument.indexOf('=');
+  if (equals > 0)
+  {
+    return argument.mid(equals + 1);
+  }
+  if (i + 1 >= arguments.size())
+  {
+    throw InputError(option.toStdString() + ": needs a value");
+  }
+  return arguments.at(++i);
+}
+}
+
+StudioOptions ParseStudioOptions(const QStringList& arguments)
+{
+  StudioOptions options;
+  bool fileSeen = false;
+  for (int i = 1; i < arguments.size(); ++i)
+  {
+    const QString& argument = arguments.at(i);
+    const QString name = argument.section('=', 0, 0);
+    if (name == "--help" || name == "-h")
+    {
+      options.Help = true;
+    }
+    else if (name == "--preset")
+    {
+      options.Preset = ValueOf(arguments, i, name);
+      if (options.Preset.isEmpty())
+      {
+        throw InputError("--preset: needs a preset name or file");
+      }
+    }
+    else if (name == "--view")
+    {
+      options.View = ValueOf(arguments, i, name).toLower();
+      ParseAnatomicalView(options.View.toStdString()); // throws, listing the names
+    }
+    else if (name == "--size")
+    {
+      const QString value = ValueOf(arguments, i, name);
+      static const QRegularExpression pattern("^(\\d{2,5})[xX](\\d{2,5})$");
+      const QRegularExpressionMatch match = pattern.match(value);
+      const int width = match.hasMatch() ? match.captured(1).toInt() : 0;
+      const int height = match.hasMatch() ? match.captured(2).toInt() : 0;
+      if (width < 200 || height < 150 || width > 8192 || height > 8192)
+      {
+        throw InputError("--size: '" + value.toStdString() +
+          "' must be WIDTHxHEIGHT in pixels, at least 200x150 (e.g. 900x700)");
+      }
+      options.Size = QSize(width, height);
+    }
+    else if (name == "--screenshot")
+    {
+      options.Screenshot = ValueOf(arguments, i, name);
+      if (!options.Screenshot.endsWith(".png", Qt::CaseInsensitive))
+      {
+        throw InputError("--screenshot: '" + options.Screenshot.toStdString() +
+          "' must name a .png file");
+      }
+    }
+    else if (argument.startsWith('-') && argument.size() > 1)
+    {
+      throw InputError("unknown option '" + argument.toStdString() + "' (see --help)");
+    }
+    else if (fileSeen)
+    {
+      throw InputError("only one FILE can be opened, got '" + options.File.toStdString() +
+        "' and '" + argument.toStdString() + "'");
+    }
+    else
+    {
+      options.File = argument;
+      fileSeen = true;
+    }
+  }
+  return options;
+}
+}

@@ -1,0 +1,35 @@
+/**
+ * @file pvgStudioOptions.h
+ * @brief The command line of pvg-studio.
+ *
+ *   pvg-studio [FILE] [--preset NAME|FILE] [--view left|right|anterior|posterior|superior|inferior]
+ *              [--size WxH] [--screenshot OUT.png]
+ */
+#ifndef pvgStudioOptions_h
+#define pvgStudioOptions_h
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+namespace pvg
+{
+struct StudioOptions
+{
+  QString File;       ///< "" opens the default head
+  QString Preset;     ///< "" lets the volume choose
+  QString View = "left";
+  QSize Size{ 1100, 800 }; ///< of the whole window
+  QString Screenshot; ///< "" runs interactively
+  bool Help = false;
+};
+
+/// The usage text printed by --help.
+QString StudioUsage();
+
+/// Parses arguments (argv[0] first, as QCoreApplication::arguments gives them). Throws
+/// pvg::InputError with one line naming the option and the problem.
+StudioOptions ParseStudioOptions(const QStringList& arguments);
+}
+
+#endif

@@ -1,0 +1,111 @@
+"""End to end: pvg-studio --screenshot renders the default head inside the studio window.
+
+Run with /usr/bin/python3 under an X server (xvfb-run -a); the binary comes from PVG_STUDIO_BIN.
+Reads PNGs with vtkmodules (never `import vtk`, which would map Debian's Qt5 VTK support in).
+"""
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+HEAD_NAME = "KmeansTest_T1UCharRaw.nii.gz"
+ITK_EXAMPLES = "/usr/share/doc/insighttoolkit5-examples/examples/Data"
+
+
+def find_head():
+    """The default head as pvg::DefaultHeadVolume finds it: PVG_DATA_PATH, then the ITK examples."""
+    folders = [f for f in os.environ.get("PVG_DATA_PATH", "").split(":") if f]
+    folders.append(ITK_EXAMPLES)
+    for folder in folders:
+        path = os.path.join(folder, HEAD_NAME)
+        if os.path.isfile(path):
+            return path
+    return None
+
+
+def read_png(path):
+    """The PNG as an array (rows top to bottom, RGB)."""
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    width, height, _ = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    pixels = vtk_to_numpy(scalars).reshape(height, width, scalars.GetNumberOfComponents())
+    return pixels[::-1, :, :3].astype(int)  # VTK's rows start at the bottom
+
+
+class StudioScreenshotTest(unittest.TestCase):
+    def setUp(self):
+        self.binary = os.environ.get("PVG_STUDIO_BIN")
+        if not self.binary or not os.path.exists(self.binary):
+            self.skipTest("PVG_STUDIO_BIN does not name the pvg-studio binary")
+        base = os.environ.get("PVG_TEST_TMP") or None
+        if base:
+            os.makedirs(base, exist_ok=True)
+        self.folder = tempfile.mkdtemp(prefix="studio-", dir=base)
+        self.env = dict(os.environ, QT_QPA_PLATFORM=os.environ.get("QT_QPA_PLATFORM", "xcb"))
+
+    def run_studio(self, *args):
+        return subprocess.run([self.binary, *args], env=self.env, capture_output=True, text=True,
+                              timeout=180)
+
+    def test_default_head_screenshot(self):
+        if find_head() is None:
+            self.skipTest(f"no {HEAD_NAME}: install insighttoolkit5-examples or set PVG_DATA_PATH")
+        out = os.path.join(self.folder, "out.png")
+        result = self.run_studio("--screenshot", out, "--size", "900x700")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertTrue(os.path.isfile(out))
+        leftovers = [n for n in os.listdir(self.folder) if n != "out.png"]
+        self.assertEqual(leftovers, [], "the temporary file was renamed, not left behind")
+
+        pixels = read_png(out)
+        height, width, _ = pixels.shape
+        self.assertEqual((width, height), (900, 700), "the whole window, at --size")
+
+        # The view fills the window between the menu bar and the status bar; its background is
+        # the colour of the view's corner area (well below the menu bar).
+        background = pixels[int(0.15 * height), int(0.05 * width)]
+        centre = pixels[int(0.3 * height):int(0.7 * height), int(0.3 * width):int(0.7 * width)]
+        differs = np.abs(centre - background).sum(axis=2) > 60
+        r, g, b = centre[..., 0], centre[..., 1], centre[..., 2]
+        skin = differs & (r > 90) & (r > g) & (g > b) & (r - b > 40)
+        self.assertGreater(differs.mean(), 0.2,
+                           f"the head covers the centre of the view (background {background})")
+        self.assertGreater(skin.mean(), 0.15, "the head is drawn in skin tones (mri-head preset)")
+
+        # Window chrome: the menu bar at the top is not the view's background.
+        menu = pixels[2:16, :, :]
+        menu_differs = np.abs(menu - background).sum(axis=2) > 60
+        self.assertGreater(menu_differs.mean(), 0.5, "the menu bar is in the screenshot")
+
+    def test_bad_file_exits_2(self):
+        bad = os.path.join(self.folder, "broken.nii.gz")
+        with open(bad, "wb") as f:
+            f.write(b"this is not a NIfTI volume\n")
+        out = os.path.join(self.folder, "bad.png")
+        result = self.run_studio(bad, "--screenshot", out)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        lines = [line for line in result.stderr.splitlines() if line.strip()]
+        self.assertEqual(len(lines), 1, result.stderr)
+        self.assertIn("broken.nii.gz", lines[0])
+        self.assertFalse(os.path.exists(out), "no PNG for a bad file")
+        self.assertEqual(sorted(os.listdir(self.folder)), ["broken.nii.gz"], "no temporary left")
+
+    def test_bad_option_exits_2(self):
+        out = os.path.join(self.folder, "opt.png")
+        result = self.run_studio("--view", "sideways", "--screenshot", out)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        lines = [line for line in result.stderr.splitlines() if line.strip()]
+        self.assertEqual(len(lines), 1, result.stderr)
+        self.assertIn("sideways", lines[0])
+        self.assertFalse(os.path.exists(out))
+
+
+if __name__ == "__main__":
+    unittest.main()
