@@ -1,7 +1,11 @@
 # PVG::Core: strokes and cameras, the sweep surface of a stroke, JSON formats, volume and mesh IO.
 set(classes
   vtkPVGStroke
-  vtkPVGStrokeSweep)
+  vtkPVGStrokeSweep
+  vtkPVGVolumeReader
+  vtkPVGVolumeWriter
+  vtkPVGMeshReader
+  vtkPVGMeshWriter)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
@@ -11,7 +15,10 @@ set(sources
   pvgStrokeGeometry.cxx
   pvgSweepLattice.cxx
   pvgDataLocator.cxx
-  pvgAtomicFile.cxx)
+  pvgAtomicFile.cxx
+  pvgVolumeIO.cxx
+  pvgMeshIO.cxx
+  pvgVTKErrorCatcher.cxx)
 set(headers
   pvgCamera.h
   pvgError.h
@@ -20,6 +27,8 @@ set(headers
   pvgSweepLattice.h
   pvgDataLocator.h
   pvgAtomicFile.h
+  pvgVolumeIO.h
+  pvgMeshIO.h
   ${CMAKE_CURRENT_BINARY_DIR}/pvgConfigure.h)
 
 configure_file(pvgConfigure.h.in pvgConfigure.h @ONLY)

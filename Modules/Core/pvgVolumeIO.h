@@ -42,6 +42,15 @@ PVGCORE_EXPORT vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path)
 PVGCORE_EXPORT void WriteVolume(
   const std::string& path, vtkImageData* image, vtkImageData* header = nullptr);
 
+/**
+ * Writes a volume as a DICOM series (one file per slice, IM0001.dcm, ...) into a new folder,
+ * with the patient header as in WriteVolume. Voxels must be integers of at most 32 bits. The
+ * series is written into a temporary folder and renamed: the folder must not exist yet.
+ * Throws pvg::Error naming the folder.
+ */
+PVGCORE_EXPORT void WriteDicomSeries(
+  const std::string& folder, vtkImageData* image, vtkImageData* header = nullptr);
+
 /// Whether a path looks like a volume PVG reads (by extension, or a folder for DICOM).
 PVGCORE_EXPORT bool IsVolumePath(const std::string& path);
 

@@ -4,7 +4,9 @@ add_executable(PVGCoreUnitTests
   TestCamera.cxx
   TestJsonFormats.cxx
   TestStrokeGeometry.cxx
-  TestStrokeSweep.cxx)
+  TestStrokeSweep.cxx
+  TestVolumeIO.cxx
+  TestMeshIO.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
   GTest::gtest GTest::gtest_main)

@@ -1,0 +1,19 @@
+# CLI end-to-end tests (label e2e) are added by the command files' owners.
+
+# pvg-studio --screenshot on the default head: the VTK frame is inside the grabbed window.
+if(TARGET pvg-studio)
+  add_test(NAME e2e.studio.screenshot
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_studio_screenshot.py)
+  set_tests_properties(e2e.studio.screenshot PROPERTIES
+    LABELS e2e
+    TIMEOUT 300
+    ENVIRONMENT "PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;QT_QPA_PLATFORM=xcb;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+endif()
+
+# pvg info / pvg locate: JSON on the head and a mesh; bad files exit 2 with one line.
+add_test(NAME e2e.cli.info
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_info.py)
+set_tests_properties(e2e.cli.info PROPERTIES
+  LABELS e2e
+  TIMEOUT 300
+  ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
