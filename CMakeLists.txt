@@ -34,7 +34,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonColor CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel
   CommonMath CommonMisc CommonSystem CommonTransforms
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersExtraction
-  ImagingCore ImagingGeneral ImagingMath ImagingStatistics
+  ImagingCore ImagingGeneral ImagingMath ImagingMorphological ImagingStatistics
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   InteractionStyle InteractionWidgets
   RenderingAnnotation RenderingCore RenderingFreeType RenderingOpenGL2 RenderingUI
@@ -67,7 +67,7 @@ set(PVG_ITK_EXAMPLES_DATA_DIR "/usr/share/doc/insighttoolkit5-examples/examples/
 set(PVG_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 vtk_module_find_modules(pvg_module_files "${PROJECT_SOURCE_DIR}/Modules")
-set(pvg_requested_modules PVG::Core PVG::Rendering)
+set(pvg_requested_modules PVG::Core PVG::Rendering PVG::Segmentation PVG::Interaction)
 set(pvg_rejected_modules "")
 if(PVG_BUILD_STUDIO)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
@@ -75,6 +75,12 @@ if(PVG_BUILD_STUDIO)
 else()
   list(APPEND pvg_rejected_modules PVG::GUISupportQt6)
 endif()
+# Developers may leave modules out of a build (e.g. -DPVG_SKIP_MODULES=PVG::Interaction).
+set(PVG_SKIP_MODULES "" CACHE STRING "PVG modules to leave out of this build")
+foreach(skipped IN LISTS PVG_SKIP_MODULES)
+  list(REMOVE_ITEM pvg_requested_modules "${skipped}")
+  list(APPEND pvg_rejected_modules "${skipped}")
+endforeach()
 vtk_module_scan(
   MODULE_FILES     ${pvg_module_files}
   REQUEST_MODULES  ${pvg_requested_modules}

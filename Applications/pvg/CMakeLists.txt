@@ -2,8 +2,12 @@
 add_executable(pvg
   pvg.cxx
   pvgCommandLine.cxx
-  pvgRenderCommand.cxx)
-target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering
+  pvgRenderCommand.cxx
+  pvgInfoCommand.cxx
+  pvgLocateCommand.cxx
+  pvgCatchCommand.cxx
+  pvgProgressBar.cxx)
+target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
 target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -35,11 +35,11 @@ ParsedArguments::ParsedArguments(const Arguments& args, const std::set<std::stri
       {
         if (inlineValue)
         {
-          this->Values[name] = *inlineValue;
+          this->Given[name].push_back(*inlineValue);
         }
         else if (i + 1 < args.size())
         {
-          this->Values[name] = args[++i];
+          this->Given[name].push_back(args[++i]);
         }
         else
         {
@@ -66,17 +66,23 @@ ParsedArguments::ParsedArguments(const Arguments& args, const std::set<std::stri
 
 bool ParsedArguments::Has(const std::string& option) const
 {
-  return this->Flags.count(option) || this->Values.count(option);
+  return this->Flags.count(option) || this->Given.count(option);
 }
 
 std::optional<std::string> ParsedArguments::Value(const std::string& option) const
 {
-  const auto it = this->Values.find(option);
-  if (it == this->Values.end())
+  const auto it = this->Given.find(option);
+  if (it == this->Given.end())
   {
     return std::nullopt;
   }
-  return it->second;
+  return it->second.back();
+}
+
+std::vector<std::string> ParsedArguments::Values(const std::string& option) const
+{
+  const auto it = this->Given.find(option);
+  return it == this->Given.end() ? std::vector<std::string>() : it->second;
 }
 
 std::optional<double> ParsedArguments::Number(const std::string& option) const

@@ -30,7 +30,10 @@ public:
 
   const std::vector<std::string>& Positionals() const { return this->Positional; }
   bool Has(const std::string& option) const;
+  /// The last value of an option given several times (or its only value).
   std::optional<std::string> Value(const std::string& option) const;
+  /// Every value of an option, in the order given (`--add A --add B`).
+  std::vector<std::string> Values(const std::string& option) const;
   /// The value parsed as a number; throws pvg::InputError naming the option if it is not one.
   std::optional<double> Number(const std::string& option) const;
   /// "WxH" parsed into two positive integers; throws pvg::InputError otherwise.
@@ -42,7 +45,7 @@ public:
 
 private:
   std::vector<std::string> Positional;
-  std::map<std::string, std::string> Values;
+  std::map<std::string, std::vector<std::string>> Given;
   std::set<std::string> Flags;
   bool Help = false;
 };

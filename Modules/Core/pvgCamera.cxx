@@ -171,15 +171,15 @@ double CameraFrame::WorldPerPixel(double depth) const
 std::array<double, 2> CameraFrame::Project(const Vec3& world) const
 {
   const Vec3 d = Sub(world, this->EyePosition);
-  const double depth = Dot(d, this->Forward);
-  double halfHeight = this->HalfHeight;
-  if (!this->Parallel)
-  {
-    halfHeight = depth * this->HalfHeightPerDepth;
-  }
+  return this->ProjectCameraCoordinates(Dot(d, this->RightAxis), Dot(d, this->UpAxis), Dot(d, this->Forward));
+}
+
+std::array<double, 2> CameraFrame::ProjectCameraCoordinates(double right, double up, double depth) const
+{
+  const double halfHeight = this->Parallel ? this->HalfHeight : depth * this->HalfHeightPerDepth;
   const double aspect = this->Width / this->Height;
-  const double nx = Dot(d, this->RightAxis) / (halfHeight * aspect);
-  const double ny = Dot(d, this->UpAxis) / halfHeight;
+  const double nx = right / (halfHeight * aspect);
+  const double ny = up / halfHeight;
   return { (nx + 1.0) * 0.5 * this->Width, (ny + 1.0) * 0.5 * this->Height };
 }
 }

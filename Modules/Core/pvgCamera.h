@@ -84,6 +84,9 @@ public:
 
   /// Projects a world point to display coordinates.
   std::array<double, 2> Project(const Vec3& world) const;
+  /// Projects a point given in camera coordinates: along Right(), Up(), and depth along the
+  /// view from the eye. Lets callers walk a grid row incrementally (coordinates are linear).
+  std::array<double, 2> ProjectCameraCoordinates(double right, double up, double depth) const;
 
 private:
   Vec3 EyePosition;

@@ -188,17 +188,29 @@ Stroke ParseStroke(const std::string& text, const std::string& source)
 
 std::string FormatStroke(const Stroke& stroke)
 {
-  json points = json::array();
-  for (const Point2& p : stroke.Points)
+  // The camera as indented JSON, the points one [x, y] pair a line: readable, diffable.
+  std::string camera = CameraToJson(stroke.Camera).dump(2);
+  std::string indented;
+  for (char ch : camera)
   {
-    points.push_back({ p[0], p[1] });
+    indented += ch;
+    if (ch == '\n')
+    {
+      indented += "  ";
+    }
   }
-  json j{ { "camera", CameraToJson(stroke.Camera) }, { "points", points } };
+  std::string text = "{\n  \"camera\": " + indented + ",\n";
   if (stroke.Closed.has_value())
   {
-    j["closed"] = *stroke.Closed;
+    text += std::string("  \"closed\": ") + (*stroke.Closed ? "true" : "false") + ",\n";
   }
-  return j.dump(1) + "\n";
+  text += "  \"points\": [";
+  for (std::size_t i = 0; i < stroke.Points.size(); ++i)
+  {
+    text += (i ? ",\n    " : "\n    ") + json(stroke.Points[i]).dump();
+  }
+  text += "\n  ]\n}\n";
+  return text;
 }
 
 Stroke ReadStrokeFile(const std::string& path)

@@ -88,18 +88,33 @@ Camera AnatomicalCamera(AnatomicalView view, const double bounds[6], const Direc
   const double radius = 0.5 *
     std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
       std::pow(bounds[5] - bounds[4], 2));
+  const Vec3 toward = ToWorld(direction, spec.Toward);
+  const Vec3 up = Normalized(Sub(ToWorld(direction, spec.Up), Scale(toward, Dot(toward, ToWorld(direction, spec.Up)))));
+  const Vec3 right = Cross(Scale(toward, -1.0), up);
+
+  // The nearest distance at which every corner of the box is inside the view, with a margin:
+  // a corner at height u, across r and nearer by z needs (d - z) tan(half angle) >= |u|, and
+  // (d - z) tan(half angle) aspect >= |r|.
   const double pi = 3.14159265358979323846;
-  // The sphere fits the smaller of the window's two angular extents.
-  const double halfVertical = viewAngle * pi / 360.0;
+  const double tanHalf = std::tan(viewAngle * pi / 360.0);
   const double aspect = static_cast<double>(width) / std::max(1, height);
-  const double halfSmallest = aspect >= 1.0 ? halfVertical : std::atan(std::tan(halfVertical) * aspect);
-  const double distance = std::max(radius, 1e-6) / std::sin(halfSmallest);
+  const double margin = 1.08;
+  double distance = 0.0;
+  for (int c = 0; c < 8; ++c)
+  {
+    const Vec3 corner{ bounds[c & 1], bounds[2 + ((c >> 1) & 1)], bounds[4 + ((c >> 2) & 1)] };
+    const Vec3 offset = Sub(corner, center);
+    const double needed = std::max(std::abs(Dot(offset, up)) / tanHalf,
+                            std::abs(Dot(offset, right)) / (tanHalf * aspect)) * margin +
+      Dot(offset, toward);
+    distance = std::max(distance, needed);
+  }
+  distance = std::max(distance, 1.01 * radius + 1e-6);
 
   Camera camera;
-  const Vec3 toward = ToWorld(direction, spec.Toward);
   camera.FocalPoint = center;
   camera.Position = Add(center, Scale(toward, distance));
-  camera.ViewUp = ToWorld(direction, spec.Up);
+  camera.ViewUp = up;
   camera.ViewAngle = viewAngle;
   camera.ParallelScale = radius;
   camera.ClippingRange = { std::max(distance - 1.5 * radius, 1e-3 * distance), distance + 1.5 * radius };

@@ -34,7 +34,7 @@ vtkPVGVolumeScene::vtkPVGVolumeScene()
   property->ShadeOn();
   property->SetAmbient(0.3);
   property->SetDiffuse(0.7);
-  property->SetSpecular(0.2);
+  property->SetSpecular(0.1);
   property->SetSpecularPower(10.0);
 }
 
@@ -190,9 +190,10 @@ void vtkPVGVolumeScene::Update()
   property->SetScalarOpacityUnitDistance(finest);
   this->Mapper->SetInputData(this->RenderedImage);
   this->Mapper->SetBlendModeToComposite();
-  // Fixed sampling at half the finest spacing: reproducible images, fine for PVG's sizes.
+  // Fixed sampling at a third of the finest spacing: reproducible images, and fine enough that
+  // steep opacity ramps do not show as wood-grain rings.
   this->Mapper->SetAutoAdjustSampleDistances(0);
-  this->Mapper->SetSampleDistance(0.5 * finest);
+  this->Mapper->SetSampleDistance(finest / 3.0);
   this->Mapper->SetInteractiveAdjustSampleDistances(1);
   this->Volume->Modified();
 }

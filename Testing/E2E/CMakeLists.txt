@@ -17,3 +17,11 @@ set_tests_properties(e2e.cli.info PROPERTIES
   LABELS e2e
   TIMEOUT 300
   ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+
+# pvg catch: the brain of the ITK head from Data/Strokes; correction strokes; bad input.
+add_test(NAME e2e.cli.catch
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_catch.py)
+set_tests_properties(e2e.cli.catch PROPERTIES
+  LABELS e2e
+  TIMEOUT 300
+  ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")

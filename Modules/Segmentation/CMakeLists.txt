@@ -1,0 +1,32 @@
+# PVG::Segmentation: the volume catcher (dissertation, chapter 6).
+set(classes
+  vtkPVGSilhouetteCoefficient
+  vtkPVGStatisticalRegionMerging
+  vtkPVGStrokeConstraints
+  vtkPVGStrokeDepth
+  vtkPVGVolumeCatcher)
+
+# Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
+set(sources
+  pvgCatcherImages.cxx
+  pvgDepthPath.cxx
+  pvgLabelSurface.cxx
+  pvgLatticeGrid.cxx
+  pvgRegionMerging.cxx
+  pvgSilhouette.cxx
+  pvgStrokeConstraints.cxx
+  pvgVolumeCatcher.cxx)
+set(headers
+  pvgCatcherImages.h
+  pvgDepthPath.h
+  pvgLabelSurface.h
+  pvgLatticeGrid.h
+  pvgRegionMerging.h
+  pvgSilhouette.h
+  pvgStrokeConstraints.h
+  pvgVolumeCatcher.h)
+
+vtk_module_add_module(PVG::Segmentation
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers})

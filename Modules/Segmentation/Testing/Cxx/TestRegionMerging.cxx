@@ -1,0 +1,165 @@
+// Constrained Statistical Region Merging (Nock & Nielsen 2004): behaviour and properties.
+#include "pvgError.h"
+#include "pvgRegionMerging.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace
+{
+// Two blocks of different intensity with noise: left half ~60, right half ~180.
+std::vector<std::uint8_t> TwoBlocks(const std::array<int, 3>& d, std::mt19937& random, double noise)
+{
+  std::normal_distribution<double> gauss(0.0, noise);
+  std::vector<std::uint8_t> v(std::size_t(d[0]) * d[1] * d[2]);
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const double base = x < d[0] / 2 ? 60.0 : 180.0;
+        v[x + d[0] * (y + std::size_t(d[1]) * z)] =
+          static_cast<std::uint8_t>(std::clamp(base + gauss(random), 0.0, 255.0));
+      }
+  return v;
+}
+
+std::size_t Index(const std::array<int, 3>& d, int x, int y, int z)
+{
+  return x + d[0] * (y + std::size_t(d[1]) * z);
+}
+}
+
+TEST(RegionMerging, PairsAreSortedByDifferenceAndCoverTheSixNeighbourhood)
+{
+  std::mt19937 random(1);
+  const std::array<int, 3> d{ 7, 5, 4 };
+  const pvg::RegionMergingGraph graph(TwoBlocks(d, random, 20.0), d);
+  EXPECT_EQ(graph.PairCount(), std::size_t((6 * 5 * 4) + (7 * 4 * 4) + (7 * 5 * 3)));
+  int previous = -1;
+  for (const std::uint32_t pair : graph.SortedPairs())
+  {
+    const int diff = std::abs(int(graph.Intensities()[pair / 3]) - int(graph.Intensities()[graph.Neighbour(pair)]));
+    ASSERT_GE(diff, previous);
+    previous = diff;
+  }
+}
+
+TEST(RegionMerging, SeedsSelectTheirBlock)
+{
+  std::mt19937 random(2);
+  const std::array<int, 3> d{ 20, 12, 10 };
+  const pvg::RegionMergingGraph graph(TwoBlocks(d, random, 8.0), d);
+  std::vector<std::uint8_t> seeds(graph.VoxelCount(), pvg::NoSeed);
+  seeds[Index(d, 3, 6, 5)] = pvg::ForegroundSeed;
+  seeds[Index(d, 16, 6, 5)] = pvg::BackgroundSeed;
+  pvg::RegionMergingOptions options;
+  options.Q = 32;
+  const auto result = pvg::MergeRegions(graph, seeds, options);
+  std::size_t wrong = 0;
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        wrong += result.Foreground[Index(d, x, y, z)] != (x < d[0] / 2);
+      }
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GE(result.Regions, 2u);
+}
+
+TEST(RegionMerging, NeverMergesAcrossConstraints)
+{
+  // Property test: on random volumes with random seeds and a Q small enough to merge nearly
+  // everything, no foreground seed ever ends up with a background seed, and every
+  // foreground seed's voxel is in the result.
+  std::mt19937 random(3);
+  for (int trial = 0; trial < 40; ++trial)
+  {
+    std::uniform_int_distribution<int> size(2, 9);
+    const std::array<int, 3> d{ size(random), size(random), size(random) };
+    std::uniform_int_distribution<int> level(0, 255);
+    std::vector<std::uint8_t> values(std::size_t(d[0]) * d[1] * d[2]);
+    for (auto& v : values)
+    {
+      v = static_cast<std::uint8_t>(trial % 2 ? level(random) : level(random) / 16);
+    }
+    const pvg::RegionMergingGraph graph(values, d);
+    std::vector<std::uint8_t> seeds(values.size(), pvg::NoSeed);
+    std::uniform_int_distribution<std::size_t> voxel(0, values.size() - 1);
+    for (int k = 0; k < 4; ++k)
+    {
+      seeds[voxel(random)] = pvg::ForegroundSeed;
+      seeds[voxel(random)] = pvg::BackgroundSeed;
+    }
+    pvg::RegionMergingOptions options;
+    options.Q = trial % 3 ? 0.01 : 32.0;
+    const auto result = pvg::MergeRegions(graph, seeds, options);
+    for (std::size_t v = 0; v < values.size(); ++v)
+    {
+      if (seeds[v] == pvg::ForegroundSeed)
+      {
+        EXPECT_EQ(result.Foreground[v], 1) << "trial " << trial;
+      }
+      if (seeds[v] == pvg::BackgroundSeed)
+      {
+        EXPECT_EQ(result.Foreground[v], 0) << "trial " << trial;
+      }
+    }
+  }
+}
+
+TEST(RegionMerging, SmallerQMergesMore)
+{
+  std::mt19937 random(4);
+  const std::array<int, 3> d{ 16, 16, 16 };
+  const pvg::RegionMergingGraph graph(TwoBlocks(d, random, 25.0), d);
+  const std::vector<std::uint8_t> seeds(graph.VoxelCount(), pvg::NoSeed);
+  std::size_t previous = 0;
+  for (double q : { 1.0, 8.0, 64.0, 512.0 })
+  {
+    pvg::RegionMergingOptions options;
+    options.Q = q;
+    const std::size_t regions = pvg::MergeRegions(graph, seeds, options).Regions;
+    EXPECT_GE(regions, previous) << "Q = " << q;
+    previous = regions;
+  }
+  EXPECT_GT(previous, 2u);
+}
+
+TEST(RegionMerging, DomainExcludesVoxels)
+{
+  std::mt19937 random(5);
+  const std::array<int, 3> d{ 10, 10, 10 };
+  std::vector<std::uint8_t> domain(1000, 1);
+  for (int z = 0; z < 10; ++z)
+    for (int y = 0; y < 10; ++y)
+      domain[Index(d, 0, y, z)] = 0; // the x = 0 face is outside
+  const pvg::RegionMergingGraph graph(TwoBlocks(d, random, 5.0), d, &domain);
+  EXPECT_EQ(graph.DomainCount(), 900u);
+  EXPECT_EQ(graph.PairCount(), std::size_t(8 * 10 * 10 + 9 * 9 * 10 * 2));
+  std::vector<std::uint8_t> seeds(1000, pvg::NoSeed);
+  seeds[Index(d, 2, 5, 5)] = pvg::ForegroundSeed;
+  seeds[Index(d, 0, 5, 5)] = pvg::ForegroundSeed; // outside the domain: ignored
+  pvg::RegionMergingOptions options;
+  const auto result = pvg::MergeRegions(graph, seeds, options);
+  for (int z = 0; z < 10; ++z)
+    for (int y = 0; y < 10; ++y)
+      EXPECT_EQ(result.Foreground[Index(d, 0, y, z)], 0);
+  EXPECT_EQ(result.Foreground[Index(d, 3, 3, 3)], 1);
+}
+
+TEST(RegionMerging, BadInputIsRefused)
+{
+  const std::array<int, 3> d{ 2, 2, 2 };
+  EXPECT_THROW(pvg::RegionMergingGraph(std::vector<std::uint8_t>(7), d), pvg::Error);
+  const pvg::RegionMergingGraph graph(std::vector<std::uint8_t>(8), d);
+  EXPECT_THROW(pvg::MergeRegions(graph, std::vector<std::uint8_t>(3), {}), pvg::Error);
+  pvg::RegionMergingOptions bad;
+  bad.Q = 0.0;
+  EXPECT_THROW(pvg::MergeRegions(graph, std::vector<std::uint8_t>(8), bad), pvg::InputError);
+  const float values[4] = { -1.0f, 0.0f, 0.5f, 2.0f };
+  const auto q = pvg::QuantiseLevels(values, 4, 0.0f, 1.0f, 256);
+  EXPECT_EQ(q[0], 0);
+  EXPECT_EQ(q[2], 128);
+  EXPECT_EQ(q[3], 255);
+}

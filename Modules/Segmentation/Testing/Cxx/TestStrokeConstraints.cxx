@@ -1,0 +1,118 @@
+// Constraints offset from the 3D path (dissertation 6.3.2) and the inside of a closed stroke.
+#include "pvgStrokeConstraints.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+pvg::Stroke Circle(bool clockwise, bool parallel)
+{
+  pvg::Stroke stroke;
+  stroke.Camera.Position = { 0, 0, 300 };
+  stroke.Camera.FocalPoint = { 0, 0, 0 };
+  stroke.Camera.ViewUp = { 0, 1, 0 };
+  stroke.Camera.ParallelProjection = parallel;
+  stroke.Camera.ParallelScale = 60;
+  stroke.Camera.ClippingRange = { 10, 1000 };
+  stroke.Camera.WindowSize = { 300, 300 };
+  for (int k = 0; k < 100; ++k)
+  {
+    const double a = 2 * Pi * k / 100 * (clockwise ? -1 : 1);
+    stroke.Points.push_back({ 150 + 70 * std::cos(a), 150 + 70 * std::sin(a) });
+  }
+  return stroke;
+}
+
+const double Bounds[6] = { -40, 40, -40, 40, -40, 40 };
+}
+
+TEST(StrokeConstraints, ForegroundIsInsideWhicheverWayTheLoopIsDrawn)
+{
+  for (bool parallel : { false, true })
+  {
+    for (bool clockwise : { true, false })
+    {
+      const pvg::Stroke stroke = Circle(clockwise, parallel);
+      const pvg::SweepLattice lattice = pvg::BuildSweepLattice(stroke, Bounds);
+      pvg::DepthPath path;
+      path.Rows.assign(lattice.StrokeSamples, lattice.DepthSamples / 2);
+      const auto c = pvg::MakeStrokeConstraints(lattice, path, stroke, 4.0);
+      EXPECT_EQ(c.InsideOnRight, clockwise);
+      ASSERT_EQ(c.Foreground.size(), c.Path.size());
+      ASSERT_EQ(c.Background.size(), c.Path.size());
+      for (std::size_t j = 0; j < c.Path.size(); ++j)
+      {
+        const double r = std::hypot(c.Path[j][0], c.Path[j][1]);
+        EXPECT_NEAR(std::hypot(c.Foreground[j][0], c.Foreground[j][1]), r - 4.0, 0.2);
+        EXPECT_NEAR(std::hypot(c.Background[j][0], c.Background[j][1]), r + 4.0, 0.2);
+        EXPECT_NEAR(pvg::Norm(pvg::Sub(c.Foreground[j], c.Path[j])), 4.0, 1e-9);
+      }
+    }
+  }
+}
+
+TEST(StrokeConstraints, OpenStrokesPutTheRightHandSideInside)
+{
+  pvg::Stroke stroke = Circle(true, true);
+  stroke.Points = { { 100, 150 }, { 150, 150 }, { 200, 150 } }; // left to right
+  const pvg::SweepLattice lattice = pvg::BuildSweepLattice(stroke, Bounds);
+  pvg::DepthPath path;
+  path.Rows.assign(lattice.StrokeSamples, lattice.DepthSamples / 2);
+  const auto c = pvg::MakeStrokeConstraints(lattice, path, stroke, 3.0);
+  ASSERT_FALSE(c.Foreground.empty());
+  for (std::size_t j = 0; j < c.Path.size(); ++j)
+  {
+    EXPECT_NEAR(c.Foreground[j][1] - c.Path[j][1], -3.0, 1e-9) << "right of rightwards is down";
+  }
+}
+
+TEST(StrokeConstraints, SeedsGoToNearestVoxelsAndConflictsCancel)
+{
+  pvg::ScalarGrid grid;
+  std::vector<float> values(10 * 10 * 10, 0.0f);
+  grid.Values = values.data();
+  grid.Dims = { 10, 10, 10 };
+  pvg::StrokeConstraints c;
+  c.Foreground = { { 2.2, 3.0, 4.0 }, { 5.0, 5.0, 5.0 }, { 50.0, 0.0, 0.0 } };
+  c.Background = { { 7.0, 7.0, 7.0 }, { 4.8, 5.1, 5.2 } };
+  const auto seeds = pvg::SeedVolume(grid, c);
+  EXPECT_EQ(seeds[2 + 10 * (3 + 10 * 4)], pvg::ForegroundSeed);
+  EXPECT_EQ(seeds[7 + 10 * (7 + 10 * 7)], pvg::BackgroundSeed);
+  EXPECT_EQ(seeds[5 + 10 * (5 + 10 * 5)], pvg::NoSeed) << "claimed by both sides";
+  EXPECT_EQ(std::count(seeds.begin(), seeds.end(), pvg::ForegroundSeed), 1);
+}
+
+TEST(StrokeConstraints, ZonesFollowTheProjection)
+{
+  pvg::ScalarGrid grid;
+  std::vector<float> values(81 * 81 * 3, 0.0f);
+  grid.Values = values.data();
+  grid.Dims = { 81, 81, 3 };
+  grid.Origin = { -40, -40, -1 };
+  // Radius 70 px of a 300 px window over 120 world units: 28 units. Margin 10 px (4 units),
+  // ring 20 px (8 units). The dilation is square, so check along the axes, where it is exact.
+  const pvg::Stroke stroke = Circle(true, true);
+  const auto zones = pvg::InsideStrokeMask(grid, stroke, 10.0, 20.0);
+  auto zoneAt = [&](int x, int y) { return zones[x + 81 * (y + 81 * 1)]; };
+  for (int d = -40; d <= 40; ++d)
+  {
+    const double r = std::abs(d);
+    for (const auto& at : { std::make_pair(40 + d, 40), std::make_pair(40, 40 + d) })
+    {
+      const std::uint8_t z = zoneAt(at.first, at.second);
+      if (r < 27)
+        EXPECT_EQ(z, pvg::InsideZone) << r;
+      else if (r > 29 && r < 31)
+        EXPECT_EQ(z, pvg::MarginZone) << r;
+      else if (r > 33 && r < 35)
+        EXPECT_EQ(z, pvg::RingZone) << r;
+      else if (r > 37)
+        EXPECT_EQ(z, pvg::OutsideZone) << r;
+    }
+  }
+  EXPECT_GT(std::count(zones.begin(), zones.end(), pvg::InsideZone), 3 * 2000);
+}

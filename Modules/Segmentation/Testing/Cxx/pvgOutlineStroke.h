@@ -1,0 +1,27 @@
+/**
+ * @file pvgOutlineStroke.h
+ * @brief Test strokes: the projected outline of a region, drawn as a hand would.
+ *
+ * Tests of the volume catcher need a stroke a person would have drawn around a structure.
+ * Here the structure's mask is projected through the view's camera, its outline traced on
+ * screen, and the outline jittered by a smooth random offset of at most `jitter` pixels.
+ */
+#ifndef pvgOutlineStroke_h
+#define pvgOutlineStroke_h
+
+#include "pvgStrokeGeometry.h"
+
+class vtkImageData;
+
+namespace pvg
+{
+namespace testing
+{
+/// The outline of the projection of the non-zero voxels of `mask` seen through `camera`.
+/// Throws pvg::Error if the mask projects to nothing in the window.
+Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, unsigned seed,
+  bool clockwise = true, double spacing = 3.0);
+}
+}
+
+#endif

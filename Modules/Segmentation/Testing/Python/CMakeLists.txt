@@ -1,0 +1,1 @@
+# Python tests of PVG::Segmentation (label python).

@@ -1,0 +1,92 @@
+/**
+ * @file pvgRegionMerging.h
+ * @brief Statistical Region Merging of a volume, constrained by foreground/background seeds.
+ *
+ * R. Nock and F. Nielsen, "Statistical Region Merging", IEEE PAMI 26(11), 2004. Voxel pairs of
+ * the 6-neighbourhood are visited in increasing order of their intensity difference; two
+ * regions R, R' merge when
+ *     |mean(R') - mean(R)| <= sqrt(b^2(R) + b^2(R')),
+ *     b^2(R) = g^2 / (2 Q |R|) * ( min(g, |R|) ln(1 + |R|) + ln(6 |I|^2) ),
+ * with g the number of intensity levels (256), |I| the number of voxels and Q the complexity
+ * parameter (larger Q: more, smaller regions). Semi-supervised as in Nock and Nielsen's
+ * constrained variant: a merge that would join a region holding a foreground seed with one
+ * holding a background seed is refused. The result is the union of regions holding a
+ * foreground seed.
+ *
+ * Memory: about 26 bytes per voxel of the domain (pair list 12, union-find 13, intensity 1).
+ */
+#ifndef pvgRegionMerging_h
+#define pvgRegionMerging_h
+
+#include "PVGSegmentationModule.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace pvg
+{
+enum SeedLabel : std::uint8_t
+{
+  NoSeed = 0,
+  ForegroundSeed = 1,
+  BackgroundSeed = 2
+};
+
+struct RegionMergingOptions
+{
+  double Q = 32.0;  ///< complexity parameter
+  int Levels = 256; ///< g: intensities are quantised to [0, Levels)
+};
+
+/// Intensities quantised to g levels, and the pairs of neighbouring voxels sorted by their
+/// difference: the part of SRM that does not depend on Q, so that several Q can share it.
+class PVGSEGMENTATION_EXPORT RegionMergingGraph
+{
+public:
+  /**
+   * `levels` holds one quantised intensity per voxel (x fastest), `dims` the grid size;
+   * `domain` (optional, one byte per voxel) excludes voxels where it is 0.
+   */
+  RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
+    const std::vector<std::uint8_t>* domain = nullptr);
+
+  const std::array<int, 3>& Dimensions() const { return this->Dims; }
+  std::size_t VoxelCount() const { return this->Levels.size(); }
+  std::size_t DomainCount() const { return this->InDomain; }
+  std::size_t PairCount() const { return this->Pairs.size(); }
+  const std::vector<std::uint8_t>& Intensities() const { return this->Levels; }
+
+  /// Pair code p = voxel * 3 + axis (0: +x, 1: +y, 2: +z neighbour), sorted by difference.
+  const std::vector<std::uint32_t>& SortedPairs() const { return this->Pairs; }
+  std::size_t Neighbour(std::uint32_t pair) const;
+  bool InDomainAt(std::size_t voxel) const { return this->Domain.empty() || this->Domain[voxel]; }
+
+private:
+  std::vector<std::uint8_t> Levels;
+  std::vector<std::uint8_t> Domain; ///< empty: every voxel
+  std::array<int, 3> Dims;
+  std::size_t InDomain = 0;
+  std::vector<std::uint32_t> Pairs;
+};
+
+struct RegionMergingResult
+{
+  std::vector<std::uint8_t> Foreground; ///< 1 where the voxel's region holds a foreground seed
+  std::size_t Regions = 0;              ///< regions left in the domain
+  std::size_t RefusedBySeeds = 0;       ///< merges the predicate allowed but the seeds forbade
+};
+
+/**
+ * Runs constrained SRM on a graph. `seeds` holds one SeedLabel per voxel (NoSeed, Foreground,
+ * Background); seeds outside the domain are ignored.
+ */
+PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
+  const std::vector<std::uint8_t>& seeds, const RegionMergingOptions& options);
+
+/// Quantises values linearly from [low, high] to [0, levels), clamping outside.
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> QuantiseLevels(
+  const float* values, std::size_t count, float low, float high, int levels = 256);
+}
+
+#endif

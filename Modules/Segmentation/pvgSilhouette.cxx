@@ -1,0 +1,223 @@
+#include "pvgSilhouette.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pvg
+{
+void ScalarGrid::Bounds(double bounds[6]) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = this->Origin[a];
+    bounds[2 * a + 1] = this->Origin[a] + this->Spacing[a] * (this->Dims[a] - 1);
+  }
+}
+
+namespace
+{
+std::vector<float> GaussianKernel(double sigmaVoxels)
+{
+  if (sigmaVoxels < 0.1)
+  {
+    return { 1.0f };
+  }
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigmaVoxels)));
+  std::vector<float> kernel(2 * radius + 1);
+  double sum = 0.0;
+  for (int t = -radius; t <= radius; ++t)
+  {
+    const double w = std::exp(-0.5 * t * t / (sigmaVoxels * sigmaVoxels));
+    kernel[t + radius] = static_cast<float>(w);
+    sum += w;
+  }
+  for (float& w : kernel)
+  {
+    w = static_cast<float>(w / sum);
+  }
+  return kernel;
+}
+
+// One separable pass along `axis` of a dims-sized block, edges replicated.
+void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& dims,
+  int axis, const std::vector<float>& kernel)
+{
+  const int radius = static_cast<int>(kernel.size() / 2);
+  const std::size_t stride[3] = { 1, std::size_t(dims[0]), std::size_t(dims[0]) * dims[1] };
+  const int n = dims[axis];
+  const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2; // the two other axes
+  const std::size_t lines = std::size_t(dims[u]) * dims[v];
+  vtkSMPTools::For(0, static_cast<vtkIdType>(lines), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType line = begin; line < end; ++line)
+    {
+      const std::size_t a = line % dims[u], b = line / dims[u];
+      const std::size_t base = a * stride[u] + b * stride[v];
+      for (int t = 0; t < n; ++t)
+      {
+        float sum = 0.0f;
+        for (int k = -radius; k <= radius; ++k)
+        {
+          const int s = std::clamp(t + k, 0, n - 1);
+          sum += kernel[k + radius] * in[base + std::size_t(s) * stride[axis]];
+        }
+        out[base + std::size_t(t) * stride[axis]] = sum;
+      }
+    }
+  });
+}
+}
+
+BlurredVolume::BlurredVolume(const ScalarGrid& grid, double sigma, const std::array<int, 6>& roi)
+  : Spacing(grid.Spacing)
+  , Origin(grid.Origin)
+{
+  int lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::clamp(roi[2 * a], 0, grid.Dims[a] - 1);
+    hi[a] = std::clamp(roi[2 * a + 1], 0, grid.Dims[a] - 1);
+    if (hi[a] < lo[a])
+    {
+      std::swap(lo[a], hi[a]);
+    }
+    this->Offset[a] = lo[a];
+    this->Dims[a] = hi[a] - lo[a] + 1;
+  }
+  const std::size_t count = std::size_t(this->Dims[0]) * this->Dims[1] * this->Dims[2];
+  std::vector<float> a(count), b(count);
+  for (int k = 0; k < this->Dims[2]; ++k)
+  {
+    for (int j = 0; j < this->Dims[1]; ++j)
+    {
+      const float* src = grid.Values +
+        (std::size_t(lo[0]) + std::size_t(grid.Dims[0]) * (j + lo[1] + std::size_t(grid.Dims[1]) * (k + lo[2])));
+      std::copy(src, src + this->Dims[0], a.begin() + std::size_t(this->Dims[0]) * (j + std::size_t(this->Dims[1]) * k));
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (this->Dims[axis] > 1)
+    {
+      BlurAxis(a, b, this->Dims, axis, GaussianKernel(sigma / grid.Spacing[axis]));
+      std::swap(a, b);
+    }
+  }
+  this->Blurred = std::move(a);
+}
+
+double BlurredVolume::Sample(double i, double j, double k) const
+{
+  const double c[3] = { i, j, k };
+  int base[3];
+  double frac[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double x = std::clamp(c[a], 0.0, double(this->Dims[a] - 1));
+    base[a] = std::min(static_cast<int>(x), std::max(this->Dims[a] - 2, 0));
+    frac[a] = this->Dims[a] > 1 ? x - base[a] : 0.0;
+  }
+  const std::size_t sx = 1, sy = this->Dims[0], sz = std::size_t(this->Dims[0]) * this->Dims[1];
+  const std::size_t dx = this->Dims[0] > 1 ? sx : 0, dy = this->Dims[1] > 1 ? sy : 0,
+                    dz = this->Dims[2] > 1 ? sz : 0;
+  const float* p = this->Blurred.data() + base[0] * sx + base[1] * sy + base[2] * sz;
+  const double c00 = p[0] * (1 - frac[0]) + p[dx] * frac[0];
+  const double c10 = p[dy] * (1 - frac[0]) + p[dy + dx] * frac[0];
+  const double c01 = p[dz] * (1 - frac[0]) + p[dz + dx] * frac[0];
+  const double c11 = p[dz + dy] * (1 - frac[0]) + p[dz + dy + dx] * frac[0];
+  const double c0 = c00 * (1 - frac[1]) + c10 * frac[1];
+  const double c1 = c01 * (1 - frac[1]) + c11 * frac[1];
+  return c0 * (1 - frac[2]) + c1 * frac[2];
+}
+
+double BlurredVolume::Value(const Vec3& world) const
+{
+  return this->Sample((world[0] - this->Origin[0]) / this->Spacing[0] - this->Offset[0],
+    (world[1] - this->Origin[1]) / this->Spacing[1] - this->Offset[1],
+    (world[2] - this->Origin[2]) / this->Spacing[2] - this->Offset[2]);
+}
+
+Vec3 BlurredVolume::Gradient(const Vec3& world) const
+{
+  double c[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = (world[a] - this->Origin[a]) / this->Spacing[a] - this->Offset[a];
+    if (c[a] < 0.0 || c[a] > this->Dims[a] - 1)
+    {
+      return { 0.0, 0.0, 0.0 };
+    }
+  }
+  Vec3 g{ 0.0, 0.0, 0.0 };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (this->Dims[a] < 2)
+    {
+      continue;
+    }
+    double lo[3] = { c[0], c[1], c[2] }, hi[3] = { c[0], c[1], c[2] };
+    lo[a] -= 1.0;
+    hi[a] += 1.0;
+    const double h = (std::min(hi[a], double(this->Dims[a] - 1)) - std::max(lo[a], 0.0)) * this->Spacing[a];
+    g[a] = (this->Sample(hi[0], hi[1], hi[2]) - this->Sample(lo[0], lo[1], lo[2])) / h;
+  }
+  return g;
+}
+
+std::array<int, 6> LatticeRegionOfInterest(const SweepLattice& lattice, const ScalarGrid& grid, double margin)
+{
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (const Vec3& p : lattice.Points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  std::array<int, 6> roi{};
+  for (int a = 0; a < 3; ++a)
+  {
+    roi[2 * a] = std::clamp(static_cast<int>(std::floor((lo[a] - margin - grid.Origin[a]) / grid.Spacing[a])), 0, grid.Dims[a] - 1);
+    roi[2 * a + 1] = std::clamp(static_cast<int>(std::ceil((hi[a] + margin - grid.Origin[a]) / grid.Spacing[a])), 0, grid.Dims[a] - 1);
+  }
+  return roi;
+}
+
+std::vector<float> SilhouetteCoefficients(
+  const SweepLattice& lattice, const BlurredVolume& blurred, const SilhouetteOptions& options)
+{
+  const std::size_t count = lattice.Points.size();
+  std::vector<float> magnitude(count), dot(count);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType id = begin; id < end; ++id)
+    {
+      const Vec3 g = blurred.Gradient(lattice.Points[id]);
+      magnitude[id] = static_cast<float>(Norm(g));
+      dot[id] = static_cast<float>(std::abs(Dot(lattice.Normals[id], g)));
+    }
+  });
+  const float largest = count ? *std::max_element(magnitude.begin(), magnitude.end()) : 0.0f;
+  const float floor = static_cast<float>(options.GradientFloor) * largest;
+  std::vector<float> s(count, 0.0f);
+  for (std::size_t id = 0; id < count; ++id)
+  {
+    if (magnitude[id] > floor && magnitude[id] > 0.0f)
+    {
+      s[id] = dot[id] / magnitude[id];
+      if (options.GradientWeighting > 0.0)
+      {
+        s[id] *= static_cast<float>(std::pow(magnitude[id] / largest, options.GradientWeighting));
+      }
+    }
+  }
+  return s;
+}
+
+double BlurRadiusForMargin(const SweepLattice& lattice, double marginPixels)
+{
+  // World units per pixel at the centre depth is one lattice step over its pixel length.
+  return marginPixels * lattice.Step / lattice.PixelsPerStep;
+}
+}

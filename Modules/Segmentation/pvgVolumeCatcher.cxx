@@ -1,0 +1,297 @@
+#include "pvgVolumeCatcher.h"
+
+#include "pvgError.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace pvg
+{
+namespace
+{
+class Stopwatch
+{
+public:
+  explicit Stopwatch(std::vector<StageTiming>& timings)
+    : Timings(timings)
+    , Start(std::chrono::steady_clock::now())
+  {
+  }
+  void Lap(const char* stage)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    this->Timings.push_back({ stage, std::chrono::duration<double, std::milli>(now - this->Start).count() });
+    this->Start = now;
+  }
+
+private:
+  std::vector<StageTiming>& Timings;
+  std::chrono::steady_clock::time_point Start;
+};
+
+ScalarGrid View(const CatcherInput& input, const std::vector<float>& values)
+{
+  ScalarGrid grid;
+  grid.Values = values.data();
+  grid.Dims = input.Dims;
+  grid.Spacing = input.Spacing;
+  grid.Origin = input.Origin;
+  return grid;
+}
+}
+
+double Dice(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b)
+{
+  std::size_t both = 0, na = 0, nb = 0;
+  for (std::size_t i = 0, n = std::min(a.size(), b.size()); i < n; ++i)
+  {
+    na += a[i] != 0;
+    nb += b[i] != 0;
+    both += (a[i] != 0) && (b[i] != 0);
+  }
+  return na + nb == 0 ? 1.0 : 2.0 * double(both) / double(na + nb);
+}
+
+std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks)
+{
+  const std::size_t n = masks.size();
+  if (n <= 1)
+  {
+    return 0;
+  }
+  std::vector<double> neighbour(n - 1);
+  for (std::size_t k = 0; k + 1 < n; ++k)
+  {
+    neighbour[k] = Dice(masks[k], masks[k + 1]);
+  }
+  std::size_t best = n - 1;
+  double bestScore = -1.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const bool empty = std::none_of(masks[k].begin(), masks[k].end(), [](std::uint8_t v) { return v != 0; });
+    if (empty)
+    {
+      continue;
+    }
+    const double left = k > 0 ? neighbour[k - 1] : 1.0;
+    const double right = k + 1 < n ? neighbour[k] : 1.0;
+    const double score = std::min(left, right);
+    if (score >= bestScore)
+    {
+      bestScore = score;
+      best = k;
+    }
+  }
+  return best;
+}
+
+std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
+{
+  const std::size_t n = grid.Count();
+  const auto [lo, hi] = std::minmax_element(grid.Values, grid.Values + n);
+  const bool integral = std::all_of(grid.Values, grid.Values + std::min<std::size_t>(n, 100000),
+    [](float v) { return v == std::floor(v); });
+  if (integral && *hi - *lo <= 255.0f)
+  {
+    return { *lo, *hi };
+  }
+  // A subsample's percentiles: robust to a few outlying voxels, cheap on big volumes.
+  std::vector<float> sample;
+  const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
+  for (std::size_t i = 0; i < n; i += stride)
+  {
+    sample.push_back(grid.Values[i]);
+  }
+  auto at = [&](double q) {
+    auto it = sample.begin() + static_cast<std::ptrdiff_t>(q * (sample.size() - 1));
+    std::nth_element(sample.begin(), it, sample.end());
+    return *it;
+  };
+  return { at(0.001), at(0.999) };
+}
+
+CatcherResult CatchVolume(
+  CatcherInput input, const CatcherOptions& options, const std::function<void(double)>& progress)
+{
+  auto report = [&](double f) {
+    if (progress)
+    {
+      progress(f);
+    }
+  };
+  const std::size_t count = std::size_t(input.Dims[0]) * input.Dims[1] * input.Dims[2];
+  if (count == 0 || input.Grey.size() != count)
+  {
+    throw InputError("the volume is empty");
+  }
+  if (!input.Perceived.empty() && input.Perceived.size() != count)
+  {
+    throw Error("catcher: perceived and grey volumes differ in size");
+  }
+  const ScalarGrid grid = View(input, input.Grey); // geometry; its values live until quantised
+  if ((input.Mode != CatchMode::Replace) &&
+    (!input.CurrentMask || input.CurrentMask->size() != count))
+  {
+    throw InputError("a correction stroke needs a current result of the volume's size");
+  }
+  const std::pair<float, float> range = SegmentationRange(grid);
+  if (!(range.second > range.first))
+  {
+    throw InputError("the volume is constant: there is no boundary to find");
+  }
+
+  CatcherResult result;
+  Stopwatch clock(result.Timings);
+
+  // 1. Sweep lattice.
+  double bounds[6];
+  grid.Bounds(bounds);
+  SweepOptions sweepOptions;
+  sweepOptions.StepFraction = options.StepFraction;
+  result.Lattice = BuildSweepLattice(input.TheStroke, bounds, sweepOptions);
+  clock.Lap("sweep");
+  report(0.1);
+
+  // 2. Silhouette coefficients from the blurred gradient.
+  result.BlurRadius = BlurRadiusForMargin(result.Lattice, options.ErrorMarginPixels);
+  result.Offset = 2.0 * result.BlurRadius;
+  const double sigma = 0.5 * result.BlurRadius; // the kernel's radius R spans two sigma
+  {
+    const ScalarGrid seen = View(input, input.Perceived.empty() ? input.Grey : input.Perceived);
+    const double margin = 3.0 * sigma + 2.0 * *std::max_element(grid.Spacing.begin(), grid.Spacing.end());
+    const BlurredVolume blurred(seen, sigma, LatticeRegionOfInterest(result.Lattice, seen, margin));
+    SilhouetteOptions silhouetteOptions;
+    silhouetteOptions.GradientFloor = options.GradientFloor;
+    silhouetteOptions.GradientWeighting = options.GradientWeighting;
+    result.Silhouette = SilhouetteCoefficients(result.Lattice, blurred, silhouetteOptions);
+  }
+  input.Perceived = {};
+  clock.Lap("silhouette");
+  report(0.25);
+
+  // 3. Depth: the optimal path through the silhouette matrix.
+  result.Path = OptimalDepthPath(result.Silhouette, result.Lattice.DepthSamples,
+    result.Lattice.StrokeSamples, options.Continuity, result.Lattice.Closed);
+  clock.Lap("depth");
+
+  // 4. Constraints, and the domain SRM runs on.
+  result.Constraints = MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
+  std::vector<std::uint8_t> seeds = SeedVolume(grid, result.Constraints);
+  std::vector<std::uint8_t> inside;
+  if (result.Lattice.Closed)
+  {
+    // Everything well outside a closed stroke is background: seeding it stops a region that a
+    // stray foreground seed reached from spilling through the air around the object.
+    const double pixelsPerWorld = result.Lattice.PixelsPerStep / result.Lattice.Step;
+    inside = InsideStrokeMask(grid, input.TheStroke, options.ErrorMarginPixels,
+      2.0 * result.Offset * pixelsPerWorld + 2.0);
+    if (options.SeedOutsideStroke)
+    {
+      for (std::size_t v = 0; v < count; ++v)
+      {
+        seeds[v] = inside[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
+      }
+    }
+  }
+  if (input.Mode == CatchMode::Add)
+  {
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      seeds[v] = (*input.CurrentMask)[v] ? std::uint8_t(ForegroundSeed) : seeds[v];
+    }
+  }
+  else if (input.Mode == CatchMode::Subtract)
+  {
+    // What stays of the current result (outside this stroke) must not be taken away.
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      const bool keep = (*input.CurrentMask)[v] && (inside.empty() || inside[v] != InsideZone);
+      seeds[v] = keep ? std::uint8_t(BackgroundSeed) : seeds[v];
+    }
+  }
+  const bool anyForeground = std::any_of(seeds.begin(), seeds.end(), [](std::uint8_t s) { return s == ForegroundSeed; });
+  if (!anyForeground)
+  {
+    throw InputError("no foreground constraint falls inside the volume: draw the stroke over the data");
+  }
+  clock.Lap("constraints");
+  report(0.35);
+
+  // 5. Constrained SRM, on the grown inside of a closed stroke or on everything.
+  std::vector<std::uint8_t> domain;
+  if (!inside.empty())
+  {
+    domain.resize(count);
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      domain[v] = inside[v] != 0;
+    }
+  }
+  std::vector<std::uint8_t> levels = QuantiseLevels(input.Grey.data(), count, range.first, range.second, 256);
+  input.Grey = {};
+  RegionMergingGraph graph(std::move(levels), input.Dims, domain.empty() ? nullptr : &domain);
+  domain = {};
+  clock.Lap("pairs");
+  report(0.5);
+
+  auto segment = [&](double q) {
+    RegionMergingOptions srm;
+    srm.Q = q;
+    std::vector<std::uint8_t> mask = MergeRegions(graph, seeds, srm).Foreground;
+    if (!inside.empty())
+    {
+      for (std::size_t v = 0; v < count; ++v)
+      {
+        mask[v] = mask[v] && inside[v] == InsideZone;
+      }
+    }
+    return mask;
+  };
+  if (options.Q > 0.0)
+  {
+    result.QUsed = options.Q;
+    result.Mask = segment(options.Q);
+  }
+  else
+  {
+    std::vector<std::vector<std::uint8_t>> masks;
+    for (std::size_t k = 0; k < options.CandidateQ.size(); ++k)
+    {
+      masks.push_back(segment(options.CandidateQ[k]));
+      result.VoxelsPerQ.emplace_back(options.CandidateQ[k],
+        static_cast<std::size_t>(std::count(masks.back().begin(), masks.back().end(), 1)));
+      report(0.5 + 0.45 * double(k + 1) / options.CandidateQ.size());
+    }
+    if (masks.empty())
+    {
+      throw InputError("no Q to try: give a Q or candidate values");
+    }
+    const std::size_t chosen = ChooseStableQ(masks);
+    result.QUsed = options.CandidateQ[chosen];
+    result.Mask = std::move(masks[chosen]);
+  }
+  clock.Lap("segmentation");
+
+  // Corrections combine with the current result.
+  if (input.Mode == CatchMode::Add)
+  {
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      result.Mask[v] = result.Mask[v] || (*input.CurrentMask)[v];
+    }
+  }
+  else if (input.Mode == CatchMode::Subtract)
+  {
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      result.Mask[v] = (*input.CurrentMask)[v] && !result.Mask[v];
+    }
+  }
+  result.Voxels = static_cast<std::size_t>(std::count(result.Mask.begin(), result.Mask.end(), 1));
+  report(1.0);
+  return result;
+}
+}

@@ -1,0 +1,119 @@
+/**
+ * @file pvgVolumeCatcher.h
+ * @brief Owada's volume catcher as one plain C++ pipeline: a stroke in, a 3D region out.
+ *
+ * Stages (dissertation, chapter 6): the stroke's sweep lattice (6.3.1, steps 1-3); silhouette
+ * coefficients from the Gaussian-blurred gradient (step 4); the stroke's depth by dynamic
+ * programming (step 5); constraints offset from the 3D path (6.3.2); constrained Statistical
+ * Region Merging; for a closed stroke, the voxels inside the sweep surface.
+ *
+ * Beyond the paper:
+ *  - Robustness to Q: for a closed stroke, the voxels that project well outside the stroke
+ *    (beyond the error margin) are background seeds, so a region reached by a stray foreground
+ *    seed cannot spill through the air around the object. With them, Dice on the ITK head
+ *    moves within 0.89-0.91 as Q goes from 4 to 256 (Documentation/volume-catcher.md); the
+ *    default Q = 32 was chosen from that table. Q = 0 chooses Q per stroke instead: SRM runs
+ *    for a ladder of Q on one shared pair list and the most stable result wins (ChooseStableQ).
+ *  - Correction strokes: Add unions the new region with the current mask, whose voxels become
+ *    foreground seeds; Subtract removes the new region, the rest of the mask becoming
+ *    background seeds.
+ *  - For a closed stroke SRM runs only on voxels that project inside the stroke grown by the
+ *    constraint offset, which holds every constraint and the whole result.
+ */
+#ifndef pvgVolumeCatcher_h
+#define pvgVolumeCatcher_h
+
+#include "PVGSegmentationModule.h"
+#include "pvgDepthPath.h"
+#include "pvgRegionMerging.h"
+#include "pvgSilhouette.h"
+#include "pvgStrokeConstraints.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pvg
+{
+enum class CatchMode
+{
+  Replace,
+  Add,
+  Subtract
+};
+
+struct CatcherOptions
+{
+  double Q = 32.0; ///< 0: choose per stroke from CandidateQ (ChooseStableQ)
+  std::vector<double> CandidateQ{ 8, 16, 32, 64, 128, 256 }; ///< the ladder for Q = 0
+  double ErrorMarginPixels = 5.0;                          ///< sets the blur radius R
+  int Continuity = 1;                                      ///< c of the depth path
+  double StepFraction = 0.003;                             ///< lattice step / sphere diameter
+  double GradientFloor = 0.05;
+  double GradientWeighting = 0.0; ///< see SilhouetteOptions
+  /// For closed strokes: voxels projecting well outside the stroke are background seeds.
+  bool SeedOutsideStroke = true;
+};
+
+struct CatcherInput
+{
+  std::array<int, 3> Dims{ 0, 0, 0 };
+  std::array<double, 3> Spacing{ 1, 1, 1 };
+  std::array<double, 3> Origin{ 0, 0, 0 }; ///< of the first voxel
+  /// The data SRM segments (grey, or luminance of colour), one value per voxel, x fastest.
+  /// The catcher frees it once quantised, to keep its peak memory low.
+  std::vector<float> Grey;
+  /// What the person sees (post transfer function), for the gradients; empty: use Grey.
+  /// Freed once the silhouette coefficients are computed.
+  std::vector<float> Perceived;
+  Stroke TheStroke;
+  CatchMode Mode = CatchMode::Replace;
+  const std::vector<std::uint8_t>* CurrentMask = nullptr; ///< for Add and Subtract
+};
+
+struct StageTiming
+{
+  std::string Stage;
+  double Milliseconds = 0.0;
+};
+
+struct CatcherResult
+{
+  std::vector<std::uint8_t> Mask; ///< 1 inside the region
+  std::size_t Voxels = 0;
+  SweepLattice Lattice;
+  std::vector<float> Silhouette;
+  DepthPath Path;
+  StrokeConstraints Constraints;
+  double BlurRadius = 0.0; ///< R, world units
+  double Offset = 0.0;     ///< e = 2R
+  double QUsed = 0.0;
+  std::vector<std::pair<double, std::size_t>> VoxelsPerQ; ///< for the Q ladder
+  std::vector<StageTiming> Timings;
+};
+
+/// Runs the catcher, consuming the input's arrays. Throws pvg::InputError for unusable input
+/// (see BuildSweepLattice; an empty or constant volume; no constraint inside the volume).
+PVGSEGMENTATION_EXPORT CatcherResult CatchVolume(CatcherInput input,
+  const CatcherOptions& options = CatcherOptions(),
+  const std::function<void(double)>& progress = nullptr);
+
+/// The intensity range SRM quantises to 256 levels: the data's range when it spans at most
+/// 256 integer levels, else the 0.1 and 99.9 percentiles.
+PVGSEGMENTATION_EXPORT std::pair<float, float> SegmentationRange(const ScalarGrid& grid);
+
+/**
+ * The index of the most stable result on a Q ladder: the one whose Dice overlap with its
+ * neighbours on the ladder (the smaller of the two; one at the ends) is largest, ties to the
+ * larger Q. Results with no voxel never win unless all are empty.
+ */
+PVGSEGMENTATION_EXPORT std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks);
+
+/// Dice overlap 2|A n B| / (|A| + |B|) of two masks (1 when both are empty).
+PVGSEGMENTATION_EXPORT double Dice(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
+}
+
+#endif
