@@ -1,7 +1,6 @@
 #include "vtkPVGStrokeSweep.h"
 
 #include "pvgError.h"
-#include "pvgSweepLattice.h"
 #include "vtkPVGStroke.h"
 
 #include <vtkDataSet.h>
@@ -41,14 +40,70 @@ vtkMTimeType vtkPVGStrokeSweep::GetMTime()
 
 int vtkPVGStrokeSweep::FillInputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
   return 1;
 }
 
-int vtkPVGStrokeSweep::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+bool vtkPVGStrokeSweep::BoundsFromInformation(vtkInformation* inInfo, double bounds[6])
 {
-  // The output is not a piece of the input: it has no whole extent to stream.
+  if (!inInfo || !inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return false;
+  }
+  int extent[6];
+  double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  if (inInfo->Has(vtkDataObject::ORIGIN()))
+  {
+    inInfo->Get(vtkDataObject::ORIGIN(), origin);
+  }
+  if (inInfo->Has(vtkDataObject::SPACING()))
+  {
+    inInfo->Get(vtkDataObject::SPACING(), spacing);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    bounds[2 * a] = origin[a] + extent[2 * a] * spacing[a];
+    bounds[2 * a + 1] = origin[a] + extent[2 * a + 1] * spacing[a];
+  }
+  return extent[1] >= extent[0] && extent[3] >= extent[2] && extent[5] >= extent[4];
+}
+
+int vtkPVGStrokeSweep::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The lattice's size depends only on the stroke and the volume's bounds, both known now:
+  // build it here so that the output announces its true whole extent downstream.
+  this->ErrorMessage.clear();
+  this->Lattice.reset();
+  double bounds[6];
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  if (!this->Stroke)
+  {
+    this->ErrorMessage = "no stroke is set";
+  }
+  else if (!BoundsFromInformation(inputVector[0]->GetInformationObject(0), bounds))
+  {
+    this->ErrorMessage = "the input is empty: nothing to sweep through";
+  }
+  else
+  {
+    pvg::SweepOptions options;
+    options.StepFraction = this->StepFraction;
+    try
+    {
+      this->Lattice = std::make_unique<pvg::SweepLattice>(
+        pvg::BuildSweepLattice(this->Stroke->GetStroke(), bounds, options));
+      extent[1] = this->Lattice->DepthSamples - 1;
+      extent[3] = this->Lattice->StrokeSamples - 1;
+      extent[5] = 0;
+    }
+    catch (const pvg::Error& e)
+    {
+      this->ErrorMessage = pvg::OneLine(e.what());
+    }
+  }
+  outputVector->GetInformationObject(0)->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   return 1;
 }
 
@@ -93,38 +148,15 @@ struct CopyLattice
 int vtkPVGStrokeSweep::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector, 0);
-  this->ErrorMessage.clear();
   output->Initialize();
-  if (!this->Stroke)
+  (void)inputVector; // the lattice was built from the input's bounds in RequestInformation
+  if (!this->Lattice)
   {
-    this->ErrorMessage = "no stroke is set";
     vtkErrorMacro(<< this->ErrorMessage);
     return 1;
   }
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    this->ErrorMessage = "the input is empty: nothing to sweep through";
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 1;
-  }
-
-  double bounds[6];
-  input->GetBounds(bounds);
-  pvg::SweepOptions options;
-  options.StepFraction = this->StepFraction;
-  pvg::SweepLattice lattice;
-  try
-  {
-    lattice = pvg::BuildSweepLattice(this->Stroke->GetStroke(), bounds, options);
-  }
-  catch (const pvg::Error& e)
-  {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 1;
-  }
+  const pvg::SweepLattice& lattice = *this->Lattice;
   this->UpdateProgress(0.5);
 
   const vtkIdType count = static_cast<vtkIdType>(lattice.Points.size());
@@ -166,6 +198,7 @@ int vtkPVGStrokeSweep::RequestData(
     display->InsertNextTuple2(p[0], p[1]);
   }
   output->GetFieldData()->AddArray(display);
+  this->Lattice.reset();
   this->UpdateProgress(1.0);
   return 1;
 }

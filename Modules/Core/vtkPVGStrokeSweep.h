@@ -3,7 +3,7 @@
  * @brief   sweep surface of a stroke through a volume's bounds, as a lattice
  *
  * Pushes a stroke (vtkPVGStroke, drawn over a view) along the view direction through the
- * bounds of the input data set and samples the resulting curved surface on a lattice
+ * bounds of the input volume (vtkImageData) and samples the resulting curved surface on a lattice
  * (Owada, "Practical Volume Graphics", section 6.3.1, steps 1-3). The output is a
  * vtkStructuredGrid of dimensions (X_max, Y_max, 1): x (the fastest index) runs along depth
  * from the camera, y along the stroke from its first point. The lattice interval is
@@ -27,7 +27,12 @@
 #include "PVGCoreModule.h"
 #include "vtkStructuredGridAlgorithm.h"
 
+#include <memory>
 #include <string>
+
+#ifndef __VTK_WRAP__
+#include "pvgSweepLattice.h"
+#endif
 
 class vtkPVGStroke;
 
@@ -70,6 +75,10 @@ protected:
   std::string ErrorMessage;
 
 private:
+  static bool BoundsFromInformation(vtkInformation* inInfo, double bounds[6]);
+#ifndef __VTK_WRAP__
+  std::unique_ptr<pvg::SweepLattice> Lattice; ///< built in RequestInformation, used once
+#endif
   vtkPVGStrokeSweep(const vtkPVGStrokeSweep&) = delete;
   void operator=(const vtkPVGStrokeSweep&) = delete;
 };

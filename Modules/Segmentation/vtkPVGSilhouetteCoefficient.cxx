@@ -44,9 +44,29 @@ int vtkPVGSilhouetteCoefficient::FillInputPortInformation(int port, vtkInformati
   return 1;
 }
 
-int vtkPVGSilhouetteCoefficient::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGSilhouetteCoefficient::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // The output is the lattice (input 0), not the volume (input 1): take its extent only.
+  vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
+  vtkInformation* out = outputVector->GetInformationObject(0);
+  if (lattice && lattice->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    out->CopyEntry(lattice, vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  }
+  return 1;
+}
+
+int vtkPVGSilhouetteCoefficient::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
+  if (lattice && lattice->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    lattice->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  (void)outputVector;
   vtkInformation* volume = inputVector[1]->GetInformationObject(0);
   if (volume && volume->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {

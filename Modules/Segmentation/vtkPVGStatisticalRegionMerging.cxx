@@ -14,6 +14,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPointSet.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
 vtkStandardNewMacro(vtkPVGStatisticalRegionMerging);
@@ -34,6 +35,27 @@ int vtkPVGStatisticalRegionMerging::RequestInformation(
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
   vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  return 1;
+}
+
+int vtkPVGStatisticalRegionMerging::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole volume and every seed: neither may be cropped to the output's extent (the
+  // default of image filters, which would crop a sweep lattice upstream of the seeds).
+  vtkInformation* volume = inputVector[0]->GetInformationObject(0);
+  if (volume && volume->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    volume->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      volume->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  if (vtkInformation* seeds = inputVector[1]->GetInformationObject(0))
+  {
+    seeds->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());
+    seeds->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    seeds->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    seeds->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
   return 1;
 }
 

@@ -14,6 +14,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkStructuredGrid.h>
 
 vtkStandardNewMacro(vtkPVGStrokeDepth);
@@ -21,6 +22,19 @@ vtkStandardNewMacro(vtkPVGStrokeDepth);
 int vtkPVGStrokeDepth::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
+  return 1;
+}
+
+int vtkPVGStrokeDepth::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The path needs the whole lattice, whatever piece is asked of the output.
+  vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
+  if (lattice && lattice->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    lattice->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
   return 1;
 }
 

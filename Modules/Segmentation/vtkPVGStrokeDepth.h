@@ -35,6 +35,7 @@ protected:
   vtkPVGStrokeDepth() = default;
   ~vtkPVGStrokeDepth() override = default;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Continuity = 1;

@@ -1,4 +1,5 @@
 """vtkPVGVolumeScene and vtkPVGTransferFunctionPreset from Python, rendering offscreen."""
+import os
 import sys
 import unittest
 
@@ -62,6 +63,9 @@ class VolumeScenePython(unittest.TestCase):
 
 
 if __name__ == "__main__":
+    if not os.environ.get("DISPLAY"):
+        print("skipped: no X display (Debian's VTK renders through GLX; run under xvfb-run)")
+        sys.exit(125)
     vtkObject.GlobalWarningDisplayOff()  # bad names are tried on purpose
     result = unittest.main(exit=False).result
     sys.exit(0 if result.wasSuccessful() else 1)

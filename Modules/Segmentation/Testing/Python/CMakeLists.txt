@@ -1,1 +1,2 @@
 # Python tests of PVG::Segmentation (label python).
+pvg_add_python_test(Segmentation TestCatcherPipeline.py)
