@@ -203,6 +203,7 @@ int vtkPVGVolumeCatcher::RequestData(
     options.ErrorMarginPixels = this->ErrorMargin;
     options.Continuity = this->Continuity;
     options.GradientWeighting = this->GradientWeighting;
+    options.SeedOutsideStroke = this->SeedOutsideStroke;
     const pvg::CatcherResult result =
       pvg::CatchVolume(std::move(in), options, [this](double f) { this->UpdateProgress(0.9 * f); });
 
@@ -260,6 +261,7 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Q: " << this->Q << (this->Q == 0.0 ? " (chosen per stroke)" : "") << "\n";
   os << indent << "ErrorMargin: " << this->ErrorMargin << "\n";
   os << indent << "Continuity: " << this->Continuity << "\n";
+  os << indent << "SeedOutsideStroke: " << this->SeedOutsideStroke << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";
 }

@@ -83,6 +83,14 @@ public:
   ///@}
 
   ///@{
+  /// For closed strokes, make voxels that project well outside the stroke background seeds
+  /// (PVG's addition; off gives the dissertation's method). Default on.
+  vtkSetMacro(SeedOutsideStroke, bool);
+  vtkGetMacro(SeedOutsideStroke, bool);
+  vtkBooleanMacro(SeedOutsideStroke, bool);
+  ///@}
+
+  ///@{
   /// REPLACE (default), ADD or SUBTRACT; the last two need SetCurrentMask().
   vtkSetClampMacro(Mode, int, REPLACE, SUBTRACT);
   vtkGetMacro(Mode, int);
@@ -131,6 +139,7 @@ protected:
   double ErrorMargin = 5.0;
   int Continuity = 1;
   double GradientWeighting = 0.0;
+  bool SeedOutsideStroke = true;
   int Mode = REPLACE;
   bool GenerateSurface = true;
 

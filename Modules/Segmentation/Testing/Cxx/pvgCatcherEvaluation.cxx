@@ -54,7 +54,17 @@ int main(int argc, char* argv[])
     std::cerr << "pvg-catcher-evaluation: the ITK example head is not installed (insighttoolkit5-examples)\n";
     return 2;
   }
-  const int seeds = argc > 1 ? std::atoi(argv[1]) : 3;
+  // pvg-catcher-evaluation [SEEDS] [--faithful]: --faithful turns off PVG's background seeds
+  // outside the stroke, giving the dissertation's method.
+  int seeds = 3;
+  bool faithful = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--faithful")
+      faithful = true;
+    else
+      seeds = std::atoi(argv[i]);
+  }
   auto head = pvg::ReadVolume(t1);
   auto brain = pvg::ReadVolume(brainPath);
   const std::vector<double> ladder{ 4, 8, 16, 32, 64, 128, 256, 0 };
@@ -94,6 +104,7 @@ int main(int argc, char* argv[])
         catcher->SetPreset(preset);
         catcher->SetQ(ladder[k]);
         catcher->GenerateSurfaceOff();
+        catcher->SetSeedOutsideStroke(!faithful);
         catcher->Update();
         const double d = Dice(catcher->GetMask(), brain);
         sum += d;
