@@ -80,7 +80,7 @@ vtkSmartPointer<vtkPolyData> LabelSurface(vtkImageData* mask, double label, int 
   vtkNew<vtkPolyDataNormals> normals;
   normals->SetInputConnection(smooth->GetOutputPort());
   normals->SplittingOff();
-  normals->ConsistencyOn();
+  normals->ConsistencyOff(); // discrete flying edges orients its triangles consistently already
   normals->Update();
   surface->ShallowCopy(normals->GetOutput());
   return surface;

@@ -20,7 +20,7 @@ namespace pvg
  * non-shrinking), then computes point normals. An empty mask gives an empty surface.
  */
 PVGSEGMENTATION_EXPORT vtkSmartPointer<vtkPolyData> LabelSurface(
-  vtkImageData* mask, double label = 1.0, int iterations = 15);
+  vtkImageData* mask, double label = 1.0, int iterations = 10);
 }
 
 #endif

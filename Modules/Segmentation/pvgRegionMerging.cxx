@@ -121,7 +121,9 @@ std::size_t RegionMergingGraph::Neighbour(std::uint32_t pair) const
 
 namespace
 {
-// b^2(R) of Nock and Nielsen, tabulated for small regions (where nearly all tests happen).
+// b^2(R) of Nock and Nielsen, tabulated for small regions (where nearly all tests happen) and
+// cached for large ones: a large region is tested against many neighbours between merges, so
+// its size repeats, and log1p would otherwise dominate the pair loop.
 class MergeBound
 {
 public:
@@ -135,11 +137,25 @@ public:
     {
       this->Table[n] = this->Compute(n);
     }
+    this->Cache.fill({ 0u, 0.0 });
   }
-  double operator()(std::uint32_t n) const { return n < TableSize ? this->Table[n] : this->Compute(n); }
+  double operator()(std::uint32_t n)
+  {
+    if (n < TableSize)
+    {
+      return this->Table[n];
+    }
+    auto& slot = this->Cache[n % CacheSize];
+    if (slot.first != n)
+    {
+      slot = { n, this->Compute(n) };
+    }
+    return slot.second;
+  }
 
 private:
   static constexpr std::size_t TableSize = 1 << 16;
+  static constexpr std::size_t CacheSize = 1024;
   double Compute(std::size_t n) const
   {
     const double size = double(n);
@@ -149,25 +165,31 @@ private:
   int G;
   double LogDelta;
   std::vector<double> Table;
+  std::array<std::pair<std::uint32_t, double>, CacheSize> Cache;
 };
 
-struct UnionFind
+// One region node in 12 bytes, so that a root's fields share a cache line: the pair loop is
+// bound by the memory walks of Find. The seed label lives in the top two bits of the size.
+struct Node
 {
-  std::vector<std::uint32_t> Parent;
-  std::vector<std::uint32_t> Size;
-  std::vector<float> Mean;
-  std::vector<std::uint8_t> Label;
+  std::uint32_t Parent;
+  std::uint32_t SizeAndLabel;
+  float Mean;
 
-  std::uint32_t Find(std::uint32_t v)
-  {
-    while (this->Parent[v] != v)
-    {
-      this->Parent[v] = this->Parent[this->Parent[v]]; // path halving
-      v = this->Parent[v];
-    }
-    return v;
-  }
+  std::uint32_t Size() const { return this->SizeAndLabel & SizeMask; }
+  std::uint8_t Label() const { return static_cast<std::uint8_t>(this->SizeAndLabel >> 30); }
+  static constexpr std::uint32_t SizeMask = (1u << 30) - 1;
 };
+
+std::uint32_t Find(std::vector<Node>& nodes, std::uint32_t v)
+{
+  while (nodes[v].Parent != v)
+  {
+    nodes[v].Parent = nodes[nodes[v].Parent].Parent; // path halving
+    v = nodes[v].Parent;
+  }
+  return v;
+}
 }
 
 RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
@@ -182,68 +204,70 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   {
     throw InputError("region merging: Q must be positive and levels in [2, 256]");
   }
-  UnionFind sets;
-  sets.Parent.resize(count);
-  sets.Size.assign(count, 1);
-  sets.Mean.resize(count);
-  sets.Label.resize(count);
-  const std::uint8_t* I = graph.Intensities().data();
-  for (std::size_t v = 0; v < count; ++v)
+  if (count > Node::SizeMask)
   {
-    sets.Parent[v] = static_cast<std::uint32_t>(v);
-    sets.Mean[v] = I[v];
-    sets.Label[v] = graph.InDomainAt(v) ? seeds[v] : std::uint8_t(NoSeed);
+    throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) + ")");
   }
-  const MergeBound bound(options.Q, options.Levels, graph.DomainCount());
+  std::vector<Node> nodes(count);
+  const std::uint8_t* I = graph.Intensities().data();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const std::uint32_t label = graph.InDomainAt(v) ? seeds[v] : std::uint8_t(NoSeed);
+      nodes[v] = { static_cast<std::uint32_t>(v), 1u | (label << 30), static_cast<float>(I[v]) };
+    }
+  });
+  MergeBound bound(options.Q, options.Levels, graph.DomainCount());
 
   RegionMergingResult result;
   std::size_t merges = 0;
   for (const std::uint32_t pair : graph.SortedPairs())
   {
-    std::uint32_t a = sets.Find(pair / 3);
-    std::uint32_t b = sets.Find(static_cast<std::uint32_t>(graph.Neighbour(pair)));
+    const std::uint32_t a = Find(nodes, pair / 3);
+    const std::uint32_t b = Find(nodes, static_cast<std::uint32_t>(graph.Neighbour(pair)));
     if (a == b)
     {
       continue;
     }
-    const double difference = double(sets.Mean[a]) - double(sets.Mean[b]);
-    if (difference * difference > bound(sets.Size[a]) + bound(sets.Size[b]))
+    Node& na = nodes[a];
+    Node& nb = nodes[b];
+    const double difference = double(na.Mean) - double(nb.Mean);
+    if (difference * difference > bound(na.Size()) + bound(nb.Size()))
     {
       continue;
     }
-    const std::uint8_t la = sets.Label[a], lb = sets.Label[b];
+    const std::uint8_t la = na.Label(), lb = nb.Label();
     if (la != NoSeed && lb != NoSeed && la != lb)
     {
       ++result.RefusedBySeeds; // the constrained variant: never join foreground and background
       continue;
     }
-    if (sets.Size[a] < sets.Size[b])
-    {
-      std::swap(a, b);
-    }
-    const double total = double(sets.Size[a]) + sets.Size[b];
-    sets.Mean[a] = static_cast<float>((double(sets.Mean[a]) * sets.Size[a] + double(sets.Mean[b]) * sets.Size[b]) / total);
-    sets.Size[a] += sets.Size[b];
-    sets.Label[a] = std::max(la, lb);
-    sets.Parent[b] = a;
+    const bool aBigger = na.Size() >= nb.Size();
+    Node& big = aBigger ? na : nb;
+    Node& small = aBigger ? nb : na;
+    const double total = double(big.Size()) + small.Size();
+    big.Mean = static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
+    big.SizeAndLabel = (big.Size() + small.Size()) | (std::uint32_t(std::max(la, lb)) << 30);
+    small.Parent = aBigger ? a : b;
     ++merges;
   }
   result.Regions = graph.DomainCount() - merges;
+
   // Flatten every chain once (sequentially: Find compresses), then read labels in parallel.
-  result.Foreground.assign(count, 0);
   for (std::size_t v = 0; v < count; ++v)
   {
-    sets.Find(static_cast<std::uint32_t>(v));
+    Find(nodes, static_cast<std::uint32_t>(v));
   }
+  result.Foreground.assign(count, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
-      std::uint32_t root = sets.Parent[v];
-      while (sets.Parent[root] != root)
+      std::uint32_t root = nodes[v].Parent;
+      while (nodes[root].Parent != root)
       {
-        root = sets.Parent[root];
+        root = nodes[root].Parent;
       }
-      result.Foreground[v] = sets.Label[root] == ForegroundSeed;
+      result.Foreground[v] = nodes[root].Label() == ForegroundSeed;
     }
   });
   return result;

@@ -13,7 +13,7 @@
  * holding a background seed is refused. The result is the union of regions holding a
  * foreground seed.
  *
- * Memory: about 26 bytes per voxel of the domain (pair list 12, union-find 13, intensity 1).
+ * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1).
  */
 #ifndef pvgRegionMerging_h
 #define pvgRegionMerging_h

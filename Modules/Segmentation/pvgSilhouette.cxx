@@ -40,29 +40,55 @@ std::vector<float> GaussianKernel(double sigmaVoxels)
   return kernel;
 }
 
-// One separable pass along `axis` of a dims-sized block, edges replicated.
+// One separable pass along `axis` of a dims-sized block, edges replicated. Along x a line is
+// contiguous; along y and z the pass accumulates whole x rows (out row += w * in row), so every
+// access is contiguous and the inner loop vectorises.
 void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& dims,
   int axis, const std::vector<float>& kernel)
 {
   const int radius = static_cast<int>(kernel.size() / 2);
-  const std::size_t stride[3] = { 1, std::size_t(dims[0]), std::size_t(dims[0]) * dims[1] };
-  const int n = dims[axis];
-  const int u = axis == 0 ? 1 : 0, v = axis == 2 ? 1 : 2; // the two other axes
-  const std::size_t lines = std::size_t(dims[u]) * dims[v];
-  vtkSMPTools::For(0, static_cast<vtkIdType>(lines), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType line = begin; line < end; ++line)
-    {
-      const std::size_t a = line % dims[u], b = line / dims[u];
-      const std::size_t base = a * stride[u] + b * stride[v];
-      for (int t = 0; t < n; ++t)
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
+  if (axis == 0)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(ny * nz), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType line = begin; line < end; ++line)
       {
-        float sum = 0.0f;
-        for (int k = -radius; k <= radius; ++k)
+        const float* src = in.data() + nx * line;
+        float* dst = out.data() + nx * line;
+        for (std::size_t x = 0; x < nx; ++x)
         {
-          const int s = std::clamp(t + k, 0, n - 1);
-          sum += kernel[k + radius] * in[base + std::size_t(s) * stride[axis]];
+          float sum = 0.0f;
+          for (int k = -radius; k <= radius; ++k)
+          {
+            const long s = std::clamp(long(x) + k, 0L, long(nx) - 1);
+            sum += kernel[k + radius] * src[s];
+          }
+          dst[x] = sum;
         }
-        out[base + std::size_t(t) * stride[axis]] = sum;
+      }
+    });
+    return;
+  }
+  const std::size_t n = dims[axis];
+  const std::size_t stride = axis == 1 ? nx : nx * ny; // between rows along the axis
+  const std::size_t others = axis == 1 ? nz : ny;     // rows not along the axis
+  const std::size_t otherStride = axis == 1 ? nx * ny : nx;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(others * n), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType job = begin; job < end; ++job)
+    {
+      const std::size_t o = job / n, t = job % n;
+      const std::size_t base = o * otherStride;
+      float* dst = out.data() + base + t * stride;
+      std::fill(dst, dst + nx, 0.0f);
+      for (int k = -radius; k <= radius; ++k)
+      {
+        const std::size_t s = static_cast<std::size_t>(std::clamp(long(t) + k, 0L, long(n) - 1));
+        const float* src = in.data() + base + s * stride;
+        const float w = kernel[k + radius];
+        for (std::size_t x = 0; x < nx; ++x)
+        {
+          dst[x] += w * src[x];
+        }
       }
     }
   });

@@ -32,6 +32,70 @@ private:
   std::chrono::steady_clock::time_point Start;
 };
 
+// An index box [Lo, Hi] (inclusive) of a grid.
+struct Box
+{
+  std::array<int, 3> Lo{ 0, 0, 0 };
+  std::array<int, 3> Hi{ -1, -1, -1 };
+
+  static Box Whole(const std::array<int, 3>& dims)
+  {
+    return { { 0, 0, 0 }, { dims[0] - 1, dims[1] - 1, dims[2] - 1 } };
+  }
+  // The box around the non-zero entries of a grid-sized array.
+  static Box Around(const std::vector<std::uint8_t>& values, const std::array<int, 3>& dims)
+  {
+    Box b{ { dims[0], dims[1], dims[2] }, { -1, -1, -1 } };
+    std::size_t v = 0;
+    for (int k = 0; k < dims[2]; ++k)
+      for (int j = 0; j < dims[1]; ++j)
+        for (int i = 0; i < dims[0]; ++i, ++v)
+        {
+          if (values[v])
+          {
+            const int ijk[3] = { i, j, k };
+            for (int a = 0; a < 3; ++a)
+            {
+              b.Lo[a] = std::min(b.Lo[a], ijk[a]);
+              b.Hi[a] = std::max(b.Hi[a], ijk[a]);
+            }
+          }
+        }
+    return b;
+  }
+  bool Empty() const { return this->Hi[0] < this->Lo[0]; }
+  std::array<int, 3> Size() const
+  {
+    return { this->Hi[0] - this->Lo[0] + 1, this->Hi[1] - this->Lo[1] + 1, this->Hi[2] - this->Lo[2] + 1 };
+  }
+};
+
+template <typename T>
+std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, const Box& box)
+{
+  const auto size = box.Size();
+  std::vector<T> out(std::size_t(size[0]) * size[1] * size[2]);
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+    {
+      const auto* src = full.data() + box.Lo[0] + std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+      std::copy(src, src + size[0], out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+    }
+  return out;
+}
+
+void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::array<int, 3>& dims,
+  std::vector<std::uint8_t>& full)
+{
+  const auto size = box.Size();
+  for (int k = 0; k < size[2]; ++k)
+    for (int j = 0; j < size[1]; ++j)
+    {
+      const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
+      std::copy(src, src + size[0], full.data() + box.Lo[0] + std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
+    }
+}
+
 ScalarGrid View(const CatcherInput& input, const std::vector<float>& values)
 {
   ScalarGrid grid;
@@ -220,19 +284,30 @@ CatcherResult CatchVolume(
   clock.Lap("constraints");
   report(0.35);
 
-  // 5. Constrained SRM, on the grown inside of a closed stroke or on everything.
-  std::vector<std::uint8_t> domain;
-  if (!inside.empty())
+  // 5. Constrained SRM, on the grown inside of a closed stroke or on everything, and only
+  // within the bounding box of that domain: arrays, pairs and union-find shrink with it.
+  const Box box = inside.empty() ? Box::Whole(input.Dims) : Box::Around(inside, input.Dims);
+  if (box.Empty())
   {
-    domain.resize(count);
-    for (std::size_t v = 0; v < count; ++v)
+    throw InputError("the stroke encloses no voxel of the volume");
+  }
+  const std::array<int, 3> subDims = box.Size();
+  const std::vector<float> subGrey = Crop(input.Grey, input.Dims, box);
+  input.Grey = {};
+  const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
+  seeds = {};
+  const std::vector<std::uint8_t> subInside = inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
+  std::vector<std::uint8_t> domain;
+  if (!subInside.empty())
+  {
+    domain.resize(subInside.size());
+    for (std::size_t v = 0; v < domain.size(); ++v)
     {
-      domain[v] = inside[v] != 0;
+      domain[v] = subInside[v] != OutsideZone;
     }
   }
-  std::vector<std::uint8_t> levels = QuantiseLevels(input.Grey.data(), count, range.first, range.second, 256);
-  input.Grey = {};
-  RegionMergingGraph graph(std::move(levels), input.Dims, domain.empty() ? nullptr : &domain);
+  RegionMergingGraph graph(QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256),
+    subDims, domain.empty() ? nullptr : &domain);
   domain = {};
   clock.Lap("pairs");
   report(0.5);
@@ -240,20 +315,18 @@ CatcherResult CatchVolume(
   auto segment = [&](double q) {
     RegionMergingOptions srm;
     srm.Q = q;
-    std::vector<std::uint8_t> mask = MergeRegions(graph, seeds, srm).Foreground;
-    if (!inside.empty())
+    std::vector<std::uint8_t> mask = MergeRegions(graph, subSeeds, srm).Foreground;
+    for (std::size_t v = 0; v < mask.size() && !subInside.empty(); ++v)
     {
-      for (std::size_t v = 0; v < count; ++v)
-      {
-        mask[v] = mask[v] && inside[v] == InsideZone;
-      }
+      mask[v] = mask[v] && subInside[v] == InsideZone;
     }
     return mask;
   };
+  std::vector<std::uint8_t> subMask;
   if (options.Q > 0.0)
   {
     result.QUsed = options.Q;
-    result.Mask = segment(options.Q);
+    subMask = segment(options.Q);
   }
   else
   {
@@ -271,8 +344,10 @@ CatcherResult CatchVolume(
     }
     const std::size_t chosen = ChooseStableQ(masks);
     result.QUsed = options.CandidateQ[chosen];
-    result.Mask = std::move(masks[chosen]);
+    subMask = std::move(masks[chosen]);
   }
+  result.Mask.assign(count, 0);
+  Paste(subMask, box, input.Dims, result.Mask);
   clock.Lap("segmentation");
 
   // Corrections combine with the current result.
