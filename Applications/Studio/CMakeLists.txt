@@ -1,6 +1,8 @@
 # pvg-studio: the Qt6 desktop shell. VTK is hosted by PVG::GUISupportQt6 (never Debian's
 # Qt5-based VTK::GUISupportQt: PLATFORM.md, "Qt6 and VTK").
 add_executable(pvg-studio
+  pvgCatcherWorkflow.cxx
+  pvgCatcherWorkflow.h
   pvgStudioMain.cxx
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
@@ -12,7 +14,7 @@ add_executable(pvg-studio
 set_target_properties(pvg-studio PROPERTIES AUTOMOC ON)
 target_include_directories(pvg-studio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pvg-studio PRIVATE
-  PVG::GUISupportQt6 PVG::Rendering PVG::Core
+  PVG::GUISupportQt6 PVG::Interaction PVG::Segmentation PVG::Rendering PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingUI VTK::InteractionStyle
   VTK::RenderingFreeType

@@ -1,5 +1,6 @@
 // pvg-studio: the Qt6 desktop shell of PVG. See Documentation/studio.md.
 #include "pvgAtomicFile.h"
+#include "pvgCatcherWorkflow.h"
 #include "pvgDataLocator.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
@@ -187,6 +188,19 @@ int main(int argc, char* argv[])
   pvg::StudioMainWindow window;
   window.setBatchMode(batch);
   window.resize(options.Size);
+  auto catcherWorkflow = std::make_unique<pvg::CatcherWorkflow>();
+  pvg::CatcherWorkflow* catcher = catcherWorkflow.get();
+  window.addWorkflow(std::move(catcherWorkflow));
+  // Volumes open in the catcher, meshes in Inspect, unless --workflow (or the menu) chose.
+  window.setVolumeWorkflow(pvg::CatcherWorkflow::workflowName());
+  if (options.Workflow == "catcher")
+  {
+    window.activateWorkflow(pvg::CatcherWorkflow::workflowName());
+  }
+  else if (options.Workflow == "inspect")
+  {
+    window.activateWorkflow(QStringLiteral("Inspect"));
+  }
   if (batch)
   {
     // Check the output folder before any rendering.
@@ -225,6 +239,21 @@ int main(int argc, char* argv[])
     }
   }
   window.setView(options.View);
+
+  // --stroke: each file runs through the catcher as a drawn stroke would (later ones add).
+  for (const QString& stroke : options.Strokes)
+  {
+    QString error;
+    if (!catcher->catchStrokeFile(stroke, false, &error))
+    {
+      if (batch)
+      {
+        return Fail(error.toStdString());
+      }
+      window.showStatus(error);
+      break;
+    }
+  }
 
   std::unique_ptr<ScreenshotTaker> taker;
   if (batch)

@@ -101,7 +101,7 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
 
   this->createMenus();
   this->addWorkflow(std::make_unique<InspectWorkflow>());
-  this->activateWorkflow(QStringLiteral("Inspect"));
+  this->activateWorkflowAt(0);
   this->updateStatus();
 }
 
@@ -184,6 +184,11 @@ bool StudioMainWindow::openFile(const QString& path)
   this->Scene->resetView(size.width(), size.height());
   this->setWindowTitle(QStringLiteral("%1 - PVG Studio").arg(QFileInfo(path).fileName()));
   this->updateStatus();
+  if (!this->WorkflowChosen && !this->VolumeWorkflow.isEmpty())
+  {
+    const bool volume = this->Scene->info().What == StudioScene::Kind::Volume;
+    this->activateWorkflowNamed(volume ? this->VolumeWorkflow : QStringLiteral("Inspect"));
+  }
   if (this->Internals->AnyActive)
   {
     this->Internals->Workflows[this->Internals->Active]->dataChanged(*this);
@@ -235,14 +240,32 @@ void StudioMainWindow::addWorkflow(std::unique_ptr<StudioWorkflow> workflow)
   QAction* action = this->WorkflowMenu->addAction(workflow->name());
   action->setCheckable(true);
   this->WorkflowGroup->addAction(action);
-  QObject::connect(
-    action, &QAction::triggered, this, [this, index]() { this->activateWorkflowAt(index); });
+  QObject::connect(action, &QAction::triggered, this, [this, index]() {
+    this->WorkflowChosen = true;
+    this->activateWorkflowAt(index);
+  });
   this->Internals->Workflows.push_back(std::move(workflow));
   this->Internals->Panels.push_back(nullptr);
   this->Internals->PanelsMade.push_back(false);
 }
 
 bool StudioMainWindow::activateWorkflow(const QString& name)
+{
+  if (!this->activateWorkflowNamed(name))
+  {
+    return false;
+  }
+  this->WorkflowChosen = true;
+  return true;
+}
+
+QString StudioMainWindow::activeWorkflowName() const
+{
+  const Private& d = *this->Internals;
+  return d.AnyActive ? d.Workflows[d.Active]->name() : QString();
+}
+
+bool StudioMainWindow::activateWorkflowNamed(const QString& name)
 {
   for (std::size_t i = 0; i < this->Internals->Workflows.size(); ++i)
   {

@@ -51,8 +51,15 @@ public:
 
   /// Adds a workflow as a mode of the window (menu entry, dock panel, interactor style).
   void addWorkflow(std::unique_ptr<StudioWorkflow> workflow);
-  /// Makes the workflow with this name the active mode; false if there is none.
+  /// Makes the workflow with this name the active mode; false if there is none. This counts as
+  /// the person's choice: opening a file no longer switches the mode (see setVolumeWorkflow).
   bool activateWorkflow(const QString& name);
+  /// The name of the workflow that opening a volume makes active (opening a mesh goes back to
+  /// "Inspect"), until a workflow is chosen in the Workflow menu or with activateWorkflow.
+  /// "" (the default) leaves the mode alone.
+  void setVolumeWorkflow(const QString& name) { this->VolumeWorkflow = name; }
+  /// The name of the active workflow.
+  QString activeWorkflowName() const;
 
   // StudioHost
   StudioScene& scene() override { return *this->Scene; }
@@ -73,6 +80,7 @@ private:
   void updateStatus();
   void updatePresetMenu();
   void activateWorkflowAt(std::size_t index);
+  bool activateWorkflowNamed(const QString& name);
   QSize viewPixelSize() const;
 
   std::unique_ptr<StudioScene> Scene;
@@ -94,6 +102,8 @@ private:
   QLabel* PresetLabel = nullptr;
 
   bool Batch = false;
+  bool WorkflowChosen = false; // by the menu or activateWorkflow: files opened keep the mode
+  QString VolumeWorkflow;
   QString LastError;
   QString LastDirectory;
 };

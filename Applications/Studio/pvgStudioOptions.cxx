@@ -10,16 +10,20 @@ namespace pvg
 QString StudioUsage()
 {
   return QStringLiteral(
-    "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--size WxH]\n"
-    "                  [--screenshot OUT.png]\n"
+    "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow NAME]\n"
+    "                  [--stroke STROKE.json]... [--size WxH] [--screenshot OUT.png]\n"
     "\n"
     "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
-    "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left.\n"
+    "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left. Volumes open in the volume\n"
+    "catcher (draw around a structure to segment it), meshes in Inspect.\n"
     "\n"
     "  FILE               .nii .nii.gz .nrrd .nhdr .mha .mhd .vti .vtk .slc, a DICOM folder,\n"
     "                     or a mesh: .vtp .stl .obj .ply .off\n"
     "  --preset NAME|FILE transfer function: a shipped preset name or a ParaView preset JSON\n"
     "  --view VIEW        left, right, anterior, posterior, superior or inferior (left)\n"
+    "  --workflow NAME    catcher or inspect (catcher for volumes)\n"
+    "  --stroke FILE      run a stroke JSON file through the volume catcher as if it had been\n"
+    "                     drawn (the view takes the stroke's camera); repeat to add strokes\n"
     "  --size WxH         window size in pixels (1100x800)\n"
     "  --screenshot OUT   render the window once, write it to OUT (PNG) and quit\n"
     "  --help             this text\n"
@@ -84,6 +88,24 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       }
       options.Size = QSize(width, height);
     }
+    else if (name == "--workflow")
+    {
+      options.Workflow = ValueOf(arguments, i, name).toLower();
+      if (options.Workflow != "catcher" && options.Workflow != "inspect")
+      {
+        throw InputError("--workflow: '" + options.Workflow.toStdString() +
+          "' is not a workflow (catcher or inspect)");
+      }
+    }
+    else if (name == "--stroke")
+    {
+      const QString stroke = ValueOf(arguments, i, name);
+      if (stroke.isEmpty())
+      {
+        throw InputError("--stroke: needs a stroke JSON file");
+      }
+      options.Strokes << stroke;
+    }
     else if (name == "--screenshot")
     {
       options.Screenshot = ValueOf(arguments, i, name);
@@ -107,6 +129,10 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       options.File = argument;
       fileSeen = true;
     }
+  }
+  if (!options.Strokes.isEmpty() && options.Workflow == "inspect")
+  {
+    throw InputError("--stroke: strokes are run by the catcher workflow, not --workflow inspect");
   }
   return options;
 }

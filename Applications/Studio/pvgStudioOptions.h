@@ -3,7 +3,8 @@
  * @brief The command line of pvg-studio.
  *
  *   pvg-studio [FILE] [--preset NAME|FILE] [--view left|right|anterior|posterior|superior|inferior]
- *              [--size WxH] [--screenshot OUT.png]
+ *              [--workflow catcher|inspect] [--stroke STROKE.json]... [--size WxH]
+ *              [--screenshot OUT.png]
  */
 #ifndef pvgStudioOptions_h
 #define pvgStudioOptions_h
@@ -21,6 +22,8 @@ struct StudioOptions
   QString View = "left";
   QSize Size{ 1100, 800 }; ///< of the whole window
   QString Screenshot; ///< "" runs interactively
+  QString Workflow;   ///< "catcher", "inspect", or "" (catcher for volumes, inspect for meshes)
+  QStringList Strokes; ///< stroke JSON files replayed in the catcher, in order (later ones add)
   bool Help = false;
 };
 

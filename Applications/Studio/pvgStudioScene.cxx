@@ -139,6 +139,11 @@ std::string StudioScene::presetName() const
   return preset ? preset->GetName() : "";
 }
 
+vtkPVGTransferFunctionPreset* StudioScene::preset() const
+{
+  return this->Volume ? this->VolumeScene->GetPreset() : nullptr;
+}
+
 void StudioScene::setView(const std::string& view, int width, int height)
 {
   const AnatomicalView which = ParseAnatomicalView(view); // throws for unknown names

@@ -15,6 +15,7 @@
 
 class vtkActor;
 class vtkImageData;
+class vtkPVGTransferFunctionPreset;
 class vtkPVGVolumeScene;
 class vtkPolyData;
 class vtkRenderer;
@@ -61,6 +62,9 @@ public:
   void setPreset(const std::string& nameOrPath);
   /// The name of the preset in use ("" before a volume has chosen one).
   std::string presetName() const;
+  /// The preset object of the volume shown (nullptr when no volume is shown): what the
+  /// person sees, handed to the volume catcher.
+  vtkPVGTransferFunctionPreset* preset() const;
 
   /// Places the camera at an anatomical view ("left", ...) for a view of width x height device
   /// pixels, and remembers it for resetView(). Throws pvg::InputError for an unknown name.

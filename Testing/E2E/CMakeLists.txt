@@ -25,3 +25,14 @@ set_tests_properties(e2e.cli.catch PROPERTIES
   LABELS e2e
   TIMEOUT 300
   ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+
+# pvg-studio's volume catcher: a stroke file replayed over the default head shows the brain in
+# red beside the catcher's panel; bad strokes exit 2 with one line.
+if(TARGET pvg-studio)
+  add_test(NAME e2e.studio.catcher
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_studio_catcher.py)
+  set_tests_properties(e2e.studio.catcher PROPERTIES
+    LABELS e2e
+    TIMEOUT 600
+    ENVIRONMENT "PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;QT_QPA_PLATFORM=xcb;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+endif()
