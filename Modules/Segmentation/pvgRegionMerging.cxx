@@ -31,33 +31,44 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
     this->Domain = *domain;
   }
   auto inside = [&](std::size_t v) { return !domain || (*domain)[v] != 0; };
-  const std::size_t strides[3] = { 1, nx, nx * ny };
   const std::uint8_t* I = this->Levels.data();
 
   // Counting sort by difference (0..255): one pass counts, one places. Stable, so within a
   // difference the pairs stay in voxel order, which keeps the union-find walks cache-friendly.
   // Both passes run in parallel over slabs of z: slab s places its pairs after those of the
   // slabs before it in every bucket, which is exactly the sequential order.
+  // Visits the pairs whose first voxel lies in slices [z0, z1), row by row with pointers: this
+  // loop runs over every voxel twice, so it is kept free of per-voxel index arithmetic.
+  static const std::uint8_t everywhere = 1;
+  const std::uint8_t* D = domain ? domain->data() : nullptr;
   auto forEachPair = [&](std::size_t z0, std::size_t z1, auto&& visit) {
     for (std::size_t z = z0; z < z1; ++z)
     {
       for (std::size_t y = 0; y < ny; ++y)
       {
         const std::size_t row = nx * (y + ny * z);
+        const std::uint8_t* in = I + row;
+        const std::uint8_t* dom = D ? D + row : &everywhere;
+        const std::size_t step = D ? 1 : 0; // without a domain, every voxel is in it
+        const bool hasY = y + 1 < ny, hasZ = z + 1 < nz;
         for (std::size_t x = 0; x < nx; ++x)
         {
-          const std::size_t v = row + x;
-          if (!inside(v))
+          if (!dom[x * step])
           {
             continue;
           }
-          const bool has[3] = { x + 1 < nx, y + 1 < ny, z + 1 < nz };
-          for (int axis = 0; axis < 3; ++axis)
+          const int value = in[x];
+          if (x + 1 < nx && dom[(x + 1) * step])
           {
-            if (has[axis] && inside(v + strides[axis]))
-            {
-              visit(v, axis, std::abs(int(I[v]) - int(I[v + strides[axis]])));
-            }
+            visit(row + x, 0, std::abs(value - int(in[x + 1])));
+          }
+          if (hasY && dom[(x + nx) * step])
+          {
+            visit(row + x, 1, std::abs(value - int(in[x + nx])));
+          }
+          if (hasZ && dom[(x + nx * ny) * step])
+          {
+            visit(row + x, 2, std::abs(value - int(in[x + nx * ny])));
           }
         }
       }

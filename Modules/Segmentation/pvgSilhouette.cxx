@@ -96,10 +96,8 @@ void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::
 }
 
 BlurredVolume::BlurredVolume(const ScalarGrid& grid, double sigma, const std::array<int, 6>& roi)
-  : Spacing(grid.Spacing)
-  , Origin(grid.Origin)
 {
-  int lo[3], hi[3];
+  int lo[3], hi[3], size[3];
   for (int a = 0; a < 3; ++a)
   {
     lo[a] = std::clamp(roi[2 * a], 0, grid.Dims[a] - 1);
@@ -108,25 +106,56 @@ BlurredVolume::BlurredVolume(const ScalarGrid& grid, double sigma, const std::ar
     {
       std::swap(lo[a], hi[a]);
     }
-    this->Offset[a] = lo[a];
-    this->Dims[a] = hi[a] - lo[a] + 1;
+    size[a] = hi[a] - lo[a] + 1;
   }
-  const std::size_t count = std::size_t(this->Dims[0]) * this->Dims[1] * this->Dims[2];
-  std::vector<float> a(count), b(count);
-  for (int k = 0; k < this->Dims[2]; ++k)
+  // A wide blur loses nothing on a grid of half the resolution: when sigma spans at least
+  // 1.5 voxels on every axis, blur a 2x2x2 box-averaged copy (eight times fewer voxels).
+  bool coarse = true;
+  for (int a = 0; a < 3; ++a)
   {
-    for (int j = 0; j < this->Dims[1]; ++j)
-    {
-      const float* src = grid.Values +
-        (std::size_t(lo[0]) + std::size_t(grid.Dims[0]) * (j + lo[1] + std::size_t(grid.Dims[1]) * (k + lo[2])));
-      std::copy(src, src + this->Dims[0], a.begin() + std::size_t(this->Dims[0]) * (j + std::size_t(this->Dims[1]) * k));
-    }
+    coarse = coarse && sigma >= 1.5 * grid.Spacing[a] && size[a] >= 4;
   }
+  const int f = coarse ? 2 : 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Dims[a] = (size[a] + f - 1) / f;
+    this->Spacing[a] = f * grid.Spacing[a];
+    // Sample c stands for the mean of fine voxels lo + f c ... lo + f c + f - 1.
+    this->Origin[a] = grid.Origin[a] + (lo[a] + 0.5 * (f - 1)) * grid.Spacing[a];
+  }
+  this->Offset = { 0, 0, 0 };
+  const std::size_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+  std::vector<float> a(nx * ny * nz), b(a.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nz), [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      for (std::size_t j = 0; j < ny; ++j)
+      {
+        for (std::size_t i = 0; i < nx; ++i)
+        {
+          float sum = 0.0f;
+          int n = 0;
+          for (int dk = 0; dk < f; ++dk)
+            for (int dj = 0; dj < f; ++dj)
+              for (int di = 0; di < f; ++di)
+              {
+                const std::size_t x = lo[0] + f * i + di, y = lo[1] + f * j + dj, z = lo[2] + f * k + dk;
+                if (x <= std::size_t(hi[0]) && y <= std::size_t(hi[1]) && z <= std::size_t(hi[2]))
+                {
+                  sum += grid.Values[x + std::size_t(grid.Dims[0]) * (y + std::size_t(grid.Dims[1]) * z)];
+                  ++n;
+                }
+              }
+          a[i + nx * (j + ny * k)] = sum / n;
+        }
+      }
+    }
+  });
   for (int axis = 0; axis < 3; ++axis)
   {
     if (this->Dims[axis] > 1)
     {
-      BlurAxis(a, b, this->Dims, axis, GaussianKernel(sigma / grid.Spacing[axis]));
+      BlurAxis(a, b, this->Dims, axis, GaussianKernel(sigma / this->Spacing[axis]));
       std::swap(a, b);
     }
   }

@@ -35,7 +35,9 @@ struct ScalarGrid
 
 /**
  * The Gaussian-blurred volume over a region of interest, with its gradient anywhere inside.
- * The blur is separable (three 1D passes, kernel truncated at 3 sigma, edges replicated).
+ * The blur is separable (three 1D passes, kernel truncated at 3 sigma, edges replicated). When
+ * sigma spans 1.5 voxels or more on every axis, it runs on a 2x2x2 box-averaged copy of the
+ * region: the result is smooth at that scale anyway, and it costs an eighth.
  */
 class PVGSEGMENTATION_EXPORT BlurredVolume
 {

@@ -96,6 +96,13 @@ void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::arr
     }
 }
 
+// Frees a vector's memory (`v = {}` would keep its capacity: it assigns an empty list).
+template <typename T>
+void Release(std::vector<T>& v)
+{
+  std::vector<T>().swap(v);
+}
+
 ScalarGrid View(const CatcherInput& input, const std::vector<float>& values)
 {
   ScalarGrid grid;
@@ -232,7 +239,7 @@ CatcherResult CatchVolume(
     silhouetteOptions.GradientWeighting = options.GradientWeighting;
     result.Silhouette = SilhouetteCoefficients(result.Lattice, blurred, silhouetteOptions);
   }
-  input.Perceived = {};
+  Release(input.Perceived);
   clock.Lap("silhouette");
   report(0.25);
 
@@ -292,10 +299,10 @@ CatcherResult CatchVolume(
     throw InputError("the stroke encloses no voxel of the volume");
   }
   const std::array<int, 3> subDims = box.Size();
-  const std::vector<float> subGrey = Crop(input.Grey, input.Dims, box);
-  input.Grey = {};
+  std::vector<float> subGrey = Crop(input.Grey, input.Dims, box);
+  Release(input.Grey);
   const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
-  seeds = {};
+  Release(seeds);
   const std::vector<std::uint8_t> subInside = inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
   std::vector<std::uint8_t> domain;
   if (!subInside.empty())
@@ -306,9 +313,10 @@ CatcherResult CatchVolume(
       domain[v] = subInside[v] != OutsideZone;
     }
   }
-  RegionMergingGraph graph(QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256),
-    subDims, domain.empty() ? nullptr : &domain);
-  domain = {};
+  std::vector<std::uint8_t> levels = QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
+  Release(subGrey);
+  RegionMergingGraph graph(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
+  Release(domain);
   clock.Lap("pairs");
   report(0.5);
 
