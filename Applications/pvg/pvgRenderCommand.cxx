@@ -177,6 +177,7 @@ int Render(const pvg::cli::Arguments& args)
     }
     scene->SetPreset(preset);
   }
+  pvg::AtomicFile file(*png); // a missing output folder is reported before the work
   const std::string volumePath = parsed.Positionals()[0];
   vtkSmartPointer<vtkImageData> volume = pvg::ReadVolume(volumePath);
   if (view)
@@ -217,7 +218,6 @@ int Render(const pvg::cli::Arguments& args)
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  pvg::AtomicFile file(*png);
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(file.TemporaryPath().c_str());
   writer->SetInputConnection(grab->GetOutputPort());

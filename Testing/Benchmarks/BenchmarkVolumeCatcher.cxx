@@ -111,4 +111,4 @@ void CatchHead(benchmark::State& state)
 }
 
 // Arguments: volume size, Q (0: chosen per stroke).
-BENCHMARK(CatchHead)->Args({ 256, 0 })->Args({ 256, 32 })->Args({ 128, 0 })->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(CatchHead)->Args({ 256, 32 })->Args({ 256, 0 })->Args({ 128, 32 })->Args({ 128, 0 })->Unit(benchmark::kMillisecond)->Iterations(3);

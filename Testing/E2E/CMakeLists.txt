@@ -36,3 +36,11 @@ if(TARGET pvg-studio)
     TIMEOUT 600
     ENVIRONMENT "PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;QT_QPA_PLATFORM=xcb;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
 endif()
+
+# pvg render: the head is visible; --camera-out reproduces the image; bad input exits 2.
+add_test(NAME e2e.cli.render
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_render.py)
+set_tests_properties(e2e.cli.render PROPERTIES
+  LABELS e2e
+  TIMEOUT 300
+  ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
