@@ -32,6 +32,27 @@ public:
 
 /// Collapses a message to one line (newlines become "; "), as the CLI and status bar show it.
 PVGCORE_EXPORT std::string OneLine(const std::string& message);
+
+/**
+ * Runs `action`; returns true and clears `message` if it succeeds, or returns false with the
+ * one-line message of the pvg::Error it threw. How the VTK classes turn the cores' exceptions
+ * into a boolean and GetErrorMessage().
+ */
+template <typename Action>
+bool CaptureError(Action&& action, std::string& message)
+{
+  try
+  {
+    action();
+    message.clear();
+    return true;
+  }
+  catch (const Error& e)
+  {
+    message = OneLine(e.what());
+    return false;
+  }
+}
 }
 
 #endif

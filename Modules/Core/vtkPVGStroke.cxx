@@ -13,52 +13,36 @@ vtkPVGStroke::~vtkPVGStroke() = default;
 
 bool vtkPVGStroke::Load(const char* fileName)
 {
-  try
+  pvg::Stroke loaded;
+  if (!pvg::CaptureError([&] { loaded = pvg::ReadStrokeFile(fileName ? fileName : ""); }, this->ErrorMessage))
   {
-    this->Data = pvg::ReadStrokeFile(fileName ? fileName : "");
-    this->ErrorMessage.clear();
-    this->Modified();
-    return true;
-  }
-  catch (const pvg::Error& e)
-  {
-    this->ErrorMessage = pvg::OneLine(e.what());
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
+  this->SetStroke(loaded);
+  return true;
 }
 
 bool vtkPVGStroke::Save(const char* fileName)
 {
-  try
+  if (!pvg::CaptureError([&] { pvg::WriteStrokeFile(fileName ? fileName : "", this->Data); }, this->ErrorMessage))
   {
-    pvg::WriteStrokeFile(fileName ? fileName : "", this->Data);
-    this->ErrorMessage.clear();
-    return true;
-  }
-  catch (const pvg::Error& e)
-  {
-    this->ErrorMessage = pvg::OneLine(e.what());
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
+  return true;
 }
 
 bool vtkPVGStroke::SetFromJSON(const char* text)
 {
-  try
+  pvg::Stroke parsed;
+  if (!pvg::CaptureError([&] { parsed = pvg::ParseStroke(text ? text : "", "stroke"); }, this->ErrorMessage))
   {
-    this->Data = pvg::ParseStroke(text ? text : "", "stroke");
-    this->ErrorMessage.clear();
-    this->Modified();
-    return true;
-  }
-  catch (const pvg::Error& e)
-  {
-    this->ErrorMessage = pvg::OneLine(e.what());
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
+  this->SetStroke(parsed);
+  return true;
 }
 
 std::string vtkPVGStroke::GetAsJSON()

@@ -21,19 +21,14 @@ vtkPVGTransferFunctionPreset::~vtkPVGTransferFunctionPreset() = default;
 
 bool vtkPVGTransferFunctionPreset::Load(const char* pathOrName)
 {
-  try
+  pvg::TransferFunctionPreset loaded;
+  if (!pvg::CaptureError([&] { loaded = pvg::LoadPreset(pathOrName ? pathOrName : ""); }, this->ErrorMessage))
   {
-    this->Preset = pvg::LoadPreset(pathOrName ? pathOrName : "");
-    this->ErrorMessage.clear();
-    this->Modified();
-    return true;
-  }
-  catch (const pvg::Error& e)
-  {
-    this->ErrorMessage = pvg::OneLine(e.what());
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
+  this->SetPreset(loaded);
+  return true;
 }
 
 void vtkPVGTransferFunctionPreset::SetPreset(const pvg::TransferFunctionPreset& preset)

@@ -2,6 +2,8 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 
+#include "pvgCoreTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,17 +12,7 @@
 
 namespace fs = std::filesystem;
 
-namespace
-{
-fs::path TestFolder(const char* name)
-{
-  const char* tmp = std::getenv("PVG_TEST_TMP");
-  fs::path folder = fs::path(tmp ? tmp : fs::temp_directory_path().string()) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-}
+using pvg::testing::TestFolder;
 
 TEST(AtomicFile, WritesAndReplaces)
 {

@@ -13,6 +13,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include "pvgCoreTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -25,39 +27,12 @@ namespace fs = std::filesystem;
 
 namespace
 {
-fs::path TestFolder(const char* name)
-{
-  const char* tmp = std::getenv("PVG_TEST_TMP");
-  fs::path folder = fs::path(tmp ? tmp : fs::temp_directory_path().string()) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
+using pvg::testing::ExpectOneLineNaming;
+using pvg::testing::TestFolder;
 
 std::string ReadError(const std::string& path)
 {
-  try
-  {
-    pvg::ReadMesh(path);
-  }
-  catch (const pvg::InputError& e)
-  {
-    return e.what();
-  }
-  catch (const std::exception& e)
-  {
-    ADD_FAILURE() << "not an InputError: " << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "reading " << path << " did not fail";
-  return "";
-}
-
-void ExpectOneLineNaming(const std::string& message, const std::string& path)
-{
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  EXPECT_EQ(message.rfind(path, 0), 0u) << "message should start with the path: " << message;
-  EXPECT_GT(message.size(), path.size() + 4) << message;
+  return pvg::testing::InputErrorOf([&] { pvg::ReadMesh(path); }, "reading " + path);
 }
 
 // Distinct positions of the points that cells use: what a format storing only triangle

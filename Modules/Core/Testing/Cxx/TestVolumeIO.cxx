@@ -15,6 +15,8 @@
 #include <vtkPointData.h>
 #include <vtkStringArray.h>
 
+#include "pvgCoreTestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,16 +29,15 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const char* HeadName = "KmeansTest_T1UCharRaw.nii.gz";
+using pvg::testing::ExpectOneLineNaming;
+using pvg::testing::TestFolder;
 
-fs::path TestFolder(const char* name)
+std::string ReadError(const std::string& path)
 {
-  const char* tmp = std::getenv("PVG_TEST_TMP");
-  fs::path folder = fs::path(tmp ? tmp : fs::temp_directory_path().string()) / name;
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
+  return pvg::testing::InputErrorOf([&] { pvg::ReadVolume(path); }, "reading " + path);
 }
+
+const char* HeadName = "KmeansTest_T1UCharRaw.nii.gz";
 
 std::size_t FileCount(const fs::path& folder)
 {
@@ -45,32 +46,6 @@ std::size_t FileCount(const fs::path& folder)
 }
 
 // The message of the InputError that reading `path` raises; fails the test on anything else.
-std::string ReadError(const std::string& path)
-{
-  try
-  {
-    pvg::ReadVolume(path);
-  }
-  catch (const pvg::InputError& e)
-  {
-    return e.what();
-  }
-  catch (const std::exception& e)
-  {
-    ADD_FAILURE() << "not an InputError: " << e.what();
-    return e.what();
-  }
-  ADD_FAILURE() << "reading " << path << " did not fail";
-  return "";
-}
-
-void ExpectOneLineNaming(const std::string& message, const std::string& path)
-{
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-  EXPECT_EQ(message.rfind(path, 0), 0u) << "message should start with the path: " << message;
-  EXPECT_GT(message.size(), path.size() + 4) << "and say what is wrong: " << message;
-}
-
 std::string SourceFormat(vtkImageData* image)
 {
   auto* array = vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("PVGSourceFormat"));

@@ -44,21 +44,6 @@ Head LoadHead()
   return { pvg::ReadVolume(t1), pvg::ReadVolume(brain) };
 }
 
-double DiceWith(vtkImageData* mask, vtkImageData* truth)
-{
-  vtkDataArray* a = mask->GetPointData()->GetScalars();
-  vtkDataArray* b = truth->GetPointData()->GetScalars();
-  double both = 0, na = 0, nb = 0;
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    const bool x = a->GetComponent(i, 0) != 0, y = b->GetComponent(i, 0) != 0;
-    na += x;
-    nb += y;
-    both += x && y;
-  }
-  return 2 * both / (na + nb);
-}
-
 // Catches the brain with the filter's default Q, or with `q` when it is given (0: per stroke).
 double CatchBrain(const Head& head, const std::string& view, unsigned seed, bool clockwise, double q = -1.0)
 {
@@ -80,7 +65,7 @@ double CatchBrain(const Head& head, const std::string& view, unsigned seed, bool
   }
   catcher->Update();
   EXPECT_STREQ(catcher->GetErrorMessage(), "");
-  const double dice = DiceWith(catcher->GetMask(), head.Brain);
+  const double dice = pvg::testing::Dice(catcher->GetMask(), head.Brain);
   std::cout << view << (clockwise ? " clockwise" : " counter-clockwise") << ": Dice " << dice
             << " at Q " << catcher->GetQUsed() << ", " << catcher->GetVoxelCount() << " voxels, "
             << catcher->GetTimingsJSON() << "\n";

@@ -23,28 +23,6 @@
 #include <iostream>
 #include <vector>
 
-namespace
-{
-double Dice(vtkImageData* mask, vtkImageData* truth)
-{
-  vtkDataArray* a = mask->GetPointData()->GetScalars();
-  vtkDataArray* b = truth->GetPointData()->GetScalars();
-  if (!a)
-  {
-    return 0.0;
-  }
-  double both = 0, na = 0, nb = 0;
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-  {
-    const bool x = a->GetComponent(i, 0) != 0, y = b->GetComponent(i, 0) != 0;
-    na += x;
-    nb += y;
-    both += x && y;
-  }
-  return 2 * both / (na + nb);
-}
-}
-
 int main(int argc, char* argv[])
 {
   const std::string t1 = pvg::FindDataFile("KmeansTest_T1UCharRaw.nii.gz");
@@ -106,7 +84,7 @@ int main(int argc, char* argv[])
         catcher->GenerateSurfaceOff();
         catcher->SetSeedOutsideStroke(!faithful);
         catcher->Update();
-        const double d = Dice(catcher->GetMask(), brain);
+        const double d = pvg::testing::Dice(catcher->GetMask(), brain);
         sum += d;
         low = std::min(low, d);
         all[k].push_back(d);

@@ -148,5 +148,24 @@ Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, un
   stroke.Closed = true;
   return stroke;
 }
+
+double Dice(vtkImageData* a, vtkImageData* b)
+{
+  vtkDataArray* x = a ? a->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* y = b ? b->GetPointData()->GetScalars() : nullptr;
+  if (!x || !y)
+  {
+    return 0.0;
+  }
+  double both = 0, nx = 0, ny = 0;
+  for (vtkIdType i = 0, n = std::min(x->GetNumberOfTuples(), y->GetNumberOfTuples()); i < n; ++i)
+  {
+    const bool p = x->GetComponent(i, 0) != 0, q = y->GetComponent(i, 0) != 0;
+    nx += p;
+    ny += q;
+    both += p && q;
+  }
+  return nx + ny > 0 ? 2 * both / (nx + ny) : 1.0;
+}
 }
 }
