@@ -255,10 +255,10 @@ CatcherResult CatchVolume(
   if (result.Lattice.Closed)
   {
     // Everything well outside a closed stroke is background: seeding it stops a region that a
-    // stray foreground seed reached from spilling through the air around the object.
-    const double pixelsPerWorld = result.Lattice.PixelsPerStep / result.Lattice.Step;
+    // stray foreground seed reached from spilling through the air around the object. A ring
+    // 6 pixels wide beyond the error margin is barrier enough; SRM runs inside it.
     inside = InsideStrokeMask(grid, input.TheStroke, options.ErrorMarginPixels,
-      2.0 * result.Offset * pixelsPerWorld + 2.0);
+      options.ErrorMarginPixels + 6.0);
     if (options.SeedOutsideStroke)
     {
       for (std::size_t v = 0; v < count; ++v)

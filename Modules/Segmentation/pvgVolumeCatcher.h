@@ -17,8 +17,8 @@
  *  - Correction strokes: Add unions the new region with the current mask, whose voxels become
  *    foreground seeds; Subtract removes the new region, the rest of the mask becoming
  *    background seeds.
- *  - For a closed stroke SRM runs only on voxels that project inside the stroke grown by the
- *    constraint offset, which holds every constraint and the whole result.
+ *  - For a closed stroke SRM runs only on voxels that project inside the stroke or in a ring
+ *    6 pixels wide beyond its error margin, and only on their bounding box.
  */
 #ifndef pvgVolumeCatcher_h
 #define pvgVolumeCatcher_h
