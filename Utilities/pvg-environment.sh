@@ -58,3 +58,20 @@ pvg_configure_and_build() {
   pvg_log "building with $PVG_JOBS job(s)"
   cmake --build "$PVG_BUILD_DIR" --parallel "$PVG_JOBS"
 }
+
+# CGAL's demo images (liver.inr.gz for the contour topology tests), unpacked from Debian's
+# libcgal-demo package into $PVG_BUILD_DIR/ExternalData/cgal-demo; the package is downloaded,
+# not installed. Tests also look at $PVG_CGAL_DEMO_DATA.
+pvg_fetch_cgal_demo_data() {
+  local target="$PVG_BUILD_DIR/ExternalData/cgal-demo"
+  [ -f "$target/liver.inr.gz" ] && return 0
+  local work
+  work=$(mktemp -d) || return 1
+  pvg_log "fetching libcgal-demo's data into $target"
+  (cd "$work" && apt-get download libcgal-demo >/dev/null && dpkg -x libcgal-demo_*.deb x \
+    && tar xzf x/usr/share/doc/libcgal-dev/data.tar.gz data/images/liver.inr.gz) \
+    && mkdir -p "$target" && mv "$work/data/images/liver.inr.gz" "$target/"
+  local status=$?
+  rm -rf "$work"
+  return $status
+}

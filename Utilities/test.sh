@@ -7,6 +7,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/pvg-environment.sh"
 pvg_install_packages
 pvg_configure_and_build
+pvg_fetch_cgal_demo_data || pvg_log "libcgal-demo's data could not be fetched: the liver tests will skip"
 cd "$PVG_BUILD_DIR"
 pvg_log "running tests"
 # One X server for the whole run; rendering tests draw into it with Mesa llvmpipe.

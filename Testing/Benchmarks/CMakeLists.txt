@@ -3,6 +3,7 @@
 find_package(benchmark REQUIRED)
 add_executable(pvg-benchmarks
   pvgBenchmarkMain.cxx
-  BenchmarkVolumeCatcher.cxx)
-target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core
+  BenchmarkVolumeCatcher.cxx
+  BenchmarkTopology.cxx)
+target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology
   PVGSegmentationTestSupport VTK::ImagingCore benchmark::benchmark)

@@ -44,3 +44,12 @@ set_tests_properties(e2e.cli.render PROPERTIES
   LABELS e2e
   TIMEOUT 300
   ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+
+# pvg topology: the shipped contour stacks (counts, ranking, report, mesh, another choice),
+# the CGAL liver label map cut every 8 mm (skipped when absent), bad input.
+add_test(NAME e2e.cli.topology
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_topology.py)
+set_tests_properties(e2e.cli.topology PROPERTIES
+  LABELS e2e
+  TIMEOUT 300
+  ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary;PVG_CGAL_DEMO_DATA=${PROJECT_BINARY_DIR}/ExternalData/cgal-demo")

@@ -1,0 +1,2 @@
+# Python tests of PVG::Topology (label python).
+pvg_add_python_test(Topology TestContourTopology.py)

@@ -1,0 +1,523 @@
+#include "pvgStackMesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace pvg
+{
+namespace
+{
+/// A loop of mesh vertices at one height (the material on its left).
+struct Loop
+{
+  VertexLoop Vertices;
+  double Height = 0.0;
+};
+
+class InterspaceMesher
+{
+public:
+  InterspaceMesher(TriangleMesh& mesh, const std::vector<std::vector<VertexLoop>>& loops) : Mesh(mesh), Loops(loops) {}
+
+  void Mesh1(const ContourStack& stack, std::size_t s, const TopologyCandidate& candidate)
+  {
+    const double z0 = stack.Slices[s].Z, z1 = stack.Slices[s + 1].Z;
+    const ContourTree lowerTree = ContourTree::FromContours(stack.Slices[s].Contours);
+    const ContourTree upperTree = ContourTree::FromContours(stack.Slices[s + 1].Contours);
+    this->Cones(stack.Slices[s], lowerTree, this->Loops[s], candidate.Lower, z0, 0.5 * (z1 - z0));
+    this->Cones(stack.Slices[s + 1], upperTree, this->Loops[s + 1], candidate.Upper, z1, -0.5 * (z1 - z0));
+    for (std::size_t i = 0; i < candidate.Lower.Nodes.size(); ++i)
+    {
+      const int j = candidate.Correspondence[i];
+      const ContourMask lowerMask = candidate.Lower.Nodes[i], upperMask = candidate.Upper.Nodes[j];
+      std::vector<MorseOperator> lowerOps, upperOps;
+      for (const MorseOperator& op : candidate.Lower.Operators)
+      {
+        if (op.Type != MorseOperatorType::E0 && (op.First & lowerMask) == op.First)
+        {
+          lowerOps.push_back(op);
+        }
+      }
+      for (const MorseOperator& op : candidate.Upper.Operators)
+      {
+        if (op.Type != MorseOperatorType::E0 && (op.First & upperMask) == op.First)
+        {
+          upperOps.push_back(op);
+        }
+      }
+      // Singular points of this component spread evenly in height, the lower slice's first.
+      const double step = (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
+      const Loop lowerLoop = this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
+      const Loop upperLoop = this->Join(stack.Slices[s + 1], this->Loops[s + 1], upperOps, upperMask, z1, -step);
+      TileMinimumArea(this->Mesh, lowerLoop.Vertices, upperLoop.Vertices);
+    }
+  }
+
+  /// Cones for the vanishing contours of one side; `reach` is signed (towards the other slice).
+  void Cones(const ContourSlice& slice, const ContourTree& tree, const std::vector<VertexLoop>& loops,
+    const TreeTransformation& t, double z, double reach)
+  {
+    for (const MorseOperator& op : t.Operators)
+    {
+      if (op.Type != MorseOperatorType::E0)
+      {
+        continue;
+      }
+      const int c = __builtin_ctzll(op.First);
+      int removedAncestors = 0;
+      for (int p = tree.Parent[c]; p >= 0; p = tree.Parent[p])
+      {
+        removedAncestors += (t.Removed >> p & 1) ? 1 : 0;
+      }
+      const Point2 centre = AreaCentroid(slice.Contours[c]);
+      const int apex = this->Mesh.AddPoint(centre[0], centre[1], z + reach * std::pow(0.6, removedAncestors));
+      TileCone(this->Mesh, loops[c], apex, reach > 0.0);
+    }
+  }
+
+  /// Applies the e1 operators of one component from one side; returns the joined loop.
+  Loop Join(const ContourSlice& slice, const std::vector<VertexLoop>& loops, const std::vector<MorseOperator>& ops,
+    ContourMask nodeMask, double z, double step)
+  {
+    std::map<ContourMask, Loop> current;
+    for (int c = 0; c < int(slice.Contours.size()); ++c)
+    {
+      if (nodeMask >> c & 1)
+      {
+        current[ContourMask(1) << c] = Loop{ loops[c], z };
+      }
+    }
+    const bool up = step > 0.0;
+    for (std::size_t e = 0; e < ops.size(); ++e)
+    {
+      const double h = z + step * double(e + 1);
+      const Loop x = current.at(ops[e].First);
+      const Loop y = current.at(ops[e].Second);
+      current.erase(ops[e].First);
+      current.erase(ops[e].Second);
+      current[ops[e].First | ops[e].Second] = this->Merge(x, y, h, 0.3 * step);
+    }
+    return current.at(nodeMask);
+  }
+
+  Loop Merge(const Loop& x, const Loop& y, double h, double delta)
+  {
+    const bool up = delta > 0.0;
+    // The e1: the midpoint of the closest pair of points.
+    int kx = 0, ky = 0;
+    double best = -1.0;
+    for (std::size_t i = 0; i < x.Vertices.size(); ++i)
+    {
+      for (std::size_t j = 0; j < y.Vertices.size(); ++j)
+      {
+        const auto& p = this->Mesh.Points[x.Vertices[i]];
+        const auto& q = this->Mesh.Points[y.Vertices[j]];
+        const double d = std::hypot(p[0] - q[0], p[1] - q[1]);
+        if (best < 0.0 || d < best)
+        {
+          best = d;
+          kx = int(i);
+          ky = int(j);
+        }
+      }
+    }
+    const auto px = this->Mesh.Points[x.Vertices[kx]];
+    const auto py = this->Mesh.Points[y.Vertices[ky]];
+    const int saddle = this->Mesh.AddPoint(0.5 * (px[0] + py[0]), 0.5 * (px[1] + py[1]), h);
+    auto lift = [&](const Loop& loop, int after, VertexLoop& copy) {
+      copy.clear();
+      for (std::size_t i = 0; i < loop.Vertices.size(); ++i)
+      {
+        const auto p = this->Mesh.Points[loop.Vertices[i]];
+        copy.push_back(this->Mesh.AddPoint(p[0], p[1], h));
+        if (int(i) == after)
+        {
+          copy.push_back(saddle);
+        }
+      }
+      if (up)
+      {
+        TileInserted(this->Mesh, loop.Vertices, copy, after, true);
+      }
+      else
+      {
+        TileInserted(this->Mesh, copy, loop.Vertices, after, false);
+      }
+    };
+    VertexLoop cx, cy;
+    lift(x, kx, cx);
+    lift(y, ky, cy);
+    // The joined loop: x from after the bridge round to it, the saddle, y likewise, the saddle.
+    VertexLoop joined;
+    const std::size_t nx = x.Vertices.size(), ny = y.Vertices.size();
+    for (std::size_t i = 0; i < nx; ++i)
+    {
+      const std::size_t k = (std::size_t(kx) + 1 + i) % nx; // index in x
+      joined.push_back(cx[k <= std::size_t(kx) ? k : k + 1]);
+    }
+    const std::size_t first = joined.size();
+    joined.push_back(saddle);
+    for (std::size_t j = 0; j < ny; ++j)
+    {
+      const std::size_t k = (std::size_t(ky) + 1 + j) % ny;
+      joined.push_back(cy[k <= std::size_t(ky) ? k : k + 1]);
+    }
+    const std::size_t second = joined.size();
+    joined.push_back(saddle);
+    // Split at the saddle: the next level has two vertices, either side of the neck.
+    VertexLoop split;
+    const double bridge = best;
+    for (std::size_t i = 0; i < joined.size(); ++i)
+    {
+      auto p = this->Mesh.Points[joined[i]];
+      if (i == first || i == second)
+      {
+        const auto& a = this->Mesh.Points[joined[(i + joined.size() - 1) % joined.size()]];
+        const auto& b = this->Mesh.Points[joined[(i + 1) % joined.size()]];
+        double dx = 0.5 * (a[0] + b[0]) - p[0], dy = 0.5 * (a[1] + b[1]) - p[1];
+        const double length = std::hypot(dx, dy);
+        const double shift = 0.25 * std::max(bridge, 1e-6);
+        if (length > 0.0)
+        {
+          p[0] += dx / length * std::min(shift, length);
+          p[1] += dy / length * std::min(shift, length);
+        }
+      }
+      split.push_back(this->Mesh.AddPoint(p[0], p[1], h + delta));
+    }
+    if (up)
+    {
+      TileAligned(this->Mesh, joined, split);
+    }
+    else
+    {
+      TileAligned(this->Mesh, split, joined);
+    }
+    return Loop{ split, h + delta };
+  }
+
+private:
+  TriangleMesh& Mesh;
+  const std::vector<std::vector<VertexLoop>>& Loops;
+};
+}
+
+TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
+  const StackMeshOptions& options)
+{
+  TriangleMesh mesh;
+  const std::size_t slices = stack.Slices.size();
+  // Every contour's vertices once, oriented with the material on the left (depth parity).
+  std::vector<std::vector<VertexLoop>> loops(slices);
+  std::vector<ContourTree> trees;
+  for (std::size_t s = 0; s < slices; ++s)
+  {
+    const ContourSlice& slice = stack.Slices[s];
+    trees.push_back(ContourTree::FromContours(slice.Contours));
+    for (std::size_t c = 0; c < slice.Contours.size(); ++c)
+    {
+      VertexLoop loop;
+      for (const Point2& p : slice.Contours[c])
+      {
+        loop.push_back(mesh.AddPoint(p[0], p[1], slice.Z));
+      }
+      const bool material = trees[s].Depth(int(c)) % 2 == 1;
+      if ((SignedArea(slice.Contours[c]) > 0.0) != material)
+      {
+        std::reverse(loop.begin(), loop.end());
+      }
+      loops[s].push_back(loop);
+    }
+  }
+  if (slices == 0)
+  {
+    return mesh;
+  }
+  InterspaceMesher mesher(mesh, loops);
+  for (std::size_t s = 0; s + 1 < slices && s < chosen.size(); ++s)
+  {
+    mesher.Mesh1(stack, s, chosen[s]);
+  }
+  // Caps: every contour of the first and last slices vanishes in a cone.
+  auto capHeight = [&](std::size_t s, std::size_t neighbour) {
+    if (options.CapHeight > 0.0)
+    {
+      return options.CapHeight;
+    }
+    if (slices > 1)
+    {
+      return 0.5 * std::abs(stack.Slices[neighbour].Z - stack.Slices[s].Z);
+    }
+    double radius = 0.0;
+    for (const Polygon2& c : stack.Slices[s].Contours)
+    {
+      radius = std::max(radius, std::sqrt(std::abs(SignedArea(c)) / 3.141592653589793));
+    }
+    return std::max(radius, 1e-3);
+  };
+  auto cap = [&](std::size_t s, double reach) {
+    for (std::size_t c = 0; c < stack.Slices[s].Contours.size(); ++c)
+    {
+      const Point2 centre = AreaCentroid(stack.Slices[s].Contours[c]);
+      const int depth = trees[s].Depth(int(c));
+      const int apex = mesh.AddPoint(centre[0], centre[1], stack.Slices[s].Z + reach * std::pow(0.6, depth - 1));
+      TileCone(mesh, loops[s][c], apex, reach > 0.0);
+    }
+  };
+  cap(0, -capHeight(0, std::min<std::size_t>(1, slices - 1)));
+  cap(slices - 1, capHeight(slices - 1, slices >= 2 ? slices - 2 : 0));
+  return mesh;
+}
+
+int ExpectedEulerCharacteristic(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen)
+{
+  if (stack.Slices.empty())
+  {
+    return 0;
+  }
+  int chi = int(stack.Slices.front().Contours.size() + stack.Slices.back().Contours.size());
+  for (const TopologyCandidate& candidate : chosen)
+  {
+    for (const TreeTransformation* t : { &candidate.Lower, &candidate.Upper })
+    {
+      for (const MorseOperator& op : t->Operators)
+      {
+        chi += op.Type == MorseOperatorType::E0 ? 1 : -1;
+      }
+    }
+  }
+  return chi;
+}
+
+MeshCheck CheckMesh(const TriangleMesh& mesh)
+{
+  MeshCheck check;
+  std::map<std::pair<int, int>, int> directed;
+  std::vector<std::vector<int>> incident(mesh.Points.size());
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const auto& tri = mesh.Triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ tri[k], tri[(k + 1) % 3] }];
+      incident[tri[k]].push_back(int(t));
+    }
+  }
+  check.Closed = check.Oriented = true;
+  std::set<std::pair<int, int>> undirected;
+  for (const auto& entry : directed)
+  {
+    const auto reverse = directed.find({ entry.first.second, entry.first.first });
+    const int back = reverse == directed.end() ? 0 : reverse->second;
+    if (entry.second + back != 2)
+    {
+      check.Closed = false;
+    }
+    if (entry.second != 1 || back != 1)
+    {
+      check.Oriented = false;
+    }
+    undirected.insert({ std::min(entry.first.first, entry.first.second), std::max(entry.first.first, entry.first.second) });
+  }
+  // Each vertex: its triangles form one fan (connected through shared edges at the vertex).
+  check.Manifold = check.Closed;
+  int used = 0;
+  for (std::size_t v = 0; v < incident.size() && check.Manifold; ++v)
+  {
+    const auto& tris = incident[v];
+    if (tris.empty())
+    {
+      continue;
+    }
+    ++used;
+    std::vector<int> group(tris.size());
+    for (std::size_t i = 0; i < group.size(); ++i)
+    {
+      group[i] = int(i);
+    }
+    std::function<int(int)> find = [&](int i) { return group[i] == i ? i : group[i] = find(group[i]); };
+    for (std::size_t a = 0; a < tris.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < tris.size(); ++b)
+      {
+        int shared = 0;
+        for (int p : mesh.Triangles[tris[a]])
+        {
+          for (int q : mesh.Triangles[tris[b]])
+          {
+            shared += (p == q && p != int(v)) ? 1 : 0;
+          }
+        }
+        if (shared > 0)
+        {
+          group[find(int(a))] = find(int(b));
+        }
+      }
+    }
+    for (std::size_t i = 0; i < tris.size(); ++i)
+    {
+      if (find(int(i)) != find(0))
+      {
+        check.Manifold = false;
+      }
+    }
+  }
+  // Components by union-find over triangles' vertices.
+  std::vector<int> root(mesh.Points.size());
+  for (std::size_t i = 0; i < root.size(); ++i)
+  {
+    root[i] = int(i);
+  }
+  std::function<int(int)> find = [&](int i) { return root[i] == i ? i : root[i] = find(root[i]); };
+  for (const auto& tri : mesh.Triangles)
+  {
+    root[find(tri[0])] = find(tri[1]);
+    root[find(tri[1])] = find(tri[2]);
+  }
+  std::set<int> components;
+  for (std::size_t v = 0; v < incident.size(); ++v)
+  {
+    if (!incident[v].empty())
+    {
+      components.insert(find(int(v)));
+    }
+  }
+  check.Components = int(components.size());
+  check.Vertices = used;
+  check.Edges = int(undirected.size());
+  check.Faces = int(mesh.Triangles.size());
+  check.EulerCharacteristic = check.Vertices - check.Edges + check.Faces;
+  return check;
+}
+}
+
+#include <vtkButterflySubdivisionFilter.h>
+#include <vtkCellArray.h>
+#include <vtkLoopSubdivisionFilter.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+namespace pvg
+{
+void TriangleMeshToPolyData(const TriangleMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(mesh.Points.size()));
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    points->SetPoint(vtkIdType(i), mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+
+std::vector<std::array<int, 2>> StackContourEdges(const ContourStack& stack)
+{
+  std::vector<std::array<int, 2>> edges;
+  int base = 0;
+  for (const ContourSlice& slice : stack.Slices)
+  {
+    for (const Polygon2& contour : slice.Contours)
+    {
+      const int n = int(contour.size());
+      for (int i = 0; i < n; ++i)
+      {
+        edges.push_back({ base + i, base + (i + 1) % n });
+      }
+      base += n;
+    }
+  }
+  return edges;
+}
+
+void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
+  const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output)
+{
+  if (smoothing == StackSmoothing::None || subdivisions <= 0)
+  {
+    output->DeepCopy(mesh);
+    return;
+  }
+  if (smoothing == StackSmoothing::Loop)
+  {
+    vtkNew<vtkLoopSubdivisionFilter> loop;
+    loop->SetInputData(mesh);
+    loop->SetNumberOfSubdivisions(subdivisions);
+    loop->Update();
+    output->DeepCopy(loop->GetOutput());
+    return;
+  }
+  // Interpolating: one butterfly level at a time; the points inserted on contour edges are put
+  // on the edge (the traced polyline), so the contours stay on the surface.
+  vtkNew<vtkPolyData> current;
+  current->DeepCopy(mesh);
+  std::vector<std::array<int, 2>> edges = contourEdges;
+  for (int level = 0; level < subdivisions; ++level)
+  {
+    const vtkIdType before = current->GetNumberOfPoints();
+    vtkNew<vtkButterflySubdivisionFilter> butterfly;
+    butterfly->SetInputData(current);
+    butterfly->SetNumberOfSubdivisions(1);
+    butterfly->Update();
+    vtkPolyData* refined = butterfly->GetOutput();
+    // Old vertices keep their ids; the new vertex of edge (a, b) is the one next to both.
+    std::map<vtkIdType, std::set<vtkIdType>> neighbours;
+    vtkIdType npts;
+    const vtkIdType* ids;
+    vtkCellArray* polys = refined->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    {
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        for (vtkIdType j = 0; j < npts; ++j)
+        {
+          if (ids[i] < before && ids[j] >= before)
+          {
+            neighbours[ids[i]].insert(ids[j]);
+          }
+        }
+      }
+    }
+    std::vector<std::array<int, 2>> next;
+    for (const auto& edge : edges)
+    {
+      const auto& na = neighbours[edge[0]];
+      const auto& nb = neighbours[edge[1]];
+      vtkIdType middle = -1;
+      for (vtkIdType m : na)
+      {
+        if (nb.count(m))
+        {
+          middle = m;
+          break;
+        }
+      }
+      if (middle < 0)
+      {
+        continue;
+      }
+      double a[3], b[3];
+      refined->GetPoint(edge[0], a);
+      refined->GetPoint(edge[1], b);
+      refined->GetPoints()->SetPoint(middle, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+      next.push_back({ edge[0], int(middle) });
+      next.push_back({ int(middle), edge[1] });
+    }
+    edges = next;
+    current->DeepCopy(refined);
+  }
+  output->DeepCopy(current);
+}
+}

@@ -1,0 +1,77 @@
+/**
+ * @file pvgStackMesher.h
+ * @brief The initial mesh of a chosen topology (Owada, dissertation section 5.4.1).
+ *
+ * Each singular point is placed: an e0 at the centroid of the vanishing contour, an e1 at the
+ * midpoint of the closest pair of points of the two joining contours. Singular points are
+ * spread evenly in height inside an interspace, keeping their order within each connected
+ * component. At an e1 both contours are lifted to its height, joined through it into one loop,
+ * and the joined loop is split at the singular point (two vertices either side of the neck),
+ * so every remaining pair of loops is one-to-one; the last pair of each component is tiled by
+ * the minimum-cost path through the toroidal graph (Fuchs, Kedem, Uselton 1977). The first and
+ * last slices are capped by cones. The result is closed, manifold and consistently oriented
+ * (outward normals) with Euler characteristic ExpectedEulerCharacteristic().
+ */
+#ifndef pvgStackMesher_h
+#define pvgStackMesher_h
+
+#include "PVGTopologyModule.h"
+#include "pvgContourStack.h"
+#include "pvgContourTiling.h"
+#include "pvgContourTree.h"
+#include "pvgTopologyEnumerator.h"
+
+#include <array>
+#include <vector>
+
+class vtkPolyData;
+
+namespace pvg
+{
+struct StackMeshOptions
+{
+  /// Height of the cones capping the first and last slices; <= 0: half the neighbouring
+  /// interspace (a single slice: the largest contour's radius).
+  double CapHeight = 0.0;
+};
+
+/// Meshes a validated stack with one chosen candidate per interspace (slices i and i+1).
+PVGTOPOLOGY_EXPORT TriangleMesh MeshContourStack(const ContourStack& stack,
+  const std::vector<TopologyCandidate>& chosen, const StackMeshOptions& options = StackMeshOptions());
+
+/// The Euler characteristic the topology implies: the contours of the first and last slices
+/// (each capped by a disk) plus, per interspace, e0 minus e1 singular points.
+PVGTOPOLOGY_EXPORT int ExpectedEulerCharacteristic(const ContourStack& stack,
+  const std::vector<TopologyCandidate>& chosen);
+
+/// Checks of a triangle mesh: every edge in exactly two triangles, used once each way, every
+/// vertex's triangles one fan (a disk). Components and Euler characteristic V - E + F.
+struct MeshCheck
+{
+  bool Closed = false;
+  bool Manifold = false;
+  bool Oriented = false;
+  int Components = 0;
+  int EulerCharacteristic = 0;
+  int Vertices = 0, Edges = 0, Faces = 0;
+};
+PVGTOPOLOGY_EXPORT MeshCheck CheckMesh(const TriangleMesh& mesh);
+
+/// Triangles as a vtkPolyData (points in double precision).
+PVGTOPOLOGY_EXPORT void TriangleMeshToPolyData(const TriangleMesh& mesh, vtkPolyData* output);
+/// The edges of the traced contours in MeshContourStack's numbering (its first vertices).
+PVGTOPOLOGY_EXPORT std::vector<std::array<int, 2>> StackContourEdges(const ContourStack& stack);
+
+enum class StackSmoothing
+{
+  None,         ///< the initial mesh
+  Loop,         ///< Loop subdivision (vtkLoopSubdivisionFilter): smooth, approximating
+  Interpolating ///< butterfly subdivision with the traced contours kept on the surface
+};
+/// Smooths a closed triangle mesh; `contourEdges` (for Interpolating) are kept: their
+/// end points stay and the points inserted on them are put on the traced polyline.
+PVGTOPOLOGY_EXPORT void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
+  const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output);
+}
+
+#endif

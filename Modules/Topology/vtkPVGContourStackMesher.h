@@ -1,0 +1,108 @@
+/**
+ * @class   vtkPVGContourStackMesher
+ * @brief   Meshes a contour stack with a chosen topology per interspace, then smooths it.
+ *
+ * Follows the initial mesh construction of Owada's topology enumerator (dissertation
+ * "Practical Volume Graphics", section 5.4.1): singular points placed at contour centroids
+ * (e0) and at midpoints of closest pairs (e1), spread evenly in height within each connected
+ * component of an interspace; joined contours split at the singular point so every remaining
+ * pair is one-to-one and tiled by the minimum-area path through the toroidal graph (Fuchs,
+ * Kedem and Uselton, CACM 1977). The initial mesh is closed, manifold and outward oriented
+ * with the genus the topology implies. Smoothing: Loop subdivision (vtkLoopSubdivisionFilter,
+ * approximating) or an interpolating butterfly subdivision that keeps the traced contours on
+ * the surface.
+ *
+ * Input: a contour stack as closed polylines (vtkPVGContourStackReader). Per interspace the
+ * candidate of rank Choice (0: the best, as vtkPVGContourTopology ranks them) is meshed.
+ * Bad input: vtkErrorMacro, an empty output and GetErrorMessage().
+ */
+#ifndef vtkPVGContourStackMesher_h
+#define vtkPVGContourStackMesher_h
+
+#include "PVGTopologyModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string>
+#include <vector>
+
+class PVGTOPOLOGY_EXPORT vtkPVGContourStackMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPVGContourStackMesher* New();
+  vtkTypeMacro(vtkPVGContourStackMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SmoothingModes
+  {
+    NONE = 0,
+    LOOP = 1,
+    INTERPOLATING = 2
+  };
+
+  ///@{
+  /// Smoothing. Default LOOP.
+  vtkSetClampMacro(Smoothing, int, NONE, INTERPOLATING);
+  vtkGetMacro(Smoothing, int);
+  ///@}
+
+  ///@{
+  /// Subdivision levels of the smoothing. Default 2.
+  vtkSetClampMacro(NumberOfSubdivisions, int, 0, 6);
+  vtkGetMacro(NumberOfSubdivisions, int);
+  ///@}
+
+  ///@{
+  /// Singular points per interspace; -1 (default): the smallest number with a candidate.
+  vtkSetMacro(SingularPoints, int);
+  vtkGetMacro(SingularPoints, int);
+  ///@}
+
+  /// The rank of the candidate meshed in one interspace (default 0, the best).
+  void SetChoice(int interspace, int rank);
+  int GetChoice(int interspace) const;
+  void ClearChoices();
+
+  ///@{
+  /// Interspaces with more candidates are refused. Default 1e8.
+  vtkSetMacro(MaximumCandidates, double);
+  vtkGetMacro(MaximumCandidates, double);
+  ///@}
+
+  ///@{
+  /// Height of the cones closing the first and last slices; <= 0 (default): half the
+  /// neighbouring interspace.
+  vtkSetMacro(CapHeight, double);
+  vtkGetMacro(CapHeight, double);
+  ///@}
+
+  /// After an update: the Euler characteristic the topology implies, and the mesh's.
+  int GetExpectedEulerCharacteristic() const { return this->ExpectedEuler; }
+  int GetEulerCharacteristic() const { return this->Euler; }
+  /// Whether the initial mesh was closed, manifold and consistently oriented.
+  bool GetInitialMeshValid() const { return this->Valid; }
+  /// The last error, "" when the last update succeeded.
+  const char* GetErrorMessage() const { return this->ErrorText.c_str(); }
+
+protected:
+  vtkPVGContourStackMesher();
+  ~vtkPVGContourStackMesher() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Smoothing = LOOP;
+  int NumberOfSubdivisions = 2;
+  int SingularPoints = -1;
+  double MaximumCandidates = 1e8;
+  double CapHeight = 0.0;
+  std::vector<int> Choices;
+  int ExpectedEuler = 0;
+  int Euler = 0;
+  bool Valid = false;
+  std::string ErrorText;
+
+private:
+  vtkPVGContourStackMesher(const vtkPVGContourStackMesher&) = delete;
+  void operator=(const vtkPVGContourStackMesher&) = delete;
+};
+
+#endif
