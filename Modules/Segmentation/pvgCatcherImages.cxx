@@ -104,8 +104,14 @@ std::vector<float> PerceivedValues(vtkImageData* image, const TransferFunctionPr
 
 ScalarGrid GridOf(vtkImageData* image, const std::vector<float>& values)
 {
-  ScalarGrid grid;
+  ScalarGrid grid = GeometryOf(image);
   grid.Values = values.data();
+  return grid;
+}
+
+ScalarGrid GeometryOf(vtkImageData* image)
+{
+  ScalarGrid grid;
   image->GetDimensions(grid.Dims.data());
   image->GetSpacing(grid.Spacing.data());
   image->GetOrigin(grid.Origin.data());

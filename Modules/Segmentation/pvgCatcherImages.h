@@ -30,6 +30,10 @@ PVGSEGMENTATION_EXPORT std::vector<float> GreyValues(vtkImageData* image);
 PVGSEGMENTATION_EXPORT std::vector<float> PerceivedValues(
   vtkImageData* image, const TransferFunctionPreset* preset);
 
+/// The image's geometry (dimensions, spacing, the first voxel's position) as a ScalarGrid
+/// without values.
+PVGSEGMENTATION_EXPORT ScalarGrid GeometryOf(vtkImageData* image);
+
 /// A ScalarGrid viewing `values` with the image's geometry.
 PVGSEGMENTATION_EXPORT ScalarGrid GridOf(vtkImageData* image, const std::vector<float>& values);
 }

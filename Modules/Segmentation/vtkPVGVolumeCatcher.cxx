@@ -27,6 +27,7 @@
 vtkStandardNewMacro(vtkPVGVolumeCatcher);
 vtkCxxSetObjectMacro(vtkPVGVolumeCatcher, Stroke, vtkPVGStroke);
 vtkCxxSetObjectMacro(vtkPVGVolumeCatcher, Preset, vtkPVGTransferFunctionPreset);
+vtkCxxSetObjectMacro(vtkPVGVolumeCatcher, CurrentMask, vtkImageData);
 
 vtkPVGVolumeCatcher::vtkPVGVolumeCatcher()
 {
@@ -38,29 +39,6 @@ vtkPVGVolumeCatcher::~vtkPVGVolumeCatcher()
   this->SetStroke(nullptr);
   this->SetPreset(nullptr);
   this->SetCurrentMask(nullptr);
-}
-
-void vtkPVGVolumeCatcher::SetCurrentMask(vtkImageData* mask)
-{
-  if (mask == this->CurrentMask)
-  {
-    return;
-  }
-  if (this->CurrentMask)
-  {
-    this->CurrentMask->UnRegister(this);
-  }
-  this->CurrentMask = mask;
-  if (mask)
-  {
-    mask->Register(this);
-  }
-  this->Modified();
-}
-
-vtkImageData* vtkPVGVolumeCatcher::GetCurrentMask()
-{
-  return this->CurrentMask;
 }
 
 vtkPolyData* vtkPVGVolumeCatcher::GetSurface()
@@ -172,7 +150,7 @@ int vtkPVGVolumeCatcher::RequestData(
       throw pvg::InputError("the volume is empty");
     }
     pvg::CatcherInput in;
-    const pvg::ScalarGrid geometry = pvg::GridOf(input, {});
+    const pvg::ScalarGrid geometry = pvg::GeometryOf(input);
     in.Dims = geometry.Dims;
     in.Spacing = geometry.Spacing;
     in.Origin = geometry.Origin;

@@ -98,8 +98,8 @@ public:
 
   ///@{
   /// The current result that a correction stroke adds to or subtracts from.
-  void SetCurrentMask(vtkImageData* mask);
-  vtkImageData* GetCurrentMask();
+  virtual void SetCurrentMask(vtkImageData* mask);
+  vtkGetObjectMacro(CurrentMask, vtkImageData);
   ///@}
 
   ///@{
