@@ -10,11 +10,13 @@ add_executable(pvg-studio
   pvgStudioOptions.h
   pvgStudioScene.cxx
   pvgStudioScene.h
-  pvgStudioWorkflow.h)
+  pvgStudioWorkflow.h
+  pvgTopologyWorkflow.cxx
+  pvgTopologyWorkflow.h)
 set_target_properties(pvg-studio PROPERTIES AUTOMOC ON)
 target_include_directories(pvg-studio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pvg-studio PRIVATE
-  PVG::GUISupportQt6 PVG::Interaction PVG::Segmentation PVG::Rendering PVG::Core
+  PVG::GUISupportQt6 PVG::Interaction PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingUI VTK::InteractionStyle
   VTK::RenderingFreeType

@@ -6,6 +6,7 @@
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioOptions.h"
+#include "pvgTopologyWorkflow.h"
 
 #include <QApplication>
 #include <QImage>
@@ -178,7 +179,8 @@ int main(int argc, char* argv[])
   if (file.isEmpty())
   {
     file = QString::fromStdString(pvg::DefaultHeadVolume());
-    if (file.isEmpty() && batch)
+    // The topology workflow draws on a volume but needs none to show a loaded stack.
+    if (file.isEmpty() && batch && options.Workflow != "topology")
     {
       return Fail("no FILE given and the default head KmeansTest_T1UCharRaw.nii.gz was not found "
                   "(install insighttoolkit5-examples or set PVG_DATA_PATH)");
@@ -191,11 +193,18 @@ int main(int argc, char* argv[])
   auto catcherWorkflow = std::make_unique<pvg::CatcherWorkflow>();
   pvg::CatcherWorkflow* catcher = catcherWorkflow.get();
   window.addWorkflow(std::move(catcherWorkflow));
+  auto topologyWorkflow = std::make_unique<pvg::TopologyWorkflow>();
+  pvg::TopologyWorkflow* topology = topologyWorkflow.get();
+  window.addWorkflow(std::move(topologyWorkflow));
   // Volumes open in the catcher, meshes in Inspect, unless --workflow (or the menu) chose.
   window.setVolumeWorkflow(pvg::CatcherWorkflow::workflowName());
   if (options.Workflow == "catcher")
   {
     window.activateWorkflow(pvg::CatcherWorkflow::workflowName());
+  }
+  else if (options.Workflow == "topology")
+  {
+    window.activateWorkflow(pvg::TopologyWorkflow::workflowName());
   }
   else if (options.Workflow == "inspect")
   {
@@ -212,7 +221,7 @@ int main(int argc, char* argv[])
     {
       return Fail(e.what());
     }
-    if (!window.openFile(file))
+    if (!file.isEmpty() && !window.openFile(file))
     {
       return Fail(window.errorMessage().toStdString());
     }
@@ -252,6 +261,23 @@ int main(int argc, char* argv[])
       }
       window.showStatus(error);
       break;
+    }
+  }
+
+  // --contours: load, enumerate and show a candidate as the panel's buttons would.
+  if (!options.Contours.isEmpty())
+  {
+    QString error;
+    const bool ok = topology->loadContours(options.Contours, &error) &&
+      topology->enumerate(&error) &&
+      (options.Choose <= 0 || topology->choose(options.Choose, &error));
+    if (!ok)
+    {
+      if (batch)
+      {
+        return Fail(error.toStdString());
+      }
+      window.showStatus(error);
     }
   }
 

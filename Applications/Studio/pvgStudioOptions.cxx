@@ -11,7 +11,8 @@ QString StudioUsage()
 {
   return QStringLiteral(
     "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow NAME]\n"
-    "                  [--stroke STROKE.json]... [--size WxH] [--screenshot OUT.png]\n"
+    "                  [--stroke STROKE.json]... [--contours STACK.json [--choose I]]\n"
+    "                  [--size WxH] [--screenshot OUT.png]\n"
     "\n"
     "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
     "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left. Volumes open in the volume\n"
@@ -21,9 +22,12 @@ QString StudioUsage()
     "                     or a mesh: .vtp .stl .obj .ply .off\n"
     "  --preset NAME|FILE transfer function: a shipped preset name or a ParaView preset JSON\n"
     "  --view VIEW        left, right, anterior, posterior, superior or inferior (left)\n"
-    "  --workflow NAME    catcher or inspect (catcher for volumes)\n"
+    "  --workflow NAME    catcher, topology or inspect (catcher for volumes)\n"
     "  --stroke FILE      run a stroke JSON file through the volume catcher as if it had been\n"
     "                     drawn (the view takes the stroke's camera); repeat to add strokes\n"
+    "  --contours FILE    load a contour stack JSON into the contour topology workflow,\n"
+    "                     enumerate its topologies and show the best (implies --workflow topology)\n"
+    "  --choose I         with --contours: show candidate I instead (0 is the best)\n"
     "  --size WxH         window size in pixels (1100x800)\n"
     "  --screenshot OUT   render the window once, write it to OUT (PNG) and quit\n"
     "  --help             this text\n"
@@ -91,10 +95,11 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
     else if (name == "--workflow")
     {
       options.Workflow = ValueOf(arguments, i, name).toLower();
-      if (options.Workflow != "catcher" && options.Workflow != "inspect")
+      if (options.Workflow != "catcher" && options.Workflow != "topology" &&
+        options.Workflow != "inspect")
       {
         throw InputError("--workflow: '" + options.Workflow.toStdString() +
-          "' is not a workflow (catcher or inspect)");
+          "' is not a workflow (catcher, topology or inspect)");
       }
     }
     else if (name == "--stroke")
@@ -105,6 +110,25 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
         throw InputError("--stroke: needs a stroke JSON file");
       }
       options.Strokes << stroke;
+    }
+    else if (name == "--contours")
+    {
+      options.Contours = ValueOf(arguments, i, name);
+      if (options.Contours.isEmpty())
+      {
+        throw InputError("--contours: needs a contour stack JSON file");
+      }
+    }
+    else if (name == "--choose")
+    {
+      const QString value = ValueOf(arguments, i, name);
+      bool ok = false;
+      options.Choose = value.toInt(&ok);
+      if (!ok || options.Choose < 0)
+      {
+        throw InputError("--choose: '" + value.toStdString() +
+          "' must be a candidate number, 0 or more (0 is the best)");
+      }
     }
     else if (name == "--screenshot")
     {
@@ -133,6 +157,26 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
   if (!options.Strokes.isEmpty() && options.Workflow == "inspect")
   {
     throw InputError("--stroke: strokes are run by the catcher workflow, not --workflow inspect");
+  }
+  if (!options.Contours.isEmpty())
+  {
+    if (options.Workflow.isEmpty())
+    {
+      options.Workflow = "topology";
+    }
+    else if (options.Workflow != "topology")
+    {
+      throw InputError("--contours: contour stacks are enumerated by --workflow topology, not " +
+        options.Workflow.toStdString());
+    }
+  }
+  if (options.Choose >= 0 && options.Contours.isEmpty())
+  {
+    throw InputError("--choose: needs --contours STACK.json");
+  }
+  if (!options.Strokes.isEmpty() && options.Workflow == "topology")
+  {
+    throw InputError("--stroke: strokes are run by the catcher workflow, not --workflow topology");
   }
   return options;
 }

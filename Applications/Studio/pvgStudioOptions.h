@@ -3,8 +3,8 @@
  * @brief The command line of pvg-studio.
  *
  *   pvg-studio [FILE] [--preset NAME|FILE] [--view left|right|anterior|posterior|superior|inferior]
- *              [--workflow catcher|inspect] [--stroke STROKE.json]... [--size WxH]
- *              [--screenshot OUT.png]
+ *              [--workflow catcher|topology|inspect] [--stroke STROKE.json]...
+ *              [--contours STACK.json [--choose I]] [--size WxH] [--screenshot OUT.png]
  */
 #ifndef pvgStudioOptions_h
 #define pvgStudioOptions_h
@@ -22,8 +22,10 @@ struct StudioOptions
   QString View = "left";
   QSize Size{ 1100, 800 }; ///< of the whole window
   QString Screenshot; ///< "" runs interactively
-  QString Workflow;   ///< "catcher", "inspect", or "" (catcher for volumes, inspect for meshes)
+  QString Workflow;   ///< "catcher", "topology", "inspect", or "" (catcher for volumes, inspect for meshes)
   QStringList Strokes; ///< stroke JSON files replayed in the catcher, in order (later ones add)
+  QString Contours;   ///< a contour stack JSON enumerated in the topology workflow ("": none)
+  int Choose = -1;    ///< the topology candidate shown (-1: the best)
   bool Help = false;
 };
 
