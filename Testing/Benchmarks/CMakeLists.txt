@@ -4,6 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(pvg-benchmarks
   pvgBenchmarkMain.cxx
   BenchmarkVolumeCatcher.cxx
-  BenchmarkTopology.cxx)
-target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology
-  PVGSegmentationTestSupport VTK::ImagingCore benchmark::benchmark)
+  BenchmarkTopology.cxx
+  BenchmarkSketch.cxx)
+target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
+  PVGSegmentationTestSupport PVGSketchTestSupport VTK::ImagingCore benchmark::benchmark)

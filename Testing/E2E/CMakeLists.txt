@@ -54,6 +54,15 @@ set_tests_properties(e2e.cli.topology PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary;PVG_CGAL_DEMO_DATA=${PROJECT_BINARY_DIR}/ExternalData/cgal-demo")
 
+# pvg sketch: the example scripts of Data/Sketch (torus, hollow sphere, tube, extrusions),
+# undo, and bad input.
+add_test(NAME e2e.cli.sketch
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_cli_sketch.py)
+set_tests_properties(e2e.cli.sketch PROPERTIES
+  LABELS e2e
+  TIMEOUT 300
+  ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+
 # pvg-studio's contour topology: a shipped stack shows its smoothed mesh and a strip of distinct
 # candidate previews; --choose shows another; a bad stack exits 2 with one line.
 if(TARGET pvg-studio)

@@ -1,0 +1,42 @@
+# PVG::Sketch: the volumetric sketch modeler (dissertation, chapter 3).
+set(classes
+  vtkPVGSketchCreate
+  vtkPVGSketchCut
+  vtkPVGSketchExtrude
+  vtkPVGSketchModel
+  vtkPVGSketchOperation
+  vtkPVGSketchSweep)
+
+# Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
+set(sources
+  pvgMeshTopology.cxx
+  pvgSketchCreate.cxx
+  pvgSketchCut.cxx
+  pvgSketchExtrude.cxx
+  pvgSketchGrid.cxx
+  pvgSketchModel.cxx
+  pvgSketchProjection.cxx
+  pvgSketchRaster.cxx
+  pvgSketchScript.cxx
+  pvgSketchSurface.cxx
+  pvgSketchSweep.cxx)
+set(headers
+  pvgMeshTopology.h
+  pvgSketchCreate.h
+  pvgSketchCut.h
+  pvgSketchExtrude.h
+  pvgSketchGrid.h
+  pvgSketchModel.h
+  pvgSketchProjection.h
+  pvgSketchRaster.h
+  pvgSketchScript.h
+  pvgSketchSurface.h
+  pvgSketchSweep.h)
+
+vtk_module_add_module(PVG::Sketch
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers})
+
+# JSON stays private: only pvgSketchScript.cxx includes it.
+vtk_module_link(PVG::Sketch PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,3 @@
+# Tests beside the code: C++ (GoogleTest units, image regression) and Python.
+add_subdirectory(Cxx)
+add_subdirectory(Python)

@@ -1,0 +1,2 @@
+# Python tests of PVG::Sketch (label python).
+pvg_add_python_test(Sketch TestSketchModel.py)

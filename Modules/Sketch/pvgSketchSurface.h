@@ -1,0 +1,65 @@
+/**
+ * @file pvgSketchSurface.h
+ * @brief The surface of the sketch model, re-extracted brick by brick (dissertation, 3.4).
+ *
+ * Owada polygonises the volume with Marching Cubes and smooths the result. PVG extracts, per
+ * 16^3 brick, the 0.49 level of the voxel indicator (one state: Active, or Deactivated for the
+ * dashed silhouettes) filtered by the separable [1 2 1]/4 kernel, with vtkFlyingEdges3D over
+ * the brick's cells and a two-voxel apron. The filter is the smoothing: it is non-shrinking on
+ * flat and gently curved parts (the 0.5 level of a binary step stays midway between voxels),
+ * local, and so seams between bricks coincide exactly. Each brick owns the cells whose lower
+ * corner lies in it (brick 0 also the cells before the grid's first plane, and the grid is
+ * empty beyond its border, so surfaces close). Only dirty bricks are re-extracted; the pieces
+ * are merged into one vtkPolyData whose points on brick faces are welded by their lattice
+ * edge, so that the mesh is a closed manifold wherever the voxels are.
+ */
+#ifndef pvgSketchSurface_h
+#define pvgSketchSurface_h
+
+#include "PVGSketchModule.h"
+#include "pvgSketchGrid.h"
+
+#include <vtkSmartPointer.h>
+
+#include <cstdint>
+#include <vector>
+
+class vtkPolyData;
+
+namespace pvg
+{
+class PVGSKETCH_EXPORT SketchSurface
+{
+public:
+  /// The surface around voxels of `state` (VoxelActive or VoxelDeactivated).
+  explicit SketchSurface(std::uint8_t state = VoxelActive);
+
+  /// Re-extracts the given bricks (all of them after a resize). Returns how many had surface.
+  std::size_t Update(const SketchGrid& grid, const std::vector<int>& bricks);
+
+  /// The merged mesh (triangles, float points), rebuilt when an update changed something.
+  vtkSmartPointer<vtkPolyData> Mesh();
+
+  std::size_t TriangleCount() const;
+  /// Bricks extracted by the last Update (those with both states present around them).
+  std::size_t LastExtracted() const { return this->Extracted; }
+
+private:
+  struct Piece
+  {
+    std::vector<float> Points;
+    std::vector<std::int64_t> Keys; ///< lattice edge of points on the brick's faces, else -1
+    std::vector<vtkIdType> Triangles;
+  };
+  void Extract(const SketchGrid& grid, int brick, Piece& piece) const;
+
+  std::uint8_t State;
+  int GridSize = 0;
+  std::vector<Piece> Pieces;
+  vtkSmartPointer<vtkPolyData> Merged;
+  bool Modified = true;
+  std::size_t Extracted = 0;
+};
+}
+
+#endif
