@@ -8,6 +8,7 @@ add_executable(pvg
   pvgCatchCommand.cxx
   pvgTopologyCommand.cxx
   pvgSketchCommand.cxx
+  pvgOffscreenPicture.cxx
   pvgProgressBar.cxx)
 target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch VTK::FiltersCore
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

@@ -7,6 +7,7 @@
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
+#include "pvgOffscreenPicture.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGTransferFunctionPreset.h"
 #include "vtkPVGVolumeScene.h"
@@ -25,11 +26,8 @@
 #include <vtkVolumeProperty.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -130,11 +128,7 @@ int Render(const pvg::cli::Arguments& args)
   {
     throw pvg::InputError("give --view or --camera, not both");
   }
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display)
-  {
-    throw pvg::InputError("no X display: run under xvfb-run (Debian's VTK renders through GLX)");
-  }
+  pvg::cli::RequireDisplay();
 
   // Check every input before the (slow) volume is read.
   const auto size = parsed.Size("size").value_or(std::make_pair(800, 600));
@@ -206,27 +200,7 @@ int Render(const pvg::cli::Arguments& args)
     renderer->AddActor2D(StrokeActor(*stroke, camera.WindowSize));
   }
   pvg::ApplyCamera(camera, renderer->GetActiveCamera());
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(camera.WindowSize[0], camera.WindowSize[1]);
-  window->AddRenderer(renderer);
-  window->Render();
-
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.TemporaryPath().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    throw pvg::Error(*png + ": cannot write the PNG");
-  }
-  file.Commit();
+  pvg::cli::WritePicture(renderer, camera.WindowSize[0], camera.WindowSize[1], file);
   if (const auto cameraOut = parsed.Value("camera-out"))
   {
     pvg::WriteCameraFile(*cameraOut, camera);

@@ -1,6 +1,7 @@
 // pvg sketch: replays a sketch script (Owada's volumetric sketch modeler, dissertation chapter
 // 3) on a voxel model and writes its surface, its voxels and a report.
 #include "pvgAtomicFile.h"
+#include "pvgOffscreenPicture.h"
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgError.h"
@@ -16,14 +17,11 @@
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <nlohmann/json.hpp>
@@ -100,20 +98,7 @@ void WritePicture(const std::string& path, vtkPolyData* surface, vtkPolyData* hi
   add(hidden, 0.25);
   pvg::ApplyCamera(camera, renderer->GetActiveCamera());
   renderer->ResetCameraClippingRange();
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(camera.WindowSize[0], camera.WindowSize[1]);
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->Update();
-  pvg::AtomicFile file(path);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.TemporaryPath().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  file.Commit();
+  pvg::cli::WritePicture(renderer, camera.WindowSize[0], camera.WindowSize[1], path);
 }
 
 int Sketch(const pvg::cli::Arguments& args)
@@ -124,6 +109,10 @@ int Sketch(const pvg::cli::Arguments& args)
   const auto volumePath = parsed.Value("volume");
   const auto reportPath = parsed.Value("report");
   const auto pngPath = parsed.Value("png");
+  if (pngPath)
+  {
+    pvg::cli::RequireDisplay(); // before the work, not after it
+  }
   int smooth = 0;
   if (parsed.Has("smooth"))
   {

@@ -2,6 +2,7 @@
 // from a label volume) in; per interspace the candidate counts and the ranked topologies, a
 // report, and the mesh of the chosen candidates out.
 #include "pvgAtomicFile.h"
+#include "pvgOffscreenPicture.h"
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgContourStack.h"
@@ -17,14 +18,11 @@
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
-#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <nlohmann/json.hpp>
 
@@ -124,27 +122,7 @@ void WritePicture(const std::string& path, vtkPolyData* mesh, const pvg::Contour
   renderer->GetActiveCamera()->OrthogonalizeViewUp();
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Zoom(1.3);
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(640, 480);
-  window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  pvg::AtomicFile file(path);
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.TemporaryPath().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    throw pvg::Error(path + ": cannot write the PNG");
-  }
-  file.Commit();
+  pvg::cli::WritePicture(renderer, 640, 480, path);
 }
 
 std::string Describe(const pvg::ContourStack& stack, std::size_t i, const pvg::InterspaceCandidates& r)
@@ -211,6 +189,10 @@ int Topology(const pvg::cli::Arguments& args)
   const auto meshPath = parsed.Value("mesh");
   const auto reportPath = parsed.Value("report");
   const auto pngPath = parsed.Value("png");
+  if (pngPath)
+  {
+    pvg::cli::RequireDisplay(); // before the work, not after it
+  }
   if (meshPath && !pvg::IsMeshPath(*meshPath))
   {
     throw pvg::InputError(*meshPath + ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
