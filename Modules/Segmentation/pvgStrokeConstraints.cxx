@@ -159,20 +159,12 @@ void Dilate(std::vector<std::uint8_t>& bitmap, int w, int h, int r)
 }
 }
 
-std::vector<std::uint8_t> InsideStrokeMask(
-  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double ringPixels)
+namespace
 {
-  const CameraFrame frame(stroke.Camera);
-  const int w = stroke.Camera.WindowSize[0], h = stroke.Camera.WindowSize[1];
-  const std::vector<std::uint8_t> inside = RasterisePolygon(stroke.Points, w, h);
-  std::vector<std::uint8_t> margin = inside, ring = inside;
-  Dilate(margin, w, h, static_cast<int>(std::ceil(marginPixels)));
-  Dilate(ring, w, h, static_cast<int>(std::ceil(std::max(ringPixels, marginPixels))));
-  std::vector<std::uint8_t> zone(inside.size());
-  for (std::size_t p = 0; p < zone.size(); ++p)
-  {
-    zone[p] = inside[p] ? InsideZone : margin[p] ? MarginZone : ring[p] ? RingZone : OutsideZone;
-  }
+// The zone of each voxel: its centre projected through the camera onto a w x h zone bitmap.
+std::vector<std::uint8_t> ProjectZones(const ScalarGrid& grid, const CameraFrame& frame,
+  const std::vector<std::uint8_t>& zone, int w, int h)
+{
   std::vector<std::uint8_t> mask(grid.Count(), OutsideZone);
   const std::size_t nx = grid.Dims[0], ny = grid.Dims[1];
   const Vec3& right = frame.Right();
@@ -207,5 +199,68 @@ std::vector<std::uint8_t> InsideStrokeMask(
     }
   });
   return mask;
+}
+
+// A quad's even-odd fill into a bitmap (OR).
+void FillQuad(std::vector<std::uint8_t>& bitmap, int w, int h, const Polyline2& quad)
+{
+  const std::vector<std::uint8_t> filled = RasterisePolygon(quad, w, h);
+  for (std::size_t p = 0; p < bitmap.size(); ++p)
+  {
+    bitmap[p] = bitmap[p] | filled[p];
+  }
+}
+}
+
+std::vector<std::uint8_t> InsideStrokeMask(
+  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double ringPixels)
+{
+  const CameraFrame frame(stroke.Camera);
+  const int w = stroke.Camera.WindowSize[0], h = stroke.Camera.WindowSize[1];
+  const std::vector<std::uint8_t> inside = RasterisePolygon(stroke.Points, w, h);
+  std::vector<std::uint8_t> margin = inside, ring = inside;
+  Dilate(margin, w, h, static_cast<int>(std::ceil(marginPixels)));
+  Dilate(ring, w, h, static_cast<int>(std::ceil(std::max(ringPixels, marginPixels))));
+  std::vector<std::uint8_t> zone(inside.size());
+  for (std::size_t p = 0; p < zone.size(); ++p)
+  {
+    zone[p] = inside[p] ? InsideZone : margin[p] ? MarginZone : ring[p] ? RingZone : OutsideZone;
+  }
+  return ProjectZones(grid, frame, zone, w, h);
+}
+
+std::vector<std::uint8_t> OutsideBandMask(
+  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double widthPixels)
+{
+  const CameraFrame frame(stroke.Camera);
+  const int w = stroke.Camera.WindowSize[0], h = stroke.Camera.WindowSize[1];
+  std::vector<std::uint8_t> band(std::size_t(w) * h, 0), right(band.size(), 0);
+  const Polyline2 points = ResampleEvenly(stroke.Points, 2.0, false);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i)
+  {
+    const Point2& a = points[i];
+    const Point2& b = points[i + 1];
+    const double tx = b[0] - a[0], ty = b[1] - a[1], length = std::hypot(tx, ty);
+    if (length == 0.0)
+    {
+      continue;
+    }
+    // Left of the drawing direction (display y up): the outside of an open stroke.
+    const double nx = -ty / length, ny = tx / length;
+    const double m = marginPixels, f = marginPixels + widthPixels;
+    FillQuad(band, w, h,
+      { { a[0] + nx * m, a[1] + ny * m }, { b[0] + nx * m, b[1] + ny * m },
+        { b[0] + nx * f, b[1] + ny * f }, { a[0] + nx * f, a[1] + ny * f } });
+    FillQuad(right, w, h, { { a[0], a[1] }, { b[0], b[1] }, { b[0] - nx * f, b[1] - ny * f },
+                            { a[0] - nx * f, a[1] - ny * f } });
+  }
+  // Where a bent stroke's left band reaches the right-hand side of another of its parts, the
+  // inside wins: only pixels left of the stroke and right of none of it are background.
+  std::vector<std::uint8_t> zone(band.size());
+  for (std::size_t p = 0; p < band.size(); ++p)
+  {
+    zone[p] = band[p] && !right[p] ? RingZone : OutsideZone;
+  }
+  return ProjectZones(grid, frame, zone, w, h);
 }
 }

@@ -68,6 +68,14 @@ enum StrokeZone : std::uint8_t
  */
 PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> InsideStrokeMask(
   const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double ringPixels);
+
+/**
+ * For an open stroke: RingZone for each voxel whose centre projects into the band from
+ * `marginPixels` to `marginPixels + widthPixels` on the left of the drawing direction (the
+ * outside: the right-hand side is inside), OutsideZone elsewhere.
+ */
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> OutsideBandMask(
+  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double widthPixels);
 }
 
 #endif

@@ -267,6 +267,16 @@ CatcherResult CatchVolume(
       }
     }
   }
+  else if (options.SeedOutsideStroke)
+  {
+    // An open stroke's outside is its left: a band there beyond the margin is background.
+    const std::vector<std::uint8_t> band = OutsideBandMask(grid, input.TheStroke,
+      options.ErrorMarginPixels, 6.0);
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      seeds[v] = band[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
+    }
+  }
   if (input.Mode == CatchMode::Add)
   {
     for (std::size_t v = 0; v < count; ++v)

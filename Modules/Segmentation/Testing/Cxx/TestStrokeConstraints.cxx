@@ -116,3 +116,22 @@ TEST(StrokeConstraints, ZonesFollowTheProjection)
   }
   EXPECT_GT(std::count(zones.begin(), zones.end(), pvg::InsideZone), 3 * 2000);
 }
+
+TEST(StrokeConstraints, OpenStrokesHaveABackgroundBandOnTheirLeft)
+{
+  pvg::ScalarGrid grid;
+  std::vector<float> values(81 * 81 * 3, 0.0f);
+  grid.Values = values.data();
+  grid.Dims = { 81, 81, 3 };
+  grid.Origin = { -40, -40, -1 };
+  pvg::Stroke stroke = Circle(true, true); // 300 px over 120 world units: 2.5 px per unit
+  stroke.Points = { { 100, 150 }, { 200, 150 } }; // left to right along y = 0, x in [-20, 20]
+  stroke.Closed = false;
+  const auto band = pvg::OutsideBandMask(grid, stroke, 5.0, 10.0); // 2 to 6 units above
+  auto zoneAt = [&](int x, int y) { return band[x + 81 * (y + 81 * 1)]; };
+  EXPECT_EQ(zoneAt(40, 40 + 4), pvg::RingZone) << "left of a rightward stroke is up";
+  EXPECT_EQ(zoneAt(40, 40 + 1), pvg::OutsideZone) << "within the margin";
+  EXPECT_EQ(zoneAt(40, 40 + 8), pvg::OutsideZone) << "beyond the band";
+  EXPECT_EQ(zoneAt(40, 40 - 4), pvg::OutsideZone) << "the right-hand side is inside";
+  EXPECT_EQ(zoneAt(10, 40 + 4), pvg::OutsideZone) << "not beyond the stroke's ends";
+}

@@ -103,6 +103,37 @@ TEST(VolumeCatcher, ChoosingQPerStrokeAlsoCatchesTheBrain)
   EXPECT_GE(CatchBrain(head, "anterior", 4, true, 0.0), 0.85);
 }
 
+TEST(VolumeCatcher, AnOpenStrokeAlongPartOfTheOutlineCatchesTheBrain)
+{
+  // Three quarters of the outline, drawn clockwise: the inside is on the right. The band of
+  // background seeds on its left keeps the air out (without it Dice is 0.22 from the left).
+  const Head head = LoadHead();
+  if (!head.T1)
+  {
+    GTEST_SKIP() << "insighttoolkit5-examples head data not installed";
+  }
+  double bounds[6];
+  head.T1->GetBounds(bounds);
+  const pvg::Camera camera = pvg::AnatomicalCamera(
+    pvg::AnatomicalView::Left, bounds, pvg::PatientDirection(head.T1), 800, 600);
+  pvg::Stroke open = pvg::testing::OutlineStroke(head.Brain, camera, 3.0, 1, true);
+  open.Points.resize(open.Points.size() * 3 / 4);
+  open.Closed = false;
+  vtkNew<vtkPVGStroke> stroke;
+  stroke->SetStroke(open);
+  vtkNew<vtkPVGTransferFunctionPreset> preset;
+  ASSERT_TRUE(preset->Load("mri-head"));
+  vtkNew<vtkPVGVolumeCatcher> catcher;
+  catcher->SetInputData(head.T1);
+  catcher->SetStroke(stroke);
+  catcher->SetPreset(preset);
+  catcher->Update();
+  ASSERT_STREQ(catcher->GetErrorMessage(), "");
+  const double dice = pvg::testing::Dice(catcher->GetMask(), head.Brain);
+  std::cout << "open stroke from the left: Dice " << dice << "\n";
+  EXPECT_GE(dice, 0.8);
+}
+
 TEST(VolumeCatcher, CounterClockwiseStrokesWorkToo)
 {
   const Head head = LoadHead();

@@ -1,4 +1,4 @@
-// pvg-catcher-evaluation: the table of Dice against Q in Documentation/volume-catcher.md.
+// pvg-catcher-evaluation: the tables of Dice against Q in Documentation/volume-catcher.md.
 //
 // On the ITK example head (KmeansTest_T1UCharRaw.nii.gz, brain from KmeansTest_T1RawSkullStrip),
 // strokes are made from the brain's projected outline from each anatomical view, jittered by up
@@ -34,12 +34,15 @@ int main(int argc, char* argv[])
   }
   // pvg-catcher-evaluation [SEEDS] [--faithful]: --faithful turns off PVG's background seeds
   // outside the stroke, giving the dissertation's method.
+  // --open: three quarters of each outline as an open stroke, drawn clockwise (inside right).
   int seeds = 3;
-  bool faithful = false;
+  bool faithful = false, open = false;
   for (int i = 1; i < argc; ++i)
   {
     if (std::string(argv[i]) == "--faithful")
       faithful = true;
+    else if (std::string(argv[i]) == "--open")
+      open = true;
     else
       seeds = std::atoi(argv[i]);
   }
@@ -75,7 +78,13 @@ int main(int argc, char* argv[])
       for (int seed = 1; seed <= seeds; ++seed)
       {
         vtkNew<vtkPVGStroke> stroke;
-        stroke->SetStroke(pvg::testing::OutlineStroke(brain, camera, 3.0, seed, seed % 2 == 1));
+        pvg::Stroke drawn = pvg::testing::OutlineStroke(brain, camera, 3.0, seed, open || seed % 2 == 1);
+        if (open)
+        {
+          drawn.Points.resize(drawn.Points.size() * 3 / 4);
+          drawn.Closed = false;
+        }
+        stroke->SetStroke(drawn);
         vtkNew<vtkPVGVolumeCatcher> catcher;
         catcher->SetInputData(head);
         catcher->SetStroke(stroke);
