@@ -12,8 +12,7 @@ import tempfile
 import unittest
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from pvg_e2e import read_png
 
 PVG = os.environ.get("PVG_BIN", "pvg")
 
@@ -21,14 +20,6 @@ PVG = os.environ.get("PVG_BIN", "pvg")
 def run(*args):
     return subprocess.run([PVG, *args], capture_output=True, text=True, timeout=300)
 
-
-def pixels(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(int)
 
 
 class RenderTest(unittest.TestCase):
@@ -55,7 +46,7 @@ class RenderTest(unittest.TestCase):
         result = run("render", self.head, "--view", "left", "--size", "640x480", "--png", png,
                      "--camera-out", camera)
         self.assertEqual(result.returncode, 0, result.stderr)
-        image = pixels(png)
+        image = read_png(png)
         self.assertEqual(image.shape[:2], (480, 640))
         background = image[0:20, 0:20].reshape(-1, 3).mean(axis=0)
         centre = image[160:320, 213:427].reshape(-1, 3)
@@ -69,13 +60,13 @@ class RenderTest(unittest.TestCase):
         again = self.out("again.png")
         result = run("render", self.head, "--camera", camera, "--png", again)
         self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertLessEqual(np.abs(pixels(again) - image).max(), 2, "the camera reproduces the image")
+        self.assertLessEqual(np.abs(read_png(again) - image).max(), 2, "the camera reproduces the image")
 
     def test_views_differ(self):
         left, top = self.out("l.png"), self.out("s.png")
         self.assertEqual(run("render", self.head, "--view", "left", "--size", "320x240", "--png", left).returncode, 0)
         self.assertEqual(run("render", self.head, "--view", "superior", "--size", "320x240", "--png", top).returncode, 0)
-        self.assertGreater(np.abs(pixels(left) - pixels(top)).mean(), 5)
+        self.assertGreater(np.abs(read_png(left) - read_png(top)).mean(), 5)
 
     def assert_bad(self, *args):
         result = run("render", *args)

@@ -13,42 +13,16 @@ absent). Reads PNGs with vtkmodules (never `import vtk`, which maps Debian's Qt5
 """
 import json
 import os
-import subprocess
-import tempfile
 import unittest
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from pvg_e2e import HEAD_NAME, StudioTestCase, find_head, read_png
 
-HEAD_NAME = "KmeansTest_T1UCharRaw.nii.gz"
-ITK_EXAMPLES = "/usr/share/doc/insighttoolkit5-examples/examples/Data"
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 STROKE = os.environ.get("PVG_CATCHER_STROKE") or os.path.join(
     SOURCE, "Data", "Strokes", "head-brain-left.json")
 BACKGROUND = np.array([28, 31, 38])  # the studio view's background, 0.11 0.12 0.15
 WIDTH, HEIGHT = 1000, 700
-
-
-def find_head():
-    folders = [f for f in os.environ.get("PVG_DATA_PATH", "").split(":") if f]
-    folders.append(ITK_EXAMPLES)
-    for folder in folders:
-        if os.path.isfile(os.path.join(folder, HEAD_NAME)):
-            return os.path.join(folder, HEAD_NAME)
-    return None
-
-
-def read_png(path):
-    """The PNG as an array (rows top to bottom, RGB)."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    pixels = vtk_to_numpy(scalars).reshape(height, width, scalars.GetNumberOfComponents())
-    return pixels[::-1, :, :3].astype(int)
 
 
 def red_mask(pixels):
@@ -63,22 +37,13 @@ def view_rect(pixels):
     return xs.min(), ys.min(), xs.max(), ys.max()
 
 
-class StudioCatcherTest(unittest.TestCase):
+class StudioCatcherTest(StudioTestCase):
+    folder_prefix = "studio-catcher-"
+
     def setUp(self):
-        self.binary = os.environ.get("PVG_STUDIO_BIN")
-        if not self.binary or not os.path.exists(self.binary):
-            self.skipTest("PVG_STUDIO_BIN does not name the pvg-studio binary")
+        super().setUp()
         if find_head() is None:
             self.skipTest(f"no {HEAD_NAME}: install insighttoolkit5-examples or set PVG_DATA_PATH")
-        base = os.environ.get("PVG_TEST_TMP") or None
-        if base:
-            os.makedirs(base, exist_ok=True)
-        self.folder = tempfile.mkdtemp(prefix="studio-catcher-", dir=base)
-        self.env = dict(os.environ, QT_QPA_PLATFORM=os.environ.get("QT_QPA_PLATFORM", "xcb"))
-
-    def run_studio(self, *args):
-        return subprocess.run([self.binary, *args], env=self.env, capture_output=True, text=True,
-                              timeout=180)
 
     def screenshot(self, name, *args):
         out = os.path.join(self.folder, name)

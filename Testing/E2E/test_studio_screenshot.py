@@ -4,55 +4,17 @@ Run with /usr/bin/python3 under an X server (xvfb-run -a); the binary comes from
 Reads PNGs with vtkmodules (never `import vtk`, which would map Debian's Qt5 VTK support in).
 """
 import os
-import subprocess
-import tempfile
 import unittest
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-
-HEAD_NAME = "KmeansTest_T1UCharRaw.nii.gz"
-ITK_EXAMPLES = "/usr/share/doc/insighttoolkit5-examples/examples/Data"
+from pvg_e2e import HEAD_NAME, StudioTestCase, find_head, read_png
 
 
-def find_head():
-    """The default head as pvg::DefaultHeadVolume finds it: PVG_DATA_PATH, then the ITK examples."""
-    folders = [f for f in os.environ.get("PVG_DATA_PATH", "").split(":") if f]
-    folders.append(ITK_EXAMPLES)
-    for folder in folders:
-        path = os.path.join(folder, HEAD_NAME)
-        if os.path.isfile(path):
-            return path
-    return None
+class StudioScreenshotTest(StudioTestCase):
+    folder_prefix = "studio-"
 
-
-def read_png(path):
-    """The PNG as an array (rows top to bottom, RGB)."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    pixels = vtk_to_numpy(scalars).reshape(height, width, scalars.GetNumberOfComponents())
-    return pixels[::-1, :, :3].astype(int)  # VTK's rows start at the bottom
-
-
-class StudioScreenshotTest(unittest.TestCase):
     def setUp(self):
-        self.binary = os.environ.get("PVG_STUDIO_BIN")
-        if not self.binary or not os.path.exists(self.binary):
-            self.skipTest("PVG_STUDIO_BIN does not name the pvg-studio binary")
-        base = os.environ.get("PVG_TEST_TMP") or None
-        if base:
-            os.makedirs(base, exist_ok=True)
-        self.folder = tempfile.mkdtemp(prefix="studio-", dir=base)
-        self.env = dict(os.environ, QT_QPA_PLATFORM=os.environ.get("QT_QPA_PLATFORM", "xcb"))
-
-    def run_studio(self, *args):
-        return subprocess.run([self.binary, *args], env=self.env, capture_output=True, text=True,
-                              timeout=180)
+        super().setUp()
 
     def test_default_head_screenshot(self):
         if find_head() is None:

@@ -13,13 +13,10 @@ the source tree from PVG_SOURCE_DIR (default: this file's checkout). Reads PNGs 
 (never `import vtk`, which maps Debian's Qt5 VTK support in).
 """
 import os
-import subprocess
-import tempfile
 import unittest
 
 import numpy as np
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
+from pvg_e2e import StudioTestCase, read_png
 
 SOURCE = os.environ.get("PVG_SOURCE_DIR") or os.path.dirname(
     os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -32,18 +29,6 @@ CANDIDATES = 6                             # listed for vessel-branch.json
 WIDTH, HEIGHT = 1100, 750
 
 
-def read_png(path):
-    """The PNG as an array (rows top to bottom, RGB)."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    scalars = image.GetPointData().GetScalars()
-    pixels = vtk_to_numpy(scalars).reshape(height, width, scalars.GetNumberOfComponents())
-    return pixels[::-1, :, :3].astype(int)
-
-
 def near(pixels, colour, tolerance=6):
     return np.abs(pixels - colour).sum(axis=2) < tolerance
 
@@ -54,20 +39,11 @@ def mesh_mask(pixels):
     return (r > 70) & (r > b + 8)
 
 
-class StudioTopologyTest(unittest.TestCase):
-    def setUp(self):
-        self.binary = os.environ.get("PVG_STUDIO_BIN")
-        if not self.binary or not os.path.exists(self.binary):
-            self.skipTest("PVG_STUDIO_BIN does not name the pvg-studio binary")
-        base = os.environ.get("PVG_TEST_TMP") or None
-        if base:
-            os.makedirs(base, exist_ok=True)
-        self.folder = tempfile.mkdtemp(prefix="studio-topology-", dir=base)
-        self.env = dict(os.environ, QT_QPA_PLATFORM=os.environ.get("QT_QPA_PLATFORM", "xcb"))
+class StudioTopologyTest(StudioTestCase):
+    folder_prefix = "studio-topology-"
 
-    def run_studio(self, *args):
-        return subprocess.run([self.binary, *args], env=self.env, capture_output=True, text=True,
-                              timeout=180)
+    def setUp(self):
+        super().setUp()
 
     def screenshot(self, name, *args):
         out = os.path.join(self.folder, name)
