@@ -4,6 +4,7 @@
 #include "pvgDataLocator.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgSketchWorkflow.h"
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioOptions.h"
 #include "pvgTopologyWorkflow.h"
@@ -176,7 +177,8 @@ int main(int argc, char* argv[])
   }
 
   QString file = options.File;
-  if (file.isEmpty())
+  const bool sketching = options.Workflow == "sketch";
+  if (file.isEmpty() && !sketching) // the sketch canvas is the model's own view: no volume
   {
     file = QString::fromStdString(pvg::DefaultHeadVolume());
     // The topology workflow draws on a volume but needs none to show a loaded stack.
@@ -196,6 +198,9 @@ int main(int argc, char* argv[])
   auto topologyWorkflow = std::make_unique<pvg::TopologyWorkflow>();
   pvg::TopologyWorkflow* topology = topologyWorkflow.get();
   window.addWorkflow(std::move(topologyWorkflow));
+  auto sketchWorkflow = std::make_unique<pvg::SketchWorkflow>();
+  pvg::SketchWorkflow* sketch = sketchWorkflow.get();
+  window.addWorkflow(std::move(sketchWorkflow));
   // Volumes open in the catcher, meshes in Inspect, unless --workflow (or the menu) chose.
   window.setVolumeWorkflow(pvg::CatcherWorkflow::workflowName());
   if (options.Workflow == "catcher")
@@ -205,6 +210,10 @@ int main(int argc, char* argv[])
   else if (options.Workflow == "topology")
   {
     window.activateWorkflow(pvg::TopologyWorkflow::workflowName());
+  }
+  else if (sketching)
+  {
+    window.activateWorkflow(pvg::SketchWorkflow::workflowName());
   }
   else if (options.Workflow == "inspect")
   {
@@ -238,7 +247,7 @@ int main(int argc, char* argv[])
     {
       window.openFile(file);
     }
-    else
+    else if (!sketching)
     {
       window.showStatus(QStringLiteral("The default head was not found: open a file"));
     }
@@ -278,6 +287,42 @@ int main(int argc, char* argv[])
         return Fail(error.toStdString());
       }
       window.showStatus(error);
+    }
+  }
+
+  // --script: replayed through the sketch workflow's buttons and strokes, and recorded again.
+  if (!options.Script.isEmpty())
+  {
+    QString error;
+    if (!sketch->replayScript(options.Script, &error))
+    {
+      if (batch)
+      {
+        return Fail(error.toStdString());
+      }
+      window.showStatus(error);
+    }
+  }
+  // --save-script: what was recorded, when the studio quits.
+  if (!options.SaveScript.isEmpty())
+  {
+    if (batch)
+    {
+      QString error;
+      if (!sketch->saveScript(options.SaveScript, &error))
+      {
+        return Fail(error.toStdString());
+      }
+    }
+    else
+    {
+      QObject::connect(&app, &QCoreApplication::aboutToQuit, [sketch, &options]() {
+        QString error;
+        if (!sketch->saveScript(options.SaveScript, &error))
+        {
+          std::cerr << "pvg-studio: " << error.toStdString() << std::endl;
+        }
+      });
     }
   }
 

@@ -12,6 +12,7 @@ QString StudioUsage()
   return QStringLiteral(
     "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow NAME]\n"
     "                  [--stroke STROKE.json]... [--contours STACK.json [--choose I]]\n"
+    "                  [--script SKETCH.json] [--save-script OUT.json]\n"
     "                  [--size WxH] [--screenshot OUT.png]\n"
     "\n"
     "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
@@ -22,12 +23,16 @@ QString StudioUsage()
     "                     or a mesh: .vtp .stl .obj .ply .off\n"
     "  --preset NAME|FILE transfer function: a shipped preset name or a ParaView preset JSON\n"
     "  --view VIEW        left, right, anterior, posterior, superior or inferior (left)\n"
-    "  --workflow NAME    catcher, topology or inspect (catcher for volumes)\n"
+    "  --workflow NAME    catcher, topology, sketch or inspect (catcher for volumes)\n"
     "  --stroke FILE      run a stroke JSON file through the volume catcher as if it had been\n"
     "                     drawn (the view takes the stroke's camera); repeat to add strokes\n"
     "  --contours FILE    load a contour stack JSON into the contour topology workflow,\n"
     "                     enumerate its topologies and show the best (implies --workflow topology)\n"
     "  --choose I         with --contours: show candidate I instead (0 is the best)\n"
+    "  --script FILE      replay a sketch script (pvg sketch's JSON) in the sketch workflow\n"
+    "                     as if it had been drawn (implies --workflow sketch)\n"
+    "  --save-script OUT  write what the sketch workflow recorded to OUT (JSON) when the\n"
+    "                     studio quits (after the screenshot with --screenshot)\n"
     "  --size WxH         window size in pixels (1100x800)\n"
     "  --screenshot OUT   render the window once, write it to OUT (PNG) and quit\n"
     "  --help             this text\n"
@@ -96,10 +101,10 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
     {
       options.Workflow = ValueOf(arguments, i, name).toLower();
       if (options.Workflow != "catcher" && options.Workflow != "topology" &&
-        options.Workflow != "inspect")
+        options.Workflow != "sketch" && options.Workflow != "inspect")
       {
         throw InputError("--workflow: '" + options.Workflow.toStdString() +
-          "' is not a workflow (catcher, topology or inspect)");
+          "' is not a workflow (catcher, topology, sketch or inspect)");
       }
     }
     else if (name == "--stroke")
@@ -129,6 +134,16 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
         throw InputError("--choose: '" + value.toStdString() +
           "' must be a candidate number, 0 or more (0 is the best)");
       }
+    }
+    else if (name == "--script" || name == "--save-script")
+    {
+      const QString value = ValueOf(arguments, i, name);
+      if (!value.endsWith(".json", Qt::CaseInsensitive))
+      {
+        throw InputError(name.toStdString() + ": '" + value.toStdString() +
+          "' must name a sketch script .json file");
+      }
+      (name == "--script" ? options.Script : options.SaveScript) = value;
     }
     else if (name == "--screenshot")
     {
@@ -177,6 +192,27 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
   if (!options.Strokes.isEmpty() && options.Workflow == "topology")
   {
     throw InputError("--stroke: strokes are run by the catcher workflow, not --workflow topology");
+  }
+  for (const QString& sketch : { options.Script, options.SaveScript })
+  {
+    if (sketch.isEmpty())
+    {
+      continue;
+    }
+    const char* option = sketch == options.Script ? "--script" : "--save-script";
+    if (options.Workflow.isEmpty())
+    {
+      options.Workflow = "sketch";
+    }
+    else if (options.Workflow != "sketch")
+    {
+      throw InputError(std::string(option) + ": sketch scripts belong to --workflow sketch, not " +
+        options.Workflow.toStdString());
+    }
+  }
+  if (options.Workflow == "sketch" && !options.Strokes.isEmpty())
+  {
+    throw InputError("--stroke: strokes are run by the catcher workflow, not --workflow sketch");
   }
   return options;
 }

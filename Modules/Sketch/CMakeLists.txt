@@ -4,11 +4,13 @@ set(classes
   vtkPVGSketchCut
   vtkPVGSketchExtrude
   vtkPVGSketchModel
+  vtkPVGSketchNPRScene
   vtkPVGSketchOperation
   vtkPVGSketchSweep)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
+  pvgFeatureLines.cxx
   pvgMeshTopology.cxx
   pvgSketchCreate.cxx
   pvgSketchCut.cxx
@@ -21,6 +23,7 @@ set(sources
   pvgSketchSurface.cxx
   pvgSketchSweep.cxx)
 set(headers
+  pvgFeatureLines.h
   pvgMeshTopology.h
   pvgSketchCreate.h
   pvgSketchCut.h

@@ -73,3 +73,14 @@ if(TARGET pvg-studio)
     TIMEOUT 300
     ENVIRONMENT "PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;QT_QPA_PLATFORM=xcb;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
 endif()
+
+# pvg-studio's sketch workflow: a shipped script replays into the view (the torus with its hole);
+# the script it records replays with pvg sketch to the same surface; a bad script exits 2.
+if(TARGET pvg-studio)
+  add_test(NAME e2e.studio.sketch
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_studio_sketch.py)
+  set_tests_properties(e2e.studio.sketch PROPERTIES
+    LABELS e2e
+    TIMEOUT 300
+    ENVIRONMENT "PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;PVG_BIN=$<TARGET_FILE:pvg>;QT_QPA_PLATFORM=xcb;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary")
+endif()

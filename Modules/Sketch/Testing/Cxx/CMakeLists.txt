@@ -4,6 +4,7 @@ target_link_libraries(PVGSketchTestSupport PUBLIC PVG::Sketch PVG::Core)
 target_include_directories(PVGSketchTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(PVGSketchUnitTests
+  TestFeatureLines.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
   TestSketchScript.cxx)
@@ -18,3 +19,17 @@ gtest_discover_tests(PVGSketchUnitTests
 # Not a test: writes the example scripts of Data/Sketch (they were made with it).
 add_executable(pvg-sketch-scripts pvgSketchScriptsTool.cxx)
 target_link_libraries(pvg-sketch-scripts PRIVATE PVGSketchTestSupport)
+
+# Regression images of the NPR display (vtkRegressionTestImage against
+# ../Data/Baseline/<Test>.png, label "image").
+vtk_add_test_cxx(PVGSketchCxxTests image_tests
+  TestSketchNPRGeometry.cxx
+  TestSketchNPRModel.cxx)
+vtk_test_cxx_executable(PVGSketchCxxTests image_tests)
+target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport)
+target_compile_definitions(PVGSketchCxxTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+foreach(test IN LISTS image_tests)
+  get_filename_component(test_name "${test}" NAME_WE)
+  set_tests_properties("PVG::SketchCxx-${test_name}" PROPERTIES
+    LABELS image SKIP_RETURN_CODE 125)
+endforeach()

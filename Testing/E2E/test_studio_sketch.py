@@ -1,0 +1,110 @@
+"""End to end: pvg-studio's sketch workflow replays, shows and records a sketch script.
+
+  pvg-studio --workflow sketch --script Data/Sketch/torus.json --size 1000x700
+             --screenshot OUT.png [--save-script REC.json]
+
+must show the torus in the view (model pixels around the view's centre, background in its
+hole); the script it records, replayed by `pvg sketch` (PVG_BIN), must give the same surface
+figures as the original (voxels, components, Euler characteristic, genus), for the torus and
+for the hollow sphere (create, deactivate, extrude, reactivate); a bad script (an unknown
+operation, an undo with nothing to undo) exits 2 with one line on stderr and writes no PNG.
+
+Run with /usr/bin/python3 under an X server (xvfb-run -a); the binaries come from
+PVG_STUDIO_BIN and PVG_BIN, the source tree from PVG_SOURCE_DIR. Reads PNGs with vtkmodules
+(never `import vtk`, which maps Debian's Qt5 VTK support in).
+"""
+import json
+import os
+import subprocess
+import unittest
+
+import numpy as np
+from pvg_e2e import StudioTestCase, read_png
+
+SOURCE = os.environ.get("PVG_SOURCE_DIR") or os.path.dirname(
+    os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SKETCH = os.path.join(SOURCE, "Data", "Sketch")
+BACKGROUND = np.array([204, 214, 227])  # the canvas, 0.80 0.84 0.89 (pvgSketchWorkflow.cxx)
+WIDTH, HEIGHT = 1000, 700
+
+
+def near(pixels, colour, tolerance=8):
+    return np.abs(pixels - colour).sum(axis=2) < tolerance
+
+
+class StudioSketchTest(StudioTestCase):
+    folder_prefix = "studio-sketch-"
+
+    def studio(self, script, out, *args):
+        return self.run_studio("--workflow", "sketch", "--script", script,
+                               "--size", f"{WIDTH}x{HEIGHT}", *args, "--screenshot", out)
+
+    def figures(self, script):
+        pvg = os.environ.get("PVG_BIN")
+        if not pvg or not os.path.exists(pvg):
+            self.skipTest("PVG_BIN does not name the pvg binary")
+        report = os.path.join(self.folder, os.path.basename(script) + ".report.json")
+        result = subprocess.run([pvg, "sketch", script, "--report", report],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(report) as f:
+            r = json.load(f)
+        s = r["surface"]
+        return (r["active_voxels"], r["deactivated_voxels"], s["components"],
+                s["euler_characteristic"], s.get("genus"), s["closed"])
+
+    def test_torus_shown_with_its_hole(self):
+        out = os.path.join(self.folder, "torus.png")
+        result = self.studio(os.path.join(SKETCH, "torus.json"), out)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        pixels = read_png(out)
+        # The view: the bounding box of the canvas colour (the dock is grey, not blue).
+        ys, xs = np.nonzero(near(pixels, BACKGROUND))
+        self.assertGreater(len(xs), 10000, "no canvas background in the screenshot")
+        cx, cy = (xs.min() + xs.max()) // 2, (ys.min() + ys.max()) // 2
+        h = ys.max() - ys.min()
+        model = ~near(pixels, BACKGROUND, 24)
+        hole = model[cy - h // 30:cy + h // 30, cx - h // 30:cx + h // 30]
+        self.assertLess(hole.mean(), 0.05, "the torus's hole is not empty")
+        # The ring: at a fifth of the view's height from the centre, in four directions.
+        r, k = h // 5, h // 60
+        for dx, dy in ((r, 0), (-r, 0), (0, r), (0, -r)):
+            ring = model[cy + dy - k:cy + dy + k, cx + dx - k:cx + dx + k]
+            self.assertGreater(ring.mean(), 0.95, f"no model at offset {dx}, {dy}")
+        # And nothing far out (the cube's thin outline aside).
+        self.assertLess(model[cy - h // 2 + 5:cy - int(h * 0.35), cx - 20:cx + 20].mean(), 0.05)
+
+    def test_recording_replays_to_the_same_surface(self):
+        for name in ("torus", "hollow-sphere"):
+            with self.subTest(script=name):
+                original = os.path.join(SKETCH, name + ".json")
+                recorded = os.path.join(self.folder, name + "-recorded.json")
+                out = os.path.join(self.folder, name + ".png")
+                result = self.studio(original, out, "--save-script", recorded)
+                self.assertEqual(result.returncode, 0, result.stderr)
+                with open(original) as f, open(recorded) as g:
+                    ops = [o["op"] for o in json.load(f)["operations"]]
+                    self.assertEqual([o["op"] for o in json.load(g)["operations"]], ops)
+                self.assertEqual(self.figures(recorded), self.figures(original))
+
+    def test_bad_script_exits_2_without_png(self):
+        cases = {
+            "unknown": {"operations": [{"op": "fly"}]},
+            "undo": {"size": 64, "operations": [{"op": "undo"}]},
+        }
+        for name, script in cases.items():
+            with self.subTest(case=name):
+                path = os.path.join(self.folder, name + ".json")
+                with open(path, "w") as f:
+                    json.dump(script, f)
+                out = os.path.join(self.folder, name + ".png")
+                result = self.studio(path, out)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                lines = result.stderr.strip().splitlines()
+                self.assertEqual(len(lines), 1, result.stderr)
+                self.assertIn(name + ".json", lines[0])
+                self.assertFalse(os.path.exists(out))
+
+
+if __name__ == "__main__":
+    unittest.main()
