@@ -15,6 +15,8 @@ add_executable(pvg-studio
   pvgSketchWorkflow.cxx
   pvgSketchWorkflow.h
   pvgStudioWorkflow.h
+  pvgWorkflowPanel.cxx
+  pvgWorkflowPanel.h
   pvgTopologyWorkflow.cxx
   pvgTopologyWorkflow.h)
 set_target_properties(pvg-studio PROPERTIES AUTOMOC ON)

@@ -5,6 +5,7 @@
 #include "pvgMeshIO.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioScene.h"
+#include "pvgWorkflowPanel.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGInteractorStyleStroke.h"
 #include "vtkPVGStroke.h"
@@ -476,19 +477,11 @@ vtkInteractorObserver* CatcherWorkflow::interactorStyle()
 
 QWidget* CatcherWorkflow::createPanel(QWidget* parent)
 {
-  auto* panel = new QWidget(parent);
-  panel->setObjectName(QStringLiteral("CatcherPanel"));
-  // A steady width: the figures change with every stroke, the view should not.
-  panel->setMinimumWidth(280);
-  panel->setMaximumWidth(480);
-  auto* layout = new QVBoxLayout(panel);
-
-  auto* help = new QLabel(QStringLiteral(
+  QVBoxLayout* layout = nullptr;
+  QWidget* panel = CreateWorkflowPanel(parent, QStringLiteral("CatcherPanel"), QStringLiteral(
     "Draw around a structure with the <b>left</b> button: its 3D region is caught.<br>"
     "Later strokes add; <b>Shift</b>+drag subtracts.<br>"
-    "Right drag rotates, wheel zooms, middle drag pans."), panel);
-  help->setWordWrap(true);
-  layout->addWidget(help);
+    "Right drag rotates, wheel zooms, middle drag pans."), layout);
 
   auto* settings = new QGroupBox(QStringLiteral("Segmentation"), panel);
   auto* form = new QFormLayout(settings);

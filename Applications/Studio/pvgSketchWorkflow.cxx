@@ -16,6 +16,7 @@
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStrokeGeometry.h"
 #include "pvgStudioScene.h"
+#include "pvgWorkflowPanel.h"
 #include "vtkPVGInteractorStyleStroke.h"
 #include "vtkPVGStroke.h"
 
@@ -608,18 +609,11 @@ vtkInteractorObserver* SketchWorkflow::interactorStyle()
 
 QWidget* SketchWorkflow::createPanel(QWidget* parent)
 {
-  auto* panel = new QWidget(parent);
-  panel->setObjectName(QStringLiteral("SketchPanel"));
-  panel->setMinimumWidth(280);
-  panel->setMaximumWidth(480);
-  auto* layout = new QVBoxLayout(panel);
-
-  auto* help = new QLabel(QStringLiteral(
+  QVBoxLayout* layout = nullptr;
+  QWidget* panel = CreateWorkflowPanel(parent, QStringLiteral("SketchPanel"), QStringLiteral(
     "<b>Left</b> drag draws: closed contours, then <b>Create</b> or <b>Extrude/Sweep</b>; "
     "an open stroke across the model cuts, one ending in a sharp corner deactivates. "
-    "Click on empty space to reactivate. <b>Right</b> drag rotates, wheel zooms."), panel);
-  help->setWordWrap(true);
-  layout->addWidget(help);
+    "Click on empty space to reactivate. <b>Right</b> drag rotates, wheel zooms."), layout);
 
   auto* model = new QGroupBox(QStringLiteral("Model"), panel);
   auto* grid = new QGridLayout(model);

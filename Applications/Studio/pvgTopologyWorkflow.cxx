@@ -9,6 +9,7 @@
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStackTopology.h"
 #include "pvgStudioScene.h"
+#include "pvgWorkflowPanel.h"
 #include "pvgTopologyEnumerator.h"
 #include "vtkPVGContourStackMesher.h"
 #include "vtkPVGContourTopology.h"
@@ -1058,18 +1059,11 @@ vtkInteractorObserver* TopologyWorkflow::interactorStyle()
 
 QWidget* TopologyWorkflow::createPanel(QWidget* parent)
 {
-  auto* panel = new QWidget(parent);
-  panel->setObjectName(QStringLiteral("TopologyPanel"));
-  panel->setMinimumWidth(300);
-  panel->setMaximumWidth(480);
-  auto* layout = new QVBoxLayout(panel);
-
-  auto* help = new QLabel(QStringLiteral(
+  QVBoxLayout* layout = nullptr;
+  QWidget* panel = CreateWorkflowPanel(parent, QStringLiteral("TopologyPanel"), QStringLiteral(
     "Trace closed contours on slices with the <b>left</b> button (or load a stack), then "
     "<b>Enumerate</b>. Click a thumbnail to pick a candidate.<br>"
-    "Right drag rotates, wheel zooms, middle drag pans; PgUp/PgDn change the slice."), panel);
-  help->setWordWrap(true);
-  layout->addWidget(help);
+    "Right drag rotates, wheel zooms, middle drag pans; PgUp/PgDn change the slice."), layout, 300);
 
   auto* contours = new QGroupBox(QStringLiteral("Contours"), panel);
   auto* contoursLayout = new QVBoxLayout(contours);
