@@ -483,21 +483,26 @@ void QVTKOpenGLWidget::wheelEvent(QWheelEvent* event)
   event->accept();
 }
 
-void QVTKOpenGLWidget::keyPressEvent(QKeyEvent* event)
+char QVTKOpenGLWidget::setKeyEventInformation(QKeyEvent* event, int repeat)
 {
   const QString text = event->text();
   const char keyCode = text.size() == 1 && text.at(0).unicode() < 128
     ? static_cast<char>(text.at(0).unicode())
     : 0;
   const char* keySym = KeySymFor(event->key());
-  const QByteArray printable = text.toLatin1();
+  const QByteArray printable = text.toLatin1(); // keySym may point into it: VTK copies it
   if (!keySym && keyCode > 32)
   {
     keySym = printable.constData();
   }
   const QPointF position = this->mapFromGlobal(QCursor::pos());
-  this->setEventInformation(
-    position, event->modifiers(), event->isAutoRepeat() ? 1 : 0, keyCode, keySym);
+  this->setEventInformation(position, event->modifiers(), repeat, keyCode, keySym);
+  return keyCode;
+}
+
+void QVTKOpenGLWidget::keyPressEvent(QKeyEvent* event)
+{
+  const char keyCode = this->setKeyEventInformation(event, event->isAutoRepeat() ? 1 : 0);
   this->Interactor->InvokeEvent(vtkCommand::KeyPressEvent, event);
   if (keyCode)
   {
@@ -508,18 +513,7 @@ void QVTKOpenGLWidget::keyPressEvent(QKeyEvent* event)
 
 void QVTKOpenGLWidget::keyReleaseEvent(QKeyEvent* event)
 {
-  const QString text = event->text();
-  const char keyCode = text.size() == 1 && text.at(0).unicode() < 128
-    ? static_cast<char>(text.at(0).unicode())
-    : 0;
-  const char* keySym = KeySymFor(event->key());
-  const QByteArray printable = text.toLatin1();
-  if (!keySym && keyCode > 32)
-  {
-    keySym = printable.constData();
-  }
-  const QPointF position = this->mapFromGlobal(QCursor::pos());
-  this->setEventInformation(position, event->modifiers(), 0, keyCode, keySym);
+  this->setKeyEventInformation(event, 0);
   this->Interactor->InvokeEvent(vtkCommand::KeyReleaseEvent, event);
   event->accept();
 }

@@ -99,6 +99,9 @@ private:
   void releaseGraphics(); // the context is going away (destroyed, reparented, or exit)
   void setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers,
     int repeat = 0, char keyCode = 0, const char* keySym = nullptr);
+  /// Key code and symbol of a Qt key event into the interactor (with the cursor's position);
+  /// returns the key code (0 for keys without a character).
+  char setKeyEventInformation(QKeyEvent* event, int repeat);
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> RenderWindow;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> Interactor;
