@@ -9,7 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataNormals.h>
+#include <vtkTriangleMeshPointNormals.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 
@@ -77,10 +77,10 @@ vtkSmartPointer<vtkPolyData> LabelSurface(vtkImageData* mask, double label, int 
   smooth->FeatureEdgeSmoothingOff();
   smooth->NonManifoldSmoothingOn();
   smooth->NormalizeCoordinatesOn();
-  vtkNew<vtkPolyDataNormals> normals;
+  // Flying edges gives consistently oriented triangles: area-weighted point normals need no
+  // consistency or splitting pass (vtkTriangleMeshPointNormals is the fast path for that).
+  vtkNew<vtkTriangleMeshPointNormals> normals;
   normals->SetInputConnection(smooth->GetOutputPort());
-  normals->SplittingOff();
-  normals->ConsistencyOff(); // discrete flying edges orients its triangles consistently already
   normals->Update();
   surface->ShallowCopy(normals->GetOutput());
   return surface;
