@@ -238,6 +238,7 @@ struct TopologyWorkflow::Private
   vtkSmartPointer<vtkActor> MeshContours = LineActor(1.0, 0.55, 0.1, 2.0);
   vtkNew<vtkTextActor> Caption;
   std::vector<vtkSmartPointer<vtkRenderer>> Thumbs;
+  vtkNew<vtkRenderer> Strip; // the strip's background, under the thumbnails and empty slots
 
   // State.
   ContourStack Stack;
@@ -673,6 +674,18 @@ struct TopologyWorkflow::Private
     this->Thumbs.clear();
     const int n = int(this->Candidates.size());
     const int places = std::max(n, MinimumSlots);
+    if (window)
+    {
+      // Slots without a candidate would show the window's uncleared pixels: cover the strip.
+      window->RemoveRenderer(this->Strip);
+      if (n > 0)
+      {
+        this->Strip->SetViewport(0.0, 0.0, 1.0, StripFraction);
+        this->Strip->SetBackground(ThumbBackground);
+        this->Strip->InteractiveOff();
+        window->AddRenderer(this->Strip);
+      }
+    }
     for (int i = 0; i < n; ++i)
     {
       auto thumb = vtkSmartPointer<vtkRenderer>::New();
@@ -1247,6 +1260,10 @@ void TopologyWorkflow::activate(StudioHost& host)
   // volume rendering goes away while it is active and comes back in deactivate.
   window->RemoveRenderer(host.scene().renderer());
   window->AddRenderer(d->Main);
+  if (!d->Thumbs.empty())
+  {
+    window->AddRenderer(d->Strip);
+  }
   for (vtkRenderer* thumb : d->Thumbs)
   {
     window->AddRenderer(thumb);
@@ -1268,6 +1285,7 @@ void TopologyWorkflow::deactivate(StudioHost& host)
   d->Style->ClearStroke();
   vtkRenderWindow* window = host.view()->renderWindow();
   window->RemoveRenderer(d->Main);
+  window->RemoveRenderer(d->Strip);
   for (vtkRenderer* thumb : d->Thumbs)
   {
     window->RemoveRenderer(thumb);
