@@ -8,6 +8,8 @@ PVG_BUILD_DIR=${PVG_BUILD_DIR:-$PVG_SOURCE_DIR/build}
 PVG_JOBS=${PVG_JOBS:-$(nproc 2>/dev/null || echo 2)}
 
 # Build tools, libraries, rendering without a screen, and the real data sets tests read.
+# CGAL needs GMP and MPFR for its exact kernels; Boost.Graph gives the max-flow of graph-cut
+# seams; gimp-data's patterns are the real textures of the synthesis tests.
 PVG_PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
@@ -16,6 +18,8 @@ PVG_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri mesa-utils
   insighttoolkit5-examples python-nibabel-doc
+  libgmp-dev libmpfr-dev libboost-graph-dev
+  gimp-data
 )
 
 pvg_log() { printf '\033[1m[pvg]\033[0m %s\n' "$*" >&2; }
