@@ -1,31 +1,85 @@
 # pvg-studio: the Qt6 desktop shell. VTK is hosted by PVG::GUISupportQt6 (never Debian's
 # Qt5-based VTK::GUISupportQt: PLATFORM.md, "Qt6 and VTK").
-add_executable(pvg-studio
-  pvgCameraTurn.cxx
-  pvgCameraTurn.h
-  pvgCatcherWorkflow.cxx
-  pvgCatcherWorkflow.h
-  pvgStudioMain.cxx
+#
+# The kit (window, options, registry, shared helpers) and the workflows are one object
+# library, linked by pvg-studio and by the test build pvg-studio-test (which adds a test-only
+# workflow). Each workflow registers itself (pvgStudioRegistry.h): adding one means adding its
+# files to PVG_STUDIO_WORKFLOWS and nothing else.
+set(PVG_STUDIO_KIT
+  pvgFilterRun.cxx
+  pvgFilterRun.h
+  pvgStrokeInput.cxx
+  pvgStrokeInput.h
+  pvgStudioDocument.cxx
+  pvgStudioDocument.h
+  pvgStudioKit.cxx
+  pvgStudioKit.h
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
   pvgStudioOptions.cxx
   pvgStudioOptions.h
+  pvgStudioRegistry.cxx
+  pvgStudioRegistry.h
   pvgStudioScene.cxx
   pvgStudioScene.h
-  pvgSketchWorkflow.cxx
-  pvgSketchWorkflow.h
+  pvgStudioScreenshot.cxx
+  pvgStudioScreenshot.h
   pvgStudioWorkflow.h
   pvgWorkflowPanel.cxx
-  pvgWorkflowPanel.h
+  pvgWorkflowPanel.h)
+set(PVG_STUDIO_WORKFLOWS
+  pvgInspectWorkflow.cxx
+  pvgCatcherPanel.cxx
+  pvgCatcherPanel.h
+  pvgCatcherWorkflow.cxx
+  pvgTopologyPanel.cxx
+  pvgTopologyPanel.h
+  pvgTopologyState.cxx
+  pvgTopologyState.h
+  pvgTopologyView.cxx
+  pvgTopologyView.h
+  pvgTopologyContours.cxx
   pvgTopologyWorkflow.cxx
-  pvgTopologyWorkflow.h)
-set_target_properties(pvg-studio PROPERTIES AUTOMOC ON)
-target_include_directories(pvg-studio PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(pvg-studio PRIVATE
+  pvgTopologyWorkflow.h
+  pvgCameraTurn.cxx
+  pvgCameraTurn.h
+  pvgSketchPanel.cxx
+  pvgSketchPanel.h
+  pvgSketchWorkflow.cxx
+  pvgSketchWorkflow.h
+  pvgSketchWorkflowStrokes.cxx)
+
+set(pvg_studio_vtk_modules
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+
+add_library(pvg-studio-objects OBJECT ${PVG_STUDIO_KIT} ${PVG_STUDIO_WORKFLOWS})
+set_target_properties(pvg-studio-objects PROPERTIES AUTOMOC ON)
+target_include_directories(pvg-studio-objects PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(pvg-studio-objects PUBLIC
   PVG::GUISupportQt6 PVG::Interaction PVG::Sketch PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingUI VTK::InteractionStyle
   VTK::RenderingFreeType
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
-vtk_module_autoinit(TARGETS pvg-studio MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS pvg-studio-objects MODULES ${pvg_studio_vtk_modules})
+
+add_executable(pvg-studio pvgStudioMain.cxx)
+target_link_libraries(pvg-studio PRIVATE pvg-studio-objects)
+vtk_module_autoinit(TARGETS pvg-studio MODULES ${pvg_studio_vtk_modules})
+
+if(PVG_BUILD_TESTING)
+  # The studio with one more workflow from a test-only source (Testing/E2E/test_studio_registry.py).
+  add_executable(pvg-studio-test pvgStudioMain.cxx Testing/pvgStudioTestWorkflow.cxx)
+  target_link_libraries(pvg-studio-test PRIVATE pvg-studio-objects)
+  vtk_module_autoinit(TARGETS pvg-studio-test MODULES ${pvg_studio_vtk_modules})
+endif()
+
+if(PVG_BUILD_TESTING)
+  # The kit's own tests (registry, options, FilterRun, document, stale state), under Xvfb.
+  add_executable(PVGStudioKitTests Testing/TestStudioKit.cxx)
+  target_link_libraries(PVGStudioKitTests PRIVATE pvg-studio-objects GTest::gtest)
+  vtk_module_autoinit(TARGETS PVGStudioKitTests MODULES ${pvg_studio_vtk_modules})
+  add_test(NAME Studio.Kit COMMAND PVGStudioKitTests)
+  set_tests_properties(Studio.Kit PROPERTIES LABELS "unit;image" TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()

@@ -19,62 +19,109 @@
  * Every operation that changed the model is appended to an in-memory sketch script
  * (pvgSketchScript.h, what `pvg sketch` replays), each stroke with its camera; Save script
  * writes it. A failed operation reports in the status bar, leaves the model as it was and is
- * not recorded. Active voxels are shown opaque, deactivated ones translucent.
+ * not recorded. The panel is pvgSketchPanel.h; the strokes and gestures are in
+ * pvgSketchWorkflowStrokes.cxx. Command line: --script FILE replays a script, --save-script
+ * OUT writes the recording when the studio quits.
+ *
+ * This header is private to the workflow's own .cxx files. The sketch core reaches vtkSMPTools
+ * and TBB, whose headers use the name `emit`: include this header before any Qt header.
  */
 #ifndef pvgSketchWorkflow_h
 #define pvgSketchWorkflow_h
 
-#include "pvgStudioWorkflow.h"
+#include "pvgSketchScript.h"
+#include "vtkPVGSketchModel.h"
+#include "vtkPVGSketchNPRScene.h"
 
+#include "pvgCameraTurn.h"
+#include "pvgStrokeInput.h"
+#include "pvgStudioWorkflow.h"
+#include "vtkPVGInteractorStyleStroke.h"
+
+#include <QPointer>
 #include <QString>
+
+#include <vtkActor.h>
+#include <vtkNew.h>
+#include <vtkPropPicker.h>
+#include <vtkRenderer.h>
 
 #include <memory>
 #include <string>
+#include <vector>
+
+class vtkCamera;
 
 namespace pvg
 {
-struct Stroke;
+class SketchPanel;
 
 class SketchWorkflow : public StudioWorkflow
 {
 public:
   SketchWorkflow();
   ~SketchWorkflow() override;
-  SketchWorkflow(const SketchWorkflow&) = delete;
-  SketchWorkflow& operator=(const SketchWorkflow&) = delete;
 
-  /// "Sketch".
-  static QString workflowName();
-
-  QString name() const override { return workflowName(); }
   QWidget* createPanel(QWidget* parent) override;
-  vtkInteractorObserver* interactorStyle() override;
+  vtkInteractorObserver* interactorStyle() override { return this->Style; }
   void activate(StudioHost& host) override;
   void deactivate(StudioHost& host) override;
-
-  /**
-   * Replays a sketch script through the code paths of the buttons and of drawn strokes (the
-   * view takes each stroke's camera; turns are not animated). Each operation is recorded
-   * again as the person's would be. Stops at the first failure: false and `error` (one line
-   * naming the file and the operation), the model keeping what ran before. Needs the
-   * workflow to be active.
-   */
-  bool replayScript(const QString& path, QString* error = nullptr);
-
-  /// The script recorded so far, as JSON text.
-  std::string recordedScript() const;
-  /// Writes the recorded script (through a temporary file). False and `error` on failure.
-  bool saveScript(const QString& path, QString* error = nullptr);
-  /// Writes the Active surface (.vtp, .stl, .obj, ...). False and `error` on failure.
-  bool exportSurface(const QString& path, QString* error = nullptr);
-
-  /// Voxel counts of the model, for tests and the panel.
-  long long activeVoxels() const;
-  long long deactivatedVoxels() const;
+  bool hasUnsavedResults() const override;
+  bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
 
 private:
-  struct Private;
-  std::unique_ptr<Private> d;
+  // pvgSketchWorkflow.cxx: running, showing, scripts.
+  bool run(const SketchOperation& operation, QString* error);
+  void show();
+  void updatePanel();
+  void render();
+  void status(const QString& message);
+  bool fail(const QString& message, QString* error);
+  void turnTo(vtkCamera* target);
+  bool replayScript(const QString& path, QString* error);
+  bool saveScript(const QString& path, QString* error);
+  bool exportSurface(const QString& path, QString* error);
+  void connectPanel(SketchPanel* panel);
+
+  // pvgSketchWorkflowStrokes.cxx: the buttons, the strokes and the gestures.
+  void newModel(int size);
+  bool create(QString* error);
+  bool extrudeSweep(QString* error);
+  bool history(const std::string& op, QString* error);
+  bool stroke(const Stroke& stroke, const std::string& forced, QString* error);
+  bool second(const Stroke& stroke, const std::string& forced, QString* error);
+  void click(int x, int y);
+  void takeCamera(const Stroke& stroke);
+  bool replay(const SketchOperation& operation, QString* error);
+  vtkActor* surfaceActor();
+  static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);
+  static void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*);
+
+  StudioHost* Host = nullptr; // while active
+  vtkNew<vtkPVGInteractorStyleStroke> Style;
+  StrokeCompression Compression{ this->Style };
+  vtkNew<vtkPVGSketchModel> Model;
+  vtkNew<vtkRenderer> Main; // replaces the scene's renderer while the mode is active
+  // The display: NPR lines (Owada's look) unless PVG_STUDIO_SKETCH_PLAIN is set, when plain
+  // surfaces are drawn (active opaque, deactivated translucent).
+  const bool UseNPR;
+  vtkNew<vtkPVGSketchNPRScene> NPR;
+  vtkNew<vtkActor> ActiveActor;
+  vtkNew<vtkActor> HiddenActor;
+  vtkNew<vtkActor> Outline;
+  vtkNew<vtkPropPicker> Picker;
+  std::unique_ptr<CameraTurn> Turn;
+  QPointer<SketchPanel> Panel; // the dock owns it
+
+  SketchScript Record;          // what the person did, replayable by `pvg sketch`
+  std::size_t SavedOperations = 0; // Record.Operations.size() when the script was last saved
+  std::vector<Stroke> Contours; // closed strokes drawn since the last operation
+  std::vector<Stroke> Taken;    // the contours taken by Extrude/Sweep, waiting for the 2nd stroke
+  bool WaitingSecond = false;
+  bool Animate = true;          // off while a script replays
+  bool DrawingStarted = false;  // the interaction that ends was a left-button drawing
+  bool Pierce = false;          // the panel's "Dig through", or the replayed operation's
+  double WallVoxels = 4.0;
 };
 }
 

@@ -4,12 +4,16 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgStudioDocument.h"
+#include "pvgStudioKit.h"
+#include "pvgStudioRegistry.h"
 #include "pvgStudioScene.h"
 #include "pvgTransferFunctionPresetFile.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -19,6 +23,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressBar>
 #include <QStatusBar>
 #include <QUrl>
 
@@ -27,19 +32,13 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pvg
 {
 namespace
 {
-// The built-in mode: look at the data with the trackball camera, no panel.
-class InspectWorkflow : public StudioWorkflow
-{
-public:
-  QString name() const override { return QStringLiteral("Inspect"); }
-};
-
 QString Capitalized(const std::string& text)
 {
   QString result = QString::fromStdString(text);
@@ -58,17 +57,26 @@ QString Number(double value)
 
 struct StudioMainWindow::Private
 {
+  /// One registered workflow in this window.
+  struct Mode
+  {
+    const StudioWorkflowInfo* Info = nullptr;
+    std::unique_ptr<StudioWorkflow> Workflow;
+    QWidget* Panel = nullptr; // created on first activation (may stay null); the dock owns it
+    bool PanelMade = false;
+  };
   vtkSmartPointer<vtkInteractorStyleTrackballCamera> CameraStyle =
     vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
-  std::vector<std::unique_ptr<StudioWorkflow>> Workflows;
-  std::vector<QWidget*> Panels; // per workflow, created on first activation (may stay null)
-  std::vector<bool> PanelsMade;
+  std::vector<Mode> Modes;
   std::size_t Active = 0;
   bool AnyActive = false;
+
+  StudioWorkflow& active() { return *this->Modes[this->Active].Workflow; }
 };
 
 StudioMainWindow::StudioMainWindow(QWidget* parent)
   : QMainWindow(parent)
+  , Document(new StudioDocument(this))
   , Scene(std::make_unique<StudioScene>())
   , Internals(std::make_unique<Private>())
 {
@@ -98,9 +106,21 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
     label->setContentsMargins(6, 0, 6, 0);
     this->statusBar()->addPermanentWidget(label);
   }
+  // The stage and progress of a long operation, shown while it runs (showProgress).
+  this->StageLabel = new QLabel(this);
+  this->Progress = new QProgressBar(this);
+  this->Progress->setObjectName(QStringLiteral("StudioProgress"));
+  this->Progress->setRange(0, 100);
+  this->Progress->setMaximumWidth(160);
+  this->statusBar()->addWidget(this->StageLabel);
+  this->statusBar()->addWidget(this->Progress);
+  this->StageLabel->hide();
+  this->Progress->hide();
 
   this->createMenus();
-  this->addWorkflow(std::make_unique<InspectWorkflow>());
+  this->addWorkflows();
+  QObject::connect(
+    this->Document, &StudioDocument::changed, this, &StudioMainWindow::documentChanged);
   this->activateWorkflowAt(0);
   this->updateStatus();
 }
@@ -109,7 +129,7 @@ StudioMainWindow::~StudioMainWindow()
 {
   if (this->Internals->AnyActive)
   {
-    this->Internals->Workflows[this->Internals->Active]->deactivate(*this);
+    this->Internals->active().deactivate(*this);
   }
 }
 
@@ -184,17 +204,31 @@ bool StudioMainWindow::openFile(const QString& path)
   this->Scene->resetView(size.width(), size.height());
   this->setWindowTitle(QStringLiteral("%1 - PVG Studio").arg(QFileInfo(path).fileName()));
   this->updateStatus();
-  if (!this->WorkflowChosen && !this->VolumeWorkflow.isEmpty())
+  if (!this->WorkflowChosen)
   {
     const bool volume = this->Scene->info().What == StudioScene::Kind::Volume;
-    this->activateWorkflowNamed(volume ? this->VolumeWorkflow : QStringLiteral("Inspect"));
+    for (std::size_t i = 0; i < this->Internals->Modes.size(); ++i)
+    {
+      const StudioWorkflowInfo& info = *this->Internals->Modes[i].Info;
+      if (volume ? info.OpensVolumes : info.OpensMeshes)
+      {
+        this->activateWorkflowAt(i);
+        break;
+      }
+    }
   }
-  if (this->Internals->AnyActive)
-  {
-    this->Internals->Workflows[this->Internals->Active]->dataChanged(*this);
-  }
+  // Every workflow hears of the new data (documentChanged), active or not.
+  this->Document->set(path, this->Scene->volume(), this->Scene->mesh());
   this->requestRender();
   return true;
+}
+
+void StudioMainWindow::documentChanged()
+{
+  for (Private::Mode& mode : this->Internals->Modes)
+  {
+    mode.Workflow->documentChanged(*this);
+  }
 }
 
 bool StudioMainWindow::setPreset(const QString& nameOrPath)
@@ -234,24 +268,29 @@ bool StudioMainWindow::setView(const QString& view)
   return true;
 }
 
-void StudioMainWindow::addWorkflow(std::unique_ptr<StudioWorkflow> workflow)
+void StudioMainWindow::addWorkflows()
 {
-  const std::size_t index = this->Internals->Workflows.size();
-  QAction* action = this->WorkflowMenu->addAction(workflow->name());
-  action->setCheckable(true);
-  this->WorkflowGroup->addAction(action);
-  QObject::connect(action, &QAction::triggered, this, [this, index]() {
-    this->WorkflowChosen = true;
-    this->activateWorkflowAt(index);
-  });
-  this->Internals->Workflows.push_back(std::move(workflow));
-  this->Internals->Panels.push_back(nullptr);
-  this->Internals->PanelsMade.push_back(false);
+  for (const StudioWorkflowInfo& info : StudioWorkflows())
+  {
+    const std::size_t index = this->Internals->Modes.size();
+    QAction* action = this->WorkflowMenu->addAction(info.Title);
+    action->setCheckable(true);
+    action->setData(info.Id);
+    this->WorkflowGroup->addAction(action);
+    QObject::connect(action, &QAction::triggered, this, [this, index]() {
+      this->WorkflowChosen = true;
+      this->activateWorkflowAt(index);
+    });
+    Private::Mode mode;
+    mode.Info = &info;
+    mode.Workflow = info.Create();
+    this->Internals->Modes.push_back(std::move(mode));
+  }
 }
 
-bool StudioMainWindow::activateWorkflow(const QString& name)
+bool StudioMainWindow::activateWorkflow(const QString& id)
 {
-  if (!this->activateWorkflowNamed(name))
+  if (!this->activateWorkflowWithId(id))
   {
     return false;
   }
@@ -259,17 +298,35 @@ bool StudioMainWindow::activateWorkflow(const QString& name)
   return true;
 }
 
-QString StudioMainWindow::activeWorkflowName() const
+QString StudioMainWindow::activeWorkflowId() const
 {
   const Private& d = *this->Internals;
-  return d.AnyActive ? d.Workflows[d.Active]->name() : QString();
+  return d.AnyActive ? d.Modes[d.Active].Info->Id : QString();
 }
 
-bool StudioMainWindow::activateWorkflowNamed(const QString& name)
+bool StudioMainWindow::runWorkflowArguments(const WorkflowArguments& arguments, QString* error)
 {
-  for (std::size_t i = 0; i < this->Internals->Workflows.size(); ++i)
+  return !this->Internals->AnyActive ||
+    this->Internals->active().runArguments(*this, arguments, error);
+}
+
+bool StudioMainWindow::hasUnsavedResults() const
+{
+  for (const Private::Mode& mode : this->Internals->Modes)
   {
-    if (this->Internals->Workflows[i]->name() == name)
+    if (mode.Workflow->hasUnsavedResults())
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool StudioMainWindow::activateWorkflowWithId(const QString& id)
+{
+  for (std::size_t i = 0; i < this->Internals->Modes.size(); ++i)
+  {
+    if (this->Internals->Modes[i].Info->Id == id)
     {
       this->activateWorkflowAt(i);
       return true;
@@ -287,22 +344,23 @@ void StudioMainWindow::activateWorkflowAt(std::size_t index)
   }
   if (d.AnyActive)
   {
-    d.Workflows[d.Active]->deactivate(*this);
-    if (d.Panels[d.Active])
+    d.active().deactivate(*this);
+    if (d.Modes[d.Active].Panel)
     {
-      d.Panels[d.Active]->hide();
+      d.Modes[d.Active].Panel->hide();
     }
   }
-  StudioWorkflow& workflow = *d.Workflows[index];
-  if (!d.PanelsMade[index])
+  Private::Mode& mode = d.Modes[index];
+  StudioWorkflow& workflow = *mode.Workflow;
+  if (!mode.PanelMade)
   {
-    d.Panels[index] = workflow.createPanel(this->Dock);
-    d.PanelsMade[index] = true;
+    mode.Panel = workflow.createPanel(this->Dock);
+    mode.PanelMade = true;
   }
-  if (QWidget* panel = d.Panels[index])
+  if (QWidget* panel = mode.Panel)
   {
     this->Dock->setWidget(panel); // the dock owns the panel from now on
-    this->Dock->setWindowTitle(workflow.name());
+    this->Dock->setWindowTitle(mode.Info->Title);
     panel->show();
     this->Dock->show();
   }
@@ -328,6 +386,56 @@ void StudioMainWindow::requestRender()
 void StudioMainWindow::showStatus(const QString& message)
 {
   this->statusBar()->showMessage(message, 10000);
+}
+
+void StudioMainWindow::showProgress(const QString& stage, double fraction)
+{
+  if (fraction < 0.0)
+  {
+    this->StageLabel->hide();
+    this->Progress->hide();
+    return;
+  }
+  const int percent = static_cast<int>(std::lround(100.0 * std::min(fraction, 1.0)));
+  if (this->Progress->isVisible() && this->Progress->value() == percent &&
+    (stage.isEmpty() || this->StageLabel->text() == stage))
+  {
+    return; // nothing new to draw
+  }
+  if (!stage.isEmpty())
+  {
+    this->StageLabel->setText(stage);
+  }
+  this->Progress->setValue(percent);
+  this->StageLabel->show();
+  this->Progress->show();
+  // The operation runs on this thread: paint the two widgets now, not after it returns.
+  this->StageLabel->repaint();
+  this->Progress->repaint();
+}
+
+bool StudioMainWindow::mayDiscardResults(const QString& question)
+{
+  if (this->Batch || !this->hasUnsavedResults())
+  {
+    return true;
+  }
+  return QMessageBox::question(this, tr("PVG Studio"),
+           tr("A workflow has results that were not saved. %1").arg(question),
+           QMessageBox::Discard | QMessageBox::Cancel,
+           QMessageBox::Cancel) == QMessageBox::Discard;
+}
+
+void StudioMainWindow::closeEvent(QCloseEvent* event)
+{
+  if (this->mayDiscardResults(tr("Quit anyway?")))
+  {
+    event->accept();
+  }
+  else
+  {
+    event->ignore();
+  }
 }
 
 void StudioMainWindow::reportError(const QString& message)
@@ -386,11 +494,10 @@ void StudioMainWindow::updateStatus()
 
 void StudioMainWindow::openFileDialog()
 {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open volume or mesh"),
-    this->LastDirectory,
+  const QString path = AskOpenPath(*this, tr("Open volume or mesh"),
     tr("Volumes and meshes (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.vtk *.slc *.vtp "
        "*.stl *.obj *.ply *.off);;All files (*)"));
-  if (!path.isEmpty())
+  if (!path.isEmpty() && this->mayDiscardResults(tr("Open another file anyway?")))
   {
     this->openFile(path);
   }
@@ -398,8 +505,8 @@ void StudioMainWindow::openFileDialog()
 
 void StudioMainWindow::loadPresetFileDialog()
 {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load transfer function preset"),
-    this->LastDirectory, tr("ParaView presets (*.json);;All files (*)"));
+  const QString path = AskOpenPath(
+    *this, tr("Load transfer function preset"), tr("ParaView presets (*.json);;All files (*)"));
   if (!path.isEmpty())
   {
     this->setPreset(path);
@@ -408,15 +515,10 @@ void StudioMainWindow::loadPresetFileDialog()
 
 void StudioMainWindow::saveScreenshotDialog()
 {
-  QString path = QFileDialog::getSaveFileName(
-    this, tr("Save screenshot of the view"), this->LastDirectory, tr("PNG images (*.png)"));
+  const QString path = AskSavePath(*this, tr("Save screenshot of the view"), tr("PNG images (*.png)"));
   if (path.isEmpty())
   {
     return;
-  }
-  if (!path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive))
-  {
-    path += QStringLiteral(".png");
   }
   try
   {
@@ -452,7 +554,14 @@ void StudioMainWindow::dropEvent(QDropEvent* event)
     // Open after the drop returns: a message box inside the drop would block the source.
     const QString path = urls.first().toLocalFile();
     QMetaObject::invokeMethod(
-      this, [this, path]() { this->openFile(path); }, Qt::QueuedConnection);
+      this,
+      [this, path]() {
+        if (this->mayDiscardResults(tr("Open another file anyway?")))
+        {
+          this->openFile(path);
+        }
+      },
+      Qt::QueuedConnection);
   }
 }
 }

@@ -3,10 +3,12 @@
  * @brief The studio's main window: one VTK view, menus, status bar, and workflow modes.
  *
  * Menus: File (Open, Save screenshot, Quit), Transfer function (the shipped presets and
- * "Load preset file..."), View (the six anatomical views and Reset view), Workflow (the modes
- * added with addWorkflow; "Inspect" is the built-in camera mode). Files dropped on the window
- * are opened. A file that cannot be opened is reported in the status bar and a message box
- * (or, in batch mode, returned to the caller) and what was shown stays.
+ * "Load preset file..."), View (the six anatomical views and Reset view), Workflow (one entry
+ * per registered workflow, pvgStudioRegistry.h). Files dropped on the window are opened. A
+ * file that cannot be opened is reported in the status bar and a message box (or, in batch
+ * mode, returned to the caller) and what was shown stays. The status bar shows the stage and
+ * progress of long operations (StudioHost::showProgress). Closing the window, or opening
+ * other data from the menu or a drop, while a workflow holds unsaved results asks first.
  */
 #ifndef pvgStudioMainWindow_h
 #define pvgStudioMainWindow_h
@@ -22,9 +24,11 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QProgressBar;
 
 namespace pvg
 {
+class StudioDocument;
 class StudioScene;
 
 class StudioMainWindow : public QMainWindow, public StudioHost
@@ -49,25 +53,32 @@ public:
   /// Places the camera at an anatomical view ("left", ...). False for an unknown name.
   bool setView(const QString& view);
 
-  /// Adds a workflow as a mode of the window (menu entry, dock panel, interactor style).
-  void addWorkflow(std::unique_ptr<StudioWorkflow> workflow);
-  /// Makes the workflow with this name the active mode; false if there is none. This counts as
-  /// the person's choice: opening a file no longer switches the mode (see setVolumeWorkflow).
-  bool activateWorkflow(const QString& name);
-  /// The name of the workflow that opening a volume makes active (opening a mesh goes back to
-  /// "Inspect"), until a workflow is chosen in the Workflow menu or with activateWorkflow.
-  /// "" (the default) leaves the mode alone.
-  void setVolumeWorkflow(const QString& name) { this->VolumeWorkflow = name; }
-  /// The name of the active workflow.
-  QString activeWorkflowName() const;
+  /// Makes the workflow registered as `id` the active mode; false if there is none. This counts
+  /// as the person's choice: opening a file no longer switches the mode. Until a mode is
+  /// chosen, a volume opens in the workflow registered with OpensVolumes and a mesh in the one
+  /// with OpensMeshes.
+  bool activateWorkflow(const QString& id);
+  /// The id of the active workflow.
+  QString activeWorkflowId() const;
+  /// Runs the active workflow's command-line options (StudioWorkflow::runArguments).
+  bool runWorkflowArguments(const WorkflowArguments& arguments, QString* error);
+  /// Whether any workflow holds unsaved results.
+  bool hasUnsavedResults() const;
 
   // StudioHost
+  StudioDocument& document() override { return *this->Document; }
   StudioScene& scene() override { return *this->Scene; }
   QVTKOpenGLWidget* view() override { return this->View; }
+  QWidget* dialogParent() override { return this; }
   void requestRender() override;
   void showStatus(const QString& message) override;
+  void showProgress(const QString& stage, double fraction) override;
+  bool batchMode() const override { return this->Batch; }
+  QString lastDirectory() const override { return this->LastDirectory; }
+  void setLastDirectory(const QString& folder) override { this->LastDirectory = folder; }
 
 protected:
+  void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -77,12 +88,18 @@ private:
   void loadPresetFileDialog();
   void saveScreenshotDialog();
   void reportError(const QString& message);
+  /// True when nothing unsaved would be lost, or the person says to discard it (never asks in
+  /// batch mode).
+  bool mayDiscardResults(const QString& question);
   void updateStatus();
   void updatePresetMenu();
+  void addWorkflows();
   void activateWorkflowAt(std::size_t index);
-  bool activateWorkflowNamed(const QString& name);
+  bool activateWorkflowWithId(const QString& id);
+  void documentChanged();
   QSize viewPixelSize() const;
 
+  StudioDocument* Document = nullptr; // a child of the window
   std::unique_ptr<StudioScene> Scene;
   QVTKOpenGLWidget* View = nullptr;
   struct Private; // VTK objects and the workflows
@@ -100,10 +117,11 @@ private:
   QLabel* SpacingLabel = nullptr;
   QLabel* RangeLabel = nullptr;
   QLabel* PresetLabel = nullptr;
+  QLabel* StageLabel = nullptr;
+  QProgressBar* Progress = nullptr;
 
   bool Batch = false;
   bool WorkflowChosen = false; // by the menu or activateWorkflow: files opened keep the mode
-  QString VolumeWorkflow;
   QString LastError;
   QString LastDirectory;
 };

@@ -1,69 +1,97 @@
 /**
  * @file pvgTopologyWorkflow.h
- * @brief The studio's contour-topology mode: trace contours on slices, pick how they connect.
+ * @brief The contour-topology workflow's class, private to its .cxx files.
  *
- * Owada's topology enumerator ("Practical Volume Graphics", chapter 5) as a studio workflow.
- * Contours come from a contour stack JSON (Load contours), from strokes drawn on slices of the
- * opened volume, or from a label volume (Extract from labels). Drawing: the main view shows the
- * chosen z slice of the volume (grey, window/level from the data range) seen down the z axis;
- * a closed left-button stroke (vtkPVGInteractorStyleStroke) is cast through the camera onto the
- * slice plane and becomes a contour of that slice.
- *
- * Enumerate runs vtkPVGContourTopology over the stack. A candidate of the whole stack is one
- * ranked candidate per interspace; they are ranked by the sum of singular points, then the sum
- * of objectives, and the best TopK (6) are listed in the panel and drawn as small unsmoothed
- * meshes in a strip of thumbnail viewports along the bottom of the view. Clicking a thumbnail
- * (or a row of the list) picks a candidate: the main view shows its smoothed mesh (Loop
- * subdivision, or the subdivision that keeps the traced contours on the surface) with the
- * contours as lines. Errors (a self-crossing contour, an interspace past the candidate guard)
- * go to the status bar and leave the state as it was.
+ * pvgTopologyWorkflow.cxx: the mode (activation, data, command line), enumerating and choosing.
+ * pvgTopologyContours.cxx: the contours (drawn, loaded, extracted, cleared, saved) and the panel.
  */
 #ifndef pvgTopologyWorkflow_h
 #define pvgTopologyWorkflow_h
 
+#include "pvgStrokeInput.h"
 #include "pvgStudioWorkflow.h"
+#include "pvgTopologyState.h"
+#include "pvgTopologyView.h"
+#include "vtkPVGInteractorStyleStroke.h"
 
-#include <QString>
+#include <QPointer>
 
-#include <memory>
-#include <vector>
+#include <vtkCallbackCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkImageData.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
+
+class vtkPVGStroke;
 
 namespace pvg
 {
+class TopologyPanel;
+
+/// Candidates listed and drawn as thumbnails unless the panel asks for another number: what
+/// fits the strip under a 1100-pixel-wide view.
+constexpr int CandidatesShown = 6;
+
+/// See pvgTopologyWorkflow.cxx.
 class TopologyWorkflow : public StudioWorkflow
 {
 public:
   TopologyWorkflow();
   ~TopologyWorkflow() override;
-  TopologyWorkflow(const TopologyWorkflow&) = delete;
-  TopologyWorkflow& operator=(const TopologyWorkflow&) = delete;
 
-  /// "Contour topology".
-  static QString workflowName();
-
-  QString name() const override { return workflowName(); }
   QWidget* createPanel(QWidget* parent) override;
-  vtkInteractorObserver* interactorStyle() override;
+  vtkInteractorObserver* interactorStyle() override { return this->Style; }
   void activate(StudioHost& host) override;
   void deactivate(StudioHost& host) override;
-  void dataChanged(StudioHost& host) override;
-
-  /// Replaces the stack by a contour stack JSON file. False and `error` (one line) on failure,
-  /// with the stack unchanged.
-  bool loadContours(const QString& path, QString* error = nullptr);
-  /// Enumerates the stack's topologies and shows the candidates, picking the best. False and
-  /// `error` on failure, with the candidates shown before kept.
-  bool enumerate(QString* error = nullptr);
-  /// Shows candidate `index` (0: the best) smoothed in the main view. False and `error` when
-  /// there is no such candidate or it cannot be meshed.
-  bool choose(int index, QString* error = nullptr);
-
-  /// The candidates listed by the last enumeration.
-  int candidateCount() const;
+  void documentChanged(StudioHost& host) override;
+  bool hasUnsavedResults() const override { return this->Unsaved; }
+  bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
 
 private:
-  struct Private;
-  std::unique_ptr<Private> d;
+  static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);
+  static void OnPress(vtkObject* caller, unsigned long, void* clientData, void*);
+
+  void status(const QString& message);
+  void render();
+  int sliceCount() const;
+  double sliceZ() const;
+  double zTolerance() const;
+  bool addStroke(vtkPVGStroke* stroke, QString* error);
+  void setStack(ContourStack stack);
+  bool loadContours(const QString& path, QString* error);
+  bool enumerate(QString* error);
+  bool choose(int index, QString* error);
+  void setMode(TopologyView::Mode mode);
+  void setSlice(int slice);
+  void showSlice();
+  void updatePanel();
+  void clearSlice();
+  void clearAll();
+  void extractFromLabels();
+  void saveContours();
+  void exportMesh();
+  void connectPanel(TopologyPanel* panel);
+
+  StudioHost* Host = nullptr; // while active
+  vtkSmartPointer<vtkImageData> Volume; // the document's volume (follows documentChanged)
+  vtkNew<vtkPVGInteractorStyleStroke> Style;
+  StrokeCompression Compression{ this->Style };
+  vtkNew<vtkInteractorStyleTrackballCamera> MeshStyle;
+  vtkNew<vtkCallbackCommand> Press; // clicks on thumbnails, before the style sees them
+  unsigned long PressObserver = 0;
+  vtkWeakPointer<vtkGenericRenderWindowInteractor> PressInteractor;
+  TopologyState State;
+  TopologyView View;
+  QPointer<TopologyPanel> Panel; // the dock owns it
+
+  int Slice = 0;
+  int Picked = -1;
+  vtkSmartPointer<vtkPolyData> PickedMesh;
+  bool ResetMeshCamera = true;
+  bool Unsaved = false; // contours drawn since the stack was loaded or saved
 };
 }
 

@@ -7,18 +7,26 @@
 
 #include <QString>
 
+class QLabel;
 class QVBoxLayout;
 class QWidget;
 
 namespace pvg
 {
 /**
- * A panel of a steady width (its figures change with every stroke; the view beside it should
- * not) with a word-wrapped help text (rich text) at the top. `layout` receives the panel's
- * vertical layout, to which the workflow adds its groups.
+ * Makes `panel` a panel of a steady width (its figures change with every stroke; the view
+ * beside it should not) with a word-wrapped help text (rich text) at the top. Returns the
+ * panel's vertical layout, to which the workflow adds its groups.
  */
+QVBoxLayout* SetUpWorkflowPanel(
+  QWidget* panel, const QString& objectName, const QString& help, int minimumWidth = 280);
+
+/// A new panel set up as SetUpWorkflowPanel does; `layout` receives its layout.
 QWidget* CreateWorkflowPanel(QWidget* parent, const QString& objectName, const QString& help,
   QVBoxLayout*& layout, int minimumWidth = 280);
+
+/// A read-only label for a figure ("-" until set), selectable and word-wrapped.
+QLabel* CreateFigureLabel(QWidget* parent);
 }
 
 #endif

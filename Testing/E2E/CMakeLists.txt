@@ -46,6 +46,9 @@ pvg_add_e2e_test(e2e.studio.catcher test_studio_catcher.py STUDIO TIMEOUT 600)
 # Contour topology: a shipped stack shows its smoothed mesh and a strip of distinct candidate
 # previews; --choose shows another; a bad stack exits 2 with one line.
 pvg_add_e2e_test(e2e.studio.topology test_studio_topology.py STUDIO)
+# The registry: a test-only workflow (pvg-studio-test) is in --help and opens with --workflow
+# test-cube --screenshot; workflow options select their workflow; unknown ones exit 2.
+pvg_add_e2e_test(e2e.studio.registry test_studio_registry.py STUDIO)
 # Sketch: a shipped script replays into the view (the torus with its hole); the script it
 # records replays with pvg sketch to the same surface; a bad script exits 2.
 pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)

@@ -1,0 +1,237 @@
+// The studio kit: the registry and the command line made from it, FilterRun's reading of VTK's
+// error and progress events, and the document that every workflow follows (a region caught on
+// one volume does not survive another workflow opening another volume). Runs under Xvfb with
+// the xcb platform (label "image": the last test renders the studio window).
+#include "pvgDataLocator.h"
+#include "pvgError.h"
+#include "pvgFilterRun.h"
+#include "pvgQVTKOpenGLWidget.h"
+#include "pvgStudioDocument.h"
+#include "pvgStudioMainWindow.h"
+#include "pvgStudioOptions.h"
+#include "pvgStudioRegistry.h"
+
+#include <QApplication>
+
+#include <vtkImageAlgorithm.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace
+{
+pvg::StudioOptions Parse(std::vector<QString> words)
+{
+  QStringList arguments{ QStringLiteral("pvg-studio") };
+  for (const QString& w : words)
+  {
+    arguments << w;
+  }
+  return pvg::ParseStudioOptions(arguments);
+}
+
+/// A filter that reports two stages and then fails as VTK's convention says: vtkErrorMacro
+/// and RequestData returning 0.
+class FailingStages : public vtkImageAlgorithm
+{
+public:
+  static FailingStages* New();
+  vtkTypeMacro(FailingStages, vtkImageAlgorithm);
+
+protected:
+  FailingStages() { this->SetNumberOfInputPorts(0); }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override
+  {
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override
+  {
+    this->SetProgressText("first stage");
+    this->UpdateProgress(0.25);
+    this->SetProgressText("second stage");
+    this->UpdateProgress(0.75);
+    vtkErrorMacro("the second stage found no voxels");
+    return 0;
+  }
+};
+vtkStandardNewMacro(FailingStages);
+
+/// Records what a workflow's runs show.
+class RecordingHost : public pvg::StudioHost
+{
+public:
+  pvg::StudioDocument& document() override { return this->Document; }
+  pvg::StudioScene& scene() override { throw pvg::Error("no scene in this test"); }
+  pvg::QVTKOpenGLWidget* view() override { return nullptr; }
+  QWidget* dialogParent() override { return nullptr; }
+  void requestRender() override {}
+  void showStatus(const QString&) override {}
+  void showProgress(const QString& stage, double fraction) override
+  {
+    this->Stages << QStringLiteral("%1 %2").arg(stage).arg(fraction);
+  }
+  bool batchMode() const override { return true; }
+  QString lastDirectory() const override { return QString(); }
+  void setLastDirectory(const QString&) override {}
+
+  pvg::StudioDocument Document;
+  QStringList Stages;
+};
+}
+
+TEST(StudioRegistry, ListsTheWorkflowsInMenuOrder)
+{
+  QStringList ids;
+  for (const pvg::StudioWorkflowInfo& info : pvg::StudioWorkflows())
+  {
+    ids << info.Id;
+    EXPECT_TRUE(info.Create) << info.Id.toStdString();
+  }
+  EXPECT_EQ(ids.join(' ').toStdString(), "inspect catcher topology sketch");
+  ASSERT_NE(pvg::FindStudioWorkflow(QStringLiteral("catcher")), nullptr);
+  EXPECT_TRUE(pvg::FindStudioWorkflow(QStringLiteral("catcher"))->OpensVolumes);
+  EXPECT_TRUE(pvg::FindStudioWorkflow(QStringLiteral("inspect"))->OpensMeshes);
+  EXPECT_EQ(pvg::FindStudioWorkflow(QStringLiteral("knife")), nullptr);
+}
+
+TEST(StudioOptions, AWorkflowsOptionSelectsIt)
+{
+  const pvg::StudioOptions strokes =
+    Parse({ "--stroke", "a.json", "head.nii.gz", "--stroke=b.json" });
+  EXPECT_EQ(strokes.Workflow.toStdString(), "catcher");
+  EXPECT_EQ(strokes.File.toStdString(), "head.nii.gz");
+  ASSERT_EQ(strokes.Arguments.count(QStringLiteral("--stroke")), 1u);
+  EXPECT_EQ(strokes.Arguments.at(QStringLiteral("--stroke")).join(',').toStdString(),
+    "a.json,b.json"); // repeatable, in order
+  EXPECT_EQ(Parse({ "--contours", "s.json", "--choose", "2" }).Workflow.toStdString(), "topology");
+  EXPECT_EQ(Parse({ "--script", "t.json" }).Workflow.toStdString(), "sketch");
+  EXPECT_EQ(Parse({ "--workflow", "inspect" }).Workflow.toStdString(), "inspect");
+  EXPECT_TRUE(Parse({}).Workflow.isEmpty());
+}
+
+TEST(StudioOptions, BadCombinationsAreOneLineErrors)
+{
+  const std::vector<std::vector<QString>> bad = {
+    { "--workflow", "inspect", "--stroke", "x.json" }, // another workflow's option
+    { "--stroke", "x.json", "--script", "y.json" },    // options of two workflows
+    { "--choose", "1" },                                // needs --contours
+    { "--contours", "s.json", "--choose", "-1" },       // checked by the option
+    { "--script", "not-json.txt" },
+    { "--workflow", "knife" },                          // not registered
+    { "--stroke" },                                     // no value
+    { "--size", "10x10" },
+    { "--frobnicate" },
+  };
+  for (const auto& words : bad)
+  {
+    QString line;
+    for (const QString& w : words)
+    {
+      line += w + ' ';
+    }
+    try
+    {
+      Parse(words);
+      ADD_FAILURE() << "accepted: " << line.toStdString();
+    }
+    catch (const pvg::InputError& e)
+    {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(StudioOptions, UsageComesFromTheRegistry)
+{
+  const std::string usage = pvg::StudioUsage().toStdString();
+  for (const pvg::StudioWorkflowInfo& info : pvg::StudioWorkflows())
+  {
+    EXPECT_NE(usage.find("--workflow " + info.Id.toStdString()), std::string::npos);
+    for (const pvg::StudioOption& option : info.Options)
+    {
+      EXPECT_NE(usage.find(option.Name.toStdString()), std::string::npos);
+    }
+  }
+}
+
+TEST(FilterRun, StopsOnTheFiltersErrorEventAndShowsItsStages)
+{
+  RecordingHost host;
+  vtkNew<FailingStages> filter;
+  pvg::FilterRun run;
+  run.watch(filter);
+  QString error;
+  EXPECT_FALSE(run.update(filter, &host, QStringLiteral("Stages"), &error));
+  EXPECT_EQ(error.toStdString(), "Stages: the second stage found no voxels");
+  // Shown: the start, each stage with its progress, the end (hidden).
+  EXPECT_TRUE(host.Stages.contains(QStringLiteral("first stage 0.25")))
+    << host.Stages.join('|').toStdString();
+  EXPECT_TRUE(host.Stages.contains(QStringLiteral("second stage 0.75")));
+  EXPECT_EQ(host.Stages.last().toStdString(), " -1");
+  // The filter's own message getter counts too (filters that still keep a string).
+  EXPECT_EQ(pvg::FilterRun::MessageOf("ERROR: In /src/x.cxx, line 12\nvtkFoo (0x55d0a1): it "
+                                      "broke\n\n")
+              .toStdString(),
+    "it broke");
+}
+
+TEST(StudioDocument, CountsRevisionsAndNotifies)
+{
+  pvg::StudioDocument document;
+  int changes = 0;
+  QObject::connect(&document, &pvg::StudioDocument::changed, [&changes]() { ++changes; });
+  vtkNew<vtkImageData> volume;
+  document.set(QStringLiteral("a.nii"), volume, nullptr);
+  document.set(QStringLiteral("b.nii"), nullptr, nullptr);
+  EXPECT_EQ(changes, 2);
+  EXPECT_EQ(document.revision(), 2u);
+  EXPECT_EQ(document.volume(), nullptr);
+  EXPECT_EQ(document.path().toStdString(), "b.nii");
+}
+
+// Issue 10's stale state: a region caught on one volume, another workflow opens another
+// volume, back in the catcher the region is gone (nothing unsaved, nothing to save on the old
+// grid).
+TEST(StudioWindow, ARegionDoesNotSurviveAnotherVolume)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  const std::string other = pvg::FindDataFile("someones_anatomy.nii.gz");
+  const std::string stroke = pvg::FindDataFile("Strokes/head-brain-left.json");
+  if (head.empty() || other.empty() || stroke.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head, nibabel's someones_anatomy.nii.gz and "
+                    "Data/Strokes/head-brain-left.json";
+  }
+  pvg::StudioMainWindow window;
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
+  EXPECT_EQ(window.activeWorkflowId().toStdString(), "catcher"); // volumes open there
+  window.show();
+  QApplication::processEvents();
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--stroke"), { QString::fromStdString(stroke) } } }, &error))
+    << error.toStdString();
+  EXPECT_TRUE(window.hasUnsavedResults()) << "the caught brain is not saved";
+
+  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
+  ASSERT_TRUE(window.openFile(QString::fromStdString(other))) << window.errorMessage().toStdString();
+  EXPECT_EQ(window.activeWorkflowId().toStdString(), "topology") << "the mode chosen stays";
+  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("catcher")));
+  EXPECT_FALSE(window.hasUnsavedResults()) << "the old head's region was dropped";
+  EXPECT_EQ(window.document().revision(), 2u);
+}
+
+int main(int argc, char* argv[])
+{
+  pvg::QVTKOpenGLWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}

@@ -1,0 +1,46 @@
+#include "pvgStrokeInput.h"
+
+#include "vtkPVGInteractorStyleStroke.h"
+
+#include <QCoreApplication>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+
+namespace pvg
+{
+StrokeCompression::StrokeCompression(vtkPVGInteractorStyleStroke* style)
+  : Style(style)
+{
+  this->Observer->SetCallback(&StrokeCompression::OnInteraction);
+  this->Observer->SetClientData(this);
+  style->AddObserver(vtkCommand::StartInteractionEvent, this->Observer);
+  style->AddObserver(vtkCommand::EndInteractionEvent, this->Observer);
+}
+
+StrokeCompression::~StrokeCompression()
+{
+  if (this->CompressionOff)
+  {
+    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, this->CompressionWas);
+  }
+  this->Style->RemoveObserver(this->Observer);
+}
+
+void StrokeCompression::OnInteraction(vtkObject*, unsigned long event, void* clientData, void*)
+{
+  auto* self = static_cast<StrokeCompression*>(clientData);
+  if (event == vtkCommand::StartInteractionEvent && self->Style->IsDrawing() &&
+    !self->CompressionOff)
+  {
+    self->CompressionWas = QCoreApplication::testAttribute(Qt::AA_CompressHighFrequencyEvents);
+    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, false);
+    self->CompressionOff = true;
+  }
+  else if (event == vtkCommand::EndInteractionEvent && self->CompressionOff)
+  {
+    QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, self->CompressionWas);
+    self->CompressionOff = false;
+  }
+}
+}
