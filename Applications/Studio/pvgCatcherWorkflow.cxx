@@ -56,7 +56,6 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
-#include <algorithm>
 #include <vector>
 
 namespace pvg
@@ -75,6 +74,7 @@ struct RegionState
   QString Timings; ///< the catcher's JSON
   QString What;    ///< "replace", "add", "subtract", "clear"
   QString Stroke;  ///< the stroke that made this state ("24 points, closed"), "" for none
+  unsigned long Revision = 0; ///< the document revision (the volume) the mask was caught on
 };
 
 /// Undo steps kept: a head mask is about 1 MB.
@@ -236,6 +236,7 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   state.MM3 = this->Catcher->GetVolumeMM3();
   state.QUsed = this->Catcher->GetQUsed();
   state.Timings = QString::fromStdString(this->Catcher->GetTimingsJSON());
+  state.Revision = this->Host->document().revision();
   state.What = mode == vtkPVGVolumeCatcher::REPLACE
     ? QStringLiteral("replace")
     : (mode == vtkPVGVolumeCatcher::ADD ? QStringLiteral("add") : QStringLiteral("subtract"));
@@ -320,9 +321,7 @@ void CatcherWorkflow::saveMask()
     return;
   }
   vtkImageData* volume = this->Host->document().volume();
-  const int* maskExtent = this->current().Mask->GetExtent();
-  const int* extent = volume ? volume->GetExtent() : nullptr;
-  if (!extent || !std::equal(maskExtent, maskExtent + 6, extent))
+  if (!volume || this->current().Revision != this->Host->document().revision())
   {
     // documentChanged drops the region with its volume; never write one on another grid.
     this->report(QStringLiteral("The region does not belong to the volume shown: not saved"));
