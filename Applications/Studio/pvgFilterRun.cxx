@@ -8,6 +8,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 
 namespace pvg
 {
@@ -22,6 +23,9 @@ FilterRun::~FilterRun() = default;
 void FilterRun::watch(vtkAlgorithm* filter)
 {
   this->watchErrors(filter);
+  // The executive adds "Algorithm ... returned failure for request" after the filter's own
+  // error: observed too (kept off the terminal), the filter's message stays the one shown.
+  this->watchErrors(filter->GetExecutive());
   filter->AddObserver(vtkCommand::ProgressEvent, this->Observer);
 }
 
@@ -47,7 +51,10 @@ void FilterRun::OnEvent(vtkObject* caller, unsigned long event, void* clientData
   auto* self = static_cast<FilterRun*>(clientData);
   if (event == vtkCommand::ErrorEvent)
   {
-    self->LastError = MessageOf(static_cast<const char*>(callData));
+    if (self->LastError.isEmpty()) // the first error of a run is its cause
+    {
+      self->LastError = MessageOf(static_cast<const char*>(callData));
+    }
   }
   else if (event == vtkCommand::ProgressEvent && self->Host)
   {

@@ -34,7 +34,8 @@ public:
   FilterRun(const FilterRun&) = delete;
   FilterRun& operator=(const FilterRun&) = delete;
 
-  /// Observes a filter's errors, warnings and progress (once per filter, before update()).
+  /// Observes a filter's errors, warnings and progress, and its executive's errors (once per
+  /// filter, before update()).
   void watch(vtkAlgorithm* filter);
   /// Observes an object's errors and warnings only (a stroke that loads, ...).
   void watchErrors(vtkObject* object);
@@ -47,7 +48,7 @@ public:
   bool update(vtkAlgorithm* filter, StudioHost* host, const QString& what, QString* error,
     const std::function<QString()>& ownMessage = {});
 
-  /// The message of the last error observed since the last update() began ("" if none).
+  /// The message of the first error observed since the last update() began ("" if none).
   const QString& lastError() const { return this->LastError; }
   /// Forgets the last error (before an object's own call that may raise one).
   void clearError() { this->LastError.clear(); }

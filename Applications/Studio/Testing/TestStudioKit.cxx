@@ -12,7 +12,12 @@
 #include "pvgStudioRegistry.h"
 
 #include <QApplication>
+#include <QLabel>
+#include <QProgressBar>
+#include <QStatusBar>
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkImageAlgorithm.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
@@ -226,6 +231,43 @@ TEST(StudioWindow, ARegionDoesNotSurviveAnotherVolume)
   ASSERT_TRUE(window.activateWorkflow(QStringLiteral("catcher")));
   EXPECT_FALSE(window.hasUnsavedResults()) << "the old head's region was dropped";
   EXPECT_EQ(window.document().revision(), 2u);
+}
+
+// The stage and progress a filter reports appear in the window's status bar while it runs.
+TEST(StudioWindow, ShowsTheStageAndProgressOfARun)
+{
+  pvg::StudioMainWindow window;
+  window.setBatchMode(true);
+  window.show();
+  QApplication::processEvents();
+  auto* bar = window.findChild<QProgressBar*>(QStringLiteral("StudioProgress"));
+  ASSERT_NE(bar, nullptr);
+  EXPECT_FALSE(bar->isVisible()) << "hidden while nothing runs";
+  vtkNew<FailingStages> filter;
+  pvg::FilterRun run;
+  run.watch(filter);
+  QStringList seen; // what the bar showed at each stage, read while the filter runs
+  vtkNew<vtkCallbackCommand> probe;
+  probe->SetClientData(&seen);
+  probe->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+    auto* list = static_cast<QStringList*>(data);
+    for (QWidget* top : QApplication::topLevelWidgets())
+    {
+      if (auto* b = top->findChild<QProgressBar*>(QStringLiteral("StudioProgress")))
+      {
+        *list << QStringLiteral("%1 %2 %3")
+                   .arg(QString::fromUtf8(vtkAlgorithm::SafeDownCast(caller)->GetProgressText()))
+                   .arg(b->value())
+                   .arg(b->isVisible() ? "shown" : "hidden");
+      }
+    }
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, probe, -1.0); // after FilterRun's observer
+  QString error;
+  EXPECT_FALSE(run.update(filter, &window, QStringLiteral("Stages"), &error));
+  EXPECT_TRUE(seen.contains(QStringLiteral("first stage 25 shown"))) << seen.join('|').toStdString();
+  EXPECT_TRUE(seen.contains(QStringLiteral("second stage 75 shown")));
+  EXPECT_FALSE(bar->isVisible()) << "hidden again after the run";
 }
 
 int main(int argc, char* argv[])
