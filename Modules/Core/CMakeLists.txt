@@ -11,6 +11,7 @@ set(classes
 set(sources
   pvgCamera.cxx
   pvgError.cxx
+  pvgFilterError.cxx
   pvgJsonFormats.cxx
   pvgStrokeGeometry.cxx
   pvgSweepLattice.cxx
@@ -18,10 +19,12 @@ set(sources
   pvgAtomicFile.cxx
   pvgVolumeIO.cxx
   pvgMeshIO.cxx
+  pvgPatientSpace.cxx
   pvgVTKErrorCatcher.cxx)
 set(headers
   pvgCamera.h
   pvgError.h
+  pvgFilterError.h
   pvgJsonFormats.h
   pvgStrokeGeometry.h
   pvgSweepLattice.h
@@ -29,6 +32,7 @@ set(headers
   pvgAtomicFile.h
   pvgVolumeIO.h
   pvgMeshIO.h
+  pvgPatientSpace.h
   ${CMAKE_CURRENT_BINARY_DIR}/pvgConfigure.h)
 
 configure_file(pvgConfigure.h.in pvgConfigure.h @ONLY)

@@ -4,7 +4,7 @@
  *
  * A pvg::Camera holds what vtkCamera holds plus the window size in pixels, so that a stroke
  * drawn in display pixels of a rendered image can be turned back into rays in world
- * coordinates anywhere (see the camera JSON of DESIGN.md).
+ * coordinates anywhere (see the camera JSON in Documentation/formats.md).
  */
 #ifndef pvgCamera_h
 #define pvgCamera_h

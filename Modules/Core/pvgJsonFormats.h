@@ -1,6 +1,6 @@
 /**
  * @file pvgJsonFormats.h
- * @brief Read, write and validate PVG's JSON formats (DESIGN.md, "Conventions and formats").
+ * @brief Read, write and validate PVG's JSON formats (Documentation/formats.md).
  *
  * Camera: {"position":[x,y,z], "focal_point":[x,y,z], "view_up":[x,y,z], "view_angle":30,
  *          "parallel_projection":false, "parallel_scale":1, "clipping_range":[n,f],

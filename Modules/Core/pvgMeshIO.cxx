@@ -2,6 +2,7 @@
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
+#include "pvgPatientSpace.h"
 #include "pvgVTKErrorCatcher.h"
 
 #include <vtkCellArray.h>
@@ -99,7 +100,7 @@ const char* FormatTitle(MeshFormat format)
 
 std::string ExtensionList()
 {
-  return ".vtp, .stl, .obj, .ply, .off";
+  return MeshExtensionList();
 }
 
 // --- OFF -----------------------------------------------------------------------------------
@@ -272,6 +273,34 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
   return mesh;
 }
 
+// "PREFIXPVG output. SPACE=LPS\n" for a mesh in a patient frame (field data "SPACE", as 3D
+// Slicer writes it: Documentation/formats.md); "" for data coordinates.
+std::string SpaceComment(vtkPolyData* mesh, const char* prefix)
+{
+  const std::optional<MeshSpace> space = MeshSpaceOf(mesh);
+  return space ? std::string(prefix) + "PVG output. " + MeshSpaceTag + "=" + MeshSpaceName(*space) + "\n" : "";
+}
+
+// VTK's OBJ writer takes no comment: put the space's comment line first.
+void PrependLine(const std::string& path, const std::string& temporary, const std::string& line)
+{
+  if (line.empty())
+  {
+    return;
+  }
+  std::ifstream in(temporary, std::ios::binary);
+  std::ostringstream body;
+  body << in.rdbuf();
+  in.close();
+  std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+  out << line << body.str();
+  out.close();
+  if (!out)
+  {
+    throw Error(path + ": cannot write (disk full?)");
+  }
+}
+
 void WriteOff(const std::string& path, const std::string& temporary, vtkPolyData* mesh)
 {
   std::ofstream out(temporary, std::ios::binary);
@@ -281,7 +310,7 @@ void WriteOff(const std::string& path, const std::string& temporary, vtkPolyData
   }
   vtkPoints* points = mesh->GetPoints();
   vtkCellArray* polys = mesh->GetPolys();
-  out << "OFF\n# written by PVG\n"
+  out << "OFF\n# written by PVG\n" << SpaceComment(mesh, "# ")
       << points->GetNumberOfPoints() << ' ' << polys->GetNumberOfCells() << " 0\n";
   // Enough digits to read back the same float or double.
   out.precision(points->GetDataType() == VTK_FLOAT ? 9 : 17);
@@ -465,6 +494,11 @@ void WriteWithVTK(
     {
       vtkNew<vtkSTLWriter> writer;
       writer->SetFileTypeToBinary();
+      const std::string header = SpaceComment(mesh, "");
+      if (!header.empty())
+      {
+        writer->SetHeader(header.substr(0, header.size() - 1).c_str()); // the 80-byte header
+      }
       WriteWith(path, writer.GetPointer(), temporary, Triangulated(mesh, true));
       break;
     }
@@ -472,12 +506,17 @@ void WriteWithVTK(
     {
       vtkNew<vtkOBJWriter> writer;
       WriteWith(path, writer.GetPointer(), temporary, Triangulated(mesh, false));
+      PrependLine(path, temporary, SpaceComment(mesh, "# "));
       break;
     }
     case MeshFormat::Ply:
     {
       vtkNew<vtkPLYWriter> writer;
       writer->SetFileTypeToBinary();
+      if (const std::optional<MeshSpace> space = MeshSpaceOf(mesh))
+      {
+        writer->AddComment(std::string(MeshSpaceTag) + "=" + MeshSpaceName(*space));
+      }
       WriteWith(path, writer.GetPointer(), temporary, Triangulated(mesh, false));
       break;
     }
@@ -560,5 +599,15 @@ bool IsMeshPath(const std::string& path)
 std::vector<std::string> WritableMeshExtensions()
 {
   return { ".vtp", ".stl", ".obj", ".ply", ".off" };
+}
+
+std::string MeshExtensionList(const std::string& separator)
+{
+  std::string list;
+  for (const std::string& ext : WritableMeshExtensions())
+  {
+    list += (list.empty() ? "" : separator) + ext;
+  }
+  return list;
 }
 }

@@ -8,7 +8,7 @@
  * NIfTI, NRRD, MetaImage and DICOM go through ITK; the VTK formats through VTK's readers.
  *
  * PVG keeps a volume in data coordinates (origin + index x spacing, as vtkImageData holds
- * them: DESIGN.md). The file's patient orientation is carried in the image's field data:
+ * them: Documentation/architecture.md, "Coordinate frames"). The file's patient orientation is carried in the image's field data:
  *   "PVGDirection"    9 doubles, row-major, ITK's direction cosines in LPS (identity if none),
  *   "PVGSourceFormat" the format read ("nifti", "nrrd", "metaimage", "vti", "vtk", "slc", "dicom"),
  * and WriteVolume writes it back, so a mask derived from a volume overlays it in ITK-SNAP or

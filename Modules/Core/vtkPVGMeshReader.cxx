@@ -1,6 +1,7 @@
 #include "vtkPVGMeshReader.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgMeshIO.h"
 
 #include <vtkInformation.h>
@@ -35,9 +36,7 @@ int vtkPVGMeshReader::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

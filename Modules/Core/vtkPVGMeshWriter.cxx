@@ -1,6 +1,7 @@
 #include "vtkPVGMeshWriter.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgMeshIO.h"
 
 #include <vtkInformation.h>
@@ -33,6 +34,12 @@ bool vtkPVGMeshWriter::Write()
   // A write is asked for each time, even if nothing changed since the last one.
   this->Modified();
   this->Update();
+  if (!this->Written && this->ErrorMessage.empty())
+  {
+    // The executive did not run RequestData: a filter upstream failed and said why.
+    this->ErrorMessage = std::string(this->FileName ? this->FileName : "mesh") +
+      ": nothing written (the filter upstream failed)";
+  }
   return this->Written;
 }
 
@@ -52,8 +59,7 @@ int vtkPVGMeshWriter::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
+    return pvg::FailRequest(this, nullptr, this->ErrorMessage, e.what());
   }
   return 1;
 }

@@ -1,6 +1,7 @@
 #include "vtkPVGStrokeSweep.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "vtkPVGStroke.h"
 
 #include <vtkDataSet.h>
@@ -153,8 +154,7 @@ int vtkPVGStrokeSweep::RequestData(
   (void)inputVector; // the lattice was built from the input's bounds in RequestInformation
   if (!this->Lattice)
   {
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 1;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, this->ErrorMessage);
   }
   const pvg::SweepLattice& lattice = *this->Lattice;
   this->UpdateProgress(0.5);

@@ -1,6 +1,7 @@
 #include "vtkPVGVolumeReader.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgVolumeIO.h"
 
 #include <vtkDataArray.h>
@@ -46,10 +47,9 @@ int vtkPVGVolumeReader::RequestInformation(
   }
   if (!this->Volume)
   {
-    vtkErrorMacro(<< this->ErrorMessage);
     const int empty[6] = { 0, -1, 0, -1, 0, -1 };
     outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
-    return 1;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, this->ErrorMessage);
   }
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->Volume->GetExtent(), 6);
   outInfo->Set(vtkDataObject::SPACING(), this->Volume->GetSpacing(), 3);
@@ -69,8 +69,7 @@ int vtkPVGVolumeReader::RequestData(
   }
   if (!this->Volume)
   {
-    output->Initialize();
-    return 1;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, this->ErrorMessage);
   }
   output->ShallowCopy(this->Volume);
   return 1;

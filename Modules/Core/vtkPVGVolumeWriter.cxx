@@ -1,6 +1,7 @@
 #include "vtkPVGVolumeWriter.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgVolumeIO.h"
 
 #include <vtkImageData.h>
@@ -36,6 +37,12 @@ bool vtkPVGVolumeWriter::Write()
   // A write is asked for each time, even if nothing changed since the last one.
   this->Modified();
   this->Update();
+  if (!this->Written && this->ErrorMessage.empty())
+  {
+    // The executive did not run RequestData: a filter upstream failed and said why.
+    this->ErrorMessage = std::string(this->FileName ? this->FileName : "volume") +
+      ": nothing written (the filter upstream failed)";
+  }
   return this->Written;
 }
 
@@ -74,8 +81,7 @@ int vtkPVGVolumeWriter::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
+    return pvg::FailRequest(this, nullptr, this->ErrorMessage, e.what());
   }
   return 1;
 }

@@ -6,10 +6,14 @@ add_executable(PVGCoreUnitTests
   TestStrokeGeometry.cxx
   TestStrokeSweep.cxx
   TestVolumeIO.cxx
-  TestMeshIO.cxx)
+  TestMeshIO.cxx
+  TestFilterError.cxx
+  TestPatientSpace.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
-  GTest::gtest GTest::gtest_main)
+  VTK::FiltersGeneral GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
+# TestPatientSpace reads masks with ITK itself: ITK's index-to-physical mapping is the reference.
+target_include_directories(PVGCoreUnitTests PRIVATE ${ITK_INCLUDE_DIRS})
 vtk_module_autoinit(TARGETS PVGCoreUnitTests MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(PVGCoreUnitTests
   TEST_PREFIX "Core."
