@@ -1,7 +1,7 @@
 /**
  * @file pvgProgressBar.h
  * @brief A progress bar on stderr for long `pvg` commands, drawn only when stderr is a
- *        terminal (DESIGN.md: the CLI draws a progress bar when it writes to a terminal).
+ *        terminal (Documentation/architecture.md, "Progress": the CLI draws a progress bar when it writes to a terminal).
  */
 #ifndef pvgProgressBar_h
 #define pvgProgressBar_h

@@ -1,6 +1,6 @@
 # PVG::GUISupportQt6: hosts a VTK render window in a Qt6 QOpenGLWidget.
 # Debian's VTK::GUISupportQt is built against Qt5 and must never be linked next to Qt6
-# (PLATFORM.md, "Qt6 and VTK"), so PVG carries its own small adapter. Its classes are Qt
+# (Documentation/platform-notes.md, "Qt 6 next to VTK"), so PVG carries its own small adapter. Its classes are Qt
 # classes, not vtkObjects: plain SOURCES/HEADERS, moc'ed by AUTOMOC, not wrapped.
 set(sources
   pvgQVTKOpenGLWidget.cxx)

@@ -96,7 +96,7 @@ QVTKOpenGLWidget::QVTKOpenGLWidget(QWidget* parent, Qt::WindowFlags flags)
   this->setMinimumSize(32, 32);
 
   // VTK 9.1 cannot draw into Qt's framebuffer object: it draws into its own and copies the
-  // result into a display framebuffer, which paintGL copies into Qt's (PLATFORM.md).
+  // result into a display framebuffer, which paintGL copies into Qt's (Documentation/platform-notes.md).
   this->RenderWindow->SetFrameBlitModeToNoBlit();
   // There is no context before initializeGL: every Render() until then must be a no-op.
   this->RenderWindow->SetReadyForRendering(false);
@@ -113,7 +113,7 @@ QVTKOpenGLWidget::QVTKOpenGLWidget(QWidget* parent, Qt::WindowFlags flags)
   rw[3] = this->RenderWindow->AddObserver(
     vtkCommand::CursorChangedEvent, this, &QVTKOpenGLWidget::onRenderWindowEvent);
 
-  // The generic interactor makes timers only when these events are observed (PLATFORM.md).
+  // The generic interactor makes timers only when these events are observed (Documentation/platform-notes.md).
   // QTimers repeat natively, so VTK need not re-create repeating timers after every shot.
   this->Interactor->TimerEventResetsTimerOff();
   this->InteractorObservers[0] = this->Interactor->AddObserver(
@@ -205,7 +205,7 @@ void QVTKOpenGLWidget::initializeGL()
 
 void QVTKOpenGLWidget::resizeGL(int width, int height)
 {
-  // Qt passes logical pixels; VTK renders device pixels (PLATFORM.md).
+  // Qt passes logical pixels; VTK renders device pixels (Documentation/platform-notes.md).
   const qreal ratio = this->devicePixelRatioF();
   this->RenderWindow->SetDPI(static_cast<int>(std::lround(72.0 * ratio)));
   this->Interactor->UpdateSize(static_cast<int>(std::lround(width * ratio)),
@@ -226,7 +226,7 @@ void QVTKOpenGLWidget::paintGL()
   if (this->NeedsRender)
   {
     // Qt changed GL state behind VTK's cache since the last frame: re-read it, and restore
-    // Qt's after. Qt leaves GL_LESS; VTK's passes assume GL_LEQUAL (PLATFORM.md).
+    // Qt's after. Qt leaves GL_LESS; VTK's passes assume GL_LEQUAL (Documentation/platform-notes.md).
     state->Reset();
     state->Push();
     gl->glDepthFunc(GL_LEQUAL);
@@ -242,7 +242,7 @@ void QVTKOpenGLWidget::paintGL()
   if (display)
   {
     // The copy changes framebuffer bindings, scissor and masks behind VTK's state cache:
-    // record Qt's state, copy, and put it back (PLATFORM.md).
+    // record Qt's state, copy, and put it back (Documentation/platform-notes.md).
     state->Reset();
     state->Push();
     const qreal ratio = this->devicePixelRatioF();
@@ -312,7 +312,7 @@ void QVTKOpenGLWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, vo
       break;
     case vtkCommand::WindowIsCurrentEvent:
     {
-      // Unanswered, VTK takes "not current" and silently skips every frame (PLATFORM.md).
+      // Unanswered, VTK takes "not current" and silently skips every frame (Documentation/platform-notes.md).
       bool* current = static_cast<bool*>(callData);
       *current = this->context() && QOpenGLContext::currentContext() == this->context();
       break;
@@ -466,7 +466,7 @@ void QVTKOpenGLWidget::mouseMoveEvent(QMouseEvent* event)
 void QVTKOpenGLWidget::wheelEvent(QWheelEvent* event)
 {
   // A mouse wheel notch is 120 eighths of a degree; touchpads send many small deltas. VTK
-  // zooms a fixed step per event, so report one event per accumulated 120 (PLATFORM.md).
+  // zooms a fixed step per event, so report one event per accumulated 120 (Documentation/platform-notes.md).
   const QPoint delta = event->angleDelta();
   this->WheelAccumulator += delta.y() != 0 ? delta.y() : delta.x();
   this->setEventInformation(event->position(), event->modifiers());

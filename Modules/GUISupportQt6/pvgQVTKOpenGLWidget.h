@@ -3,7 +3,7 @@
  * @brief A Qt6 QOpenGLWidget that hosts a VTK render window.
  *
  * Debian's VTK::GUISupportQt is built against Qt5, and Qt5 and Qt6 must never share a process
- * (PLATFORM.md, "Qt6 and VTK"). pvg::QVTKOpenGLWidget is PVG's own small adapter: it owns a
+ * (Documentation/platform-notes.md, "Qt 6 next to VTK"). pvg::QVTKOpenGLWidget is PVG's own small adapter: it owns a
  * vtkGenericOpenGLRenderWindow that draws with Qt's OpenGL context, and a
  * vtkGenericRenderWindowInteractor that receives Qt's mouse, wheel, key, enter/leave and
  * resize events, so VTK interactor styles and widgets work as in a native VTK window.

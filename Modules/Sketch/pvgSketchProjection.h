@@ -2,7 +2,7 @@
  * @file pvgSketchProjection.h
  * @brief Between the screen and the voxel grid: boxes, picking the surface, cut regions.
  *
- * The sketch operations take strokes in display pixels with their cameras (DESIGN.md). These
+ * The sketch operations take strokes in display pixels with their cameras (Documentation/formats.md). These
  * helpers bound the voxels a screen region can reach, find where a stroke lies on the visible
  * (active) surface, and build the screen region a cutting stroke removes (dissertation,
  * section 3.4: "both ends of the cutting stroke are extended until they intersect or reach the

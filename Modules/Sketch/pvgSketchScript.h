@@ -8,7 +8,7 @@
  *   {"op": "sweep", "contours": [STROKE, ...], "path": STROKE},
  *   {"op": "cut", "stroke": STROKE}, {"op": "deactivate", "stroke": STROKE},
  *   {"op": "reactivate"}, {"op": "undo"}, {"op": "redo"}, {"op": "new"}]}
- * STROKE is PVG's stroke JSON, each with its own camera (DESIGN.md). An extrude whose
+ * STROKE is PVG's stroke JSON, each with its own camera (Documentation/formats.md). An extrude whose
  * silhouette is closed around the contour is a loop extrusion. "size" defaults to 256.
  */
 #ifndef pvgSketchScript_h

@@ -1,7 +1,7 @@
 /**
  * @file pvgContourStack.h
  * @brief A stack of traced contours on parallel slices: the contour stack JSON format
- * (DESIGN.md) `{"slices":[{"z":z, "contours":[[[x,y],...], ...]}, ...]}` in world units,
+ * (Documentation/formats.md) `{"slices":[{"z":z, "contours":[[[x,y],...], ...]}, ...]}` in world units,
  * its validation, and conversion to and from vtkPolyData (one closed polyline per contour,
  * at its slice's z).
  */
