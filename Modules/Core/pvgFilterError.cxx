@@ -67,8 +67,17 @@ int FailRequest(vtkAlgorithm* filter, vtkInformationVector* outputs, std::string
       info->Set(vtkDemandDrivenPipeline::DATA_NOT_GENERATED(), 1);
     }
   }
-  // vtkErrorMacro with the filter as its object: ErrorEvent on the filter, or the output window.
-  vtkErrorWithObjectMacro(filter, << message);
+  if (vtkObject::GetGlobalWarningDisplay())
+  {
+    // vtkErrorMacro with the filter as its object: ErrorEvent on the filter, or the output window.
+    vtkErrorWithObjectMacro(filter, << message);
+  }
+  else if (filter)
+  {
+    // Display is off (pvg and pvg-studio turn it off to keep VTK's own chatter from stderr):
+    // nothing is printed, but observers still get the ErrorEvent, as they must to stop.
+    filter->InvokeEvent(vtkCommand::ErrorEvent, const_cast<char*>(message.c_str()));
+  }
   QuietExecutiveFailure(filter);
   return 0;
 }

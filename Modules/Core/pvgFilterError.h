@@ -6,7 +6,8 @@
  * failed input check with pvg::FailRequest). When the core throws pvg::Error, the helper
  *  - stores the one-line message where the filter's GetErrorMessage() reads it,
  *  - raises vtkErrorMacro on the filter: an ErrorEvent for its observers (the CLI, the
- *    studio), VTK's output window otherwise,
+ *    studio), VTK's output window otherwise; with vtkObject's global warning display off,
+ *    observers still get the ErrorEvent and nothing is printed,
  *  - empties every output of the request, and
  *  - makes RequestData return 0, so that the executive stops the request: a filter
  *    downstream of the failed one is not executed (vtkDemandDrivenPipeline does not run an

@@ -155,6 +155,24 @@ TEST(FilterError, WriterDownstreamOfAFailureWritesNothingAndSaysWhy)
   EXPECT_EQ(errors.Message(), reader->GetErrorMessage()) << "the first error is the reader's";
 }
 
+TEST(FilterError, ObserversHearErrorsWithWarningDisplayOff)
+{
+  // pvg and pvg-studio turn VTK's display off; the error must still reach their observers.
+  vtkObject::GlobalWarningDisplayOff();
+  vtkNew<vtkPVGMeshReader> reader;
+  const std::string path = MissingMesh();
+  reader->SetFileName(path.c_str());
+  vtkNew<CountingPolyData> downstream;
+  downstream->SetInputConnection(reader->GetOutputPort());
+  pvg::FilterErrorObserver errors(reader);
+  downstream->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_EQ(downstream->Calls, 0);
+  ASSERT_TRUE(errors.HasError());
+  EXPECT_EQ(errors.Message(), reader->GetErrorMessage());
+  EXPECT_THROW(errors.ThrowIfError(), pvg::InputError);
+}
+
 TEST(FilterError, RunRequestPassesAndFails)
 {
   vtkNew<vtkPVGMeshReader> filter;
