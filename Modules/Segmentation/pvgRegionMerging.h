@@ -35,7 +35,7 @@ enum SeedLabel : std::uint8_t
 
 struct RegionMergingOptions
 {
-  double Q = 32.0;  ///< complexity parameter
+  double Q = 32.0;  ///< complexity parameter: PVG's one default Q (measured, pvgVolumeCatcher.h)
   int Levels = 256; ///< g: intensities are quantised to [0, Levels)
 };
 

@@ -47,13 +47,13 @@ enum class CatchMode
 
 struct CatcherOptions
 {
-  double Q = 32.0; ///< 0: choose per stroke from CandidateQ (ChooseStableQ)
+  double Q = RegionMergingOptions{}.Q; ///< 0: choose per stroke from CandidateQ (ChooseStableQ)
   std::vector<double> CandidateQ{ 8, 16, 32, 64, 128, 256 }; ///< the ladder for Q = 0
   double ErrorMarginPixels = 5.0;                          ///< sets the blur radius R
   int Continuity = 1;                                      ///< c of the depth path
   double StepFraction = 0.003;                             ///< lattice step / sphere diameter
-  double GradientFloor = 0.05;
-  double GradientWeighting = 0.0; ///< see SilhouetteOptions
+  double GradientFloor = SilhouetteOptions{}.GradientFloor;
+  double GradientWeighting = SilhouetteOptions{}.GradientWeighting; ///< see SilhouetteOptions
   /// For closed strokes: voxels projecting well outside the stroke are background seeds.
   bool SeedOutsideStroke = true;
 };

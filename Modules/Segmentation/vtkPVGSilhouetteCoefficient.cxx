@@ -2,8 +2,10 @@
 
 #include "pvgCatcherImages.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgLatticeGrid.h"
 #include "pvgSilhouette.h"
+#include "pvgVolumeCatcher.h"
 #include "vtkPVGTransferFunctionPreset.h"
 
 #include <vtkDoubleArray.h>
@@ -23,6 +25,8 @@ vtkStandardNewMacro(vtkPVGSilhouetteCoefficient);
 vtkCxxSetObjectMacro(vtkPVGSilhouetteCoefficient, Preset, vtkPVGTransferFunctionPreset);
 
 vtkPVGSilhouetteCoefficient::vtkPVGSilhouetteCoefficient()
+  : ErrorMargin(pvg::CatcherOptions{}.ErrorMarginPixels)
+  , GradientFloor(pvg::SilhouetteOptions{}.GradientFloor)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -115,9 +119,7 @@ int vtkPVGSilhouetteCoefficient::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

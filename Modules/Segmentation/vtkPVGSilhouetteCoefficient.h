@@ -67,8 +67,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double BlurRadius = 0.0;
-  double ErrorMargin = 5.0;
-  double GradientFloor = 0.05;
+  double ErrorMargin;   // pvg::CatcherOptions::ErrorMarginPixels, in the constructor
+  double GradientFloor; // pvg::SilhouetteOptions::GradientFloor
   vtkPVGTransferFunctionPreset* Preset = nullptr;
   std::string ErrorMessage;
 

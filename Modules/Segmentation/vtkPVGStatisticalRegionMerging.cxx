@@ -2,6 +2,7 @@
 
 #include "pvgCatcherImages.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgRegionMerging.h"
 #include "pvgStrokeConstraints.h"
 #include "pvgVolumeCatcher.h"
@@ -20,6 +21,7 @@
 vtkStandardNewMacro(vtkPVGStatisticalRegionMerging);
 
 vtkPVGStatisticalRegionMerging::vtkPVGStatisticalRegionMerging()
+  : Q(pvg::RegionMergingOptions{}.Q)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -107,9 +109,7 @@ int vtkPVGStatisticalRegionMerging::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   this->UpdateProgress(1.0);
   return 1;

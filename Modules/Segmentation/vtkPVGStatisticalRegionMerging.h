@@ -50,7 +50,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Q = 32.0;
+  double Q; // defaults from pvg::RegionMergingOptions, in the constructor
   vtkIdType NumberOfRegions = 0;
   vtkIdType RefusedMerges = 0;
   std::string ErrorMessage;

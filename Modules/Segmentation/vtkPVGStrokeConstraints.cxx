@@ -1,6 +1,7 @@
 #include "vtkPVGStrokeConstraints.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgStrokeConstraints.h"
 #include "vtkPVGStroke.h"
 
@@ -86,9 +87,7 @@ int vtkPVGStrokeConstraints::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

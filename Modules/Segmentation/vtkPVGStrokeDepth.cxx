@@ -2,6 +2,7 @@
 
 #include "pvgDepthPath.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -49,9 +50,8 @@ int vtkPVGStrokeDepth::RequestData(
   vtkDataArray* closedFlag = lattice ? lattice->GetFieldData()->GetArray("Closed") : nullptr;
   if (!s || !closedFlag)
   {
-    this->ErrorMessage = "the input is not a lattice with silhouette coefficients";
-    vtkErrorMacro(<< this->ErrorMessage);
-    return 1;
+    return pvg::FailRequest(
+      this, outputVector, this->ErrorMessage, "the input is not a lattice with silhouette coefficients");
   }
   int dims[3];
   lattice->GetDimensions(dims);
@@ -61,7 +61,12 @@ int vtkPVGStrokeDepth::RequestData(
     scores[i] = static_cast<float>(s->GetTuple1(i));
   }
   const bool closed = closedFlag->GetTuple1(0) != 0.0;
-  const pvg::DepthPath path = pvg::OptimalDepthPath(scores, dims[0], dims[1], this->Continuity, closed);
+  pvg::DepthPath path;
+  if (!pvg::RunRequest(this, outputVector, this->ErrorMessage,
+        [&] { path = pvg::OptimalDepthPath(scores, dims[0], dims[1], this->Continuity, closed); }))
+  {
+    return 0;
+  }
 
   vtkNew<vtkPoints> points;
   vtkNew<vtkIntArray> depth;

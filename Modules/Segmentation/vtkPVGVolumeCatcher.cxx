@@ -2,6 +2,7 @@
 
 #include "pvgCatcherImages.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgLabelSurface.h"
 #include "pvgVolumeCatcher.h"
 #include "pvgVolumeIO.h"
@@ -31,6 +32,12 @@ vtkCxxSetObjectMacro(vtkPVGVolumeCatcher, CurrentMask, vtkImageData);
 
 vtkPVGVolumeCatcher::vtkPVGVolumeCatcher()
 {
+  const pvg::CatcherOptions defaults; // each default is written once, there
+  this->Q = defaults.Q;
+  this->ErrorMargin = defaults.ErrorMarginPixels;
+  this->Continuity = defaults.Continuity;
+  this->GradientWeighting = defaults.GradientWeighting;
+  this->SeedOutsideStroke = defaults.SeedOutsideStroke;
   this->SetNumberOfOutputPorts(3);
 }
 
@@ -221,11 +228,7 @@ int vtkPVGVolumeCatcher::RequestData(
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    mask->Initialize();
-    surface->Initialize();
-    path->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -135,11 +135,12 @@ protected:
   vtkPVGStroke* Stroke = nullptr;
   vtkPVGTransferFunctionPreset* Preset = nullptr;
   vtkImageData* CurrentMask = nullptr;
-  double Q = 32.0;
-  double ErrorMargin = 5.0;
-  int Continuity = 1;
-  double GradientWeighting = 0.0;
-  bool SeedOutsideStroke = true;
+  // Defaults from pvg::CatcherOptions, in the constructor.
+  double Q;
+  double ErrorMargin;
+  int Continuity;
+  double GradientWeighting;
+  bool SeedOutsideStroke;
   int Mode = REPLACE;
   bool GenerateSurface = true;
 

@@ -2,6 +2,7 @@
 
 #include "pvgContourStack.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgStackMesher.h"
 #include "pvgStackTopology.h"
 
@@ -15,7 +16,11 @@
 
 vtkStandardNewMacro(vtkPVGContourStackMesher);
 
-vtkPVGContourStackMesher::vtkPVGContourStackMesher() = default;
+vtkPVGContourStackMesher::vtkPVGContourStackMesher()
+  : SingularPoints(pvg::EnumerationOptions{}.SingularPoints)
+  , MaximumCandidates(pvg::EnumerationOptions{}.MaximumCandidates)
+{
+}
 
 void vtkPVGContourStackMesher::SetChoice(int interspace, int rank)
 {
@@ -99,9 +104,7 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorText = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorText);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorText, e.what());
   }
   return 1;
 }

@@ -91,8 +91,8 @@ protected:
 
   int Smoothing = LOOP;
   int NumberOfSubdivisions = 2;
-  int SingularPoints = -1;
-  double MaximumCandidates = 1e8;
+  int SingularPoints;       // pvg::EnumerationOptions, in the constructor
+  double MaximumCandidates; // pvg::EnumerationOptions
   double CapHeight = 0.0;
   std::vector<int> Choices;
   int ExpectedEuler = 0;

@@ -2,6 +2,7 @@
 
 #include "pvgContourStack.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -26,9 +27,7 @@ int vtkPVGContourStackReader::RequestData(vtkInformation*, vtkInformationVector*
   this->ErrorText.clear();
   if (!this->FileName)
   {
-    this->ErrorText = "no file name";
-    vtkErrorMacro(<< this->ErrorText);
-    return 1;
+    return pvg::FailRequest(this, outputVector, this->ErrorText, "no file name");
   }
   try
   {
@@ -36,9 +35,7 @@ int vtkPVGContourStackReader::RequestData(vtkInformation*, vtkInformationVector*
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorText = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorText);
-    output->Initialize();
+    return pvg::FailRequest(this, outputVector, this->ErrorText, e.what());
   }
   return 1;
 }

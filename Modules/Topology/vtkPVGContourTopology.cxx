@@ -2,6 +2,7 @@
 
 #include "pvgContourStack.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgStackTopology.h"
 
 #include <vtkDoubleArray.h>
@@ -24,6 +25,11 @@ struct vtkPVGContourTopology::Internals
 vtkPVGContourTopology::vtkPVGContourTopology()
   : Internal(new Internals)
 {
+  const pvg::EnumerationOptions defaults; // each default is written once, there
+  this->SingularPoints = defaults.SingularPoints;
+  this->TopK = defaults.TopK;
+  this->CountOnly = defaults.CountOnly;
+  this->MaximumCandidates = defaults.MaximumCandidates;
 }
 
 vtkPVGContourTopology::~vtkPVGContourTopology()
@@ -115,10 +121,8 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorText = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorText);
     this->Internal->Results.clear();
-    return 1;
+    return pvg::FailRequest(this, outputVector, this->ErrorText, e.what());
   }
 
   vtkNew<vtkIntArray> interspace, rank, singular, lowerCount, upperCount;

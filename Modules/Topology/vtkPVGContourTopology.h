@@ -86,10 +86,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SingularPoints = -1;
-  int TopK = 20;
-  bool CountOnly = false;
-  double MaximumCandidates = 1e8;
+  // Defaults from pvg::EnumerationOptions, in the constructor.
+  int SingularPoints;
+  int TopK;
+  bool CountOnly;
+  double MaximumCandidates;
   std::vector<int> InterspaceSingularPoints;
   std::string Report;
   std::string ErrorText;
