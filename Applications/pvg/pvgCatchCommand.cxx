@@ -4,13 +4,16 @@
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
 #include "pvgProgressBar.h"
 #include "pvgTransferFunctionPresetFile.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGStroke.h"
 #include "vtkPVGTransferFunctionPreset.h"
+#include "pvgVolumeCatcher.h"
 #include "vtkPVGVolumeCatcher.h"
 
 #include <vtkDataArray.h>
@@ -23,13 +26,15 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <sstream>
 
 namespace
 {
-const char* Usage =
+// Defaults and format lists come from the catcher's options and Core: written once, there.
+const std::string Usage = std::string() +
   "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json ...]\n"
-  "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n"
-  "                 [--report REPORT.json]\n\n"
+  "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n" +
+  "                 [--space lps|ras|data] [--report REPORT.json]\n\n"
   "Segments the region a stroke traces on a volume rendering (Owada's volume catcher):\n"
   "the stroke's depth is found from the data, constraints are placed on either side of it,\n"
   "and constrained statistical region merging returns the region inside it.\n\n"
@@ -39,9 +44,12 @@ const char* Usage =
   "  --subtract FILE   a correction stroke removing from the result (repeatable)\n"
   "  --tf PRESET       the transfer function of the view the stroke was drawn on (a ParaView\n"
   "                    preset file or a shipped name); default: as `pvg render` chooses\n"
-  "  --q Q|auto        SRM's complexity (default 32; auto: chosen per stroke, 6x slower)\n"
+  "  --q Q|auto        SRM's complexity (default " + pvg::cli::DefaultText(pvg::CatcherOptions{}.Q) +
+  "; auto: chosen per stroke, 6x slower)\n"
   "  --mask FILE       the label mask (.nii.gz, .nii, .nrrd, .mha, .vti), with VOLUME's header\n"
-  "  --surface FILE    the region's surface (.vtp, .stl, .obj, .ply, .off)\n"
+  "  --surface FILE    the region's surface (" + pvg::MeshExtensionList() + ")\n"
+  "  --space SPACE     the surface's frame: lps (default: VOLUME's patient frame, as 3D Slicer\n"
+  "                    and ITK-SNAP read meshes), ras, or data (origin + index x spacing)\n"
   "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n\n"
   "Prints the report's figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
@@ -95,7 +103,7 @@ nlohmann::json MaskBounds(vtkImageData* mask)
 int Catch(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "report" }, {});
+    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "space", "report" }, {});
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
   if (!parsed.Has("stroke"))
   {
@@ -105,7 +113,7 @@ int Catch(const pvg::cli::Arguments& args)
   {
     throw pvg::InputError("give one --stroke; further strokes are --add or --subtract");
   }
-  double q = 32.0;
+  double q = pvg::CatcherOptions{}.Q;
   if (const auto value = parsed.Value("q"))
   {
     q = *value == "auto" ? 0.0 : parsed.Number("q").value();
@@ -124,8 +132,10 @@ int Catch(const pvg::cli::Arguments& args)
   }
   if (surfacePath && !pvg::IsMeshPath(*surfacePath))
   {
-    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
+    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (" + pvg::MeshExtensionList() + ")");
   }
+  const pvg::MeshSpace space =
+    parsed.Value("space") ? pvg::ParseMeshSpace(*parsed.Value("space")) : pvg::DefaultMeshSpace;
 
   // Strokes in order: the first replaces, then --add and --subtract as given on the line.
   std::vector<Step> steps{ { *parsed.Value("stroke"), vtkPVGVolumeCatcher::REPLACE } };
@@ -175,6 +185,7 @@ int Catch(const pvg::cli::Arguments& args)
   vtkNew<vtkPVGVolumeCatcher> catcher;
   pvg::cli::ProgressBar progress("catch");
   progress.Watch(catcher);
+  pvg::FilterErrorObserver errors(catcher); // VTK's convention: the catcher raises ErrorEvent
   for (std::size_t k = 0; k < steps.size(); ++k)
   {
     catcher->SetInputData(volume);
@@ -185,10 +196,7 @@ int Catch(const pvg::cli::Arguments& args)
     catcher->SetCurrentMask(current);
     catcher->SetGenerateSurface(k + 1 == steps.size());
     catcher->Update();
-    if (catcher->GetErrorMessage()[0] != '\0')
-    {
-      throw pvg::InputError(steps[k].File + ": " + catcher->GetErrorMessage());
-    }
+    errors.ThrowIfError(steps[k].File);
     current = vtkSmartPointer<vtkImageData>::New();
     current->DeepCopy(catcher->GetMask());
     report["strokes"].push_back({ { "file", steps[k].File },
@@ -225,7 +233,7 @@ int Catch(const pvg::cli::Arguments& args)
   }
   if (surfacePath)
   {
-    pvg::WriteMesh(*surfacePath, surface);
+    pvg::WriteMesh(*surfacePath, pvg::MeshToSpace(surface, volume, space));
   }
   if (reportPath)
   {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 namespace pvg
 {
@@ -140,6 +141,14 @@ void ParsedArguments::ExpectPositionals(std::size_t min, std::size_t max, const 
 void PrintError(const std::string& message)
 {
   std::cerr << "pvg: " << OneLine(message) << std::endl;
+}
+
+std::string DefaultText(double value)
+{
+  std::ostringstream text;
+  text.precision(12);
+  text << value;
+  return text.str();
 }
 }
 }

@@ -52,6 +52,9 @@ private:
 
 /// Prints "pvg: MESSAGE" on stderr as one line.
 void PrintError(const std::string& message);
+
+/// A default for a usage text, as the options struct holds it (32, 0.003, 100000000).
+std::string DefaultText(double value);
 }
 }
 

@@ -1,5 +1,5 @@
 // pvg render: a volume rendered offscreen to PNG, with the camera it used written as JSON so
-// that a stroke can be drawn over exactly that image (DESIGN.md, camera and stroke JSON).
+// that a stroke can be drawn over exactly that image (Documentation/formats.md, camera and stroke JSON).
 #include "pvgAnatomicalView.h"
 #include "pvgAtomicFile.h"
 #include "pvgCommand.h"
@@ -7,6 +7,7 @@
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
 #include "pvgOffscreenPicture.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGTransferFunctionPreset.h"
@@ -53,7 +54,8 @@ const char* Usage =
   "  --camera-out FILE    write the camera used, so a stroke can be drawn over the image\n"
   "  --stroke FILE        draw a stroke over the image (its camera is used unless --view or\n"
   "                       --camera is given)\n"
-  "  --surface FILE       show a surface (e.g. from pvg catch) in red inside the volume\n"
+  "  --surface FILE       show a surface (e.g. from pvg catch) in red inside the volume; a\n"
+  "                       header saying SPACE=LPS or RAS maps it from VOLUME's patient frame\n"
   "  --fade F             scale the volume's opacity by F in (0, 1], to see a surface inside\n\n"
   "Rendering needs an X display (Debian's VTK renders through GLX): run under xvfb-run\n"
   "where there is no screen.\n";
@@ -145,9 +147,11 @@ int Render(const pvg::cli::Arguments& args)
     throw pvg::InputError("option --fade needs a number in (0, 1]");
   }
   vtkSmartPointer<vtkPolyData> surface;
+  std::optional<pvg::MeshSpace> surfaceSpace; // as its header says; shown in data coordinates
   if (const auto surfaceFile = parsed.Value("surface"))
   {
     surface = pvg::ReadMesh(*surfaceFile);
+    surfaceSpace = pvg::MeshFileSpace(*surfaceFile, surface);
   }
   if (const auto cameraFile = parsed.Value("camera"))
   {
@@ -174,6 +178,10 @@ int Render(const pvg::cli::Arguments& args)
   pvg::AtomicFile file(*png); // a missing output folder is reported before the work
   const std::string volumePath = parsed.Positionals()[0];
   vtkSmartPointer<vtkImageData> volume = pvg::ReadVolume(volumePath);
+  if (surface && surfaceSpace && *surfaceSpace != pvg::MeshSpace::Data)
+  {
+    surface = pvg::MeshFromSpace(surface, volume, *surfaceSpace);
+  }
   if (view)
   {
     double bounds[6];

@@ -10,6 +10,7 @@
 #include "pvgINRReader.h"
 #include "pvgLabelContours.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
 #include "pvgStackMesher.h"
 #include "pvgStackTopology.h"
 #include "pvgVolumeIO.h"
@@ -32,12 +33,14 @@
 
 namespace
 {
-const char* Usage =
+// Defaults and format lists come from the enumerator's options and Core: written once, there.
+const std::string Usage = std::string() +
   "usage: pvg topology CONTOURS.json [--singularities N|auto|N,auto,...] [--count] [--top K]\n"
   "                    [--choose I,...] [--mesh OUT.vtp] [--smoothing loop|interpolating|none]\n"
   "                    [--subdivisions N] [--report REPORT.json] [--max-candidates N] [--png OUT.png]\n"
   "       pvg topology --from-labels MASK (--slices 10,18,26 | --every N | --every-mm MM)\n"
-  "                    [--label L] [--contours-out STACK.json] [options as above]\n\n"
+  "                    [--label L] [--contours-out STACK.json] [--space lps|ras|data]\n"
+  "                    [options as above]\n\n"
   "Lists every way the contours of neighbouring slices can connect (Owada's topology\n"
   "enumerator: E0, E1_SI and E1_PC on the slices' contour trees), ranks them (fewer singular\n"
   "points, then the smaller sum of distances between connected contours) and meshes the chosen\n"
@@ -45,20 +48,25 @@ const char* Usage =
   "  --singularities   singular points per interspace: one value for all, or a comma list;\n"
   "                    auto (default): the smallest number for which a candidate exists\n"
   "  --count           print the candidate counts only (never refused)\n"
-  "  --top K           candidates listed per interspace (default 20)\n"
+  "  --top K           candidates listed per interspace (default " +
+  pvg::cli::DefaultText(pvg::EnumerationOptions{}.TopK) + ")\n"
   "  --choose I,...    the rank meshed in each interspace (default 0, the best; one value: all)\n"
-  "  --mesh FILE       the surface (.vtp, .stl, .obj, .ply, .off)\n"
+  "  --mesh FILE       the surface (" + pvg::MeshExtensionList() + ")\n"
   "  --smoothing MODE  loop (default): Loop subdivision; interpolating: keeps the traced contours\n"
   "                    on the surface; none: the initial mesh\n"
   "  --subdivisions N  smoothing levels (default 2)\n"
   "  --report FILE     JSON: per interspace the contour counts, singular points, candidates and\n"
   "                    the top K with their operators, correspondence and objective\n"
-  "  --max-candidates N  refuse interspaces with more candidates (default 100000000)\n"
+  "  --max-candidates N  refuse interspaces with more candidates (default " +
+  pvg::cli::DefaultText(pvg::EnumerationOptions{}.MaximumCandidates) + ")\n"
   "  --png FILE        a picture of the mesh with the traced contours (needs a display: xvfb-run)\n"
   "  --from-labels F   cut the stack from a label volume (.nii.gz, .nrrd, .mha, .vti, .inr, .inr.gz)\n"
   "  --slices LIST     z indices to cut; --every N: every Nth slice; --every-mm MM: every MM\n"
   "  --label L         the label to outline (default: every non-zero voxel)\n"
-  "  --contours-out F  write the cut stack as contour stack JSON\n\n"
+  "  --contours-out F  write the cut stack as contour stack JSON\n"
+  "  --space SPACE     the frame of --mesh from labels: lps (default: MASK's patient frame, as\n"
+  "                    3D Slicer reads meshes), ras, or data (origin + index x spacing); a\n"
+  "                    contour stack JSON's mesh stays in the stack's own units\n\n"
   "Bad input (a contour crossing itself or another, fewer than 3 points, two slices at one\n"
   "height, too many candidates) exits 2 with one line naming the slice and contour.\n";
 
@@ -138,18 +146,18 @@ int Topology(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(args,
     { "singularities", "top", "choose", "mesh", "smoothing", "subdivisions", "report", "max-candidates", "png",
-      "from-labels", "slices", "every", "every-mm", "label", "contours-out" },
+      "from-labels", "slices", "every", "every-mm", "label", "contours-out", "space" },
     { "count" });
   const bool fromLabels = parsed.Has("from-labels");
   parsed.ExpectPositionals(fromLabels ? 0 : 1, fromLabels ? 0 : 1,
     fromLabels ? "no CONTOURS.json with --from-labels" : "CONTOURS.json (see 'pvg topology --help')");
   const bool countOnly = parsed.Has("count");
-  const int top = parsed.Value("top") ? ParseCount(*parsed.Value("top"), "top") : 20;
+  const int top = parsed.Value("top") ? ParseCount(*parsed.Value("top"), "top") : pvg::EnumerationOptions{}.TopK;
   if (top < 1)
   {
     throw pvg::InputError("option --top needs a positive integer");
   }
-  double maximum = 1e8;
+  double maximum = pvg::EnumerationOptions{}.MaximumCandidates;
   if (parsed.Value("max-candidates"))
   {
     maximum = parsed.Number("max-candidates").value();
@@ -195,8 +203,15 @@ int Topology(const pvg::cli::Arguments& args)
   }
   if (meshPath && !pvg::IsMeshPath(*meshPath))
   {
-    throw pvg::InputError(*meshPath + ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
+    throw pvg::InputError(*meshPath + ": not a mesh format PVG writes (" + pvg::MeshExtensionList() + ")");
   }
+  const pvg::MeshSpace space = parsed.Value("space") ? pvg::ParseMeshSpace(*parsed.Value("space"))
+                                                     : (fromLabels ? pvg::DefaultMeshSpace : pvg::MeshSpace::Data);
+  if (space != pvg::MeshSpace::Data && !fromLabels)
+  {
+    throw pvg::InputError("--space " + *parsed.Value("space") + " needs --from-labels: a contour stack has no patient frame");
+  }
+  vtkSmartPointer<vtkImageData> labelVolume; // the patient frame of a mesh from labels
 
   // The stack.
   pvg::ContourStack stack;
@@ -206,6 +221,7 @@ int Topology(const pvg::cli::Arguments& args)
     source = *parsed.Value("from-labels");
     vtkSmartPointer<vtkImageData> labels =
       pvg::IsINRPath(source) ? pvg::ReadINRImage(source) : pvg::ReadVolume(source);
+    labelVolume = labels;
     pvg::LabelContourOptions options;
     if (parsed.Value("label"))
     {
@@ -365,7 +381,7 @@ int Topology(const pvg::cli::Arguments& args)
         { "expected_euler_characteristic", expected }, { "closed", check.Closed }, { "manifold", check.Manifold } };
       if (meshPath)
       {
-        pvg::WriteMesh(*meshPath, smooth);
+        pvg::WriteMesh(*meshPath, labelVolume ? pvg::MeshToSpace(smooth, labelVolume, space).GetPointer() : smooth.GetPointer());
       }
       if (pngPath)
       {

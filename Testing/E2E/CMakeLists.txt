@@ -34,6 +34,8 @@ pvg_add_e2e_test(e2e.cli.catch test_cli_catch.py)
 # pvg topology: the shipped contour stacks (counts, ranking, report, mesh, another choice),
 # the CGAL liver label map cut every 8 mm (skipped when absent), bad input.
 pvg_add_e2e_test(e2e.cli.topology test_cli_topology.py)
+# Meshes for a volume in its patient frame: --space lps (default), ras, data; render maps back.
+pvg_add_e2e_test(e2e.cli.space test_cli_space.py)
 # pvg sketch: the example scripts of Data/Sketch (torus, hollow sphere, tube, extrusions),
 # undo, and bad input.
 pvg_add_e2e_test(e2e.cli.sketch test_cli_sketch.py)
