@@ -13,11 +13,6 @@ namespace pvg
 {
 namespace
 {
-int PopCount(ContourMask mask)
-{
-  return __builtin_popcountll(mask);
-}
-
 std::uint64_t SaturatingMultiply(std::uint64_t a, std::uint64_t b, bool& saturated)
 {
   if (a != 0 && b > std::numeric_limits<std::uint64_t>::max() / a)
