@@ -16,3 +16,6 @@ target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation PVG
 target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS pvg MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+# pvg synthesize (PVG::TextureSynthesis).
+target_sources(pvg PRIVATE pvgSynthesizeCommand.cxx)
+target_link_libraries(pvg PRIVATE PVG::TextureSynthesis)

@@ -49,3 +49,6 @@ pvg_add_e2e_test(e2e.studio.topology test_studio_topology.py STUDIO)
 # Sketch: a shipped script replays into the view (the torus with its hole); the script it
 # records replays with pvg sketch to the same surface; a bad script exits 2.
 pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
+# pvg synthesize: a GIMP pattern and the ITK cryosection (exact copies, same seed same bytes,
+# the coarse preview, quality against the exemplar), bad input.
+pvg_add_e2e_test(e2e.cli.synthesize test_cli_synthesize.py)

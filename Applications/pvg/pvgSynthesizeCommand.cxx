@@ -1,0 +1,250 @@
+// pvg synthesize: 2D texture synthesis in batch (PVG::TextureSynthesis). An exemplar image in
+// (PNG or GIMP pattern); a synthesized texture, its timings and quality figures out.
+#include "pvgAtomicFile.h"
+#include "pvgCommand.h"
+#include "pvgCommandLine.h"
+#include "pvgError.h"
+#include "pvgProgressBar.h"
+#include "pvgSynthesisQuality.h"
+#include "pvgSynthesisVTK.h"
+#include "pvgTextureSynthesis.h"
+#include "vtkPVGTextureSynthesis.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedShortArray.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace
+{
+const char* Usage =
+  "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel] [--seed N] [--level coarse|fine]\n"
+  "                      [--k K] [--png OUT.png] [--report REPORT.json] [--quality]\n\n"
+  "Synthesizes a texture that looks like the exemplar (Wei & Levoy's pixel-based synthesis:\n"
+  "a three-level Gaussian pyramid, 3x3 neighbourhoods at the coarse level and 5x5 L-shaped ones\n"
+  "above it, k-coherence search). Every output pixel is a copy of an exemplar pixel. The same\n"
+  "exemplar, size and seed always give the same image.\n\n"
+  "  --size WxH        output size in pixels (required)\n"
+  "  --method pixel    the method (pixel, the default; patch-based synthesis is not available yet)\n"
+  "  --seed N          seed of the coarse level's noise (default 0)\n"
+  "  --level L         coarse: the coarse preview only (a quarter of the size); fine (default)\n"
+  "  --k K             k of the k-coherence candidate sets (default 4)\n"
+  "  --png FILE        the synthesized texture\n"
+  "  --report FILE     JSON: sizes, seed, seconds per level, exhaustive searches, the largest\n"
+  "                    verbatim copy; with --quality the patch-coherence energy and the\n"
+  "                    exemplar's leave-one-out energy\n"
+  "  --quality         also measure the energies (seconds: every 2nd patch is evaluated)\n\n"
+  "Prints the figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
+
+int ParseSeed(const std::string& text)
+{
+  try
+  {
+    std::size_t used = 0;
+    const long long value = std::stoll(text, &used);
+    if (used == text.size() && value >= 0 && value <= 4294967295LL)
+    {
+      return static_cast<int>(static_cast<unsigned int>(value));
+    }
+  }
+  catch (const std::exception&)
+  {
+  }
+  throw pvg::InputError("option --seed needs an integer from 0 to 4294967295, not '" + text + "'");
+}
+
+// The output as 8- or 16-bit pixels for vtkPNGWriter (the coarse level's blurred values rounded).
+vtkSmartPointer<vtkImageData> PictureOf(vtkImageData* output, bool sixteenBit)
+{
+  vtkDataArray* colours = output->GetPointData()->GetScalars();
+  auto picture = vtkSmartPointer<vtkImageData>::New();
+  picture->SetDimensions(output->GetDimensions());
+  vtkSmartPointer<vtkDataArray> pixels;
+  if (sixteenBit)
+  {
+    pixels = vtkSmartPointer<vtkUnsignedShortArray>::New();
+  }
+  else
+  {
+    pixels = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  }
+  pixels->SetNumberOfComponents(colours->GetNumberOfComponents());
+  pixels->SetNumberOfTuples(colours->GetNumberOfTuples());
+  const double top = sixteenBit ? 65535.0 : 255.0;
+  for (vtkIdType i = 0; i < colours->GetNumberOfTuples(); ++i)
+  {
+    for (int j = 0; j < colours->GetNumberOfComponents(); ++j)
+    {
+      pixels->SetComponent(i, j, std::clamp(std::round(colours->GetComponent(i, j)), 0.0, top));
+    }
+  }
+  picture->GetPointData()->SetScalars(pixels);
+  return picture;
+}
+
+int Synthesize(const pvg::cli::Arguments& args)
+{
+  const pvg::cli::ParsedArguments parsed(
+    args, { "size", "method", "seed", "level", "k", "png", "report", "curves", "field", "points" }, { "quality" });
+  parsed.ExpectPositionals(1, 1, "one EXEMPLAR image (see 'pvg synthesize --help')");
+  const std::string exemplarPath = parsed.Positionals()[0];
+  const std::string method = parsed.Value("method").value_or("pixel");
+  if (method == "patch")
+  {
+    throw pvg::InputError("--method patch is not available yet (patch-based synthesis is planned); use --method pixel");
+  }
+  if (method != "pixel")
+  {
+    throw pvg::InputError("unknown --method '" + method + "' (pixel)");
+  }
+  for (const char* option : { "curves", "field", "points" })
+  {
+    if (parsed.Has(option))
+    {
+      throw pvg::InputError(std::string("option --") + option +
+        " belongs to patch-based distorted synthesis, which is not available yet");
+    }
+  }
+  const auto size = parsed.Size("size");
+  if (!size)
+  {
+    throw pvg::InputError("option --size WxH is required");
+  }
+  if (size->first > 16384 || size->second > 16384)
+  {
+    throw pvg::InputError("option --size: at most 16384x16384");
+  }
+  const int seed = parsed.Value("seed") ? ParseSeed(*parsed.Value("seed")) : 0;
+  const std::string level = parsed.Value("level").value_or("fine");
+  if (level != "coarse" && level != "fine")
+  {
+    throw pvg::InputError("option --level is coarse or fine, not '" + level + "'");
+  }
+  int k = 4;
+  if (const auto value = parsed.Number("k"))
+  {
+    if (*value < 1 || *value > 32 || *value != std::floor(*value))
+    {
+      throw pvg::InputError("option --k needs an integer from 1 to 32");
+    }
+    k = static_cast<int>(*value);
+  }
+  const auto pngPath = parsed.Value("png");
+  const auto reportPath = parsed.Value("report");
+  // Check where the outputs go before the work (a missing folder is refused here).
+  std::unique_ptr<pvg::AtomicFile> png = pngPath ? std::make_unique<pvg::AtomicFile>(*pngPath) : nullptr;
+  std::unique_ptr<pvg::AtomicFile> report = reportPath ? std::make_unique<pvg::AtomicFile>(*reportPath) : nullptr;
+
+  const vtkSmartPointer<vtkImageData> exemplar = pvg::ReadExemplarImage(exemplarPath);
+  vtkNew<vtkPVGTextureSynthesis> synthesis;
+  synthesis->SetInputData(exemplar);
+  synthesis->SetOutputSize(size->first, size->second);
+  synthesis->SetSeed(static_cast<unsigned int>(seed));
+  synthesis->SetCoherenceK(k);
+  synthesis->SetFinestLevel(level == "coarse" ? synthesis->GetLevels() - 1 : 0);
+  synthesis->GlobalWarningDisplayOff(); // its error comes back as the one line below
+  pvg::cli::ProgressBar progress("synthesize");
+  progress.Watch(synthesis);
+  const auto start = std::chrono::steady_clock::now();
+  synthesis->Update();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.Done();
+  synthesis->GlobalWarningDisplayOn();
+  if (std::string(synthesis->GetErrorMessage()) != "")
+  {
+    throw pvg::InputError(exemplarPath + ": " + synthesis->GetErrorMessage());
+  }
+  vtkImageData* output = synthesis->GetOutput();
+  int dims[3];
+  output->GetDimensions(dims);
+  int exemplarDims[3];
+  exemplar->GetDimensions(exemplarDims);
+  const int outLevel = level == "coarse" ? synthesis->GetLevels() - 1 : 0;
+  int rw = 0, rh = 0;
+  pvg::LevelSize(exemplarDims[0], exemplarDims[1], outLevel, rw, rh);
+  auto* sourceMap = vtkIntArray::SafeDownCast(output->GetPointData()->GetArray("SourceMap"));
+  std::vector<int> source(static_cast<std::size_t>(dims[0]) * dims[1]);
+  for (std::size_t i = 0; i < source.size(); ++i)
+  {
+    source[i] = sourceMap->GetTypedComponent(static_cast<vtkIdType>(i), 1) * rw +
+      sourceMap->GetTypedComponent(static_cast<vtkIdType>(i), 0);
+  }
+  const pvg::VerbatimCopy copy = pvg::LargestVerbatimCopy(source, dims[0], dims[1], rw);
+
+  nlohmann::json figures;
+  figures["exemplar"] = exemplarPath;
+  figures["exemplar_size"] = { exemplarDims[0], exemplarDims[1] };
+  figures["size"] = { dims[0], dims[1] };
+  figures["method"] = method;
+  figures["seed"] = seed;
+  figures["k"] = k;
+  figures["level"] = level;
+  vtkDataArray* levelSeconds = output->GetFieldData()->GetArray("LevelSeconds");
+  nlohmann::json perLevel = nlohmann::json::array();
+  for (vtkIdType i = 0; i < levelSeconds->GetNumberOfTuples(); ++i)
+  {
+    perLevel.push_back(levelSeconds->GetTuple1(i));
+  }
+  figures["seconds_per_level"] = perLevel;
+  figures["seconds"] = seconds;
+  figures["exhaustive_searches"] = output->GetFieldData()->GetArray("ExhaustiveSearches")->GetTuple1(0);
+  figures["largest_copy_pixels"] = copy.Pixels;
+  figures["largest_copy_share"] = static_cast<double>(copy.Pixels) / (static_cast<double>(rw) * rh);
+  if (parsed.Has("quality"))
+  {
+    if (level == "coarse")
+    {
+      throw pvg::InputError("--quality measures the full-size result; leave out --level coarse");
+    }
+    const pvg::SynthesisImage result = pvg::SynthesisImageFromVTK(output, "the result");
+    const pvg::SynthesisImage reference = pvg::SynthesisImageFromVTK(exemplar, exemplarPath);
+    figures["energy_stride"] = 2;
+    figures["energy"] = pvg::PatchCoherenceEnergy(result, reference, 2);
+    figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 2);
+  }
+
+  if (png)
+  {
+    vtkNew<vtkPNGWriter> writer;
+    const int type = exemplar->GetPointData()->GetScalars()->GetDataType();
+    writer->SetInputData(PictureOf(output, type != VTK_UNSIGNED_CHAR));
+    writer->SetFileName(png->TemporaryPath().c_str());
+    writer->Write();
+    if (writer->GetErrorCode() != 0)
+    {
+      throw pvg::Error(png->Destination() + ": cannot write the PNG image");
+    }
+  }
+  if (report)
+  {
+    pvg::WriteTextFile(report->TemporaryPath(), figures.dump(2) + "\n");
+  }
+  if (png)
+  {
+    png->Commit();
+  }
+  if (report)
+  {
+    report->Commit();
+  }
+  std::cout << figures.dump(2) << "\n";
+  return pvg::cli::ExitSuccess;
+}
+
+const pvg::cli::Registration registration({ "synthesize",
+  "synthesize a texture like an exemplar image (pixel-based, k-coherence)", Usage, Synthesize });
+}

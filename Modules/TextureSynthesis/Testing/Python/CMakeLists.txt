@@ -1,0 +1,2 @@
+# Python tests of PVG::TextureSynthesis (label python).
+pvg_add_python_test(TextureSynthesis TestTextureSynthesis.py)
