@@ -47,7 +47,7 @@ const char* Usage =
   "  --report FILE     JSON: sizes, seed, seconds per level, exhaustive searches, the largest\n"
   "                    verbatim copy; with --quality the patch-coherence energy and the\n"
   "                    exemplar's leave-one-out energy\n"
-  "  --quality         also measure the energies (seconds: every 2nd patch is evaluated)\n\n"
+  "  --quality         also measure the energies (seconds: every 3rd patch position is evaluated)\n\n"
   "Prints the figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
 int ParseSeed(const std::string& text)
@@ -212,9 +212,9 @@ int Synthesize(const pvg::cli::Arguments& args)
     }
     const pvg::SynthesisImage result = pvg::SynthesisImageFromVTK(output, "the result");
     const pvg::SynthesisImage reference = pvg::SynthesisImageFromVTK(exemplar, exemplarPath);
-    figures["energy_stride"] = 2;
-    figures["energy"] = pvg::PatchCoherenceEnergy(result, reference, 2);
-    figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 2);
+    figures["energy_stride"] = 3;
+    figures["energy"] = pvg::PatchCoherenceEnergy(result, reference, 3);
+    figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 3);
   }
 
   if (png)

@@ -55,6 +55,14 @@ FeatureTree::FeatureTree(const std::vector<float>& features, int dimensions, int
   {
     this->Build(0, n);
   }
+  // The features again in tree order, so that a leaf's points lie side by side in memory.
+  this->Packed.resize(static_cast<std::size_t>(n) * dimensions);
+  for (int i = 0; i < n; ++i)
+  {
+    std::copy(features.begin() + static_cast<std::size_t>(this->Order[i]) * dimensions,
+      features.begin() + static_cast<std::size_t>(this->Order[i] + 1) * dimensions,
+      this->Packed.begin() + static_cast<std::size_t>(i) * dimensions);
+  }
 }
 
 int FeatureTree::Build(int begin, int end)
@@ -105,6 +113,45 @@ int FeatureTree::Build(int begin, int end)
   return id;
 }
 
+// Depth-first search with the incremental distance bound of Arya & Mount (1993): `bound` is the
+// squared distance from the query to the node's cell, `offsets` its per-axis parts.
+void FeatureTree::Search(int id, const float* q, int qx, int qy, int exclusion, float bound, float* offsets,
+  void* bestPointer) const
+{
+  Best& best = *static_cast<Best*>(bestPointer);
+  const Node& node = this->Nodes[id];
+  if (node.Axis < 0)
+  {
+    for (int i = node.Begin; i < node.End; ++i)
+    {
+      const int p = this->Order[i];
+      if (std::abs(p % this->Width - qx) <= exclusion && std::abs(p / this->Width - qy) <= exclusion)
+      {
+        continue;
+      }
+      const float* f = this->Packed.data() + static_cast<std::size_t>(i) * this->Dimensions;
+      float d = 0.0f;
+      for (int j = 0; j < this->Dimensions; ++j)
+      {
+        const float t = f[j] - q[j];
+        d += t * t;
+      }
+      best.Offer(d, p);
+    }
+    return;
+  }
+  const float diff = q[node.Axis] - node.Split;
+  this->Search(diff < 0.0f ? node.Left : node.Right, q, qx, qy, exclusion, bound, offsets, bestPointer);
+  const float old = offsets[node.Axis];
+  const float farBound = bound - old * old + diff * diff;
+  if (farBound <= best.Worst())
+  {
+    offsets[node.Axis] = diff;
+    this->Search(diff < 0.0f ? node.Right : node.Left, q, qx, qy, exclusion, farBound, offsets, bestPointer);
+    offsets[node.Axis] = old;
+  }
+}
+
 std::vector<int> FeatureTree::Nearest(int query, int k, int exclusion) const
 {
   Best best{ {}, static_cast<std::size_t>(std::max(k, 0)) };
@@ -113,46 +160,8 @@ std::vector<int> FeatureTree::Nearest(int query, int k, int exclusion) const
     return {};
   }
   const float* q = this->Features.data() + static_cast<std::size_t>(query) * this->Dimensions;
-  const int qx = query % this->Width;
-  const int qy = query / this->Width;
-  // Iterative depth-first search; each stacked node carries a lower bound of its distance.
-  std::vector<std::pair<int, float>> stack;
-  stack.emplace_back(0, 0.0f);
-  while (!stack.empty())
-  {
-    const auto [id, bound] = stack.back();
-    stack.pop_back();
-    if (bound > best.Worst())
-    {
-      continue;
-    }
-    const Node& node = this->Nodes[id];
-    if (node.Axis < 0)
-    {
-      for (int i = node.Begin; i < node.End; ++i)
-      {
-        const int p = this->Order[i];
-        if (std::abs(p % this->Width - qx) <= exclusion && std::abs(p / this->Width - qy) <= exclusion)
-        {
-          continue;
-        }
-        const float* f = this->Features.data() + static_cast<std::size_t>(p) * this->Dimensions;
-        float d = 0.0f;
-        for (int j = 0; j < this->Dimensions; ++j)
-        {
-          const float t = f[j] - q[j];
-          d += t * t;
-        }
-        best.Offer(d, p);
-      }
-      continue;
-    }
-    const float diff = q[node.Axis] - node.Split;
-    const int nearChild = diff < 0.0f ? node.Left : node.Right;
-    const int farChild = diff < 0.0f ? node.Right : node.Left;
-    stack.emplace_back(farChild, std::max(bound, diff * diff)); // visited after the near side
-    stack.emplace_back(nearChild, bound);
-  }
+  std::vector<float> offsets(this->Dimensions, 0.0f);
+  this->Search(0, q, query % this->Width, query / this->Width, exclusion, 0.0f, offsets.data(), &best);
   std::sort(best.Heap.begin(), best.Heap.end());
   std::vector<int> result;
   result.reserve(best.Heap.size());

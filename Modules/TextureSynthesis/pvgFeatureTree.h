@@ -39,12 +39,15 @@ private:
     int Left = -1, Right = -1;
   };
   int Build(int begin, int end);
+  void Search(int node, const float* query, int qx, int qy, int exclusion, float bound, float* offsets,
+    void* best) const;
 
   const std::vector<float>& Features;
   int Dimensions;
   int Width;
   int Height;
   std::vector<int> Order;
+  std::vector<float> Packed; // features in Order's sequence
   std::vector<Node> Nodes;
 };
 }

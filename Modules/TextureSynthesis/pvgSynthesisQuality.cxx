@@ -59,24 +59,63 @@ Patches AllPatches(const SynthesisImage& image)
   return p;
 }
 
-// Squared distance from query patch q to the nearest reference patch, skipping those within
-// `exclusion` of (qx, qy) when exclusion >= 0.
-float Nearest(const float* q, const float* qMean, const Patches& ref, int qx, int qy, int exclusion)
+// Reference patches ordered by the sum of their channel means S: since
+// |a - b|^2 >= n sum_c (mean_c(a) - mean_c(b))^2 >= (n / C) (S(a) - S(b))^2, a search that walks
+// outwards from the query's S can stop on each side once that bound passes the best distance.
+struct SortedPatches
 {
+  std::vector<int> Order;   // patch indices by S
+  std::vector<float> Sums;  // S in that order
+};
+
+SortedPatches SortBySum(const Patches& ref)
+{
+  SortedPatches sorted;
   const std::size_t n = static_cast<std::size_t>(ref.Columns) * ref.Rows;
-  const int rowDims = Side * ref.Channels;
-  float best = std::numeric_limits<float>::infinity();
+  std::vector<std::pair<float, int>> keyed(n);
   for (std::size_t i = 0; i < n; ++i)
   {
+    float sum = 0.0f;
+    for (int c = 0; c < ref.Channels; ++c)
+    {
+      sum += ref.Means[i * ref.Channels + c];
+    }
+    keyed[i] = { sum, static_cast<int>(i) };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (const auto& k : keyed)
+  {
+    sorted.Sums.push_back(k.first);
+    sorted.Order.push_back(k.second);
+  }
+  return sorted;
+}
+
+// Squared distance from query patch q to the nearest reference patch, skipping those within
+// `exclusion` of (qx, qy) when exclusion >= 0. Exact: only patches that cannot be nearer are skipped.
+float Nearest(const float* q, const float* qMean, const Patches& ref, const SortedPatches& sorted, int qx, int qy,
+  int exclusion)
+{
+  const int n = static_cast<int>(sorted.Order.size());
+  const int rowDims = Side * ref.Channels;
+  const float scale = static_cast<float>(Side * Side) / ref.Channels;
+  float qSum = 0.0f;
+  for (int c = 0; c < ref.Channels; ++c)
+  {
+    qSum += qMean[c];
+  }
+  float best = std::numeric_limits<float>::infinity();
+  const auto visit = [&](int k) {
+    const int i = sorted.Order[k];
     if (exclusion >= 0)
     {
-      const int x = static_cast<int>(i % ref.Columns), y = static_cast<int>(i / ref.Columns);
+      const int x = i % ref.Columns, y = i / ref.Columns;
       if (std::abs(x - qx) <= exclusion && std::abs(y - qy) <= exclusion)
       {
-        continue;
+        return;
       }
     }
-    const float* m = ref.Means.data() + i * ref.Channels;
+    const float* m = ref.Means.data() + static_cast<std::size_t>(i) * ref.Channels;
     float bound = 0.0f;
     for (int c = 0; c < ref.Channels; ++c)
     {
@@ -85,9 +124,9 @@ float Nearest(const float* q, const float* qMean, const Patches& ref, int qx, in
     }
     if (bound * (Side * Side) >= best)
     {
-      continue;
+      return;
     }
-    const float* r = ref.Values.data() + i * ref.Dims;
+    const float* r = ref.Values.data() + static_cast<std::size_t>(i) * ref.Dims;
     float d = 0.0f;
     for (int row = 0; row < Side && d < best; ++row)
     {
@@ -98,6 +137,26 @@ float Nearest(const float* q, const float* qMean, const Patches& ref, int qx, in
       }
     }
     best = std::min(best, d);
+  };
+  int up = static_cast<int>(std::lower_bound(sorted.Sums.begin(), sorted.Sums.end(), qSum) - sorted.Sums.begin());
+  int down = up - 1;
+  while (up < n || down >= 0)
+  {
+    const float du = up < n ? sorted.Sums[up] - qSum : std::numeric_limits<float>::infinity();
+    const float dd = down >= 0 ? qSum - sorted.Sums[down] : std::numeric_limits<float>::infinity();
+    const float step = std::min(du, dd);
+    if (scale * step * step >= best)
+    {
+      break; // every patch left on either side is at least this far
+    }
+    if (du <= dd)
+    {
+      visit(up++);
+    }
+    else
+    {
+      visit(down--);
+    }
   }
   return best;
 }
@@ -121,13 +180,14 @@ double MeanNearest(const Patches& queries, const Patches& ref, int stride, bool 
   {
     throw InputError("no 7x7 patch of synthesized pixels to measure");
   }
+  const SortedPatches sorted = SortBySum(ref);
   std::vector<double> distances(chosen.size());
   vtkSMPTools::For(0, static_cast<vtkIdType>(chosen.size()), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType k = b; k < e; ++k)
     {
       const int i = chosen[k];
       distances[k] = Nearest(queries.Values.data() + static_cast<std::size_t>(i) * queries.Dims,
-        queries.Means.data() + static_cast<std::size_t>(i) * queries.Channels, ref, i % queries.Columns,
+        queries.Means.data() + static_cast<std::size_t>(i) * queries.Channels, ref, sorted, i % queries.Columns,
         i / queries.Columns, leaveOneOut ? Exclusion : -1);
     }
   });

@@ -10,8 +10,11 @@
  * against the reference's other patches more than 3 pixels away in x or y: how far a patch of
  * the texture lies from the rest of it, the scale an honest synthesis is held to.
  *
- * Nearest patches are found exactly (brute force, pruned by the bound n |mean(a) - mean(b)|^2 <=
- * |a - b|^2 per channel and by partial distances), in parallel with vtkSMPTools; results do not
+ * Nearest patches are found exactly: reference patches are ordered by the sum S of their channel
+ * means and searched outwards from the query's S until (n / channels) dS^2 passes the best
+ * distance (n = 49; Cauchy-Schwarz gives |a - b|^2 >= n sum_c dmean_c^2 >= (n / channels) dS^2),
+ * each candidate pruned by its mean bound and by partial distances; in parallel with
+ * vtkSMPTools, so results do not
  * depend on the thread count. `stride` > 1 evaluates the patches at every stride-th position in
  * x and y (a regular subsample of the mean), against all reference patches.
  */

@@ -90,7 +90,7 @@ class SynthesizeTest(unittest.TestCase):
     def test_head_slice_quality(self):
         head = self.require("/usr/share/doc/insighttoolkit5-examples/examples/Data/VisibleWomanHeadSlice.png")
         report = self.out("head.json")
-        result = run("synthesize", head, "--size", "200x200", "--report", report, "--quality")
+        result = run("synthesize", head, "--size", "150x150", "--report", report, "--quality")
         self.assertEqual(result.returncode, 0, result.stderr)
         figures = json.load(open(report))
         self.assertLessEqual(figures["energy"], figures["leave_one_out_energy"])

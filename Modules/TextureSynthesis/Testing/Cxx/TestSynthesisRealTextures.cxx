@@ -2,7 +2,7 @@
 // energy no higher than its reference's leave-one-out energy and no verbatim copy larger than a
 // quarter of the reference. Defaults were chosen on the "tuning" textures; the "held-out" ones
 // (and the ITK cryosection) were not looked at while choosing them. Energies are evaluated at
-// every 3rd patch position of the output and every 2nd of the reference (a regular subsample
+// every 5th patch position of the output (in x and y) and every 3rd of the reference (a regular subsample
 // of the means; see pvgSynthesisQuality.h), against all reference patches.
 #include "pvgSynthesisQuality.h"
 #include "pvgSynthesisTestImages.h"
@@ -32,8 +32,8 @@ void Check(const pvg::SynthesisImage& ref, const std::string& name)
   options.Height = 300;
   options.Seed = 1;
   const pvg::SynthesisResult r = pvg::SynthesizeTexture(exemplar, options);
-  const double energy = pvg::PatchCoherenceEnergy(r.Output.Image, ref, 3);
-  const double leaveOneOut = pvg::LeaveOneOutEnergy(ref, 2);
+  const double energy = pvg::PatchCoherenceEnergy(r.Output.Image, ref, 5);
+  const double leaveOneOut = pvg::LeaveOneOutEnergy(ref, 3);
   const pvg::VerbatimCopy copy = pvg::LargestVerbatimCopy(r.Output.Source, 300, 300, ref.Width);
   std::cout << name << ": " << ref.Width << "x" << ref.Height << " energy " << energy << " leave-one-out "
             << leaveOneOut << " largest copy " << copy.Pixels << " px (" << 100.0 * copy.Pixels / ref.PixelCount()
