@@ -33,7 +33,7 @@ namespace
 {
 const char* Usage =
   "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel] [--seed N] [--level coarse|fine]\n"
-  "                      [--k K] [--png OUT.png] [--report REPORT.json] [--quality]\n\n"
+  "                      [--k K] [--png OUT.png] [--compare OUT.png] [--report REPORT.json] [--quality]\n\n"
   "Synthesizes a texture that looks like the exemplar (Wei & Levoy's pixel-based synthesis:\n"
   "a three-level Gaussian pyramid, 3x3 neighbourhoods at the coarse level and 5x5 L-shaped ones\n"
   "above it, k-coherence search). Every output pixel is a copy of an exemplar pixel. The same\n"
@@ -44,6 +44,7 @@ const char* Usage =
   "  --level L         coarse: the coarse preview only (a quarter of the size); fine (default)\n"
   "  --k K             k of the k-coherence candidate sets (default 4)\n"
   "  --png FILE        the synthesized texture\n"
+  "  --compare FILE    the exemplar and the result side by side (for documentation)\n"
   "  --report FILE     JSON: sizes, seed, seconds per level, exhaustive searches, the largest\n"
   "                    verbatim copy; with --quality the patch-coherence energy and the\n"
   "                    exemplar's leave-one-out energy\n"
@@ -96,10 +97,69 @@ vtkSmartPointer<vtkImageData> PictureOf(vtkImageData* output, bool sixteenBit)
   return picture;
 }
 
+// The exemplar (left) and the result (right) on one white canvas, 8 px apart, tops aligned.
+vtkSmartPointer<vtkImageData> SideBySide(vtkImageData* left, vtkImageData* right)
+{
+  int a[3], b[3];
+  left->GetDimensions(a);
+  right->GetDimensions(b);
+  vtkDataArray* la = left->GetPointData()->GetScalars();
+  vtkDataArray* ra = right->GetPointData()->GetScalars();
+  const int c = ra->GetNumberOfComponents();
+  const int gap = 8, w = a[0] + gap + b[0], h = std::max(a[1], b[1]);
+  auto canvas = vtkSmartPointer<vtkImageData>::New();
+  canvas->SetDimensions(w, h, 1);
+  vtkSmartPointer<vtkDataArray> pixels;
+  pixels.TakeReference(ra->NewInstance());
+  pixels->SetNumberOfComponents(c);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(w) * h);
+  const double white = ra->GetDataType() == VTK_UNSIGNED_CHAR ? 255.0 : 65535.0;
+  for (int j = 0; j < c; ++j)
+  {
+    pixels->FillComponent(j, white); // white, and opaque where there is alpha
+  }
+  // VTK rows run bottom-up: align the tops.
+  for (int y = 0; y < a[1]; ++y)
+  {
+    for (int x = 0; x < a[0]; ++x)
+    {
+      for (int j = 0; j < c; ++j)
+      {
+        pixels->SetComponent(static_cast<vtkIdType>(y + h - a[1]) * w + x, j, la->GetComponent(y * a[0] + x, j));
+      }
+    }
+  }
+  for (int y = 0; y < b[1]; ++y)
+  {
+    for (int x = 0; x < b[0]; ++x)
+    {
+      for (int j = 0; j < c; ++j)
+      {
+        pixels->SetComponent(
+          static_cast<vtkIdType>(y + h - b[1]) * w + a[0] + gap + x, j, ra->GetComponent(y * b[0] + x, j));
+      }
+    }
+  }
+  canvas->GetPointData()->SetScalars(pixels);
+  return canvas;
+}
+
+void WritePNG(vtkImageData* image, pvg::AtomicFile& file)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(file.TemporaryPath().c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    throw pvg::Error(file.Destination() + ": cannot write the PNG image");
+  }
+}
+
 int Synthesize(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "size", "method", "seed", "level", "k", "png", "report", "curves", "field", "points" }, { "quality" });
+    args, { "size", "method", "seed", "level", "k", "png", "compare", "report", "curves", "field", "points" }, { "quality" });
   parsed.ExpectPositionals(1, 1, "one EXEMPLAR image (see 'pvg synthesize --help')");
   const std::string exemplarPath = parsed.Positionals()[0];
   const std::string method = parsed.Value("method").value_or("pixel");
@@ -145,8 +205,11 @@ int Synthesize(const pvg::cli::Arguments& args)
   }
   const auto pngPath = parsed.Value("png");
   const auto reportPath = parsed.Value("report");
+  const auto comparePath = parsed.Value("compare");
   // Check where the outputs go before the work (a missing folder is refused here).
   std::unique_ptr<pvg::AtomicFile> png = pngPath ? std::make_unique<pvg::AtomicFile>(*pngPath) : nullptr;
+  std::unique_ptr<pvg::AtomicFile> compare =
+    comparePath ? std::make_unique<pvg::AtomicFile>(*comparePath) : nullptr;
   std::unique_ptr<pvg::AtomicFile> report = reportPath ? std::make_unique<pvg::AtomicFile>(*reportPath) : nullptr;
 
   const vtkSmartPointer<vtkImageData> exemplar = pvg::ReadExemplarImage(exemplarPath);
@@ -217,17 +280,15 @@ int Synthesize(const pvg::cli::Arguments& args)
     figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 3);
   }
 
+  const bool sixteenBit = exemplar->GetPointData()->GetScalars()->GetDataType() != VTK_UNSIGNED_CHAR;
+  const vtkSmartPointer<vtkImageData> picture = PictureOf(output, sixteenBit);
   if (png)
   {
-    vtkNew<vtkPNGWriter> writer;
-    const int type = exemplar->GetPointData()->GetScalars()->GetDataType();
-    writer->SetInputData(PictureOf(output, type != VTK_UNSIGNED_CHAR));
-    writer->SetFileName(png->TemporaryPath().c_str());
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
-    {
-      throw pvg::Error(png->Destination() + ": cannot write the PNG image");
-    }
+    WritePNG(picture, *png);
+  }
+  if (compare)
+  {
+    WritePNG(SideBySide(PictureOf(exemplar, sixteenBit), picture), *compare);
   }
   if (report)
   {
@@ -236,6 +297,10 @@ int Synthesize(const pvg::cli::Arguments& args)
   if (png)
   {
     png->Commit();
+  }
+  if (compare)
+  {
+    compare->Commit();
   }
   if (report)
   {

@@ -80,6 +80,14 @@ class SynthesizeTest(unittest.TestCase):
         self.assertEqual(run("synthesize", pattern, "--size", "160x120", "--seed", "4", "--png", other).returncode, 0)
         self.assertNotEqual(open(png, "rb").read(), open(other, "rb").read())
 
+    def test_compare(self):
+        pattern = self.require(PATTERN)
+        compare = self.out("compare.png")
+        result = run("synthesize", pattern, "--size", "160x120", "--compare", compare)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        # The 100x100 exemplar, an 8 px gap, the 160x120 result.
+        self.assertEqual(read_png(compare)[:2], (100 + 8 + 160, 120))
+
     def test_coarse_preview(self):
         pattern = self.require(PATTERN)
         png = self.out("coarse.png")
