@@ -361,12 +361,24 @@ public:
         for (int s : candidates)
         {
           const float* f = search.Features.data() + static_cast<std::size_t>(s) * dims;
-          float d = 0.0f;
-          for (int j = 0; j < dims; ++j)
+          // Eight independent partial sums (a fixed order, so still deterministic) let the
+          // compiler vectorise what one running sum would serialise.
+          float part[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+          int j = 0;
+          for (; j + 8 <= dims; j += 8)
+          {
+            for (int u = 0; u < 8; ++u)
+            {
+              const float t = target[j + u] - f[j + u];
+              part[u] += weight[j + u] * t * t;
+            }
+          }
+          for (; j < dims; ++j)
           {
             const float t = target[j] - f[j];
-            d += weight[j] * t * t;
+            part[0] += weight[j] * t * t;
           }
+          const float d = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
           if (d < bestDistance || (d == bestDistance && s < best))
           {
             bestDistance = d;
