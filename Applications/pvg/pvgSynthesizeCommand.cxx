@@ -194,6 +194,10 @@ int Synthesize(const pvg::cli::Arguments& args)
   {
     throw pvg::InputError("option --level is coarse or fine, not '" + level + "'");
   }
+  if (parsed.Has("quality") && level == "coarse")
+  {
+    throw pvg::InputError("--quality measures the full-size result; leave out --level coarse");
+  }
   int k = 4;
   if (const auto value = parsed.Number("k"))
   {
@@ -269,10 +273,6 @@ int Synthesize(const pvg::cli::Arguments& args)
   figures["largest_copy_share"] = static_cast<double>(copy.Pixels) / (static_cast<double>(rw) * rh);
   if (parsed.Has("quality"))
   {
-    if (level == "coarse")
-    {
-      throw pvg::InputError("--quality measures the full-size result; leave out --level coarse");
-    }
     const pvg::SynthesisImage result = pvg::SynthesisImageFromVTK(output, "the result");
     const pvg::SynthesisImage reference = pvg::SynthesisImageFromVTK(exemplar, exemplarPath);
     figures["energy_stride"] = 3;
