@@ -29,7 +29,7 @@ namespace
 const char* Usage =
   "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json ...]\n"
   "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n"
-  "                 [--report REPORT.json]\n\n"
+  "                 [--report REPORT.json] [--keep-holes]\n\n"
   "Segments the region a stroke traces on a volume rendering (Owada's volume catcher):\n"
   "the stroke's depth is found from the data, constraints are placed on either side of it,\n"
   "and constrained statistical region merging returns the region inside it.\n\n"
@@ -42,7 +42,9 @@ const char* Usage =
   "  --q Q|auto        SRM's complexity (default 32; auto: chosen per stroke, 6x slower)\n"
   "  --mask FILE       the label mask (.nii.gz, .nii, .nrrd, .mha, .vti), with VOLUME's header\n"
   "  --surface FILE    the region's surface (.vtp, .stl, .obj, .ply, .off)\n"
-  "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n\n"
+  "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n"
+  "  --keep-holes      the raw region (tissue only); by default it is made solid: enclosed\n"
+  "                    holes filled, gaps narrower than the stroke's error margin closed\n\n"
   "Prints the report's figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
 struct Step
@@ -95,7 +97,7 @@ nlohmann::json MaskBounds(vtkImageData* mask)
 int Catch(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "report" }, {});
+    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "report" }, { "keep-holes" });
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
   if (!parsed.Has("stroke"))
   {
@@ -182,6 +184,7 @@ int Catch(const pvg::cli::Arguments& args)
     catcher->SetPreset(preset);
     catcher->SetQ(q);
     catcher->SetMode(steps[k].Mode);
+    catcher->SetKeepHoles(parsed.Has("keep-holes"));
     catcher->SetCurrentMask(current);
     catcher->SetGenerateSurface(k + 1 == steps.size());
     catcher->Update();

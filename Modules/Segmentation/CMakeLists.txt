@@ -12,6 +12,7 @@ set(sources
   pvgDepthPath.cxx
   pvgLabelSurface.cxx
   pvgLatticeGrid.cxx
+  pvgMaskMorphology.cxx
   pvgRegionMerging.cxx
   pvgSilhouette.cxx
   pvgStrokeConstraints.cxx
@@ -21,6 +22,7 @@ set(headers
   pvgDepthPath.h
   pvgLabelSurface.h
   pvgLatticeGrid.h
+  pvgMaskMorphology.h
   pvgRegionMerging.h
   pvgSilhouette.h
   pvgStrokeConstraints.h

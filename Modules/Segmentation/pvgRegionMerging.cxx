@@ -201,6 +201,127 @@ std::uint32_t Find(std::vector<Node>& nodes, std::uint32_t v)
   }
   return v;
 }
+
+// Joins roots a and b: the smaller under the larger, the mean and size summed, the seed label
+// kept (at most one of them has one).
+void Union(std::vector<Node>& nodes, std::uint32_t a, std::uint32_t b)
+{
+  Node& na = nodes[a];
+  Node& nb = nodes[b];
+  const bool aBigger = na.Size() >= nb.Size();
+  Node& big = aBigger ? na : nb;
+  Node& small = aBigger ? nb : na;
+  const double total = double(big.Size()) + small.Size();
+  big.Mean = static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
+  big.SizeAndLabel = (big.Size() + small.Size()) | (std::uint32_t(std::max(na.Label(), nb.Label())) << 30);
+  small.Parent = aBigger ? a : b;
+}
+
+// Visits the in-domain neighbour pairs (v, axis) whose first voxel lies in slices [z0, z1).
+template <typename Visit>
+void ForEachDomainPair(const RegionMergingGraph& graph, std::size_t z0, std::size_t z1, Visit&& visit)
+{
+  const std::size_t nx = graph.Dimensions()[0], ny = graph.Dimensions()[1], nz = graph.Dimensions()[2];
+  const std::size_t strides[3] = { 1, nx, nx * ny };
+  for (std::size_t z = z0; z < z1; ++z)
+  {
+    for (std::size_t y = 0; y < ny; ++y)
+    {
+      for (std::size_t x = 0, v = nx * (y + ny * z); x < nx; ++x, ++v)
+      {
+        if (!graph.InDomainAt(v))
+        {
+          continue;
+        }
+        const bool has[3] = { x + 1 < nx, y + 1 < ny, z + 1 < nz };
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          if (has[axis] && graph.InDomainAt(v + strides[axis]))
+          {
+            visit(v, axis, v + strides[axis]);
+          }
+        }
+      }
+    }
+  }
+}
+
+// Continues merging after SRM stopped: every pair of adjacent regions of which at least one
+// holds no seed, in increasing order of the difference of their SRM means (Kruskal on the
+// region graph, by a counting sort of the differences in quarter levels), joined unless that
+// would put foreground and background together. Nodes must be flat (each pointing at its
+// root). Returns the number of unseeded regions that joined a seeded one.
+std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& nodes)
+{
+  constexpr int buckets = 1024;
+  const std::size_t nz = graph.Dimensions()[2];
+  const std::size_t slabs = std::max<std::size_t>(1,
+    std::min<std::size_t>(nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
+  auto slabStart = [&](std::size_t s) { return nz * s / slabs; };
+  auto bucketOf = [&](std::uint32_t ra, std::uint32_t rb) {
+    const double d = std::abs(double(nodes[ra].Mean) - double(nodes[rb].Mean));
+    return std::min(buckets - 1, static_cast<int>(d * 4.0));
+  };
+  auto wanted = [&](std::size_t v, std::size_t n, std::uint32_t& ra, std::uint32_t& rb) {
+    ra = nodes[v].Parent;
+    rb = nodes[n].Parent;
+    return ra != rb && (nodes[ra].Label() == NoSeed || nodes[rb].Label() == NoSeed);
+  };
+  std::vector<std::vector<std::size_t>> counts(slabs, std::vector<std::size_t>(buckets, 0));
+  vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
+    for (vtkIdType s = s0; s < s1; ++s)
+    {
+      ForEachDomainPair(graph, slabStart(s), slabStart(s + 1), [&](std::size_t v, int, std::size_t n) {
+        std::uint32_t ra, rb;
+        if (wanted(v, n, ra, rb))
+        {
+          ++counts[s][bucketOf(ra, rb)];
+        }
+      });
+    }
+  });
+  std::size_t total = 0;
+  for (int d = 0; d < buckets; ++d)
+  {
+    for (std::size_t s = 0; s < slabs; ++s)
+    {
+      const std::size_t n = counts[s][d];
+      counts[s][d] = total;
+      total += n;
+    }
+  }
+  std::vector<std::uint32_t> edges(total);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
+    for (vtkIdType s = s0; s < s1; ++s)
+    {
+      ForEachDomainPair(graph, slabStart(s), slabStart(s + 1), [&](std::size_t v, int axis, std::size_t n) {
+        std::uint32_t ra, rb;
+        if (wanted(v, n, ra, rb))
+        {
+          edges[counts[s][bucketOf(ra, rb)]++] = static_cast<std::uint32_t>(v * 3 + axis);
+        }
+      });
+    }
+  });
+  std::size_t assigned = 0;
+  for (const std::uint32_t edge : edges)
+  {
+    const std::uint32_t a = Find(nodes, edge / 3);
+    const std::uint32_t b = Find(nodes, static_cast<std::uint32_t>(graph.Neighbour(edge)));
+    if (a == b)
+    {
+      continue;
+    }
+    const std::uint8_t la = nodes[a].Label(), lb = nodes[b].Label();
+    if (la != NoSeed && lb != NoSeed)
+    {
+      continue; // both decided: foreground and background stay apart, equal labels gain nothing
+    }
+    assigned += (la == NoSeed) != (lb == NoSeed);
+    Union(nodes, a, b);
+  }
+  return assigned;
+}
 }
 
 RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
@@ -232,8 +353,20 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
 
   RegionMergingResult result;
   std::size_t merges = 0;
-  for (const std::uint32_t pair : graph.SortedPairs())
+  const std::vector<std::uint32_t>& pairs = graph.SortedPairs();
+  const std::size_t pairCount = pairs.size();
+  // The walks of Find are memory-latency bound: the pairs to come are known, so their two
+  // voxels' nodes are fetched a few pairs ahead.
+  constexpr std::size_t ahead = 12;
+  for (std::size_t i = 0; i < pairCount; ++i)
   {
+    if (i + ahead < pairCount)
+    {
+      const std::uint32_t next = pairs[i + ahead];
+      __builtin_prefetch(&nodes[next / 3]);
+      __builtin_prefetch(&nodes[graph.Neighbour(next)]);
+    }
+    const std::uint32_t pair = pairs[i];
     const std::uint32_t a = Find(nodes, pair / 3);
     const std::uint32_t b = Find(nodes, static_cast<std::uint32_t>(graph.Neighbour(pair)));
     if (a == b)
@@ -253,21 +386,19 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
       ++result.RefusedBySeeds; // the constrained variant: never join foreground and background
       continue;
     }
-    const bool aBigger = na.Size() >= nb.Size();
-    Node& big = aBigger ? na : nb;
-    Node& small = aBigger ? nb : na;
-    const double total = double(big.Size()) + small.Size();
-    big.Mean = static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
-    big.SizeAndLabel = (big.Size() + small.Size()) | (std::uint32_t(std::max(la, lb)) << 30);
-    small.Parent = aBigger ? a : b;
+    Union(nodes, a, b);
     ++merges;
   }
   result.Regions = graph.DomainCount() - merges;
 
-  // Flatten every chain once (sequentially: Find compresses), then read labels in parallel.
+  // Flatten every chain (sequentially: Find compresses): each node then points at its root.
   for (std::size_t v = 0; v < count; ++v)
   {
-    Find(nodes, static_cast<std::uint32_t>(v));
+    nodes[v].Parent = Find(nodes, static_cast<std::uint32_t>(v));
+  }
+  if (options.AssignUnseeded)
+  {
+    result.Assigned = CompleteMerging(graph, nodes);
   }
   result.Foreground.assign(count, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {

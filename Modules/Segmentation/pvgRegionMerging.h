@@ -37,6 +37,15 @@ struct RegionMergingOptions
 {
   double Q = 32.0;  ///< complexity parameter
   int Levels = 256; ///< g: intensities are quantised to [0, Levels)
+  /**
+   * Continue the merging to completion (off by default: plain SRM). When SRM stops, regions
+   * holding no seed are joined to their neighbours in increasing order of the difference of
+   * their means, regardless of the predicate, never joining foreground and background: each
+   * unseeded region takes the label of the seeded region it reaches through the smallest
+   * differences (a seeded minimum spanning forest of SRM's region graph, the watershed cut of
+   * Cousty et al., PAMI 31(8), 2009, on region means). Regions that reach no seed stay unseeded.
+   */
+  bool AssignUnseeded = false;
 };
 
 /// Intensities quantised to g levels, and the pairs of neighbouring voxels sorted by their
@@ -75,6 +84,7 @@ struct RegionMergingResult
   std::vector<std::uint8_t> Foreground; ///< 1 where the voxel's region holds a foreground seed
   std::size_t Regions = 0;              ///< regions left in the domain
   std::size_t RefusedBySeeds = 0;       ///< merges the predicate allowed but the seeds forbade
+  std::size_t Assigned = 0;             ///< unseeded SRM regions given a label by completion
 };
 
 /**

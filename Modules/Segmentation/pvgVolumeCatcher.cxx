@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace pvg
 {
@@ -185,14 +186,15 @@ std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
 }
 
 CatcherResult CatchVolume(
-  CatcherInput input, const CatcherOptions& options, const std::function<void(double)>& progress)
+  CatcherInput input, const CatcherOptions& options, const CatcherProgress& progress)
 {
-  auto report = [&](double f) {
+  auto report = [&](double f, const char* stage) {
     if (progress)
     {
-      progress(f);
+      progress(f, stage);
     }
   };
+  report(0.0, "sweep surface");
   const std::size_t count = std::size_t(input.Dims[0]) * input.Dims[1] * input.Dims[2];
   if (count == 0 || input.Grey.size() != count)
   {
@@ -224,7 +226,7 @@ CatcherResult CatchVolume(
   sweepOptions.StepFraction = options.StepFraction;
   result.Lattice = BuildSweepLattice(input.TheStroke, bounds, sweepOptions);
   clock.Lap("sweep");
-  report(0.1);
+  report(0.05, "silhouette coefficients");
 
   // 2. Silhouette coefficients from the blurred gradient.
   result.BlurRadius = BlurRadiusForMargin(result.Lattice, options.ErrorMarginPixels);
@@ -241,12 +243,13 @@ CatcherResult CatchVolume(
   }
   Release(input.Perceived);
   clock.Lap("silhouette");
-  report(0.25);
+  report(0.2, "stroke depth");
 
   // 3. Depth: the optimal path through the silhouette matrix.
   result.Path = OptimalDepthPath(result.Silhouette, result.Lattice.DepthSamples,
     result.Lattice.StrokeSamples, options.Continuity, result.Lattice.Closed);
   clock.Lap("depth");
+  report(0.22, "constraints");
 
   // 4. Constraints, and the domain SRM runs on.
   result.Constraints = MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
@@ -299,7 +302,7 @@ CatcherResult CatchVolume(
     throw InputError("no foreground constraint falls inside the volume: draw the stroke over the data");
   }
   clock.Lap("constraints");
-  report(0.35);
+  report(0.3, "sorting voxel pairs");
 
   // 5. Constrained SRM, on the grown inside of a closed stroke or on everything, and only
   // within the bounding box of that domain: arrays, pairs and union-find shrink with it.
@@ -325,15 +328,18 @@ CatcherResult CatchVolume(
   }
   std::vector<std::uint8_t> levels = QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
   Release(subGrey);
-  RegionMergingGraph graph(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
+  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
   Release(domain);
   clock.Lap("pairs");
-  report(0.5);
+  report(0.45, "region merging");
 
   auto segment = [&](double q) {
     RegionMergingOptions srm;
     srm.Q = q;
-    std::vector<std::uint8_t> mask = MergeRegions(graph, subSeeds, srm).Foreground;
+    srm.AssignUnseeded = options.AssignUnseeded && result.Lattice.Closed;
+    RegionMergingResult merged = MergeRegions(*graph, subSeeds, srm);
+    result.AssignedRegions = merged.Assigned;
+    std::vector<std::uint8_t> mask = std::move(merged.Foreground);
     for (std::size_t v = 0; v < mask.size() && !subInside.empty(); ++v)
     {
       mask[v] = mask[v] && subInside[v] == InsideZone;
@@ -354,7 +360,7 @@ CatcherResult CatchVolume(
       masks.push_back(segment(options.CandidateQ[k]));
       result.VoxelsPerQ.emplace_back(options.CandidateQ[k],
         static_cast<std::size_t>(std::count(masks.back().begin(), masks.back().end(), 1)));
-      report(0.5 + 0.45 * double(k + 1) / options.CandidateQ.size());
+      report(0.45 + 0.4 * double(k + 1) / options.CandidateQ.size(), "region merging");
     }
     if (masks.empty())
     {
@@ -364,9 +370,26 @@ CatcherResult CatchVolume(
     result.QUsed = options.CandidateQ[chosen];
     subMask = std::move(masks[chosen]);
   }
+  graph.reset();
+  clock.Lap("segmentation");
+
+  if (!options.KeepHoles)
+  {
+    // A solid region (issue 14): cavities that open only through gaps narrower than about
+    // twice the error margin close, the closing never reaches beyond the stroke, and what the
+    // region then encloses in 3D is filled.
+    report(0.85, "filling holes");
+    result.ClosedVoxels = CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius);
+    for (std::size_t v = 0; v < subMask.size() && !subInside.empty(); ++v)
+    {
+      result.ClosedVoxels -= subMask[v] && subInside[v] != InsideZone ? 1 : 0;
+      subMask[v] = subMask[v] && subInside[v] == InsideZone;
+    }
+    result.FilledVoxels = FillEnclosedHoles(subMask, subDims);
+    clock.Lap("solid");
+  }
   result.Mask.assign(count, 0);
   Paste(subMask, box, input.Dims, result.Mask);
-  clock.Lap("segmentation");
 
   // Corrections combine with the current result.
   if (input.Mode == CatchMode::Add)
@@ -384,7 +407,7 @@ CatcherResult CatchVolume(
     }
   }
   result.Voxels = static_cast<std::size_t>(std::count(result.Mask.begin(), result.Mask.end(), 1));
-  report(1.0);
+  report(1.0, "done");
   return result;
 }
 }

@@ -19,12 +19,18 @@
  *    background seeds.
  *  - For a closed stroke SRM runs only on voxels that project inside the stroke or in a ring
  *    6 pixels wide beyond its error margin, and only on their bounding box.
+ *  - Recall (issue 14): regions SRM left unseeded inside a closed stroke's domain are not
+ *    dropped but assigned by continuing the constrained merging to completion; the air inside
+ *    the outline still reaches the background seeds of the ring first, at a difference near 0.
+ *  - A solid region: the result is closed by a ball of radius R (the error margin in world
+ *    units), clipped to the stroke again and its enclosed holes are filled, unless KeepHoles.
  */
 #ifndef pvgVolumeCatcher_h
 #define pvgVolumeCatcher_h
 
 #include "PVGSegmentationModule.h"
 #include "pvgDepthPath.h"
+#include "pvgMaskMorphology.h"
 #include "pvgRegionMerging.h"
 #include "pvgSilhouette.h"
 #include "pvgStrokeConstraints.h"
@@ -56,6 +62,12 @@ struct CatcherOptions
   double GradientWeighting = 0.0; ///< see SilhouetteOptions
   /// For closed strokes: voxels projecting well outside the stroke are background seeds.
   bool SeedOutsideStroke = true;
+  /// For closed strokes: regions SRM left without a seed inside the stroke's domain join the
+  /// foreground or the background by continued merging (RegionMergingOptions::AssignUnseeded).
+  bool AssignUnseeded = true;
+  /// Return the raw region; by default it is made solid: closed by a ball whose radius is the
+  /// error margin in world units (R), clipped to the stroke, its enclosed holes filled.
+  bool KeepHoles = false;
 };
 
 struct CatcherInput
@@ -92,14 +104,19 @@ struct CatcherResult
   double Offset = 0.0;     ///< e = 2R
   double QUsed = 0.0;
   std::vector<std::pair<double, std::size_t>> VoxelsPerQ; ///< for the Q ladder
+  std::size_t AssignedRegions = 0; ///< unseeded SRM regions assigned by continued merging
+  std::size_t ClosedVoxels = 0;    ///< added by the closing
+  std::size_t FilledVoxels = 0;    ///< added by filling enclosed holes
   std::vector<StageTiming> Timings;
 };
+
+/// Called as the catch goes on: the fraction done (0 to 1) and the stage being entered.
+using CatcherProgress = std::function<void(double fraction, const char* stage)>;
 
 /// Runs the catcher, consuming the input's arrays. Throws pvg::InputError for unusable input
 /// (see BuildSweepLattice; an empty or constant volume; no constraint inside the volume).
 PVGSEGMENTATION_EXPORT CatcherResult CatchVolume(CatcherInput input,
-  const CatcherOptions& options = CatcherOptions(),
-  const std::function<void(double)>& progress = nullptr);
+  const CatcherOptions& options = CatcherOptions(), const CatcherProgress& progress = nullptr);
 
 /// The intensity range SRM quantises to 256 levels: the data's range when it spans at most
 /// 256 integer levels, else the 0.1 and 99.9 percentiles.

@@ -182,8 +182,13 @@ int vtkPVGVolumeCatcher::RequestData(
     options.Continuity = this->Continuity;
     options.GradientWeighting = this->GradientWeighting;
     options.SeedOutsideStroke = this->SeedOutsideStroke;
-    const pvg::CatcherResult result =
-      pvg::CatchVolume(std::move(in), options, [this](double f) { this->UpdateProgress(0.9 * f); });
+    options.AssignUnseeded = this->AssignUnseededRegions;
+    options.KeepHoles = this->KeepHoles;
+    const pvg::CatcherResult result = pvg::CatchVolume(std::move(in), options,
+      [this](double f, const char* stage) {
+        this->SetProgressText(stage);
+        this->UpdateProgress(0.9 * f);
+      });
 
     mask->CopyStructure(input);
     vtkNew<vtkUnsignedCharArray> labels;
@@ -204,6 +209,8 @@ int vtkPVGVolumeCatcher::RequestData(
     if (this->GenerateSurface)
     {
       const auto s0 = std::chrono::steady_clock::now();
+      this->SetProgressText("surface");
+      this->UpdateProgress(0.9);
       surface->ShallowCopy(pvg::LabelSurface(mask));
       surfaceMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
     }
@@ -240,6 +247,8 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ErrorMargin: " << this->ErrorMargin << "\n";
   os << indent << "Continuity: " << this->Continuity << "\n";
   os << indent << "SeedOutsideStroke: " << this->SeedOutsideStroke << "\n";
+  os << indent << "AssignUnseededRegions: " << this->AssignUnseededRegions << "\n";
+  os << indent << "KeepHoles: " << this->KeepHoles << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";
 }

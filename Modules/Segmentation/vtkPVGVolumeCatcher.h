@@ -14,6 +14,9 @@
  *  - port 2: the 3D path (a polyline) and the constraints (vertices, "Constraint" array:
  *    1 foreground, 2 background).
  * Figures of the last update: GetVoxelCount(), GetVolumeMM3(), GetQUsed(), GetTimingsJSON().
+ * Progress: UpdateProgress with SetProgressText naming the stage being run (sweep surface,
+ * silhouette coefficients, stroke depth, constraints, sorting voxel pairs, region merging,
+ * filling holes, surface), so a studio or a CLI can show where a long catch is.
  *
  * Correction strokes: SetMode(Add or Subtract) and SetCurrentMask() with the current result.
  * Bad input (no stroke, stroke missing the volume, camera inside it, empty or constant volume)
@@ -91,6 +94,25 @@ public:
   ///@}
 
   ///@{
+  /// For closed strokes, assign the regions that region merging left without a seed inside
+  /// the stroke to the foreground or the background by continuing the constrained merging to
+  /// completion (issue 14: darker tissue inside the outline is caught). Off gives the
+  /// dissertation's result, which drops them. Default on.
+  vtkSetMacro(AssignUnseededRegions, bool);
+  vtkGetMacro(AssignUnseededRegions, bool);
+  vtkBooleanMacro(AssignUnseededRegions, bool);
+  ///@}
+
+  ///@{
+  /// Return the raw region (tissue only). By default the region is solid: closed by a ball of
+  /// the error margin's size in world units, clipped to the stroke, its enclosed holes filled.
+  /// Default off.
+  vtkSetMacro(KeepHoles, bool);
+  vtkGetMacro(KeepHoles, bool);
+  vtkBooleanMacro(KeepHoles, bool);
+  ///@}
+
+  ///@{
   /// REPLACE (default), ADD or SUBTRACT; the last two need SetCurrentMask().
   vtkSetClampMacro(Mode, int, REPLACE, SUBTRACT);
   vtkGetMacro(Mode, int);
@@ -140,6 +162,8 @@ protected:
   int Continuity = 1;
   double GradientWeighting = 0.0;
   bool SeedOutsideStroke = true;
+  bool AssignUnseededRegions = true;
+  bool KeepHoles = false;
   int Mode = REPLACE;
   bool GenerateSurface = true;
 

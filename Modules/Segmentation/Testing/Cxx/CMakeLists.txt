@@ -1,11 +1,12 @@
 # PVG::Segmentation tests (GoogleTest): algorithm cores ("unit") and the catcher on real heads.
-add_library(PVGSegmentationTestSupport STATIC pvgOutlineStroke.cxx)
-target_link_libraries(PVGSegmentationTestSupport PUBLIC PVG::Core
+add_library(PVGSegmentationTestSupport STATIC pvgOutlineStroke.cxx pvgEvaluationViews.cxx)
+target_link_libraries(PVGSegmentationTestSupport PUBLIC PVG::Core PVG::Rendering
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::ImagingCore)
 target_include_directories(PVGSegmentationTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(PVGSegmentationUnitTests
   TestDepthPath.cxx
+  TestMaskMorphology.cxx
   TestRegionMerging.cxx
   TestStrokeConstraints.cxx)
 target_link_libraries(PVGSegmentationUnitTests PRIVATE PVG::Segmentation PVG::Core
@@ -15,7 +16,7 @@ gtest_discover_tests(PVGSegmentationUnitTests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit)
 
-add_executable(PVGVolumeCatcherTests TestVolumeCatcher.cxx)
+add_executable(PVGVolumeCatcherTests TestVolumeCatcher.cxx TestCatcherAcceptance.cxx)
 target_link_libraries(PVGVolumeCatcherTests PRIVATE PVG::Segmentation PVG::Core
   PVGSegmentationTestSupport VTK::ImagingMorphological GTest::gtest GTest::gtest_main)
 gtest_discover_tests(PVGVolumeCatcherTests
@@ -23,7 +24,7 @@ gtest_discover_tests(PVGVolumeCatcherTests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit TIMEOUT 300)
 
-# Not a test: prints the Dice-against-Q table of Documentation/volume-catcher.md.
+# Not a test: prints the evaluation tables of Documentation/volume-catcher.md.
 add_executable(pvg-catcher-evaluation pvgCatcherEvaluation.cxx)
 target_link_libraries(pvg-catcher-evaluation PRIVATE PVG::Segmentation PVG::Core PVG::Rendering
   PVGSegmentationTestSupport)

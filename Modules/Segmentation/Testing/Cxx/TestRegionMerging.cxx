@@ -163,3 +163,94 @@ TEST(RegionMerging, BadInputIsRefused)
   EXPECT_EQ(q[2], 128);
   EXPECT_EQ(q[3], 255);
 }
+
+namespace
+{
+// Three slabs along x, intensities 200 | 120 | 20 with light noise: SRM at a large Q keeps the
+// middle slab apart from both; a foreground seed lies in the bright slab, a background seed in
+// the dark one, none in the middle.
+std::vector<std::uint8_t> ThreeSlabs(const std::array<int, 3>& d, std::mt19937& random, int middle)
+{
+  std::normal_distribution<double> gauss(0.0, 3.0);
+  std::vector<std::uint8_t> v(std::size_t(d[0]) * d[1] * d[2]);
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const double base = x < d[0] / 3 ? 200.0 : x < 2 * d[0] / 3 ? middle : 20.0;
+        v[Index(d, x, y, z)] = static_cast<std::uint8_t>(std::clamp(base + gauss(random), 0.0, 255.0));
+      }
+  return v;
+}
+}
+
+TEST(RegionMerging, CompletionAssignsUnseededRegionsByTheirMeans)
+{
+  const std::array<int, 3> d{ 24, 10, 8 };
+  for (const int middle : { 150, 70 })
+  {
+    std::mt19937 random(7);
+    const pvg::RegionMergingGraph graph(ThreeSlabs(d, random, middle), d);
+    std::vector<std::uint8_t> seeds(graph.VoxelCount(), pvg::NoSeed);
+    seeds[Index(d, 2, 5, 4)] = pvg::ForegroundSeed;
+    seeds[Index(d, 21, 5, 4)] = pvg::BackgroundSeed;
+    pvg::RegionMergingOptions options;
+    options.Q = 4096; // fine regions: the middle slab stays apart from both others
+    const auto plain = pvg::MergeRegions(graph, seeds, options);
+    options.AssignUnseeded = true;
+    const auto completed = pvg::MergeRegions(graph, seeds, options);
+    std::size_t middlePlain = 0, middleCompleted = 0, brightCompleted = 0, darkCompleted = 0;
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x)
+        {
+          const std::size_t v = Index(d, x, y, z);
+          const int slab = x < d[0] / 3 ? 0 : x < 2 * d[0] / 3 ? 1 : 2;
+          middlePlain += slab == 1 && plain.Foreground[v];
+          middleCompleted += slab == 1 && completed.Foreground[v];
+          brightCompleted += slab == 0 && completed.Foreground[v];
+          darkCompleted += slab == 2 && completed.Foreground[v];
+        }
+    const std::size_t slabVoxels = std::size_t(d[0] / 3) * d[1] * d[2];
+    EXPECT_LT(middlePlain, slabVoxels / 2) << "plain SRM leaves the middle slab (" << middle << ") unseeded";
+    EXPECT_EQ(brightCompleted, slabVoxels);
+    EXPECT_EQ(darkCompleted, 0u) << "the background seed's slab never joins the foreground";
+    if (middle == 150)
+    {
+      EXPECT_EQ(middleCompleted, slabVoxels) << "150 is nearer 200 than 20: foreground";
+    }
+    else
+    {
+      EXPECT_EQ(middleCompleted, 0u) << "70 is nearer 20 than 200: background";
+    }
+    EXPECT_GT(completed.Assigned, 0u);
+  }
+}
+
+TEST(RegionMerging, CompletionNeverJoinsForegroundAndBackground)
+{
+  // Random volumes and random seeds: no voxel seeded as background is ever foreground.
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> value(0, 255), coin(0, 40);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    const std::array<int, 3> d{ 9, 8, 7 };
+    std::vector<std::uint8_t> levels(std::size_t(d[0]) * d[1] * d[2]), seeds(levels.size(), pvg::NoSeed);
+    for (std::size_t v = 0; v < levels.size(); ++v)
+    {
+      levels[v] = static_cast<std::uint8_t>(value(random) / 32 * 32);
+      const int c = coin(random);
+      seeds[v] = c == 0 ? pvg::ForegroundSeed : c == 1 ? pvg::BackgroundSeed : pvg::NoSeed;
+    }
+    const pvg::RegionMergingGraph graph(levels, d);
+    pvg::RegionMergingOptions options;
+    options.Q = 16;
+    options.AssignUnseeded = true;
+    const auto result = pvg::MergeRegions(graph, seeds, options);
+    for (std::size_t v = 0; v < levels.size(); ++v)
+    {
+      ASSERT_FALSE(seeds[v] == pvg::BackgroundSeed && result.Foreground[v]) << "trial " << trial;
+      ASSERT_FALSE(seeds[v] == pvg::ForegroundSeed && !result.Foreground[v]) << "trial " << trial;
+    }
+  }
+}

@@ -1,0 +1,109 @@
+// Masks made solid (pvgMaskMorphology): enclosed holes, exact Euclidean distances, closing.
+#include "pvgMaskMorphology.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace
+{
+std::size_t Index(const std::array<int, 3>& d, int x, int y, int z)
+{
+  return x + d[0] * (y + std::size_t(d[1]) * z);
+}
+
+std::size_t Count(const std::vector<std::uint8_t>& m)
+{
+  std::size_t n = 0;
+  for (auto v : m)
+    n += v != 0;
+  return n;
+}
+
+// A box [lo, hi] (inclusive) set to `value`.
+void Box(std::vector<std::uint8_t>& m, const std::array<int, 3>& d, std::array<int, 3> lo,
+  std::array<int, 3> hi, std::uint8_t value)
+{
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x)
+        m[Index(d, x, y, z)] = value;
+}
+}
+
+TEST(MaskMorphology, FillsAnEnclosedCavityButNotAnOpenOne)
+{
+  const std::array<int, 3> d{ 16, 14, 12 };
+  std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2], 0);
+  Box(mask, d, { 2, 2, 2 }, { 12, 11, 9 }, 1);
+  Box(mask, d, { 4, 4, 4 }, { 9, 8, 7 }, 0); // a 6x5x4 cavity inside the solid
+  std::vector<std::uint8_t> closed = mask;
+  EXPECT_EQ(pvg::FillEnclosedHoles(closed, d), 6u * 5 * 4);
+  EXPECT_EQ(Count(closed), 11u * 10 * 8);
+
+  // A tunnel one voxel wide from the cavity to the outside: no longer enclosed.
+  std::vector<std::uint8_t> open = mask;
+  Box(open, d, { 6, 6, 8 }, { 6, 6, 9 }, 0);
+  const std::size_t before = Count(open);
+  EXPECT_EQ(pvg::FillEnclosedHoles(open, d), 0u);
+  EXPECT_EQ(Count(open), before);
+
+  // A diagonal-only contact does not connect in 6-connectivity: that cavity is enclosed.
+  std::vector<std::uint8_t> corner(mask.size(), 0);
+  Box(corner, d, { 2, 2, 2 }, { 6, 6, 6 }, 1);
+  corner[Index(d, 4, 4, 4)] = 0;
+  EXPECT_EQ(pvg::FillEnclosedHoles(corner, d), 1u);
+}
+
+TEST(MaskMorphology, DistancesEqualBruteForceWithAnisotropicSpacing)
+{
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> coin(0, 60);
+  const std::array<int, 3> d{ 11, 9, 7 };
+  const std::array<double, 3> spacing{ 1.0, 2.0, 3.0 };
+  for (int trial = 0; trial < 5; ++trial)
+  {
+    std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2]);
+    for (auto& v : mask)
+      v = coin(random) == 0;
+    const std::vector<float> distance = pvg::SquaredDistanceToMask(mask, d, spacing);
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x)
+        {
+          double best = std::numeric_limits<double>::infinity();
+          for (int c = 0; c < d[2]; ++c)
+            for (int b = 0; b < d[1]; ++b)
+              for (int a = 0; a < d[0]; ++a)
+                if (mask[Index(d, a, b, c)])
+                  best = std::min(best, std::pow((x - a) * spacing[0], 2) + std::pow((y - b) * spacing[1], 2) +
+                      std::pow((z - c) * spacing[2], 2));
+          ASSERT_NEAR(distance[Index(d, x, y, z)], best, 1e-3 * (1 + best)) << x << " " << y << " " << z;
+        }
+  }
+}
+
+TEST(MaskMorphology, ClosingBridgesANarrowGapOnly)
+{
+  const std::array<int, 3> d{ 30, 12, 12 };
+  const std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
+  auto twoBlocks = [&](int gap) {
+    std::vector<std::uint8_t> m(std::size_t(d[0]) * d[1] * d[2], 0);
+    Box(m, d, { 2, 2, 2 }, { 12, 9, 9 }, 1);
+    Box(m, d, { 13 + gap, 2, 2 }, { 27, 9, 9 }, 1);
+    return m;
+  };
+  std::vector<std::uint8_t> narrow = twoBlocks(2), wide = twoBlocks(6);
+  const std::vector<std::uint8_t> narrowBefore = narrow;
+  EXPECT_GT(pvg::CloseByBall(narrow, d, spacing, 2.0), 0u);
+  for (int x = 13; x < 15; ++x)
+    EXPECT_TRUE(narrow[Index(d, x, 5, 5)]) << "the 2-voxel gap closes at x = " << x;
+  for (std::size_t v = 0; v < narrow.size(); ++v)
+    ASSERT_TRUE(!narrowBefore[v] || narrow[v]) << "closing never removes";
+  EXPECT_FALSE(narrow[Index(d, 13, 0, 5)]) << "nothing grows beyond the blocks' hull";
+  EXPECT_EQ(pvg::CloseByBall(wide, d, spacing, 2.0), 0u) << "a 6-voxel gap stays open";
+  std::vector<std::uint8_t> untouched = twoBlocks(2);
+  EXPECT_EQ(pvg::CloseByBall(untouched, d, spacing, 0.5), 0u) << "a radius under a voxel does nothing";
+}

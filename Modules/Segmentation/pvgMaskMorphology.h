@@ -1,0 +1,50 @@
+/**
+ * @file pvgMaskMorphology.h
+ * @brief Binary masks made solid: enclosed holes filled, thin gaps closed by a ball.
+ *
+ * The volume catcher returns the region a stroke encloses (issue 14): a person who traces the
+ * outline of the brain expects the solid brain, not white matter riddled with the ventricles
+ * and sulcal CSF that region merging left out. Two operations on a grid-sized mask (x fastest):
+ *  - FillEnclosedHoles: every background voxel not 6-connected to the grid's border becomes
+ *    foreground (a 3D flood fill of the outside);
+ *  - CloseByBall: the morphological closing (dilation, then erosion) by a Euclidean ball of a
+ *    radius in world units, so cavities that open only through gaps narrower than about twice
+ *    that radius close. Both Euclidean distance transforms are exact and separable
+ *    (P. F. Felzenszwalb and D. P. Huttenlocher, "Distance Transforms of Sampled Functions",
+ *    Theory of Computing 8, 2012: the lower envelope of parabolas, one pass per axis, with the
+ *    grid's spacing as the parabolas' scale), each line of a pass in parallel (vtkSMPTools).
+ */
+#ifndef pvgMaskMorphology_h
+#define pvgMaskMorphology_h
+
+#include "PVGSegmentationModule.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace pvg
+{
+/// Fills the background components that do not touch the grid's border (6-connectivity).
+/// Returns how many voxels were filled.
+PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(
+  std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims);
+
+/**
+ * Squared Euclidean distance (world units) from each voxel to the nearest voxel where `mask`
+ * is non-zero (0 on them); voxels beyond the grid are not part of the mask. A grid without
+ * foreground gives +infinity everywhere.
+ */
+PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
+  const std::array<int, 3>& dims, const std::array<double, 3>& spacing);
+
+/**
+ * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid
+ * counts as background, so the erosion alone would not keep voxels near the border). Returns
+ * how many voxels were added. A radius below the smallest spacing changes nothing.
+ */
+PVGSEGMENTATION_EXPORT std::size_t CloseByBall(std::vector<std::uint8_t>& mask,
+  const std::array<int, 3>& dims, const std::array<double, 3>& spacing, double radius);
+}
+
+#endif
