@@ -6,18 +6,47 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace pvg
 {
 std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims)
 {
-  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2], count = nx * ny * nz;
+  const std::size_t nx = dims[0], ny = dims[1], count = nx * ny * std::size_t(dims[2]);
   if (mask.size() != count)
   {
     throw Error("hole filling: the mask does not match the grid");
   }
-  // 0: background not yet reached, 1: foreground, 2: background reached from the border.
+  // Only the mask's bounding box grown by one voxel (within the grid) can hold an enclosed
+  // hole: everything beyond is reached from the border anyway. The flood starts on that box's
+  // faces. Labels: 0 background not yet reached, 1 foreground, 2 background reached.
+  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      std::uint8_t* row = mask.data() + nx * (j + ny * k);
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        if (row[i])
+        {
+          row[i] = 1;
+          lo = { std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k) };
+          hi = { std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k) };
+        }
+      }
+    }
+  }
+  if (hi[0] < 0)
+  {
+    return 0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::max(0, lo[a] - 1);
+    hi[a] = std::min(dims[a] - 1, hi[a] + 1);
+  }
   std::vector<std::uint32_t> queue;
   auto visit = [&](std::size_t v) {
     if (mask[v] == 0)
@@ -26,53 +55,56 @@ std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask, const std::array<
       queue.push_back(static_cast<std::uint32_t>(v));
     }
   };
-  for (std::size_t v = 0; v < count; ++v)
+  for (int k = lo[2]; k <= hi[2]; ++k)
   {
-    mask[v] = mask[v] != 0;
-  }
-  for (std::size_t k = 0; k < nz; ++k)
-  {
-    for (std::size_t j = 0; j < ny; ++j)
+    for (int j = lo[1]; j <= hi[1]; ++j)
     {
       const std::size_t row = nx * (j + ny * k);
-      if (k == 0 || k + 1 == nz || j == 0 || j + 1 == ny)
+      if (k == lo[2] || k == hi[2] || j == lo[1] || j == hi[1])
       {
-        for (std::size_t i = 0; i < nx; ++i)
+        for (int i = lo[0]; i <= hi[0]; ++i)
         {
           visit(row + i);
         }
       }
       else
       {
-        visit(row);
-        visit(row + nx - 1);
+        visit(row + lo[0]);
+        visit(row + hi[0]);
       }
     }
   }
-  const std::size_t sx = 1, sy = nx, sz = nx * ny;
+  const std::size_t sy = nx, sz = nx * ny;
   while (!queue.empty())
   {
     const std::size_t v = queue.back();
     queue.pop_back();
-    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / sz;
-    if (i > 0)
-      visit(v - sx);
-    if (i + 1 < nx)
-      visit(v + sx);
-    if (j > 0)
+    const int i = int(v % nx), j = int((v / nx) % ny), k = int(v / sz);
+    if (i > lo[0])
+      visit(v - 1);
+    if (i < hi[0])
+      visit(v + 1);
+    if (j > lo[1])
       visit(v - sy);
-    if (j + 1 < ny)
+    if (j < hi[1])
       visit(v + sy);
-    if (k > 0)
+    if (k > lo[2])
       visit(v - sz);
-    if (k + 1 < nz)
+    if (k < hi[2])
       visit(v + sz);
   }
   std::size_t filled = 0;
-  for (std::size_t v = 0; v < count; ++v)
+  for (int k = lo[2]; k <= hi[2]; ++k)
   {
-    filled += mask[v] == 0;
-    mask[v] = mask[v] != 2;
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      std::uint8_t* row = mask.data() + nx * (j + ny * k);
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        filled += row[i] == 0;
+        row[i] = row[i] != 2;
+      }
+    }
   }
   return filled;
 }
@@ -187,52 +219,89 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
   {
     return 0;
   }
+  // Work on the mask's bounding box grown by twice the radius: the dilation reaches one radius
+  // beyond the box, and the erosion needs the outside of the dilation one radius further out.
+  // Beyond the grid is background, so the work box may stick out of it.
+  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      const std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
+      const std::uint8_t* first = std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
+      if (first == row + dims[0])
+      {
+        continue;
+      }
+      const std::uint8_t* last = std::find_if(std::make_reverse_iterator(row + dims[0]),
+        std::make_reverse_iterator(row), [](std::uint8_t v) { return v != 0; }).base() - 1;
+      lo = { std::min(lo[0], int(first - row)), std::min(lo[1], j), std::min(lo[2], k) };
+      hi = { std::max(hi[0], int(last - row)), std::max(hi[1], j), std::max(hi[2], k) };
+    }
+  }
+  if (hi[0] < 0)
+  {
+    return 0;
+  }
+  std::array<int, 3> start, size;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int pad = 2 * static_cast<int>(std::ceil(radius / spacing[a])) + 1;
+    start[a] = lo[a] - pad;
+    size[a] = hi[a] - lo[a] + 1 + 2 * pad;
+  }
+  const std::size_t workCount = std::size_t(size[0]) * size[1] * size[2];
+  std::vector<std::uint8_t> work(workCount, 0);
+  for (int k = 0; k < size[2]; ++k)
+  {
+    const int z = start[2] + k;
+    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
+    {
+      const int y = start[1] + j;
+      if (y < 0 || y >= dims[1])
+      {
+        continue;
+      }
+      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+      const std::uint8_t* src = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+      std::copy(src + x0, src + x1, work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) + (x0 - start[0]));
+    }
+  }
+
   const float r2 = static_cast<float>(radius * radius);
-  // Dilation: within the radius of the mask. Then the erosion of the dilation: voxels farther
-  // than the radius from everything outside it. One distance array serves both in turn.
-  std::vector<float> distance = SquaredDistanceToMask(mask, dims, spacing);
-  std::vector<std::uint8_t> outside(count);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+  // Dilation: within the radius of the mask; then the erosion of the dilation: voxels farther
+  // than the radius from everything outside it.
+  std::vector<float> distance = SquaredDistanceToMask(work, size, spacing);
+  std::vector<std::uint8_t> outside(workCount);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(workCount), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
       outside[v] = !(distance[v] <= r2);
     }
   });
   std::vector<float>().swap(distance);
-  // Beyond the grid is outside too: pad by the radius so the border erodes as it should.
-  std::array<int, 3> padded;
-  std::array<int, 3> pad;
-  for (int a = 0; a < 3; ++a)
-  {
-    pad[a] = static_cast<int>(std::ceil(radius / spacing[a]));
-    padded[a] = dims[a] + 2 * pad[a];
-  }
-  const std::size_t pcount = std::size_t(padded[0]) * padded[1] * padded[2];
-  std::vector<std::uint8_t> paddedOutside(pcount, 1);
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      const std::uint8_t* src = outside.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
-      std::copy(src, src + dims[0],
-        paddedOutside.data() + pad[0] + std::size_t(padded[0]) * (j + pad[1] + std::size_t(padded[1]) * (k + pad[2])));
-    }
-  }
+  distance = SquaredDistanceToMask(outside, size, spacing);
   std::vector<std::uint8_t>().swap(outside);
-  distance = SquaredDistanceToMask(paddedOutside, padded, spacing);
-  std::vector<std::uint8_t>().swap(paddedOutside);
   std::size_t added = 0;
-  for (int k = 0; k < dims[2]; ++k)
+  // Copy back what the closing added.
+  for (int k = 0; k < size[2]; ++k)
   {
-    for (int j = 0; j < dims[1]; ++j)
+    const int z = start[2] + k;
+    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
     {
-      std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
-      const float* d = distance.data() + pad[0] + std::size_t(padded[0]) * (j + pad[1] + std::size_t(padded[1]) * (k + pad[2]));
-      for (int i = 0; i < dims[0]; ++i)
+      const int y = start[1] + j;
+      if (y < 0 || y >= dims[1])
       {
-        if (!row[i] && d[i] > r2)
+        continue;
+      }
+      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+      std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+      const float* d = distance.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
+      for (int x = x0; x < x1; ++x)
+      {
+        if (!row[x] && d[x] > r2)
         {
-          row[i] = 1;
+          row[x] = 1;
           ++added;
         }
       }

@@ -280,14 +280,11 @@ CatcherResult CatchVolume(
       seeds[v] = band[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
     }
   }
-  if (input.Mode == CatchMode::Add)
-  {
-    for (std::size_t v = 0; v < count; ++v)
-    {
-      seeds[v] = (*input.CurrentMask)[v] ? std::uint8_t(ForegroundSeed) : seeds[v];
-    }
-  }
-  else if (input.Mode == CatchMode::Subtract)
+  // An added stroke's region is caught on its own and united with the current result below.
+  // (Seeding the current result as foreground would let the regions its solid filling touches
+  // -- the CSF of a closed sulcus, and the dark layer it opens onto -- join the foreground, so
+  // adding the same stroke again would grow the result.)
+  if (input.Mode == CatchMode::Subtract)
   {
     // What stays of the current result (outside this stroke) must not be taken away.
     for (std::size_t v = 0; v < count; ++v)

@@ -14,9 +14,9 @@
  *    moves within 0.89-0.91 as Q goes from 4 to 256 (Documentation/volume-catcher.md); the
  *    default Q = 32 was chosen from that table. Q = 0 chooses Q per stroke instead: SRM runs
  *    for a ladder of Q on one shared pair list and the most stable result wins (ChooseStableQ).
- *  - Correction strokes: Add unions the new region with the current mask, whose voxels become
- *    foreground seeds; Subtract removes the new region, the rest of the mask becoming
- *    background seeds.
+ *  - Correction strokes: Add unions the new stroke's region with the current mask (adding the
+ *    same stroke twice changes nothing); Subtract removes the new region, the rest of the mask
+ *    becoming background seeds.
  *  - For a closed stroke SRM runs only on voxels that project inside the stroke or in a ring
  *    6 pixels wide beyond its error margin, and only on their bounding box.
  *  - Recall (issue 14): regions SRM left unseeded inside a closed stroke's domain are not

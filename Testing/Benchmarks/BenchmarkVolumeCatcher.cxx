@@ -1,10 +1,14 @@
-// The volume catcher on a 256^3 head: stroke to mask and surface (target: under 1.5 s on the
-// 2-core machine), each stage as a counter, and the peak memory beyond the input per voxel
-// (target: under 32 bytes).
+// The volume catcher on a 256^3 head: stroke to mask and surface, each stage as a counter, and
+// the peak memory beyond the input per voxel. Issue 14's targets: 1.0 s at 256^3, 0.8 s for a
+// 256x256x176 head, 24 bytes per voxel; and, because machines and their loads differ, at most
+// 10 times one vtkFlyingEdges3D pass over the same volume, timed in the same run
+// ("flying_edges_ms" and "ratio_to_flying_edges").
 //
-// The volume is the ITK example T1 head resampled to 256^3 (trilinear; its brain label map
+// The volume is the ITK example T1 head resampled to N x N x M (trilinear; its brain label map
 // with nearest neighbours), so the data is real anatomy at the size the target names. The
 // stroke is the brain's outline seen from the left, jittered by 3 pixels.
+//
+//   build/bin/pvg-benchmarks --benchmark_filter=CatchHead
 #include "pvgAnatomicalView.h"
 #include "pvgDataLocator.h"
 #include "pvgOutlineStroke.h"
@@ -13,6 +17,7 @@
 #include "vtkPVGTransferFunctionPreset.h"
 #include "vtkPVGVolumeCatcher.h"
 
+#include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkImageResize.h>
 #include <vtkNew.h>
@@ -20,6 +25,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -43,11 +50,11 @@ std::pair<double, double> ResidentMemory()
   return { rss, hwm };
 }
 
-vtkSmartPointer<vtkImageData> Resized(vtkImageData* image, int size, bool nearest)
+vtkSmartPointer<vtkImageData> Resized(vtkImageData* image, int size, int slices, bool nearest)
 {
   vtkNew<vtkImageResize> resize;
   resize->SetInputData(image);
-  resize->SetOutputDimensions(size, size, size);
+  resize->SetOutputDimensions(size, size, slices);
   resize->SetInterpolate(!nearest);
   resize->Update();
   auto out = vtkSmartPointer<vtkImageData>::New();
@@ -59,7 +66,8 @@ vtkSmartPointer<vtkImageData> Resized(vtkImageData* image, int size, bool neares
 void CatchHead(benchmark::State& state)
 {
   const int size = static_cast<int>(state.range(0));
-  const double q = static_cast<double>(state.range(1));
+  const int slices = static_cast<int>(state.range(1));
+  const double q = static_cast<double>(state.range(2));
   const std::string t1 = pvg::FindDataFile("KmeansTest_T1UCharRaw.nii.gz");
   const std::string brainPath = pvg::FindDataFile("KmeansTest_T1RawSkullStrip.nii.gz");
   if (t1.empty() || brainPath.empty())
@@ -67,8 +75,8 @@ void CatchHead(benchmark::State& state)
     state.SkipWithError("the ITK example head (insighttoolkit5-examples) is not installed");
     return;
   }
-  auto head = Resized(pvg::ReadVolume(t1), size, false);
-  auto brain = Resized(pvg::ReadVolume(brainPath), size, true);
+  auto head = Resized(pvg::ReadVolume(t1), size, slices, false);
+  auto brain = Resized(pvg::ReadVolume(brainPath), size, slices, true);
   double bounds[6];
   head->GetBounds(bounds);
   const pvg::Camera camera = pvg::AnatomicalCamera(
@@ -79,11 +87,29 @@ void CatchHead(benchmark::State& state)
   vtkNew<vtkPVGTransferFunctionPreset> preset;
   preset->Load("mri-head");
 
+  // The reference: one vtkFlyingEdges3D pass over the same volume (the head's mid grey, a
+  // typical isosurface), timed in each iteration outside the catch's timing.
+  auto flyingEdges = [&]() {
+    vtkNew<vtkFlyingEdges3D> edges;
+    edges->SetInputData(head);
+    edges->SetValue(0, 0.5 * (head->GetScalarRange()[0] + head->GetScalarRange()[1]));
+    const auto t0 = std::chrono::steady_clock::now();
+    edges->Update();
+    benchmark::DoNotOptimize(edges->GetOutput()->GetNumberOfPoints());
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  flyingEdges(); // warm the threads and caches as the catch will find them
+  std::vector<double> referenceMs, catchMs;
+
   const double before = ResidentMemory().first;
   nlohmann::json stages;
   double voxels = 0;
   for (auto _ : state)
   {
+    state.PauseTiming();
+    referenceMs.push_back(flyingEdges());
+    state.ResumeTiming();
+    const auto c0 = std::chrono::steady_clock::now();
     vtkNew<vtkPVGVolumeCatcher> catcher;
     catcher->SetInputData(head);
     catcher->SetStroke(stroke);
@@ -98,6 +124,7 @@ void CatchHead(benchmark::State& state)
     stages = nlohmann::json::parse(catcher->GetTimingsJSON());
     voxels = static_cast<double>(catcher->GetVoxelCount());
     benchmark::DoNotOptimize(catcher->GetSurface()->GetNumberOfPoints());
+    catchMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
   }
   const double peak = ResidentMemory().second;
   const double count = double(size) * size * size;
@@ -106,9 +133,22 @@ void CatchHead(benchmark::State& state)
     state.counters[it.key() + "_ms"] = it.value().get<double>();
   }
   state.counters["caught_voxels"] = voxels;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  state.counters["flying_edges_ms"] = median(referenceMs);
+  state.counters["catch_median_ms"] = median(catchMs);
+  state.counters["ratio_to_flying_edges"] = median(catchMs) / std::max(1e-9, median(referenceMs));
   state.counters["peak_bytes_per_voxel"] = (peak - before) / count;
 }
 }
 
-// Arguments: volume size, Q (0: chosen per stroke).
-BENCHMARK(CatchHead)->Args({ 256, 32 })->Args({ 256, 0 })->Args({ 128, 32 })->Args({ 128, 0 })->Unit(benchmark::kMillisecond)->Iterations(3);
+// Arguments: volume size N (x and y), slices M, Q (0: chosen per stroke).
+BENCHMARK(CatchHead)
+  ->Args({ 256, 256, 32 })
+  ->Args({ 256, 176, 32 })
+  ->Args({ 256, 256, 0 })
+  ->Args({ 128, 128, 32 })
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(3);

@@ -87,7 +87,7 @@ class CatchTest(unittest.TestCase):
             self.assertIn(key, figures)
         self.assertGreater(figures["path_points"], 100)
         self.assertAlmostEqual(figures["volume_mm3"], figures["voxels"] * 12.0, places=3)  # 2x2x3 mm
-        for stage in ("sweep", "silhouette", "depth", "constraints", "segmentation", "surface", "total"):
+        for stage in ("sweep", "silhouette", "depth", "constraints", "segmentation", "solid", "surface", "total"):
             self.assertIn(stage, figures["timings_ms"])
         caught, brain = voxels(mask) > 0, voxels(self.brain) > 0
         self.assertEqual(int(caught.sum()), figures["voxels"])
@@ -109,6 +109,18 @@ class CatchTest(unittest.TestCase):
                      "--png", png)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertGreater(os.path.getsize(png), 10000)
+
+    def test_keep_holes_gives_the_raw_region(self):
+        # By default the region is solid (closed and filled); --keep-holes returns what region
+        # merging caught, a subset of it, with fewer voxels.
+        solid, raw = self.out("solid.nii.gz"), self.out("raw.nii.gz")
+        self.assertEqual(run("catch", self.head, "--stroke", STROKE, "--mask", solid).returncode, 0)
+        result = run("catch", self.head, "--stroke", STROKE, "--keep-holes", "--mask", raw)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        solid_voxels, raw_voxels = voxels(solid) > 0, voxels(raw) > 0
+        self.assertLess(int(raw_voxels.sum()), int(solid_voxels.sum()))
+        self.assertEqual(int((raw_voxels & ~solid_voxels).sum()), 0, "the solid region holds the raw one")
+        self.assertIn("--keep-holes", run("catch", "--help").stdout)
 
     def test_correction_strokes(self):
         # Adding the same stroke changes nothing; subtracting it removes everything it caught.
