@@ -66,8 +66,8 @@ vtkSmartPointer<vtkImageData> Resized(vtkImageData* image, int size, int slices,
 void CatchHead(benchmark::State& state)
 {
   const int size = static_cast<int>(state.range(0));
-  const int slices = static_cast<int>(state.range(1));
-  const double q = static_cast<double>(state.range(2));
+  const double q = static_cast<double>(state.range(1));
+  const int slices = static_cast<int>(state.range(2));
   const std::string t1 = pvg::FindDataFile("KmeansTest_T1UCharRaw.nii.gz");
   const std::string brainPath = pvg::FindDataFile("KmeansTest_T1RawSkullStrip.nii.gz");
   if (t1.empty() || brainPath.empty())
@@ -144,11 +144,11 @@ void CatchHead(benchmark::State& state)
 }
 }
 
-// Arguments: volume size N (x and y), slices M, Q (0: chosen per stroke).
+// Arguments: volume size N (x and y), Q (0: chosen per stroke), slices M.
 BENCHMARK(CatchHead)
-  ->Args({ 256, 256, 32 })
-  ->Args({ 256, 176, 32 })
-  ->Args({ 256, 256, 0 })
-  ->Args({ 128, 128, 32 })
+  ->Args({ 256, 32, 256 })
+  ->Args({ 256, 32, 176 })
+  ->Args({ 256, 0, 256 })
+  ->Args({ 128, 32, 128 })
   ->Unit(benchmark::kMillisecond)
   ->Iterations(3);
