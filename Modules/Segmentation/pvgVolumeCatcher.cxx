@@ -241,7 +241,6 @@ CatcherResult CatchVolume(
     silhouetteOptions.GradientWeighting = options.GradientWeighting;
     result.Silhouette = SilhouetteCoefficients(result.Lattice, blurred, silhouetteOptions);
   }
-  Release(input.Perceived);
   clock.Lap("silhouette");
   report(0.2, "stroke depth");
 
@@ -254,6 +253,31 @@ CatcherResult CatchVolume(
   // 4. Constraints, and the domain SRM runs on.
   result.Constraints = MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
   std::vector<std::uint8_t> seeds = SeedVolume(grid, result.Constraints);
+  if (options.DropInvisibleSeeds && !input.Perceived.empty())
+  {
+    // The person traced a structure they saw: an inside point that the view's transfer
+    // function makes fully transparent (CSF in a sulcus, reached past the cortex by the offset
+    // e) is not part of it, and as a seed it would catch the dark layer that the sulcus opens
+    // onto, all along the depth of the stroke.
+    for (const Vec3& p : result.Constraints.Foreground)
+    {
+      std::size_t index = 0, stride = 1;
+      bool inGrid = true;
+      for (int a = 0; a < 3 && inGrid; ++a)
+      {
+        const long i = std::lround((p[a] - grid.Origin[a]) / grid.Spacing[a]);
+        inGrid = i >= 0 && i < grid.Dims[a];
+        index += static_cast<std::size_t>(std::max(i, 0L)) * stride;
+        stride *= static_cast<std::size_t>(grid.Dims[a]);
+      }
+      if (inGrid && seeds[index] == ForegroundSeed && !(input.Perceived[index] > 0.0f))
+      {
+        seeds[index] = NoSeed;
+        ++result.DroppedSeeds;
+      }
+    }
+  }
+  Release(input.Perceived);
   std::vector<std::uint8_t> inside;
   if (result.Lattice.Closed)
   {

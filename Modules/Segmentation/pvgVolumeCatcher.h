@@ -65,6 +65,9 @@ struct CatcherOptions
   /// For closed strokes: regions SRM left without a seed inside the stroke's domain join the
   /// foreground or the background by continued merging (RegionMergingOptions::AssignUnseeded).
   bool AssignUnseeded = true;
+  /// Drop foreground seeds where the view's transfer function shows nothing (the perceived
+  /// value is 0): the person traced something visible. Needs CatcherInput::Perceived.
+  bool DropInvisibleSeeds = true;
   /// Return the raw region; by default it is made solid: closed by a ball whose radius is the
   /// error margin in world units (R), clipped to the stroke, its enclosed holes filled.
   bool KeepHoles = false;
@@ -104,6 +107,7 @@ struct CatcherResult
   double Offset = 0.0;     ///< e = 2R
   double QUsed = 0.0;
   std::vector<std::pair<double, std::size_t>> VoxelsPerQ; ///< for the Q ladder
+  std::size_t DroppedSeeds = 0;    ///< foreground seeds in what the view shows transparent
   std::size_t AssignedRegions = 0; ///< unseeded SRM regions assigned by continued merging
   std::size_t ClosedVoxels = 0;    ///< added by the closing
   std::size_t FilledVoxels = 0;    ///< added by filling enclosed holes

@@ -184,6 +184,7 @@ int vtkPVGVolumeCatcher::RequestData(
     options.SeedOutsideStroke = this->SeedOutsideStroke;
     options.AssignUnseeded = this->AssignUnseededRegions;
     options.KeepHoles = this->KeepHoles;
+    options.DropInvisibleSeeds = this->DropInvisibleSeeds;
     const pvg::CatcherResult result = pvg::CatchVolume(std::move(in), options,
       [this](double f, const char* stage) {
         this->SetProgressText(stage);
@@ -248,6 +249,7 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Continuity: " << this->Continuity << "\n";
   os << indent << "SeedOutsideStroke: " << this->SeedOutsideStroke << "\n";
   os << indent << "AssignUnseededRegions: " << this->AssignUnseededRegions << "\n";
+  os << indent << "DropInvisibleSeeds: " << this->DropInvisibleSeeds << "\n";
   os << indent << "KeepHoles: " << this->KeepHoles << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";

@@ -104,6 +104,15 @@ public:
   ///@}
 
   ///@{
+  /// Drop the foreground constraint points that fall where the view's transfer function (the
+  /// preset) shows nothing: the person traced something visible (pvg::CatcherOptions).
+  /// Without a preset nothing is dropped. Default on.
+  vtkSetMacro(DropInvisibleSeeds, bool);
+  vtkGetMacro(DropInvisibleSeeds, bool);
+  vtkBooleanMacro(DropInvisibleSeeds, bool);
+  ///@}
+
+  ///@{
   /// Return the raw region (tissue only). By default the region is solid: closed by a ball of
   /// the error margin's size in world units, clipped to the stroke, its enclosed holes filled.
   /// Default off.
@@ -163,6 +172,7 @@ protected:
   double GradientWeighting = 0.0;
   bool SeedOutsideStroke = true;
   bool AssignUnseededRegions = true;
+  bool DropInvisibleSeeds = true;
   bool KeepHoles = false;
   int Mode = REPLACE;
   bool GenerateSurface = true;

@@ -19,6 +19,7 @@
 //   --open         three quarters of each outline as an open stroke (inside on its right)
 //   --keep-holes   the raw region, without filling enclosed holes and closing thin sulci
 //   --raw-srm      unseeded regions are dropped instead of assigned by continued merging
+//   --all-seeds    keep foreground seeds where the transfer function shows nothing
 //   --gradient-weighting W   the silhouette's gradient weighting (default: the filter's)
 #include "pvgDataLocator.h"
 #include "pvgEvaluationViews.h"
@@ -102,6 +103,7 @@ int main(int argc, char* argv[])
   bool faithful = false, open = false, keepHoles = false, rawSRM = false;
   std::string views = "all";
   double weighting = -1.0;
+  bool allSeeds = false;
   std::vector<double> ladder{ 8, 16, 32, 64, 128 };
   for (int i = 1; i < argc; ++i)
   {
@@ -117,6 +119,8 @@ int main(int argc, char* argv[])
       rawSRM = true;
     else if (a == "--seeds")
       seeds = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--all-seeds")
+      allSeeds = true;
     else if (a == "--gradient-weighting")
       weighting = std::atof(next().c_str());
     else if (a == "--views")
@@ -183,6 +187,7 @@ int main(int argc, char* argv[])
         catcher->SetSeedOutsideStroke(!faithful);
         catcher->SetKeepHoles(keepHoles);
         catcher->SetAssignUnseededRegions(!rawSRM);
+        catcher->SetDropInvisibleSeeds(!allSeeds);
         if (weighting >= 0.0)
           catcher->SetGradientWeighting(weighting);
         catcher->Update();
@@ -200,7 +205,8 @@ int main(int argc, char* argv[])
             << seeds << " tuning (jitter seeds 1-" << seeds << ") and " << seeds << " reporting (seeds "
             << seeds + 1 << "-" << 2 * seeds << ")" << (open ? ", open (three quarters)" : "")
             << (faithful ? ", the dissertation's method" : "") << (keepHoles ? ", holes kept" : "")
-            << (rawSRM ? ", unseeded regions dropped" : "") << ".\n\n";
+            << (rawSRM ? ", unseeded regions dropped" : "") << (allSeeds ? ", invisible seeds kept" : "")
+            << ".\n\n";
   const bool haveDefault = std::find(ladder.begin(), ladder.end(), defaultQ) != ladder.end();
   const double tableQ = haveDefault ? defaultQ : ladder.front();
   std::cout << "Per view, Q = " << QName(tableQ) << (haveDefault ? " (the default)" : "") << ":\n\n| view " << Header
