@@ -13,7 +13,9 @@
  * holding a background seed is refused. The result is the union of regions holding a
  * foreground seed.
  *
- * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1).
+ * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1);
+ * continuing to completion (AssignUnseeded) adds 4 bytes per pair between distinct regions of
+ * which one holds no seed (a small fraction of the pairs: most lie inside regions).
  */
 #ifndef pvgRegionMerging_h
 #define pvgRegionMerging_h
