@@ -34,7 +34,7 @@ namespace
 const std::string Usage = std::string() +
   "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json ...]\n"
   "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n" +
-  "                 [--space lps|ras|data] [--report REPORT.json]\n\n"
+  "                 [--space lps|ras|data] [--report REPORT.json] [--keep-holes]\n\n"
   "Segments the region a stroke traces on a volume rendering (Owada's volume catcher):\n"
   "the stroke's depth is found from the data, constraints are placed on either side of it,\n"
   "and constrained statistical region merging returns the region inside it.\n\n"
@@ -50,7 +50,9 @@ const std::string Usage = std::string() +
   "  --surface FILE    the region's surface (" + pvg::MeshExtensionList() + ")\n"
   "  --space SPACE     the surface's frame: lps (default: VOLUME's patient frame, as 3D Slicer\n"
   "                    and ITK-SNAP read meshes), ras, or data (origin + index x spacing)\n"
-  "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n\n"
+  "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n"
+  "  --keep-holes      the raw region (tissue only); by default it is made solid: enclosed\n"
+  "                    holes filled, gaps narrower than the stroke's error margin closed\n\n"
   "Prints the report's figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
 struct Step
@@ -103,7 +105,8 @@ nlohmann::json MaskBounds(vtkImageData* mask)
 int Catch(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "space", "report" }, {});
+    args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "space", "report" },
+    { "keep-holes" });
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
   if (!parsed.Has("stroke"))
   {
@@ -193,6 +196,7 @@ int Catch(const pvg::cli::Arguments& args)
     catcher->SetPreset(preset);
     catcher->SetQ(q);
     catcher->SetMode(steps[k].Mode);
+    catcher->SetKeepHoles(parsed.Has("keep-holes"));
     catcher->SetCurrentMask(current);
     catcher->SetGenerateSurface(k + 1 == steps.size());
     catcher->Update();

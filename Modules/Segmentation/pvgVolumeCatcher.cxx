@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 namespace pvg
 {
@@ -185,14 +186,15 @@ std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
 }
 
 CatcherResult CatchVolume(
-  CatcherInput input, const CatcherOptions& options, const std::function<void(double)>& progress)
+  CatcherInput input, const CatcherOptions& options, const CatcherProgress& progress)
 {
-  auto report = [&](double f) {
+  auto report = [&](double f, const char* stage) {
     if (progress)
     {
-      progress(f);
+      progress(f, stage);
     }
   };
+  report(0.0, "sweep surface");
   const std::size_t count = std::size_t(input.Dims[0]) * input.Dims[1] * input.Dims[2];
   if (count == 0 || input.Grey.size() != count)
   {
@@ -224,7 +226,7 @@ CatcherResult CatchVolume(
   sweepOptions.StepFraction = options.StepFraction;
   result.Lattice = BuildSweepLattice(input.TheStroke, bounds, sweepOptions);
   clock.Lap("sweep");
-  report(0.1);
+  report(0.05, "silhouette coefficients");
 
   // 2. Silhouette coefficients from the blurred gradient.
   result.BlurRadius = BlurRadiusForMargin(result.Lattice, options.ErrorMarginPixels);
@@ -239,18 +241,43 @@ CatcherResult CatchVolume(
     silhouetteOptions.GradientWeighting = options.GradientWeighting;
     result.Silhouette = SilhouetteCoefficients(result.Lattice, blurred, silhouetteOptions);
   }
-  Release(input.Perceived);
   clock.Lap("silhouette");
-  report(0.25);
+  report(0.2, "stroke depth");
 
   // 3. Depth: the optimal path through the silhouette matrix.
   result.Path = OptimalDepthPath(result.Silhouette, result.Lattice.DepthSamples,
     result.Lattice.StrokeSamples, options.Continuity, result.Lattice.Closed);
   clock.Lap("depth");
+  report(0.22, "constraints");
 
   // 4. Constraints, and the domain SRM runs on.
   result.Constraints = MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
   std::vector<std::uint8_t> seeds = SeedVolume(grid, result.Constraints);
+  if (options.DropInvisibleSeeds && !input.Perceived.empty())
+  {
+    // The person traced a structure they saw: an inside point that the view's transfer
+    // function makes fully transparent (CSF in a sulcus, reached past the cortex by the offset
+    // e) is not part of it, and as a seed it would catch the dark layer that the sulcus opens
+    // onto, all along the depth of the stroke.
+    for (const Vec3& p : result.Constraints.Foreground)
+    {
+      std::size_t index = 0, stride = 1;
+      bool inGrid = true;
+      for (int a = 0; a < 3 && inGrid; ++a)
+      {
+        const long i = std::lround((p[a] - grid.Origin[a]) / grid.Spacing[a]);
+        inGrid = i >= 0 && i < grid.Dims[a];
+        index += static_cast<std::size_t>(std::max(i, 0L)) * stride;
+        stride *= static_cast<std::size_t>(grid.Dims[a]);
+      }
+      if (inGrid && seeds[index] == ForegroundSeed && !(input.Perceived[index] > 0.0f))
+      {
+        seeds[index] = NoSeed;
+        ++result.DroppedSeeds;
+      }
+    }
+  }
+  Release(input.Perceived);
   std::vector<std::uint8_t> inside;
   if (result.Lattice.Closed)
   {
@@ -277,14 +304,11 @@ CatcherResult CatchVolume(
       seeds[v] = band[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
     }
   }
-  if (input.Mode == CatchMode::Add)
-  {
-    for (std::size_t v = 0; v < count; ++v)
-    {
-      seeds[v] = (*input.CurrentMask)[v] ? std::uint8_t(ForegroundSeed) : seeds[v];
-    }
-  }
-  else if (input.Mode == CatchMode::Subtract)
+  // An added stroke's region is caught on its own and united with the current result below.
+  // (Seeding the current result as foreground would let the regions its solid filling touches
+  // -- the CSF of a closed sulcus, and the dark layer it opens onto -- join the foreground, so
+  // adding the same stroke again would grow the result.)
+  if (input.Mode == CatchMode::Subtract)
   {
     // What stays of the current result (outside this stroke) must not be taken away.
     for (std::size_t v = 0; v < count; ++v)
@@ -299,7 +323,7 @@ CatcherResult CatchVolume(
     throw InputError("no foreground constraint falls inside the volume: draw the stroke over the data");
   }
   clock.Lap("constraints");
-  report(0.35);
+  report(0.3, "sorting voxel pairs");
 
   // 5. Constrained SRM, on the grown inside of a closed stroke or on everything, and only
   // within the bounding box of that domain: arrays, pairs and union-find shrink with it.
@@ -325,15 +349,18 @@ CatcherResult CatchVolume(
   }
   std::vector<std::uint8_t> levels = QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
   Release(subGrey);
-  RegionMergingGraph graph(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
+  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
   Release(domain);
   clock.Lap("pairs");
-  report(0.5);
+  report(0.45, "region merging");
 
   auto segment = [&](double q) {
     RegionMergingOptions srm;
     srm.Q = q;
-    std::vector<std::uint8_t> mask = MergeRegions(graph, subSeeds, srm).Foreground;
+    srm.AssignUnseeded = options.AssignUnseeded && result.Lattice.Closed;
+    RegionMergingResult merged = MergeRegions(*graph, subSeeds, srm);
+    result.AssignedRegions = merged.Assigned;
+    std::vector<std::uint8_t> mask = std::move(merged.Foreground);
     for (std::size_t v = 0; v < mask.size() && !subInside.empty(); ++v)
     {
       mask[v] = mask[v] && subInside[v] == InsideZone;
@@ -354,7 +381,7 @@ CatcherResult CatchVolume(
       masks.push_back(segment(options.CandidateQ[k]));
       result.VoxelsPerQ.emplace_back(options.CandidateQ[k],
         static_cast<std::size_t>(std::count(masks.back().begin(), masks.back().end(), 1)));
-      report(0.5 + 0.45 * double(k + 1) / options.CandidateQ.size());
+      report(0.45 + 0.4 * double(k + 1) / options.CandidateQ.size(), "region merging");
     }
     if (masks.empty())
     {
@@ -364,9 +391,26 @@ CatcherResult CatchVolume(
     result.QUsed = options.CandidateQ[chosen];
     subMask = std::move(masks[chosen]);
   }
+  graph.reset();
+  clock.Lap("segmentation");
+
+  if (!options.KeepHoles)
+  {
+    // A solid region (issue 14): cavities that open only through gaps narrower than about
+    // twice the error margin close, the closing never reaches beyond the stroke, and what the
+    // region then encloses in 3D is filled.
+    report(0.85, "filling holes");
+    result.ClosedVoxels = CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius);
+    for (std::size_t v = 0; v < subMask.size() && !subInside.empty(); ++v)
+    {
+      result.ClosedVoxels -= subMask[v] && subInside[v] != InsideZone ? 1 : 0;
+      subMask[v] = subMask[v] && subInside[v] == InsideZone;
+    }
+    result.FilledVoxels = FillEnclosedHoles(subMask, subDims);
+    clock.Lap("solid");
+  }
   result.Mask.assign(count, 0);
   Paste(subMask, box, input.Dims, result.Mask);
-  clock.Lap("segmentation");
 
   // Corrections combine with the current result.
   if (input.Mode == CatchMode::Add)
@@ -384,7 +428,7 @@ CatcherResult CatchVolume(
     }
   }
   result.Voxels = static_cast<std::size_t>(std::count(result.Mask.begin(), result.Mask.end(), 1));
-  report(1.0);
+  report(1.0, "done");
   return result;
 }
 }

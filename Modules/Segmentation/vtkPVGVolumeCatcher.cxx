@@ -38,6 +38,9 @@ vtkPVGVolumeCatcher::vtkPVGVolumeCatcher()
   this->Continuity = defaults.Continuity;
   this->GradientWeighting = defaults.GradientWeighting;
   this->SeedOutsideStroke = defaults.SeedOutsideStroke;
+  this->AssignUnseededRegions = defaults.AssignUnseeded;
+  this->DropInvisibleSeeds = defaults.DropInvisibleSeeds;
+  this->KeepHoles = defaults.KeepHoles;
   this->SetNumberOfOutputPorts(3);
 }
 
@@ -189,8 +192,14 @@ int vtkPVGVolumeCatcher::RequestData(
     options.Continuity = this->Continuity;
     options.GradientWeighting = this->GradientWeighting;
     options.SeedOutsideStroke = this->SeedOutsideStroke;
-    const pvg::CatcherResult result =
-      pvg::CatchVolume(std::move(in), options, [this](double f) { this->UpdateProgress(0.9 * f); });
+    options.AssignUnseeded = this->AssignUnseededRegions;
+    options.KeepHoles = this->KeepHoles;
+    options.DropInvisibleSeeds = this->DropInvisibleSeeds;
+    const pvg::CatcherResult result = pvg::CatchVolume(std::move(in), options,
+      [this](double f, const char* stage) {
+        this->SetProgressText(stage);
+        this->UpdateProgress(0.9 * f);
+      });
 
     mask->CopyStructure(input);
     vtkNew<vtkUnsignedCharArray> labels;
@@ -211,6 +220,8 @@ int vtkPVGVolumeCatcher::RequestData(
     if (this->GenerateSurface)
     {
       const auto s0 = std::chrono::steady_clock::now();
+      this->SetProgressText("surface");
+      this->UpdateProgress(0.9);
       surface->ShallowCopy(pvg::LabelSurface(mask));
       surfaceMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
     }
@@ -243,6 +254,9 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ErrorMargin: " << this->ErrorMargin << "\n";
   os << indent << "Continuity: " << this->Continuity << "\n";
   os << indent << "SeedOutsideStroke: " << this->SeedOutsideStroke << "\n";
+  os << indent << "AssignUnseededRegions: " << this->AssignUnseededRegions << "\n";
+  os << indent << "DropInvisibleSeeds: " << this->DropInvisibleSeeds << "\n";
+  os << indent << "KeepHoles: " << this->KeepHoles << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";
 }

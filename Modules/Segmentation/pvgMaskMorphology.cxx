@@ -1,0 +1,312 @@
+#include "pvgMaskMorphology.h"
+
+#include "pvgError.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+
+namespace pvg
+{
+std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims)
+{
+  const std::size_t nx = dims[0], ny = dims[1], count = nx * ny * std::size_t(dims[2]);
+  if (mask.size() != count)
+  {
+    throw Error("hole filling: the mask does not match the grid");
+  }
+  // Only the mask's bounding box grown by one voxel (within the grid) can hold an enclosed
+  // hole: everything beyond is reached from the border anyway. The flood starts on that box's
+  // faces. Labels: 0 background not yet reached, 1 foreground, 2 background reached.
+  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      std::uint8_t* row = mask.data() + nx * (j + ny * k);
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        if (row[i])
+        {
+          row[i] = 1;
+          lo = { std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k) };
+          hi = { std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k) };
+        }
+      }
+    }
+  }
+  if (hi[0] < 0)
+  {
+    return 0;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::max(0, lo[a] - 1);
+    hi[a] = std::min(dims[a] - 1, hi[a] + 1);
+  }
+  std::vector<std::uint32_t> queue;
+  auto visit = [&](std::size_t v) {
+    if (mask[v] == 0)
+    {
+      mask[v] = 2;
+      queue.push_back(static_cast<std::uint32_t>(v));
+    }
+  };
+  for (int k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      const std::size_t row = nx * (j + ny * k);
+      if (k == lo[2] || k == hi[2] || j == lo[1] || j == hi[1])
+      {
+        for (int i = lo[0]; i <= hi[0]; ++i)
+        {
+          visit(row + i);
+        }
+      }
+      else
+      {
+        visit(row + lo[0]);
+        visit(row + hi[0]);
+      }
+    }
+  }
+  const std::size_t sy = nx, sz = nx * ny;
+  while (!queue.empty())
+  {
+    const std::size_t v = queue.back();
+    queue.pop_back();
+    const int i = int(v % nx), j = int((v / nx) % ny), k = int(v / sz);
+    if (i > lo[0])
+      visit(v - 1);
+    if (i < hi[0])
+      visit(v + 1);
+    if (j > lo[1])
+      visit(v - sy);
+    if (j < hi[1])
+      visit(v + sy);
+    if (k > lo[2])
+      visit(v - sz);
+    if (k < hi[2])
+      visit(v + sz);
+  }
+  std::size_t filled = 0;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      std::uint8_t* row = mask.data() + nx * (j + ny * k);
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        filled += row[i] == 0;
+        row[i] = row[i] != 2;
+      }
+    }
+  }
+  return filled;
+}
+
+namespace
+{
+// One 1D pass of Felzenszwalb and Huttenlocher's transform in place along a strided line:
+// d(p) = min_q (h (p - q))^2 + f(q), the lower envelope of parabolas rooted at the finite f(q).
+// `v`, `z` and `line` are scratch space of the line's length (+1 for z).
+void DistancePass(float* data, std::size_t n, std::size_t stride, double h, std::vector<int>& v,
+  std::vector<double>& z, std::vector<double>& line)
+{
+  const double infinity = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    line[p] = data[p * stride];
+  }
+  const double h2 = h * h;
+  int k = -1;
+  for (int q = 0; q < static_cast<int>(n); ++q)
+  {
+    if (!std::isfinite(line[q]))
+    {
+      continue;
+    }
+    double s = -infinity;
+    while (k >= 0)
+    {
+      const int r = v[k];
+      // Where the parabolas of r and q cross, in index units.
+      s = ((line[q] + h2 * q * q) - (line[r] + h2 * double(r) * r)) / (2.0 * h2 * (q - r));
+      if (s > z[k])
+      {
+        break;
+      }
+      --k;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = k == 0 ? -infinity : s;
+    z[k + 1] = infinity;
+  }
+  if (k < 0)
+  {
+    return; // no finite value on this line: it stays infinite
+  }
+  int j = 0;
+  for (int p = 0; p < static_cast<int>(n); ++p)
+  {
+    while (z[j + 1] < p)
+    {
+      ++j;
+    }
+    const double d = h * (p - v[j]);
+    data[p * stride] = static_cast<float>(d * d + line[v[j]]);
+  }
+}
+
+// Runs one pass along `axis` over every line of the grid, the lines in parallel.
+void PassAlong(std::vector<float>& data, const std::array<int, 3>& dims, int axis, double h)
+{
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
+  const std::size_t strides[3] = { 1, nx, nx * ny };
+  const int a1 = axis == 0 ? 1 : 0, a2 = axis == 2 ? 1 : 2;
+  const std::size_t n = dims[axis], lines1 = dims[a1], lines = lines1 * std::size_t(dims[a2]);
+  (void)nz;
+  vtkSMPTools::For(0, static_cast<vtkIdType>(lines), 64, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<int> v(n);
+    std::vector<double> z(n + 1), line(n);
+    for (vtkIdType l = begin; l < end; ++l)
+    {
+      const std::size_t c1 = std::size_t(l) % lines1, c2 = std::size_t(l) / lines1;
+      float* start = data.data() + c1 * strides[a1] + c2 * strides[a2];
+      DistancePass(start, n, strides[axis], h, v, z, line);
+    }
+  });
+}
+}
+
+std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
+  const std::array<int, 3>& dims, const std::array<double, 3>& spacing)
+{
+  const std::size_t count = std::size_t(dims[0]) * dims[1] * dims[2];
+  if (mask.size() != count)
+  {
+    throw Error("distance transform: the mask does not match the grid");
+  }
+  std::vector<float> distance(count);
+  const float infinity = std::numeric_limits<float>::infinity();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      distance[v] = mask[v] ? 0.0f : infinity;
+    }
+  });
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    PassAlong(distance, dims, axis, spacing[axis]);
+  }
+  return distance;
+}
+
+std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+  const std::array<double, 3>& spacing, double radius)
+{
+  const std::size_t count = std::size_t(dims[0]) * dims[1] * dims[2];
+  if (mask.size() != count)
+  {
+    throw Error("closing: the mask does not match the grid");
+  }
+  if (!(radius >= *std::min_element(spacing.begin(), spacing.end())))
+  {
+    return 0;
+  }
+  // Work on the mask's bounding box grown by twice the radius: the dilation reaches one radius
+  // beyond the box, and the erosion needs the outside of the dilation one radius further out.
+  // Beyond the grid is background, so the work box may stick out of it.
+  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      const std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
+      const std::uint8_t* first = std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
+      if (first == row + dims[0])
+      {
+        continue;
+      }
+      const std::uint8_t* last = std::find_if(std::make_reverse_iterator(row + dims[0]),
+        std::make_reverse_iterator(row), [](std::uint8_t v) { return v != 0; }).base() - 1;
+      lo = { std::min(lo[0], int(first - row)), std::min(lo[1], j), std::min(lo[2], k) };
+      hi = { std::max(hi[0], int(last - row)), std::max(hi[1], j), std::max(hi[2], k) };
+    }
+  }
+  if (hi[0] < 0)
+  {
+    return 0;
+  }
+  std::array<int, 3> start, size;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int pad = 2 * static_cast<int>(std::ceil(radius / spacing[a])) + 1;
+    start[a] = lo[a] - pad;
+    size[a] = hi[a] - lo[a] + 1 + 2 * pad;
+  }
+  const std::size_t workCount = std::size_t(size[0]) * size[1] * size[2];
+  std::vector<std::uint8_t> work(workCount, 0);
+  for (int k = 0; k < size[2]; ++k)
+  {
+    const int z = start[2] + k;
+    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
+    {
+      const int y = start[1] + j;
+      if (y < 0 || y >= dims[1])
+      {
+        continue;
+      }
+      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+      const std::uint8_t* src = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+      std::copy(src + x0, src + x1, work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) + (x0 - start[0]));
+    }
+  }
+
+  const float r2 = static_cast<float>(radius * radius);
+  // Dilation: within the radius of the mask; then the erosion of the dilation: voxels farther
+  // than the radius from everything outside it.
+  std::vector<float> distance = SquaredDistanceToMask(work, size, spacing);
+  std::vector<std::uint8_t> outside(workCount);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(workCount), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      outside[v] = !(distance[v] <= r2);
+    }
+  });
+  std::vector<float>().swap(distance);
+  distance = SquaredDistanceToMask(outside, size, spacing);
+  std::vector<std::uint8_t>().swap(outside);
+  std::size_t added = 0;
+  // Copy back what the closing added.
+  for (int k = 0; k < size[2]; ++k)
+  {
+    const int z = start[2] + k;
+    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
+    {
+      const int y = start[1] + j;
+      if (y < 0 || y >= dims[1])
+      {
+        continue;
+      }
+      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+      std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+      const float* d = distance.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
+      for (int x = x0; x < x1; ++x)
+      {
+        if (!row[x] && d[x] > r2)
+        {
+          row[x] = 1;
+          ++added;
+        }
+      }
+    }
+  }
+  return added;
+}
+}
