@@ -11,7 +11,8 @@
 #include "pvgLabelContours.h"
 #include "pvgMeshIO.h"
 #include "pvgStackMesher.h"
-#include "pvgStackTopology.h"
+#include "pvgStackRanking.h"
+#include "pvgStackSurface.h"
 #include "pvgVolumeIO.h"
 
 #include <vtkActor.h>
@@ -34,23 +35,29 @@ namespace
 {
 const char* Usage =
   "usage: pvg topology CONTOURS.json [--singularities N|auto|N,auto,...] [--count] [--top K]\n"
-  "                    [--choose I,...] [--mesh OUT.vtp] [--smoothing loop|interpolating|none]\n"
-  "                    [--subdivisions N] [--report REPORT.json] [--max-candidates N] [--png OUT.png]\n"
+  "                    [--rank evidence|dissertation] [--candidate K] [--choose I,...]\n"
+  "                    [--mesh OUT.vtp] [--smoothing loop|interpolating|none] [--subdivisions N]\n"
+  "                    [--report REPORT.json] [--max-candidates N] [--png OUT.png]\n"
   "       pvg topology --from-labels MASK (--slices 10,18,26 | --every N | --every-mm MM)\n"
   "                    [--label L] [--contours-out STACK.json] [options as above]\n\n"
   "Lists every way the contours of neighbouring slices can connect (Owada's topology\n"
-  "enumerator: E0, E1_SI and E1_PC on the slices' contour trees), ranks them (fewer singular\n"
-  "points, then the smaller sum of distances between connected contours) and meshes the chosen\n"
-  "candidate of each interspace into a closed surface.\n\n"
+  "enumerator: E0, E1_SI and E1_PC on the slices' contour trees), ranks them by the evidence\n"
+  "in the contours (--rank) per interspace and over the whole stack, and meshes the chosen\n"
+  "candidate into a closed surface, checked for self-intersection.\n\n"
   "  --singularities   singular points per interspace: one value for all, or a comma list;\n"
   "                    auto (default): the smallest number for which a candidate exists\n"
   "  --count           print the candidate counts only (never refused)\n"
   "  --top K           candidates listed per interspace (default 20)\n"
-  "  --choose I,...    the rank meshed in each interspace (default 0, the best; one value: all)\n"
+  "  --rank MODE       evidence (default): overlap of consecutive contours, cap costs growing with\n"
+  "                    the contour's area and the spacing, fewest components of the whole object,\n"
+  "                    then the dissertation's criteria; dissertation: fewest singular points, then\n"
+  "                    the smallest sum of distances\n"
+  "  --candidate K     the stack-wide candidate meshed (default 0, the best)\n"
+  "  --choose I,...    instead: the rank meshed in each interspace (one value: all)\n"
   "  --mesh FILE       the surface (.vtp, .stl, .obj, .ply, .off)\n"
   "  --smoothing MODE  loop (default): Loop subdivision; interpolating: keeps the traced contours\n"
   "                    on the surface; none: the initial mesh\n"
-  "  --subdivisions N  smoothing levels (default 2)\n"
+  "  --subdivisions N  smoothing levels (default 2, at most 6)\n"
   "  --report FILE     JSON: per interspace the contour counts, singular points, candidates and\n"
   "                    the top K with their operators, correspondence and objective\n"
   "  --max-candidates N  refuse interspaces with more candidates (default 100000000)\n"
@@ -138,7 +145,7 @@ int Topology(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(args,
     { "singularities", "top", "choose", "mesh", "smoothing", "subdivisions", "report", "max-candidates", "png",
-      "from-labels", "slices", "every", "every-mm", "label", "contours-out" },
+      "from-labels", "slices", "every", "every-mm", "label", "contours-out", "rank", "candidate" },
     { "count" });
   const bool fromLabels = parsed.Has("from-labels");
   parsed.ExpectPositionals(fromLabels ? 0 : 1, fromLabels ? 0 : 1,
@@ -186,6 +193,10 @@ int Topology(const pvg::cli::Arguments& args)
       throw pvg::InputError("option --smoothing takes loop, interpolating or none, not '" + *value + "'");
   }
   const int subdivisions = parsed.Value("subdivisions") ? ParseCount(*parsed.Value("subdivisions"), "subdivisions") : 2;
+  pvg::CheckSubdivisions(subdivisions, 0.0); // the level limit, before any work
+  const pvg::TopologyRanking ranking =
+    parsed.Value("rank") ? pvg::ParseTopologyRanking(*parsed.Value("rank")) : pvg::TopologyRanking::Evidence;
+  const int candidate = parsed.Value("candidate") ? ParseCount(*parsed.Value("candidate"), "candidate") : 0;
   const auto meshPath = parsed.Value("mesh");
   const auto reportPath = parsed.Value("report");
   const auto pngPath = parsed.Value("png");
@@ -259,15 +270,18 @@ int Topology(const pvg::cli::Arguments& args)
     throw pvg::InputError(source + ": a mesh needs at least 2 slices");
   }
 
-  pvg::StackTopologyOptions options;
-  options.Enumeration.CountOnly = countOnly;
-  options.Enumeration.MaximumCandidates = maximum;
+  pvg::StackRankingOptions options;
+  options.Ranking = ranking;
+  options.StackTopK = top;
+  options.Topology.Enumeration.CountOnly = countOnly;
+  options.Topology.Enumeration.MaximumCandidates = maximum;
   int most = top - 1;
   for (int c : choose)
   {
     most = std::max(most, c);
   }
-  options.Enumeration.TopK = most + 1;
+  options.Topology.Enumeration.TopK = most + 1;
+  options.StackTopK = std::max(top, candidate + 1);
   const std::size_t interspaces = stack.Slices.empty() ? 0 : stack.Slices.size() - 1;
   if (singular.size() > 1 && singular.size() != interspaces)
   {
@@ -281,24 +295,37 @@ int Topology(const pvg::cli::Arguments& args)
   }
   for (std::size_t i = 0; i < interspaces; ++i)
   {
-    options.SingularPoints.push_back(singular.empty() ? -1 : singular.size() == 1 ? singular[0] : singular[i]);
+    options.Topology.SingularPoints.push_back(
+      singular.empty() ? -1 : singular.size() == 1 ? singular[0] : singular[i]);
   }
-  std::vector<pvg::InterspaceCandidates> results;
+  pvg::StackTopology topology;
   try
   {
-    results = pvg::EnumerateStack(stack, options);
+    topology = pvg::RankStack(stack, options);
   }
   catch (const pvg::InputError& e)
   {
     throw pvg::InputError(source + ": " + e.what());
   }
+  const std::vector<pvg::InterspaceCandidates>& results = topology.Interspaces;
+  // The ranks meshed: the stack candidate's, or the explicit --choose.
   std::vector<int> chosenRanks;
-  for (std::size_t i = 0; i < interspaces; ++i)
+  if (!countOnly)
   {
-    chosenRanks.push_back(choose.empty() ? 0 : choose.size() == 1 ? choose[0] : choose[i]);
+    if (candidate >= int(topology.Candidates.size()))
+    {
+      throw pvg::InputError(source + ": " + std::to_string(topology.Candidates.size()) +
+        " stack candidates are listed; there is no candidate " + std::to_string(candidate));
+    }
+    chosenRanks = topology.Candidates.empty() ? std::vector<int>(interspaces, 0)
+                                              : topology.Candidates[std::size_t(candidate)].Ranks;
+    for (std::size_t i = 0; i < interspaces && !choose.empty(); ++i)
+    {
+      chosenRanks[i] = choose.size() == 1 ? choose[0] : choose[i];
+    }
   }
 
-  // Listing: the counts, and with them the best (or chosen) candidate.
+  // Listing: the counts, and with them the best (or chosen) candidates.
   for (std::size_t i = 0; i < results.size(); ++i)
   {
     std::cout << Describe(stack, i, results[i]) << "\n";
@@ -308,8 +335,13 @@ int Topology(const pvg::cli::Arguments& args)
       for (std::size_t k = 0; k < shown; ++k)
       {
         const auto& c = results[i].Top[k];
-        std::cout << "  " << (int(k) == chosenRanks[i] ? "*" : " ") << k << "  objective " << c.Objective << "  "
-                  << pvg::DescribeOperators(c) << "  [" << pvg::DescribeCorrespondence(c) << "]\n";
+        std::cout << "  " << (int(k) == chosenRanks[i] ? "*" : " ") << k << "  ";
+        if (topology.Ranking == pvg::TopologyRanking::Evidence)
+        {
+          std::cout << "cost " << c.Cost << "  ";
+        }
+        std::cout << c.SingularPoints << " sp  objective " << c.Objective << "  " << pvg::DescribeOperators(c)
+                  << "  [" << pvg::DescribeCorrespondence(c) << "]\n";
       }
     }
   }
@@ -317,63 +349,54 @@ int Topology(const pvg::cli::Arguments& args)
   {
     if (reportPath)
     {
-      pvg::WriteTextFile(*reportPath, pvg::TopologyReportJSON(stack, results, {}));
+      pvg::WriteTextFile(*reportPath, pvg::StackTopologyReportJSON(stack, topology, {}, std::size_t(top)));
     }
     return pvg::cli::ExitSuccess;
   }
-  std::vector<pvg::TopologyCandidate> chosen;
-  for (std::size_t i = 0; i < results.size(); ++i)
+  std::cout << "stack candidates (" << pvg::TopologyRankingName(topology.Ranking) << " ranking):\n";
+  for (std::size_t k = 0; k < topology.Candidates.size() && k < std::size_t(top); ++k)
   {
-    if (results[i].Top.empty())
+    const pvg::StackCandidate& c = topology.Candidates[k];
+    std::cout << "  " << (int(k) == candidate && choose.empty() ? "*" : " ") << k << "  " << c.Components
+              << " component(s), cost " << c.Cost << ", " << c.SingularPoints << " singular points, objective "
+              << c.Objective << "  [";
+    for (std::size_t i = 0; i < c.Ranks.size(); ++i)
     {
-      throw pvg::InputError(source + ": interspace " + std::to_string(i) + " has no candidate with " +
-        std::to_string(results[i].SingularPoints) + " singular points");
+      std::cout << (i ? "," : "") << c.Ranks[i];
     }
-    if (chosenRanks[i] >= int(results[i].Top.size()))
-    {
-      throw pvg::InputError(source + ": interspace " + std::to_string(i) + " has " +
-        std::to_string(results[i].Count) + " candidates; there is no rank " + std::to_string(chosenRanks[i]));
-    }
-    chosen.push_back(results[i].Top[chosenRanks[i]]);
+    std::cout << "]\n";
   }
-  // Report: only the top K the person asked for.
-  std::vector<pvg::InterspaceCandidates> listed = results;
-  for (auto& r : listed)
+  std::vector<pvg::TopologyCandidate> chosen;
+  try
   {
-    if (int(r.Top.size()) > top)
-    {
-      r.Top.resize(std::size_t(top));
-    }
+    chosen = pvg::ChosenCandidates(topology, chosenRanks);
+  }
+  catch (const pvg::InputError& e)
+  {
+    throw pvg::InputError(source + ": " + e.what());
   }
   if (meshPath || pngPath || reportPath)
   {
-    nlohmann::json report = nlohmann::json::parse(pvg::TopologyReportJSON(stack, listed, chosenRanks));
+    nlohmann::json report =
+      nlohmann::json::parse(pvg::StackTopologyReportJSON(stack, topology, chosenRanks, std::size_t(top)));
+    report["chosen_candidate"] = choose.empty() ? nlohmann::json(candidate) : nlohmann::json(nullptr);
+    report["components"] = pvg::CountStackComponents(stack, chosen);
     if (meshPath || pngPath)
     {
-      const pvg::TriangleMesh mesh = pvg::MeshContourStack(stack, chosen);
-      const pvg::MeshCheck check = pvg::CheckMesh(mesh);
-      if (!(check.Closed && check.Manifold && check.Oriented))
-      {
-        throw pvg::Error("the initial mesh is not a closed manifold (a bug; please report the stack)");
-      }
-      vtkNew<vtkPolyData> initial, smooth;
-      pvg::TriangleMeshToPolyData(mesh, initial);
-      pvg::SmoothStackMesh(initial, smoothing, subdivisions, pvg::StackContourEdges(stack), smooth);
-      const int expected = pvg::ExpectedEulerCharacteristic(stack, chosen);
-      report["mesh"] = { { "triangles", smooth->GetNumberOfPolys() }, { "initial_triangles", check.Faces },
-        { "components", check.Components }, { "euler_characteristic", check.EulerCharacteristic },
-        { "expected_euler_characteristic", expected }, { "closed", check.Closed }, { "manifold", check.Manifold } };
+      pvg::StackMeshResult result = pvg::BuildStackMesh(stack, chosen, smoothing, subdivisions);
+      report["mesh"] = nlohmann::json::parse(pvg::StackMeshReport(result));
       if (meshPath)
       {
-        pvg::WriteMesh(*meshPath, smooth);
+        pvg::WriteMesh(*meshPath, result.Smoothed);
       }
       if (pngPath)
       {
-        WritePicture(*pngPath, smooth, stack);
+        WritePicture(*pngPath, result.Smoothed, stack);
       }
-      std::cout << "mesh: " << smooth->GetNumberOfPolys() << " triangles, " << check.Components
-                << " component(s), Euler characteristic " << check.EulerCharacteristic << " (expected " << expected
-                << ")\n";
+      std::cout << "mesh: " << result.Smoothed->GetNumberOfPolys() << " triangles, " << result.Check.Components
+                << " component(s), Euler characteristic " << result.Check.EulerCharacteristic << " (expected "
+                << result.ExpectedEuler << "), "
+                << (result.SelfIntersecting ? "self-intersecting" : "no self-intersection") << "\n";
     }
     if (reportPath)
     {

@@ -7,22 +7,32 @@ set(classes
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
   pvgContourGeometry.cxx
+  pvgContourOverlap.cxx
   pvgContourStack.cxx
   pvgContourTiling.cxx
   pvgContourTree.cxx
   pvgINRReader.cxx
   pvgLabelContours.cxx
+  pvgMeshSubdivision.cxx
+  pvgMeshSelfIntersection.cxx
   pvgStackMesher.cxx
+  pvgStackRanking.cxx
+  pvgStackSurface.cxx
   pvgStackTopology.cxx
   pvgTopologyEnumerator.cxx)
 set(headers
   pvgContourGeometry.h
+  pvgContourOverlap.h
   pvgContourStack.h
   pvgContourTiling.h
   pvgContourTree.h
   pvgINRReader.h
   pvgLabelContours.h
+  pvgMeshSubdivision.h
+  pvgMeshSelfIntersection.h
   pvgStackMesher.h
+  pvgStackRanking.h
+  pvgStackSurface.h
   pvgStackTopology.h
   pvgTopologyEnumerator.h)
 
@@ -33,3 +43,7 @@ vtk_module_add_module(PVG::Topology
 # .inr.gz (CGAL's demo images) are gzip-compressed.
 find_package(ZLIB REQUIRED)
 vtk_module_link(PVG::Topology PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
+# CGAL (header-only; pvgMeshSelfIntersection.cxx is the only file that includes it) checks
+# the meshes for self-intersection. Found here, not in the top-level CMakeLists.
+find_package(CGAL REQUIRED)
+vtk_module_link(PVG::Topology PRIVATE CGAL::CGAL)

@@ -95,9 +95,17 @@ ContourStack ReadContourStackFile(const std::string& path)
   {
     throw InputError(path + ": cannot open the contour stack");
   }
-  std::ostringstream text;
-  text << file.rdbuf();
-  return ParseContourStack(text.str(), path);
+  // Read at most the limit and one byte more: a device such as /dev/urandom never ends.
+  std::string text;
+  const std::size_t limit = std::size_t(MaximumContourStackBytes);
+  text.resize(limit + 1);
+  file.read(&text[0], std::streamsize(text.size()));
+  text.resize(std::size_t(file.gcount()));
+  if (text.size() > limit)
+  {
+    throw InputError(path + ": larger than " + std::to_string(limit >> 20) + " MiB; not a contour stack PVG reads");
+  }
+  return ParseContourStack(text, path);
 }
 
 std::string FormatContourStack(const ContourStack& stack)
@@ -142,6 +150,16 @@ void ValidateContourStack(ContourStack& stack, const std::string& source)
     {
       throw InputError(source + ": slice " + std::to_string(s) + " has a non-finite z");
     }
+    std::size_t slicePoints = 0;
+    for (const Polygon2& polygon : slice.Contours)
+    {
+      slicePoints += polygon.size();
+    }
+    if (slicePoints > std::size_t(MaximumSlicePoints))
+    {
+      throw InputError(where + ": " + std::to_string(slicePoints) + " points; at most " +
+        std::to_string(MaximumSlicePoints) + " per slice (simplify or resample the contours)");
+    }
     for (std::size_t c = 0; c < slice.Contours.size(); ++c)
     {
       Polygon2& polygon = slice.Contours[c];
@@ -151,6 +169,11 @@ void ValidateContourStack(ContourStack& stack, const std::string& source)
         {
           throw InputError(where + ", contour " + std::to_string(c) + ": non-finite coordinates");
         }
+      }
+      if (polygon.size() > std::size_t(MaximumContourPoints))
+      {
+        throw InputError(where + ", contour " + std::to_string(c) + ": " + std::to_string(polygon.size()) +
+          " points; at most " + std::to_string(MaximumContourPoints) + " per contour (simplify or resample it)");
       }
       polygon = RemoveDuplicateVertices(polygon);
       if (polygon.size() < 3)

@@ -29,6 +29,12 @@ struct ContourStack
   std::vector<ContourSlice> Slices; ///< sorted by increasing z once validated
 };
 
+/// Limits of what is read: a contour stack file's size, and the points of one contour (the
+/// validation is quadratic in a contour's points and the tiling is their product).
+constexpr double MaximumContourStackBytes = 64.0 * 1024 * 1024;
+constexpr int MaximumContourPoints = 2000;
+constexpr int MaximumSlicePoints = 20000;
+
 /// Parses contour stack JSON; `source` names it in error messages. Validates (see below).
 PVGTOPOLOGY_EXPORT ContourStack ParseContourStack(const std::string& text, const std::string& source);
 PVGTOPOLOGY_EXPORT ContourStack ReadContourStackFile(const std::string& path);
@@ -39,7 +45,8 @@ PVGTOPOLOGY_EXPORT void WriteContourStackFile(const std::string& path, const Con
 /// Sorts slices by z and checks them, throwing pvg::InputError whose message names the
 /// slice (by index in the input and z) and the contour: fewer than 3 distinct points, a
 /// self-intersecting or self-touching contour, two contours crossing or touching, two slices
-/// at one height, non-finite coordinates. Consecutive duplicate points are dropped first.
+/// at one height, non-finite coordinates, more than MaximumContourPoints
+/// points in a contour or MaximumSlicePoints in a slice. Consecutive duplicate points are dropped first.
 PVGTOPOLOGY_EXPORT void ValidateContourStack(ContourStack& stack, const std::string& source);
 
 /// Closed polylines (one cell per contour) at z; cell data "slice" and "contour".

@@ -217,4 +217,139 @@ void TileCone(TriangleMesh& mesh, const VertexLoop& loop, int apex, bool apexAbo
     }
   }
 }
+
+namespace
+{
+double Cross(const std::array<double, 3>& o, const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+double LoopArea(const TriangleMesh& mesh, const VertexLoop& loop)
+{
+  double area = 0.0;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const auto& p = mesh.Points[loop[i]];
+    const auto& q = mesh.Points[loop[(i + 1) % loop.size()]];
+    area += p[0] * q[1] - q[0] * p[1];
+  }
+  return 0.5 * area;
+}
+
+double SegmentDistance(const std::array<double, 3>& p, const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  const double dx = b[0] - a[0], dy = b[1] - a[1];
+  const double length2 = dx * dx + dy * dy;
+  double t = length2 > 0.0 ? ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / length2 : 0.0;
+  t = std::max(0.0, std::min(1.0, t));
+  return std::hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy);
+}
+
+/// Ear clipping (triangles in the loop's orientation); false when no ear is found.
+bool EarClip(const TriangleMesh& mesh, const VertexLoop& loop, double sign, std::vector<std::array<int, 3>>& out)
+{
+  std::vector<int> remaining(loop.begin(), loop.end());
+  auto P = [&](int v) -> const std::array<double, 3>& { return mesh.Points[v]; };
+  std::size_t i = 0, failures = 0;
+  while (remaining.size() > 3)
+  {
+    const std::size_t n = remaining.size();
+    const int a = remaining[(i + n - 1) % n], b = remaining[i % n], c = remaining[(i + 1) % n];
+    bool ear = sign * Cross(P(a), P(b), P(c)) > 0.0;
+    for (std::size_t k = 0; ear && k < n; ++k)
+    {
+      const int v = remaining[k];
+      if (v == a || v == b || v == c)
+      {
+        continue;
+      }
+      // Only reflex vertices can lie in an ear; test containment (boundary included).
+      const int pv = remaining[(k + n - 1) % n], nv = remaining[(k + 1) % n];
+      if (sign * Cross(P(pv), P(v), P(nv)) > 0.0)
+      {
+        continue;
+      }
+      const double d1 = sign * Cross(P(a), P(b), P(v)), d2 = sign * Cross(P(b), P(c), P(v)),
+                   d3 = sign * Cross(P(c), P(a), P(v));
+      ear = !(d1 >= 0.0 && d2 >= 0.0 && d3 >= 0.0);
+    }
+    if (ear)
+    {
+      out.push_back({ a, b, c });
+      remaining.erase(remaining.begin() + long(i % n));
+      failures = 0;
+      i = i % remaining.size();
+    }
+    else
+    {
+      i = (i + 1) % n;
+      if (++failures > n)
+      {
+        return false;
+      }
+    }
+  }
+  out.push_back({ remaining[0], remaining[1], remaining[2] });
+  return true;
+}
+}
+
+bool TileCap(TriangleMesh& mesh, const VertexLoop& loop, const std::array<double, 3>& apex, bool apexAbove)
+{
+  const std::size_t n = loop.size();
+  const double sign = LoopArea(mesh, loop) >= 0.0 ? 1.0 : -1.0;
+  bool star = true;
+  for (std::size_t i = 0; i < n && star; ++i)
+  {
+    star = sign * Cross(apex, mesh.Points[loop[i]], mesh.Points[loop[(i + 1) % n]]) > 0.0;
+  }
+  std::vector<std::array<int, 3>> triangles;
+  if (star || !EarClip(mesh, loop, sign, triangles))
+  {
+    TileCone(mesh, loop, mesh.AddPoint(apex[0], apex[1], apex[2]), apexAbove);
+    return true;
+  }
+  const double z0 = mesh.Points[loop[0]][2];
+  // Centroids and their distances from the outline; heights grow with the distance.
+  std::vector<std::array<double, 3>> centres;
+  std::vector<double> distance;
+  double most = 0.0;
+  for (const auto& t : triangles)
+  {
+    std::array<double, 3> g = { 0.0, 0.0, z0 };
+    for (int v : t)
+    {
+      g[0] += mesh.Points[v][0] / 3.0;
+      g[1] += mesh.Points[v][1] / 3.0;
+    }
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      d = std::min(d, SegmentDistance(g, mesh.Points[loop[i]], mesh.Points[loop[(i + 1) % n]]));
+    }
+    centres.push_back(g);
+    distance.push_back(d);
+    most = std::max(most, d);
+  }
+  for (std::size_t k = 0; k < triangles.size(); ++k)
+  {
+    const double h = most > 0.0 ? std::sqrt(distance[k] / most) : 1.0;
+    const int g = mesh.AddPoint(centres[k][0], centres[k][1], z0 + h * (apex[2] - z0));
+    const auto& t = triangles[k];
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (apexAbove)
+      {
+        mesh.Triangles.push_back({ a, b, g });
+      }
+      else
+      {
+        mesh.Triangles.push_back({ b, a, g });
+      }
+    }
+  }
+  return false;
+}
 }

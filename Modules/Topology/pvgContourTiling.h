@@ -42,6 +42,14 @@ PVGTOPOLOGY_EXPORT void TileInserted(TriangleMesh& mesh, const VertexLoop& lower
   int after, bool copyIsUpper);
 /// A fan from the loop to an apex above it (the loop is the lower one) or below it.
 PVGTOPOLOGY_EXPORT void TileCone(TriangleMesh& mesh, const VertexLoop& loop, int apex, bool apexAbove);
+/// Closes a planar loop towards `apex` (x, y, z): a cone when the loop is star-shaped from the
+/// apex's projection (every fan triangle has the loop's orientation), else a height field over
+/// an ear-clipping triangulation of the loop (each triangle split at its centroid, lifted
+/// towards the apex height with the distance from the outline), which is embedded however
+/// non-convex the contour is (a cone on a non-star-shaped contour folds through itself).
+/// Returns whether it made a cone.
+PVGTOPOLOGY_EXPORT bool TileCap(TriangleMesh& mesh, const VertexLoop& loop, const std::array<double, 3>& apex,
+  bool apexAbove);
 }
 
 #endif

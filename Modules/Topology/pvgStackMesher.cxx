@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace pvg
 {
@@ -73,8 +74,7 @@ public:
         removedAncestors += (t.Removed >> p & 1) ? 1 : 0;
       }
       const Point2 centre = AreaCentroid(slice.Contours[c]);
-      const int apex = this->Mesh.AddPoint(centre[0], centre[1], z + reach * std::pow(0.6, removedAncestors));
-      TileCone(this->Mesh, loops[c], apex, reach > 0.0);
+      TileCap(this->Mesh, loops[c], { centre[0], centre[1], z + reach * std::pow(0.6, removedAncestors) }, reach > 0.0);
     }
   }
 
@@ -263,8 +263,8 @@ TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<Topol
     {
       const Point2 centre = AreaCentroid(stack.Slices[s].Contours[c]);
       const int depth = trees[s].Depth(int(c));
-      const int apex = mesh.AddPoint(centre[0], centre[1], stack.Slices[s].Z + reach * std::pow(0.6, depth - 1));
-      TileCone(mesh, loops[s][c], apex, reach > 0.0);
+      TileCap(mesh, loops[s][c], { centre[0], centre[1], stack.Slices[s].Z + reach * std::pow(0.6, depth - 1) },
+        reach > 0.0);
     }
   };
   cap(0, -capHeight(0, std::min<std::size_t>(1, slices - 1)));
@@ -394,9 +394,10 @@ MeshCheck CheckMesh(const TriangleMesh& mesh)
 }
 }
 
-#include <vtkButterflySubdivisionFilter.h>
+#include "pvgError.h"
+#include "pvgMeshSubdivision.h"
+
 #include <vtkCellArray.h>
-#include <vtkLoopSubdivisionFilter.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -442,6 +443,44 @@ std::vector<std::array<int, 2>> StackContourEdges(const ContourStack& stack)
   return edges;
 }
 
+TriangleMesh PolyDataToTriangleMesh(vtkPolyData* input)
+{
+  TriangleMesh mesh;
+  mesh.Points.resize(std::size_t(input->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    input->GetPoint(i, mesh.Points[std::size_t(i)].data());
+  }
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = input->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    for (vtkIdType k = 1; k + 1 < npts; ++k) // fans, for polygons
+    {
+      mesh.Triangles.push_back({ int(ids[0]), int(ids[k]), int(ids[k + 1]) });
+    }
+  }
+  return mesh;
+}
+
+void CheckSubdivisions(int subdivisions, double triangles)
+{
+  if (subdivisions > MaximumSubdivisions)
+  {
+    throw InputError("at most " + std::to_string(MaximumSubdivisions) + " subdivision levels, not " +
+      std::to_string(subdivisions) + " (each level makes four times the triangles)");
+  }
+  const double result = triangles * std::pow(4.0, std::max(subdivisions, 0));
+  if (result > MaximumSmoothedTriangles)
+  {
+    std::ostringstream text;
+    text << subdivisions << " subdivision levels would make " << result << " triangles from " << triangles
+         << "; at most " << MaximumSmoothedTriangles << " (use fewer levels)";
+    throw InputError(text.str());
+  }
+}
+
 void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
   const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output)
 {
@@ -450,74 +489,15 @@ void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisio
     output->DeepCopy(mesh);
     return;
   }
+  CheckSubdivisions(subdivisions, double(mesh->GetNumberOfPolys()));
+  // Not VTK's subdivision filters: they overrun fixed stencils at vertices of valence >= 256
+  // (a cone cap on a long contour) and abort (pvgMeshSubdivision.h).
+  const TriangleMesh initial = PolyDataToTriangleMesh(mesh);
   if (smoothing == StackSmoothing::Loop)
   {
-    vtkNew<vtkLoopSubdivisionFilter> loop;
-    loop->SetInputData(mesh);
-    loop->SetNumberOfSubdivisions(subdivisions);
-    loop->Update();
-    output->DeepCopy(loop->GetOutput());
+    TriangleMeshToPolyData(LoopSubdivide(initial, subdivisions, contourEdges), output);
     return;
   }
-  // Interpolating: one butterfly level at a time; the points inserted on contour edges are put
-  // on the edge (the traced polyline), so the contours stay on the surface.
-  vtkNew<vtkPolyData> current;
-  current->DeepCopy(mesh);
-  std::vector<std::array<int, 2>> edges = contourEdges;
-  for (int level = 0; level < subdivisions; ++level)
-  {
-    const vtkIdType before = current->GetNumberOfPoints();
-    vtkNew<vtkButterflySubdivisionFilter> butterfly;
-    butterfly->SetInputData(current);
-    butterfly->SetNumberOfSubdivisions(1);
-    butterfly->Update();
-    vtkPolyData* refined = butterfly->GetOutput();
-    // Old vertices keep their ids; the new vertex of edge (a, b) is the one next to both.
-    std::map<vtkIdType, std::set<vtkIdType>> neighbours;
-    vtkIdType npts;
-    const vtkIdType* ids;
-    vtkCellArray* polys = refined->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-    {
-      for (vtkIdType i = 0; i < npts; ++i)
-      {
-        for (vtkIdType j = 0; j < npts; ++j)
-        {
-          if (ids[i] < before && ids[j] >= before)
-          {
-            neighbours[ids[i]].insert(ids[j]);
-          }
-        }
-      }
-    }
-    std::vector<std::array<int, 2>> next;
-    for (const auto& edge : edges)
-    {
-      const auto& na = neighbours[edge[0]];
-      const auto& nb = neighbours[edge[1]];
-      vtkIdType middle = -1;
-      for (vtkIdType m : na)
-      {
-        if (nb.count(m))
-        {
-          middle = m;
-          break;
-        }
-      }
-      if (middle < 0)
-      {
-        continue;
-      }
-      double a[3], b[3];
-      refined->GetPoint(edge[0], a);
-      refined->GetPoint(edge[1], b);
-      refined->GetPoints()->SetPoint(middle, 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
-      next.push_back({ edge[0], int(middle) });
-      next.push_back({ int(middle), edge[1] });
-    }
-    edges = next;
-    current->DeepCopy(refined);
-  }
-  output->DeepCopy(current);
+  TriangleMeshToPolyData(ButterflySubdivide(initial, subdivisions, contourEdges), output);
 }
 }

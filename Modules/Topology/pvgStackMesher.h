@@ -65,11 +65,20 @@ PVGTOPOLOGY_EXPORT std::vector<std::array<int, 2>> StackContourEdges(const Conto
 enum class StackSmoothing
 {
   None,         ///< the initial mesh
-  Loop,         ///< Loop subdivision (vtkLoopSubdivisionFilter): smooth, approximating
-  Interpolating ///< butterfly subdivision with the traced contours kept on the surface
+  Loop,         ///< Loop subdivision with the traced contours as creases: smooth, approximating
+  Interpolating ///< modified butterfly subdivision with the traced contours kept on the surface
 };
-/// Smooths a closed triangle mesh; `contourEdges` (for Interpolating) are kept: their
-/// end points stay and the points inserted on them are put on the traced polyline.
+/// Subdivision levels accepted by SmoothStackMesh (each level makes four times the triangles),
+/// and the most triangles a smoothing may make.
+constexpr int MaximumSubdivisions = 6;
+constexpr double MaximumSmoothedTriangles = 2e7;
+/// Throws pvg::InputError when `subdivisions` levels are beyond the limits above.
+PVGTOPOLOGY_EXPORT void CheckSubdivisions(int subdivisions, double triangles);
+/// The triangles (polygons as fans) of a vtkPolyData.
+PVGTOPOLOGY_EXPORT TriangleMesh PolyDataToTriangleMesh(vtkPolyData* input);
+/// Smooths a closed triangle mesh (pvgMeshSubdivision.h); `contourEdges` are the traced
+/// contours: Loop keeps them as creases in their slice planes (the surface passes through
+/// their B-spline), Interpolating keeps them on the surface exactly.
 PVGTOPOLOGY_EXPORT void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
   const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output);
 }

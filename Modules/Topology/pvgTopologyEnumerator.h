@@ -107,6 +107,8 @@ struct PVGTOPOLOGY_EXPORT TopologyCandidate
 {
   int SingularPoints = 0;
   double Objective = 0.0;
+  /// The evidence cost (pvgStackRanking.h); 0 until a ranking by evidence fills it.
+  double Cost = 0.0;
   TreeTransformation Lower;        ///< the transformation of the lower slice (smaller z)
   TreeTransformation Upper;
   std::vector<int> Correspondence; ///< Lower node i joins Upper node Correspondence[i]

@@ -3,19 +3,25 @@
 #include "pvgContourStack.h"
 #include "pvgError.h"
 #include "pvgStackMesher.h"
-#include "pvgStackTopology.h"
+#include "pvgStackRanking.h"
+#include "pvgStackSurface.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkIntArray.h>
 #include <vtkPolyData.h>
+#include <vtkTable.h>
 
 #include <algorithm>
 
 vtkStandardNewMacro(vtkPVGContourStackMesher);
 
-vtkPVGContourStackMesher::vtkPVGContourStackMesher() = default;
+vtkPVGContourStackMesher::vtkPVGContourStackMesher()
+{
+  this->SetNumberOfInputPorts(2);
+}
 
 void vtkPVGContourStackMesher::SetChoice(int interspace, int rank)
 {
@@ -42,8 +48,14 @@ void vtkPVGContourStackMesher::ClearChoices()
   this->Modified();
 }
 
-int vtkPVGContourStackMesher::FillInputPortInformation(int, vtkInformation* info)
+int vtkPVGContourStackMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
@@ -55,6 +67,8 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorText.clear();
   this->Valid = false;
+  this->SelfIntersecting = false;
+  this->Components = 0;
   if (!input || input->GetNumberOfCells() == 0)
   {
     return 1;
@@ -63,39 +77,64 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
   {
     pvg::ContourStack stack = pvg::ContourStackFromPolyData(input);
     pvg::ValidateContourStack(stack, "input");
-    pvg::StackTopologyOptions options;
-    options.Enumeration.SingularPoints = this->SingularPoints;
-    options.Enumeration.MaximumCandidates = this->MaximumCandidates;
-    int most = 0;
-    for (int c : this->Choices)
-    {
-      most = std::max(most, c);
-    }
-    options.Enumeration.TopK = most + 1;
-    this->UpdateProgress(0.1);
-    const auto results = pvg::EnumerateStack(stack, options);
     std::vector<pvg::TopologyCandidate> chosen;
-    for (std::size_t i = 0; i < results.size(); ++i)
+    vtkTable* candidates = this->GetNumberOfInputConnections(1) > 0 ? vtkTable::GetData(inputVector[1], 0) : nullptr;
+    if (candidates)
     {
-      const int rank = this->GetChoice(int(i));
-      if (rank >= int(results[i].Top.size()))
+      vtkIntArray* choice = vtkIntArray::SafeDownCast(candidates->GetColumnByName("choice"));
+      if (!choice || choice->GetNumberOfTuples() == 0)
       {
-        throw pvg::InputError("interspace " + std::to_string(i) + " has " + std::to_string(results[i].Top.size()) +
-          " candidates; there is no rank " + std::to_string(rank));
+        throw pvg::InputError("input 1 holds no stack candidates (the topology filter failed or listed none)");
       }
-      chosen.push_back(results[i].Top[rank]);
+      if (this->Candidate >= choice->GetNumberOfTuples())
+      {
+        throw pvg::InputError("there is no stack candidate " + std::to_string(this->Candidate) + "; " +
+          std::to_string(choice->GetNumberOfTuples()) + " are listed");
+      }
+      std::vector<int> code(std::size_t(pvg::EncodedChoiceSize(stack)));
+      if (int(code.size()) > choice->GetNumberOfComponents())
+      {
+        throw pvg::InputError("input 1 was ranked for another contour stack");
+      }
+      for (std::size_t j = 0; j < code.size(); ++j)
+      {
+        code[j] = choice->GetTypedComponent(this->Candidate, int(j));
+      }
+      chosen = pvg::DecodeChoice(stack, code);
+    }
+    else
+    {
+      pvg::StackRankingOptions options;
+      options.Ranking = this->Ranking == 1 ? pvg::TopologyRanking::Dissertation : pvg::TopologyRanking::Evidence;
+      options.Topology.Enumeration.SingularPoints = this->SingularPoints;
+      options.Topology.Enumeration.MaximumCandidates = this->MaximumCandidates;
+      int most = 19;
+      for (int c : this->Choices)
+      {
+        most = std::max(most, c);
+      }
+      options.Topology.Enumeration.TopK = most + 1;
+      options.StackTopK = 1;
+      const pvg::StackTopology topology = pvg::RankStack(stack, options);
+      std::vector<int> ranks;
+      for (std::size_t i = 0; i < topology.Interspaces.size(); ++i)
+      {
+        ranks.push_back(this->GetChoice(int(i)));
+      }
+      chosen = pvg::ChosenCandidates(topology, ranks);
     }
     this->UpdateProgress(0.4);
-    const pvg::TriangleMesh mesh = pvg::MeshContourStack(stack, chosen, { this->CapHeight });
-    const pvg::MeshCheck check = pvg::CheckMesh(mesh);
-    this->ExpectedEuler = pvg::ExpectedEulerCharacteristic(stack, chosen);
-    this->Euler = check.EulerCharacteristic;
-    this->Valid = check.Closed && check.Manifold && check.Oriented;
-    vtkNew<vtkPolyData> initial;
-    pvg::TriangleMeshToPolyData(mesh, initial);
-    this->UpdateProgress(0.6);
-    pvg::SmoothStackMesh(initial, static_cast<pvg::StackSmoothing>(this->Smoothing), this->NumberOfSubdivisions,
-      pvg::StackContourEdges(stack), output);
+    pvg::StackSurfaceOptions surface;
+    surface.Smoothing = static_cast<pvg::StackSmoothing>(this->Smoothing);
+    surface.Subdivisions = this->NumberOfSubdivisions;
+    surface.Mesh.CapHeight = this->CapHeight;
+    const pvg::StackMeshResult result = pvg::BuildStackSurface(stack, chosen, surface);
+    this->ExpectedEuler = result.ExpectedEuler;
+    this->Euler = result.Check.EulerCharacteristic;
+    this->Components = result.Check.Components;
+    this->Valid = true;
+    this->SelfIntersecting = result.SelfIntersecting;
+    output->ShallowCopy(result.Smoothed);
   }
   catch (const pvg::Error& e)
   {
@@ -109,6 +148,8 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
 void vtkPVGContourStackMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Candidate: " << this->Candidate << "\n";
+  os << indent << "Ranking: " << this->Ranking << "\n";
   os << indent << "Smoothing: " << this->Smoothing << "\n";
   os << indent << "NumberOfSubdivisions: " << this->NumberOfSubdivisions << "\n";
   os << indent << "SingularPoints: " << this->SingularPoints << "\n";

@@ -12,9 +12,14 @@
  * approximating) or an interpolating butterfly subdivision that keeps the traced contours on
  * the surface.
  *
- * Input: a contour stack as closed polylines (vtkPVGContourStackReader). Per interspace the
- * candidate of rank Choice (0: the best, as vtkPVGContourTopology ranks them) is meshed.
- * Bad input: vtkErrorMacro, an empty output and GetErrorMessage().
+ * Input 0: a contour stack as closed polylines (vtkPVGContourStackReader). Input 1
+ * (optional): the stack-wide candidates of vtkPVGContourTopology (its second output port);
+ * the row Candidate is meshed as it is encoded there, so the stack is not enumerated again
+ * (the pipeline re-runs the topology filter only when its input or settings change). Without
+ * input 1 (kept for older callers) the stack is ranked here (pvg::RankStack with Ranking)
+ * and per interspace the candidate of rank Choice is meshed. The smoothed mesh is checked for
+ * self-intersection (CGAL; GetSelfIntersecting). Bad input: vtkErrorMacro, an empty output
+ * and GetErrorMessage().
  */
 #ifndef vtkPVGContourStackMesher_h
 #define vtkPVGContourStackMesher_h
@@ -57,7 +62,22 @@ public:
   vtkGetMacro(SingularPoints, int);
   ///@}
 
-  /// The rank of the candidate meshed in one interspace (default 0, the best).
+  ///@{
+  /// The stack-wide candidate meshed from input 1 (a row of its table). Default 0, the best.
+  vtkSetClampMacro(Candidate, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Candidate, int);
+  ///@}
+
+  /// Input 1: vtkPVGContourTopology's second output port.
+  void SetTopologyConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// Without input 1: the ranking (vtkPVGContourTopology::EVIDENCE or DISSERTATION). Default EVIDENCE.
+  vtkSetClampMacro(Ranking, int, 0, 1);
+  vtkGetMacro(Ranking, int);
+  ///@}
+
+  /// Without input 1: the rank of the candidate meshed in one interspace (default 0, the best).
   void SetChoice(int interspace, int rank);
   int GetChoice(int interspace) const;
   void ClearChoices();
@@ -80,6 +100,9 @@ public:
   int GetEulerCharacteristic() const { return this->Euler; }
   /// Whether the initial mesh was closed, manifold and consistently oriented.
   bool GetInitialMeshValid() const { return this->Valid; }
+  /// After an update: connected components, and whether the smoothed mesh intersects itself.
+  int GetComponents() const { return this->Components; }
+  bool GetSelfIntersecting() const { return this->SelfIntersecting; }
   /// The last error, "" when the last update succeeded.
   const char* GetErrorMessage() const { return this->ErrorText.c_str(); }
 
@@ -89,6 +112,10 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Candidate = 0;
+  int Ranking = 0;
+  int Components = 0;
+  bool SelfIntersecting = false;
   int Smoothing = LOOP;
   int NumberOfSubdivisions = 2;
   int SingularPoints = -1;

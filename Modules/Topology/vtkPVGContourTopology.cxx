@@ -2,6 +2,7 @@
 
 #include "pvgContourStack.h"
 #include "pvgError.h"
+#include "pvgStackRanking.h"
 #include "pvgStackTopology.h"
 
 #include <vtkDoubleArray.h>
@@ -14,16 +15,39 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
+#include <algorithm>
+
 vtkStandardNewMacro(vtkPVGContourTopology);
 
 struct vtkPVGContourTopology::Internals
 {
-  std::vector<pvg::InterspaceCandidates> Results;
+  pvg::StackTopology Topology;
+  std::vector<pvg::InterspaceCandidates>& Results = Topology.Interspaces;
 };
 
 vtkPVGContourTopology::vtkPVGContourTopology()
   : Internal(new Internals)
 {
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkPVGContourTopology::GetNumberOfStackCandidates() const
+{
+  return int(this->Internal->Topology.Candidates.size());
+}
+
+int vtkPVGContourTopology::GetStackCandidateComponents(int candidate) const
+{
+  if (candidate < 0 || candidate >= this->GetNumberOfStackCandidates())
+  {
+    return -1;
+  }
+  return this->Internal->Topology.Candidates[std::size_t(candidate)].Components;
+}
+
+const pvg::StackTopology& vtkPVGContourTopology::GetStackTopology() const
+{
+  return this->Internal->Topology;
 }
 
 vtkPVGContourTopology::~vtkPVGContourTopology()
@@ -90,36 +114,41 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
-  this->Internal->Results.clear();
+  vtkTable* stackOutput = vtkTable::GetData(outputVector, 1);
+  this->Internal->Topology = pvg::StackTopology();
   this->Report.clear();
   this->ErrorText.clear();
   if (!input || input->GetNumberOfCells() == 0)
   {
     return 1;
   }
+  pvg::ContourStack stack;
   try
   {
-    pvg::ContourStack stack = pvg::ContourStackFromPolyData(input);
+    stack = pvg::ContourStackFromPolyData(input);
     pvg::ValidateContourStack(stack, "input");
-    pvg::StackTopologyOptions options;
-    options.Enumeration.SingularPoints = this->SingularPoints;
-    options.Enumeration.TopK = this->TopK;
-    options.Enumeration.CountOnly = this->CountOnly;
-    options.Enumeration.MaximumCandidates = this->MaximumCandidates;
+    pvg::StackRankingOptions options;
+    options.Ranking = this->Ranking == DISSERTATION ? pvg::TopologyRanking::Dissertation : pvg::TopologyRanking::Evidence;
+    options.StackTopK = this->TopK;
+    options.Topology.Enumeration.SingularPoints = this->SingularPoints;
+    options.Topology.Enumeration.TopK = this->TopK;
+    options.Topology.Enumeration.CountOnly = this->CountOnly;
+    options.Topology.Enumeration.MaximumCandidates = this->MaximumCandidates;
     for (int s : this->InterspaceSingularPoints)
     {
-      options.SingularPoints.push_back(s == -2 ? this->SingularPoints : s);
+      options.Topology.SingularPoints.push_back(s == -2 ? this->SingularPoints : s);
     }
-    this->Internal->Results = pvg::EnumerateStack(stack, options);
-    this->Report = pvg::TopologyReportJSON(stack, this->Internal->Results, {});
+    this->Internal->Topology = pvg::RankStack(stack, options);
+    this->Report = pvg::StackTopologyReportJSON(stack, this->Internal->Topology, {}, std::size_t(this->TopK));
   }
   catch (const pvg::Error& e)
   {
     this->ErrorText = pvg::OneLine(e.what());
     vtkErrorMacro(<< this->ErrorText);
-    this->Internal->Results.clear();
+    this->Internal->Topology = pvg::StackTopology();
     return 1;
   }
+  this->FillStackTable(stack, stackOutput);
 
   vtkNew<vtkIntArray> interspace, rank, singular, lowerCount, upperCount;
   interspace->SetName("interspace");
@@ -167,9 +196,54 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
   return 1;
 }
 
+void vtkPVGContourTopology::FillStackTable(const pvg::ContourStack& stack, vtkTable* output)
+{
+  const pvg::StackTopology& topology = this->Internal->Topology;
+  vtkNew<vtkIntArray> rank, components, singular, choice;
+  rank->SetName("rank");
+  components->SetName("components");
+  singular->SetName("singular_points");
+  choice->SetName("choice");
+  choice->SetNumberOfComponents(std::max(1, pvg::EncodedChoiceSize(stack)));
+  vtkNew<vtkDoubleArray> cost, objective;
+  cost->SetName("cost");
+  objective->SetName("objective");
+  vtkNew<vtkStringArray> ranks;
+  ranks->SetName("ranks");
+  for (std::size_t k = 0; k < topology.Candidates.size(); ++k)
+  {
+    const pvg::StackCandidate& c = topology.Candidates[k];
+    rank->InsertNextValue(int(k));
+    components->InsertNextValue(c.Components);
+    singular->InsertNextValue(c.SingularPoints);
+    cost->InsertNextValue(c.Cost);
+    objective->InsertNextValue(c.Objective);
+    std::string text;
+    for (std::size_t i = 0; i < c.Ranks.size(); ++i)
+    {
+      text += (i ? "," : "") + std::to_string(c.Ranks[i]);
+    }
+    ranks->InsertNextValue(text);
+    std::vector<int> code = pvg::EncodeChoice(stack, pvg::ChosenCandidates(topology, k));
+    code.resize(std::size_t(choice->GetNumberOfComponents()), -1);
+    const vtkIdType tuple = choice->GetNumberOfTuples();
+    choice->SetNumberOfTuples(tuple + 1);
+    for (std::size_t j = 0; j < code.size(); ++j)
+    {
+      choice->SetTypedComponent(tuple, int(j), code[j]);
+    }
+  }
+  for (vtkAbstractArray* column :
+    std::initializer_list<vtkAbstractArray*>{ rank, components, cost, singular, objective, ranks, choice })
+  {
+    output->AddColumn(column);
+  }
+}
+
 void vtkPVGContourTopology::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Ranking: " << (this->Ranking == DISSERTATION ? "dissertation" : "evidence") << "\n";
   os << indent << "SingularPoints: " << this->SingularPoints << "\n";
   os << indent << "TopK: " << this->TopK << "\n";
   os << indent << "CountOnly: " << this->CountOnly << "\n";

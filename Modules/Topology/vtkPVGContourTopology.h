@@ -13,7 +13,18 @@
  * The output vtkTable has one row per listed candidate: "interspace", "rank",
  * "singular_points", "objective", "candidates" (the interspace's count), "lower_contours",
  * "upper_contours", "operators" and "correspondence" (text). With CountOnly one row per
- * interspace with rank -1. Bad input or an interspace over MaximumCandidates: vtkErrorMacro
+ * interspace with rank -1.
+ *
+ * Ranking (pvgStackRanking.h, the one entry point the CLI and the studio share): EVIDENCE
+ * (default) orders each interspace by the overlap of consecutive contours projected onto
+ * each other and caps whose cost grows with the contour's area and the spacing, and the
+ * stack-wide candidates by the number of connected components, then the summed cost, then
+ * the dissertation's criteria; DISSERTATION keeps Owada's order (fewest singular points,
+ * then the sum of distances). The second output port is a vtkTable with one row per
+ * stack-wide candidate, best first: "rank", "components", "cost", "singular_points",
+ * "objective", "ranks" (text, the rank per interspace) and "choice" (one component per contour
+ * entry, EncodeChoice), which vtkPVGContourStackMesher meshes from its second input without
+ * enumerating again. Bad input or an interspace over MaximumCandidates: vtkErrorMacro
  * (naming the interspace and the count), an empty table and GetErrorMessage().
  */
 #ifndef vtkPVGContourTopology_h
@@ -25,10 +36,14 @@
 #include <string>
 #include <vector>
 
+class vtkTable;
+
 #ifndef __VTK_WRAP__
 namespace pvg
 {
+struct ContourStack;
 struct InterspaceCandidates;
+struct StackTopology;
 }
 #endif
 
@@ -49,10 +64,25 @@ public:
   void ClearInterspaceSingularPoints();
 
   ///@{
-  /// Candidates listed per interspace, best first. Default 20.
+  /// Candidates listed per interspace and stack-wide, best first. Default 20.
   vtkSetClampMacro(TopK, int, 1, VTK_INT_MAX);
   vtkGetMacro(TopK, int);
   ///@}
+
+  enum Rankings
+  {
+    EVIDENCE = 0,
+    DISSERTATION = 1
+  };
+  ///@{
+  /// The ranking. Default EVIDENCE.
+  vtkSetClampMacro(Ranking, int, EVIDENCE, DISSERTATION);
+  vtkGetMacro(Ranking, int);
+  ///@}
+
+  /// The stack-wide candidates (second output) after an update.
+  int GetNumberOfStackCandidates() const;
+  int GetStackCandidateComponents(int candidate) const;
 
   ///@{
   /// Count only, list none. Default off.
@@ -77,7 +107,10 @@ public:
   const char* GetErrorMessage() const { return this->ErrorText.c_str(); }
 
 #ifndef __VTK_WRAP__
+  /// Per interspace, Top ordered by the ranking.
   const std::vector<pvg::InterspaceCandidates>& GetResults() const;
+  /// The whole result: interspaces and the stack-wide candidates (pvg::RankStack).
+  const pvg::StackTopology& GetStackTopology() const;
 #endif
 
 protected:
@@ -85,8 +118,12 @@ protected:
   ~vtkPVGContourTopology() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+#ifndef __VTK_WRAP__
+  void FillStackTable(const pvg::ContourStack& stack, vtkTable* output);
+#endif
 
   int SingularPoints = -1;
+  int Ranking = EVIDENCE;
   int TopK = 20;
   bool CountOnly = false;
   double MaximumCandidates = 1e8;

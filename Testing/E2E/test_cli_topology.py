@@ -6,10 +6,12 @@ Run by CTest (e2e.cli.topology) with PVG_BIN, PVG_SOURCE_DIR, PVG_TEST_TMP and
 PVG_CGAL_DEMO_DATA set. Reads meshes with vtkmodules (never `import vtk`).
 """
 import json
+import math
 import os
 import shutil
 import subprocess
 import tempfile
+import time
 import unittest
 
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges
@@ -59,7 +61,7 @@ class TopologyTest(unittest.TestCase):
     def test_branch_report_and_mesh(self):
         report, mesh = self.out("branch.json"), self.out("branch.vtp")
         result = run("topology", os.path.join(CONTOURS, "vessel-branch.json"), "--top", "3",
-                     "--report", report, "--mesh", mesh)
+                     "--report", report, "--mesh", mesh, "--rank", "dissertation")
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(report) as f:
             data = json.load(f)
@@ -88,12 +90,69 @@ class TopologyTest(unittest.TestCase):
         self.assertEqual(open_edges(mesh)[1], 0)
         # Rank 1 of the second interspace: one contour vanishes instead of joining: genus 0.
         result = run("topology", os.path.join(CONTOURS, "handle.json"), "--choose", "0,1", "--report", report,
-                     "--mesh", mesh)
+                     "--mesh", mesh, "--rank", "dissertation")
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(report) as f:
             data = json.load(f)
         self.assertEqual(data["interspaces"][1]["chosen"], 1)
         self.assertEqual(data["mesh"]["euler_characteristic"], 2)
+
+    def test_evidence_ranking(self):
+        # A small section under the next slice's contour: joined (one component) by evidence,
+        # capped (two components) by the dissertation's ranking.
+        def circle(cx, r, n):
+            return [[cx + r * math.cos(2 * math.pi * i / n), r * math.sin(2 * math.pi * i / n)] for i in range(n)]
+        stack = {"slices": [{"z": 0, "contours": [circle(0, 10, 40), circle(17, 2.5, 24)]},
+                            {"z": 6, "contours": [circle(3, 17, 60)]}, {"z": 12, "contours": [circle(3, 15, 60)]}]}
+        path = self.out("lobe.json")
+        with open(path, "w") as f:
+            json.dump(stack, f)
+        components = {}
+        for rank in ("evidence", "dissertation"):
+            report, mesh = self.out("lobe-%s.json" % rank), self.out("lobe-%s.vtp" % rank)
+            result = run("topology", path, "--rank", rank, "--report", report, "--mesh", mesh)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(report) as f:
+                data = json.load(f)
+            self.assertEqual(data["ranking"], rank)
+            self.assertEqual(data["components"], data["mesh"]["components"])
+            self.assertEqual(data["stack_candidates"][0]["components"], data["components"])
+            self.assertFalse(data["mesh"]["self_intersecting"])
+            components[rank] = data["components"]
+        self.assertEqual(components, {"evidence": 1, "dissertation": 2})
+        result = run("topology", path, "--rank", "owada")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("evidence or dissertation", result.stderr)
+
+    def test_long_contours_and_limits(self):
+        # 300 points: the default smoothing used to abort inside vtkLoopSubdivisionFilter.
+        def circle(r, n):
+            return [[r * math.cos(2 * math.pi * i / n), r * math.sin(2 * math.pi * i / n)] for i in range(n)]
+        path, mesh = self.out("long.json"), self.out("long.vtp")
+        with open(path, "w") as f:
+            json.dump({"slices": [{"z": 0, "contours": [circle(10, 300)]}, {"z": 4, "contours": [circle(9, 280)]}]}, f)
+        result = run("topology", path, "--mesh", mesh)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(open_edges(mesh)[1], 0)
+        # Subdivisions beyond 6 are refused before any work, nothing written.
+        os.remove(mesh)
+        result = run("topology", path, "--mesh", mesh, "--subdivisions", "8")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("at most 6 subdivision levels", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertFalse(os.path.exists(mesh))
+        # A device that never ends and a contour of 200,000 points: refused quickly.
+        start = time.monotonic()
+        result = run("topology", "/dev/urandom", "--count")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("larger than 64 MiB", result.stderr)
+        big = self.out("big.json")
+        with open(big, "w") as f:
+            json.dump({"slices": [{"z": 0, "contours": [circle(100, 200000)]}]}, f)
+        result = run("topology", big, "--count")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("at most 2000 per contour", result.stderr)
+        self.assertLess(time.monotonic() - start, 20.0)
 
     def test_liver_every_8_mm(self):
         liver = os.path.join(CGAL, "liver.inr.gz")
@@ -109,6 +168,9 @@ class TopologyTest(unittest.TestCase):
         self.assertTrue(data["mesh"]["closed"])
         self.assertEqual(data["mesh"]["euler_characteristic"], data["mesh"]["expected_euler_characteristic"])
         self.assertEqual(open_edges(mesh)[1], 0)
+        # Issue 15's acceptance: the liver is one piece and the surface does not cross itself.
+        self.assertEqual(data["mesh"]["components"], 1)
+        self.assertFalse(data["mesh"]["self_intersecting"])
         # The cut stack replays as contour stack JSON.
         result = run("topology", stack, "--count")
         self.assertEqual(result.returncode, 0, result.stderr)

@@ -3,6 +3,7 @@
 add_executable(PVGTopologyUnitTests
   TestContourStack.cxx
   TestStackMesher.cxx
+  TestStackRanking.cxx
   TestTopologyEnumerator.cxx)
 target_link_libraries(PVGTopologyUnitTests PRIVATE PVG::Topology PVG::Core
   VTK::CommonCore VTK::CommonDataModel GTest::gtest GTest::gtest_main)
@@ -22,3 +23,10 @@ gtest_discover_tests(PVGTopologyLiverTests
   TEST_PREFIX "Topology."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit TIMEOUT 300)
+
+# The evaluation on whole organs (Documentation/contour-topology.md): not a test, a command.
+add_executable(pvg-topology-evaluation pvgTopologyEvaluationMain.cxx pvgTopologyEvaluation.cxx)
+target_link_libraries(pvg-topology-evaluation PRIVATE PVG::Topology PVG::Core
+  VTK::CommonCore VTK::CommonDataModel)
+target_compile_definitions(pvg-topology-evaluation PRIVATE
+  PVG_CGAL_DEMO_DEFAULT="${PROJECT_BINARY_DIR}/ExternalData/cgal-demo")
