@@ -1,5 +1,7 @@
 #include "pvgContourOverlap.h"
 
+#include "pvgContourTree.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -83,6 +85,15 @@ SliceOverlap ComputeOverlap(const std::vector<Polygon2>& lower, const std::vecto
     result.UpperAreas.push_back(std::abs(SignedArea(c)));
   }
   result.Overlap.assign(lower.size(), std::vector<double>(upper.size(), 0.0));
+  const ContourTree lowerTree = ContourTree::FromContours(lower), upperTree = ContourTree::FromContours(upper);
+  for (std::size_t i = 0; i < lower.size(); ++i)
+  {
+    result.LowerSigns.push_back(lowerTree.Depth(int(i)) % 2 == 1 ? 1 : -1);
+  }
+  for (std::size_t j = 0; j < upper.size(); ++j)
+  {
+    result.UpperSigns.push_back(upperTree.Depth(int(j)) % 2 == 1 ? 1 : -1);
+  }
   if (lower.empty() || upper.empty())
   {
     return result;

@@ -24,6 +24,8 @@ struct SliceOverlap
   std::vector<double> LowerAreas;            ///< the interior area of each lower contour
   std::vector<double> UpperAreas;
   std::vector<std::vector<double>> Overlap;  ///< [lower][upper]: area of the interiors' intersection
+  /// +1 for a contour bounding material (odd depth in its slice's contour tree), -1 for a hole.
+  std::vector<int> LowerSigns, UpperSigns;
 };
 
 /// Overlap of every pair; `rows` strips over the common extent in y (at least 16).

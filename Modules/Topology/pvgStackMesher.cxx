@@ -267,8 +267,11 @@ TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<Topol
         reach > 0.0);
     }
   };
-  cap(0, -capHeight(0, std::min<std::size_t>(1, slices - 1)));
-  cap(slices - 1, capHeight(slices - 1, slices >= 2 ? slices - 2 : 0));
+  if (options.Caps)
+  {
+    cap(0, -capHeight(0, std::min<std::size_t>(1, slices - 1)));
+    cap(slices - 1, capHeight(slices - 1, slices >= 2 ? slices - 2 : 0));
+  }
   return mesh;
 }
 

@@ -33,6 +33,8 @@ struct StackMeshOptions
   /// Height of the cones capping the first and last slices; <= 0: half the neighbouring
   /// interspace (a single slice: the largest contour's radius).
   double CapHeight = 0.0;
+  /// Whether the first and last slices are capped (false: an open mesh, for local checks).
+  bool Caps = true;
 };
 
 /// Meshes a validated stack with one chosen candidate per interspace (slices i and i+1).

@@ -3,6 +3,8 @@
 #include "pvgContourOverlap.h"
 #include "pvgContourTree.h"
 #include "pvgError.h"
+#include "pvgMeshSelfIntersection.h"
+#include "pvgStackMesher.h"
 
 #include <nlohmann/json.hpp>
 
@@ -164,6 +166,20 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
   {
     scored.resize(keep);
   }
+  // This interspace's part of the initial mesh (uncapped), checked for self-intersection.
+  ContourStack pair;
+  pair.Slices = { lowerSlice, upperSlice };
+  StackMeshOptions open;
+  open.Caps = false;
+  for (std::size_t k = 0; k < scored.size(); ++k)
+  {
+    TopologyCandidate& c = scored[k];
+    // Beyond the first checks, unchecked counts as intersecting (the programme prefers checked).
+    c.SelfIntersecting = int(k) >= options.EmbeddingChecks ||
+        CheckSelfIntersection(MeshContourStack(pair, { c }, open)).IntersectingPairs > 0
+      ? 1
+      : 0;
+  }
   result.Top = std::move(scored);
 }
 
@@ -171,6 +187,7 @@ struct Partial
 {
   std::vector<int> Ranks;
   int Closed = 0;
+  int Intersecting = 0; ///< interspaces whose part of the mesh intersects itself
   double Cost = 0.0;
   int SingularPoints = 0;
   double Objective = 0.0;
@@ -180,6 +197,8 @@ bool PartialBetter(const Partial& a, const Partial& b)
 {
   if (a.Closed != b.Closed)
     return a.Closed < b.Closed;
+  if (a.Intersecting != b.Intersecting)
+    return a.Intersecting < b.Intersecting;
   if (a.Cost != b.Cost)
     return a.Cost < b.Cost;
   if (a.SingularPoints != b.SingularPoints)
@@ -214,6 +233,7 @@ std::vector<StackCandidate> RankByEvidence(const ContourStack& stack, const std:
           Partial q = p;
           q.Ranks.push_back(int(r));
           q.Closed += closed;
+          q.Intersecting += c.SelfIntersecting > 0 ? 1 : 0;
           q.Cost += c.Cost;
           q.SingularPoints += c.SingularPoints;
           q.Objective += c.Objective;
@@ -329,25 +349,43 @@ double EvidenceCost(const TopologyCandidate& c, const ContourSlice& lower, const
   const SliceOverlap& overlap)
 {
   const double h = std::abs(upper.Z - lower.Z);
+  // A node's region: the alternating sum of its contours' interiors (a parent merged with its
+  // hole is the material between them), signed so that its outermost contour counts +1.
+  auto outermostSign = [](ContourMask mask, const std::vector<int>& signs, const ContourTree& tree) {
+    int best = -1;
+    for (std::size_t i = 0; i < signs.size(); ++i)
+    {
+      if ((mask >> i & 1) && (best < 0 || tree.Depth(int(i)) < tree.Depth(best)))
+      {
+        best = int(i);
+      }
+    }
+    return best < 0 ? 1 : signs[std::size_t(best)];
+  };
+  const ContourTree lowerTree = ContourTree::FromContours(lower.Contours);
+  const ContourTree upperTree = ContourTree::FromContours(upper.Contours);
   double cost = 0.0;
   for (std::size_t k = 0; k < c.Lower.Nodes.size(); ++k)
   {
     const ContourMask lm = c.Lower.Nodes[k], um = c.Upper.Nodes[c.Correspondence[k]];
+    const int sl = outermostSign(lm, overlap.LowerSigns, lowerTree);
+    const int su = outermostSign(um, overlap.UpperSigns, upperTree);
     double a = 0.0, b = 0.0, o = 0.0;
     for (std::size_t i = 0; i < lower.Contours.size(); ++i)
     {
       if (lm >> i & 1)
       {
-        a += overlap.LowerAreas[i];
+        const int si = sl * overlap.LowerSigns[i];
+        a += si * overlap.LowerAreas[i];
         for (std::size_t j = 0; j < upper.Contours.size(); ++j)
         {
-          o += (um >> j & 1) ? overlap.Overlap[i][j] : 0.0;
+          o += (um >> j & 1) ? si * su * overlap.UpperSigns[j] * overlap.Overlap[i][j] : 0.0;
         }
       }
     }
     for (std::size_t j = 0; j < upper.Contours.size(); ++j)
     {
-      b += (um >> j & 1) ? overlap.UpperAreas[j] : 0.0;
+      b += (um >> j & 1) ? su * overlap.UpperSigns[j] * overlap.UpperAreas[j] : 0.0;
     }
     cost += 0.5 * h * std::max(0.0, a + b - 2.0 * o);
   }
@@ -415,6 +453,24 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     }
   }
   topology.Candidates = RankByEvidence(stack, topology.Interspaces, options);
+  // The first embedded initial mesh among the best with the fewest components goes first.
+  const int fewest = topology.Candidates.empty() ? 0 : topology.Candidates.front().Components;
+  for (std::size_t k = 0; k < topology.Candidates.size() && int(k) < options.EmbeddingChecks; ++k)
+  {
+    StackCandidate& c = topology.Candidates[k];
+    if (c.Components != fewest)
+    {
+      break;
+    }
+    const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k));
+    c.SelfIntersecting = CheckSelfIntersection(mesh).SelfIntersecting() ? 1 : 0;
+    if (c.SelfIntersecting == 0)
+    {
+      std::rotate(topology.Candidates.begin(), topology.Candidates.begin() + long(k),
+        topology.Candidates.begin() + long(k) + 1);
+      break;
+    }
+  }
   return topology;
 }
 
@@ -470,6 +526,10 @@ std::string StackTopologyReportJSON(const ContourStack& stack, const StackTopolo
     const StackCandidate& c = topology.Candidates[k];
     report["stack_candidates"].push_back({ { "rank", k }, { "components", c.Components }, { "cost", c.Cost },
       { "singular_points", c.SingularPoints }, { "objective", c.Objective }, { "ranks", c.Ranks } });
+    if (c.SelfIntersecting >= 0)
+    {
+      report["stack_candidates"].back()["initial_mesh_self_intersecting"] = c.SelfIntersecting == 1;
+    }
   }
   return report.dump(2) + "\n";
 }

@@ -14,7 +14,8 @@
  * - a connection of the lower contours L with the upper contours U costs
  *   h/2 * (area(L) + area(U) - 2 overlap(L, U)), the area of their projections' symmetric
  *   difference times half the spacing: the volume a linear morph between them leaves
- *   uncertain (0 for identical projections);
+ *   uncertain (0 for identical projections). A node's region is the alternating sum of its
+ *   contours' interiors (a contour merged with its hole is the material between them);
  * - a contour of area A that vanishes (an E0 cap, on either side) costs h/2 * A: the volume of
  *   the section that must end within one spacing;
  * so a contour that overlaps its neighbour is joined to it (an E1) rather than capped. The
@@ -24,6 +25,10 @@
  * summed cost, then Owada's criteria (singular points, then the sum of distances) as the last
  * ties. The components are counted exactly over the kept per-interspace candidates by a
  * dynamic programme whose state is how the current slice's contours are connected below.
+ * Between components and cost comes the number of interspaces whose part of the initial mesh
+ * (meshed from the two slices' contours alone, uncapped) intersects itself (CGAL).
+ * Among the best candidates with the fewest components, the first whose initial mesh does not
+ * intersect itself (CGAL) is put first (EmbeddingChecks).
  *
  * Ranking "dissertation": per interspace Owada's order; stack-wide the smallest total of
  * singular points, then of the distances (as the studio ranked before).
@@ -60,6 +65,12 @@ struct StackRankingOptions
   double ScoreAllLimit = 2e5;
   /// Evidence: dynamic-programme states kept per interspace.
   int MaximumStates = 400;
+  /// Evidence: per interspace the best this many candidates' part of the initial mesh is
+  /// checked for self-intersection (the others count as intersecting); then the initial meshes
+  /// of up to this many of the best stack candidates (with the fewest components), and the
+  /// first that does not intersect itself is moved to the front (0: no check). The meshes are
+  /// made from the contours alone, so the ranking still sees nothing else.
+  int EmbeddingChecks = 8;
 };
 
 /// One choice per interspace.
@@ -70,6 +81,8 @@ struct StackCandidate
   double Cost = 0.0;        ///< summed evidence cost (0 for the dissertation ranking)
   int SingularPoints = 0;
   double Objective = 0.0;   ///< summed distances (Owada's objective)
+  /// Whether its initial mesh intersects itself: 1 yes, 0 no, -1 not checked.
+  int SelfIntersecting = -1;
 };
 
 struct StackTopology

@@ -109,6 +109,9 @@ struct PVGTOPOLOGY_EXPORT TopologyCandidate
   double Objective = 0.0;
   /// The evidence cost (pvgStackRanking.h); 0 until a ranking by evidence fills it.
   double Cost = 0.0;
+  /// Whether this interspace's part of the initial mesh intersects itself (evidence ranking;
+  /// -1: not checked).
+  int SelfIntersecting = -1;
   TreeTransformation Lower;        ///< the transformation of the lower slice (smaller z)
   TreeTransformation Upper;
   std::vector<int> Correspondence; ///< Lower node i joins Upper node Correspondence[i]

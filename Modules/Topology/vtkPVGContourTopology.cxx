@@ -226,12 +226,7 @@ void vtkPVGContourTopology::FillStackTable(const pvg::ContourStack& stack, vtkTa
     ranks->InsertNextValue(text);
     std::vector<int> code = pvg::EncodeChoice(stack, pvg::ChosenCandidates(topology, k));
     code.resize(std::size_t(choice->GetNumberOfComponents()), -1);
-    const vtkIdType tuple = choice->GetNumberOfTuples();
-    choice->SetNumberOfTuples(tuple + 1);
-    for (std::size_t j = 0; j < code.size(); ++j)
-    {
-      choice->SetTypedComponent(tuple, int(j), code[j]);
-    }
+    choice->InsertNextTypedTuple(code.data());
   }
   for (vtkAbstractArray* column :
     std::initializer_list<vtkAbstractArray*>{ rank, components, cost, singular, objective, ranks, choice })

@@ -151,7 +151,12 @@ class TopologyTest(unittest.TestCase):
             json.dump({"slices": [{"z": 0, "contours": [circle(100, 200000)]}]}, f)
         result = run("topology", big, "--count")
         self.assertEqual(result.returncode, 2)
-        self.assertIn("at most 2000 per contour", result.stderr)
+        self.assertIn("200000 points; at most 20000 per slice", result.stderr)
+        with open(big, "w") as f:
+            json.dump({"slices": [{"z": 0, "contours": [circle(100, 3000)]}]}, f)
+        result = run("topology", big, "--count")
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("3000 points; at most 2000 per contour", result.stderr)
         self.assertLess(time.monotonic() - start, 20.0)
 
     def test_liver_every_8_mm(self):

@@ -61,6 +61,44 @@ class ContourTopology(unittest.TestCase):
             self.assertGreater(mesher.GetOutput().GetNumberOfPolys(), 100)
             self.assertEqual(boundary_edges(mesher.GetOutput()), 0)
 
+    def test_mesher_from_the_topology_port(self):
+        # The mesher reads the stack-wide candidates from the topology filter's second output:
+        # choosing another candidate re-runs the mesher only, not the enumeration.
+        reader = pvg.vtkPVGContourStackReader()
+        reader.SetFileName(os.path.join(DATA, "handle.json"))
+        topology = pvg.vtkPVGContourTopology()
+        topology.SetInputConnection(reader.GetOutputPort())
+        runs = []
+        topology.AddObserver("EndEvent", lambda *args: runs.append(1))
+        mesher = pvg.vtkPVGContourStackMesher()
+        mesher.SetInputConnection(reader.GetOutputPort())
+        mesher.SetTopologyConnection(topology.GetOutputPort(1))
+        mesher.Update()
+        self.assertEqual(mesher.GetErrorMessage(), "")
+        stack = topology.GetOutput(1)
+        self.assertGreater(stack.GetNumberOfRows(), 1)
+        self.assertEqual(stack.GetColumnByName("components").GetValue(0), mesher.GetComponents())
+        first = (mesher.GetEulerCharacteristic(), mesher.GetOutput().GetNumberOfPolys())
+        self.assertEqual(first[0], 0)  # the handle: genus 1
+        eulers = {first[0]}
+        for k in range(1, stack.GetNumberOfRows()):
+            mesher.SetCandidate(k)
+            mesher.Update()
+            self.assertEqual(mesher.GetErrorMessage(), "")
+            self.assertEqual(mesher.GetEulerCharacteristic(), mesher.GetExpectedEulerCharacteristic())
+            eulers.add(mesher.GetEulerCharacteristic())
+        self.assertEqual(len(runs), 1)
+        self.assertGreater(len(eulers), 1)  # other candidates are other topologies
+        topology.SetRanking(pvg.vtkPVGContourTopology.DISSERTATION)
+        mesher.SetCandidate(0)
+        mesher.Update()
+        self.assertEqual(len(runs), 2)
+        mesher.SetCandidate(stack.GetNumberOfRows() + 50)
+        vtkObject.GlobalWarningDisplayOff()
+        mesher.Update()
+        vtkObject.GlobalWarningDisplayOn()
+        self.assertIn("no stack candidate", mesher.GetErrorMessage())
+
     def test_count_only_and_bad_input(self):
         reader = pvg.vtkPVGContourStackReader()
         reader.SetFileName(os.path.join(DATA, "siblings-3-6.json"))
