@@ -211,8 +211,7 @@ bool SelfIntersects(const Polyline2& points, bool closed)
   return false;
 }
 
-EndCorner DetectEndCorner(
-  const Polyline2& points, double minTurnDegrees, double tailFraction, double window)
+EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& options)
 {
   EndCorner best;
   if (points.size() < 3)
@@ -221,41 +220,89 @@ EndCorner DetectEndCorner(
   }
   const std::vector<double> cumulative = CumulativeLengths(points);
   const double total = cumulative.back();
-  if (total <= 2.0 * window)
+  const double local = options.LocalWindow, confirm = options.ConfirmWindow;
+  const double first = std::max({ total - options.MaxTailPixels, total * (1.0 - options.MaxTailFraction), confirm });
+  const double last = total - std::max(options.MinTailPixels, local);
+  if (!(first <= last))
   {
     return best;
   }
   const double pi = 3.14159265358979323846;
-  const double tailStart = total * (1.0 - tailFraction);
-  for (std::size_t i = 1; i + 1 < points.size(); ++i)
-  {
-    const double s = cumulative[i];
-    // The corner needs a measurable tail after it and a stretch of window before it.
-    if (s < tailStart || s < window || total - s < 0.5 * window)
-    {
-      continue;
-    }
-    const Point2 before = PointAtLength(points, cumulative, s - window);
-    const Point2 after = PointAtLength(points, cumulative, std::min(total, s + window));
-    const double ax = points[i][0] - before[0], ay = points[i][1] - before[1];
-    const double bx = after[0] - points[i][0], by = after[1] - points[i][1];
+  // The turn at arc length s between the chords [s - w, s] and [s, s + w] (the second cut at
+  // the end), in degrees; -1 where a chord has no length.
+  auto turnAt = [&](double s, double w) {
+    const Point2 at = PointAtLength(points, cumulative, s);
+    const Point2 before = PointAtLength(points, cumulative, s - w);
+    const Point2 after = PointAtLength(points, cumulative, std::min(total, s + w));
+    const double ax = at[0] - before[0], ay = at[1] - before[1];
+    const double bx = after[0] - at[0], by = after[1] - at[1];
     const double na = std::hypot(ax, ay), nb = std::hypot(bx, by);
     if (na == 0.0 || nb == 0.0)
     {
-      continue;
+      return -1.0;
     }
-    const double cosTurn = std::clamp((ax * bx + ay * by) / (na * nb), -1.0, 1.0);
-    const double turn = std::acos(cosTurn) * 180.0 / pi;
-    if (turn >= minTurnDegrees && turn > best.TurnDegrees)
+    return std::acos(std::clamp((ax * bx + ay * by) / (na * nb), -1.0, 1.0)) * 180.0 / pi;
+  };
+  // Every half pixel along the end stretch, so the result does not depend on how densely the
+  // input was sampled, and the input's own vertices (a drawn corner sits on one).
+  std::vector<double> candidates;
+  const int steps = static_cast<int>(std::floor((last - first) / 0.5));
+  for (int step = 0; step <= steps; ++step)
+  {
+    candidates.push_back(first + 0.5 * step);
+  }
+  for (double s : cumulative)
+  {
+    if (s >= first && s <= last)
     {
-      best.Found = true;
-      best.Index = i;
-      best.TurnDegrees = turn;
-      const double tx = points.back()[0] - points[i][0], ty = points.back()[1] - points[i][1];
-      const double nt = std::hypot(tx, ty);
-      best.TailDirection = nt > 0.0 ? Point2{ tx / nt, ty / nt } : Point2{ bx / nb, by / nb };
+      candidates.push_back(s);
     }
   }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<double> localTurn(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    localTurn[c] = turnAt(candidates[c], local);
+  }
+  double bestS = 0.0;
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+  {
+    const double s = candidates[c];
+    const double turn = turnAt(s, confirm);
+    if (turn < options.MinTurnDegrees || turn <= best.TurnDegrees)
+    {
+      continue;
+    }
+    // Local: somewhere within LocalSlack pixels the stroke turns by more than a wobble can.
+    bool sharp = false;
+    for (std::size_t d = c; d < candidates.size() && candidates[d] <= s + options.LocalSlack && !sharp; ++d)
+    {
+      sharp = localTurn[d] > options.WobbleDegrees;
+    }
+    for (std::size_t d = c; d-- > 0 && candidates[d] >= s - options.LocalSlack && !sharp;)
+    {
+      sharp = localTurn[d] > options.WobbleDegrees;
+    }
+    if (!sharp)
+    {
+      continue;
+    }
+    best.Found = true;
+    best.TurnDegrees = turn;
+    bestS = s;
+  }
+  if (!best.Found)
+  {
+    return best;
+  }
+  const auto nearest = std::min_element(cumulative.begin(), cumulative.end(),
+    [&](double a, double b) { return std::abs(a - bestS) < std::abs(b - bestS); });
+  best.Index = static_cast<std::size_t>(std::distance(cumulative.begin(), nearest));
+  best.TailPixels = total - bestS;
+  const Point2 at = PointAtLength(points, cumulative, bestS);
+  const double tx = points.back()[0] - at[0], ty = points.back()[1] - at[1];
+  const double nt = std::hypot(tx, ty);
+  best.TailDirection = nt > 0.0 ? Point2{ tx / nt, ty / nt } : Point2{ 0.0, 0.0 };
   return best;
 }
 }

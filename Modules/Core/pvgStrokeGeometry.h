@@ -66,18 +66,50 @@ PVGCORE_EXPORT bool SelfIntersects(const Polyline2& points, bool closed);
 struct EndCorner
 {
   bool Found = false;
-  std::size_t Index = 0;      ///< index of the corner in the (input) polyline
+  std::size_t Index = 0;      ///< index of the input vertex nearest to the corner
   double TurnDegrees = 0.0;   ///< how far the direction turns there, 0 = straight on
-  Point2 TailDirection{ 0, 0 }; ///< unit direction of the short segment after the corner
+  double TailPixels = 0.0;    ///< length of the stroke after the corner
+  Point2 TailDirection{ 0, 0 }; ///< unit direction from the corner to the stroke's end
+};
+
+/// How DetectEndCorner() tells a hand-drawn end corner from a smooth or wobbly stroke.
+struct EndCornerOptions
+{
+  /// The turn (degrees) between the chords of the ConfirmWindow pixels before and after the
+  /// corner is at least this: 45, halfway between the 30 degrees a wobbly stroke may turn
+  /// within 10 pixels and the 60 degrees of the flattest corner hands draw as a gesture.
+  double MinTurnDegrees = 45.0;
+  /// Half-window (pixels) of that turn: long chords, so whole-pixel mouse positions move it by a
+  /// few degrees only (20).
+  double ConfirmWindow = 20.0;
+  /// ...and within LocalSlack pixels of the corner, the turn between the chords of the
+  /// LocalWindow pixels before and after a point exceeds WobbleDegrees: the turn is sharp, not
+  /// spread along a bend. LocalWindow 5 (its chords span a 10 pixel window), WobbleDegrees 30,
+  /// LocalSlack 3.
+  double LocalWindow = 5.0;
+  double WobbleDegrees = 30.0;
+  double LocalSlack = 3.0;
+  /// The corner lies within this many pixels of the end (the tail a hand draws: a hook of
+  /// 10-20 pixels or an "L" leg of 60-120 pixels).
+  double MaxTailPixels = 120.0;
+  /// ...and within this fraction of the stroke's length from its end, so the body is longer.
+  double MaxTailFraction = 0.5;
+  /// A tail shorter than this (pixels) is not measurable: the stroke's last twitch.
+  double MinTailPixels = 8.0;
 };
 
 /**
- * Looks for a corner in the last `tailFraction` of a stroke's length where the direction turns
- * by at least `minTurnDegrees`. Directions are measured over `window` pixels on either side so
- * that hand jitter is not mistaken for a corner. Returns the sharpest such corner.
+ * Looks for a corner near the end of a stroke: a point within the last MaxTailPixels pixels
+ * (and MaxTailFraction of the length, and at least MinTailPixels before the end) where the
+ * direction turns by at least MinTurnDegrees between the long chords on either side, and
+ * sharply (see EndCornerOptions). Returns the corner with the largest such turn.
+ *
+ * Guarantee: a stroke that nowhere turns by more than 30 degrees within a 10 pixel window
+ * (between the chords of the 5 pixels before and after any point) has no corner, whatever its
+ * length or how its bends add up. A chord's direction lies between the directions of the pieces
+ * it spans, so the measured turn never exceeds the stroke's own turn within the window.
  */
-PVGCORE_EXPORT EndCorner DetectEndCorner(const Polyline2& points, double minTurnDegrees = 100.0,
-  double tailFraction = 0.3, double window = 10.0);
+PVGCORE_EXPORT EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& options = EndCornerOptions());
 }
 
 #endif
