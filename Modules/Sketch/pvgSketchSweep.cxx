@@ -14,47 +14,85 @@ namespace pvg
 {
 namespace
 {
-// Signed lateral offset of a point from a polyline (right of the direction is positive), when
-// its nearest point lies on the polyline and not beyond its ends.
-bool Lateral(const Polyline2& path, const Point2& p, double& lateral)
+// The signed lateral offset (right of the direction positive) of every cell of `field` from
+// the polyline, where the nearest point of the polyline lies on it (not beyond an open end)
+// within `reach`; other cells stay NaN. Each segment visits only the cells within `reach` of
+// its bounding box, rows in parallel, segments in order (ties go to the earlier segment), so
+// the work follows the path's length and not its box (issue 9: a far point made it quadratic).
+void LateralField(const Polyline2& path, double reach, Field2& field)
 {
-  double best = std::numeric_limits<double>::max();
-  bool found = false;
   const std::size_t n = path.size();
-  for (std::size_t i = 0; i + 1 < n; ++i)
-  {
-    const Point2& a = path[i];
-    const Point2& b = path[i + 1];
-    const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
-    if (len2 <= 0.0)
+  std::vector<float> best(field.Values.size(), std::numeric_limits<float>::max());
+  vtkSMPTools::For(0, field.Height, [&](int first, int last) {
+    for (std::size_t i = 0; i + 1 < n; ++i)
     {
-      continue;
-    }
-    double s = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2;
-    if ((i == 0 && s < 0.0) || (i + 2 == n && s > 1.0))
-    {
-      // Beyond an open end: the caps are flat. A point nearer the end than any segment is out.
-      const double cx = a[0] + std::clamp(s, 0.0, 1.0) * dx, cy = a[1] + std::clamp(s, 0.0, 1.0) * dy;
-      const double d2 = (p[0] - cx) * (p[0] - cx) + (p[1] - cy) * (p[1] - cy);
-      if (d2 < best)
+      const Point2& a = path[i];
+      const Point2& b = path[i + 1];
+      const double dx = b[0] - a[0], dy = b[1] - a[1], len2 = dx * dx + dy * dy;
+      if (len2 <= 0.0)
       {
-        best = d2;
-        found = false;
+        continue;
       }
+      const double len = std::sqrt(len2);
+      const int y0 = std::max(first, int(std::floor((std::min(a[1], b[1]) - reach - field.Y0) / field.Cell)));
+      const int y1 = std::min(last - 1, int(std::ceil((std::max(a[1], b[1]) + reach - field.Y0) / field.Cell)));
+      const int x0 = std::max(0, int(std::floor((std::min(a[0], b[0]) - reach - field.X0) / field.Cell)));
+      const int x1 = std::min(field.Width - 1, int(std::ceil((std::max(a[0], b[0]) + reach - field.X0) / field.Cell)));
+      for (int y = y0; y <= y1; ++y)
+      {
+        const double py = field.Y0 + (y + 0.5) * field.Cell;
+        for (int x = x0; x <= x1; ++x)
+        {
+          const double px = field.X0 + (x + 0.5) * field.Cell;
+          const double s = ((px - a[0]) * dx + (py - a[1]) * dy) / len2;
+          const double c = std::clamp(s, 0.0, 1.0);
+          const double cx = a[0] + c * dx, cy = a[1] + c * dy;
+          const float d2 = float((px - cx) * (px - cx) + (py - cy) * (py - cy));
+          const std::size_t cell = std::size_t(y) * field.Width + x;
+          if (!(d2 < best[cell]))
+          {
+            continue;
+          }
+          best[cell] = d2;
+          // Beyond an open end the caps are flat: the cell is out unless a segment is nearer.
+          const bool beyond = (i == 0 && s < 0.0) || (i + 2 == n && s > 1.0);
+          const double l = ((px - cx) * dy - (py - cy) * dx) / len;
+          field.Values[cell] = beyond || std::abs(l) > reach ? std::numeric_limits<float>::quiet_NaN() : float(l);
+        }
+      }
+    }
+  });
+}
+
+// The part of a path (in the contour frame, origin at the contour's centre) from its start to
+// where it first leaves the disc of radius `limit`, cut there. Nothing beyond can reach a
+// voxel when `limit` exceeds the cube's distance from the origin by the sweep's reach.
+Polyline2 PathWithin(const Polyline2& path, double limit)
+{
+  Polyline2 kept;
+  for (const Point2& p : path)
+  {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+    {
+      throw InputError("sweep: the path has a point the second view cannot place");
+    }
+    if (std::hypot(p[0], p[1]) <= limit)
+    {
+      kept.push_back(p);
       continue;
     }
-    s = std::clamp(s, 0.0, 1.0);
-    const double cx = a[0] + s * dx, cy = a[1] + s * dy;
-    const double d2 = (p[0] - cx) * (p[0] - cx) + (p[1] - cy) * (p[1] - cy);
-    if (d2 < best)
+    if (!kept.empty())
     {
-      best = d2;
-      found = true;
-      const double len = std::sqrt(len2);
-      lateral = ((p[0] - cx) * dy - (p[1] - cy) * dx) / len;
+      // Where the segment from the last kept point crosses the circle.
+      const Point2& a = kept.back();
+      const double dx = p[0] - a[0], dy = p[1] - a[1];
+      const double qa = dx * dx + dy * dy, qb = 2.0 * (a[0] * dx + a[1] * dy), qc = a[0] * a[0] + a[1] * a[1] - limit * limit;
+      const double t = (-qb + std::sqrt(std::max(0.0, qb * qb - 4.0 * qa * qc))) / (2.0 * qa);
+      kept.push_back({ a[0] + t * dx, a[1] + t * dy });
     }
+    break;
   }
-  return found;
+  return kept;
 }
 }
 
@@ -99,12 +137,28 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
   FillEvenOdd(ring, sections);
 
   // The path in (u, t), starting at the contour's centre and extended back into the model.
-  Polyline2 path = ResampleEvenly(StrokeInFrame(frame, pathStroke), 1.0 * h, false);
   auto norm = [](const Point2& p) { return std::hypot(p[0], p[1]); };
-  if (norm(path.back()) < norm(path.front()))
+  Polyline2 drawn = StrokeInFrame(frame, pathStroke);
+  if (norm(drawn.back()) < norm(drawn.front()))
   {
-    std::reverse(path.begin(), path.end());
+    std::reverse(drawn.begin(), drawn.end());
   }
+  // Bound the work by the cube: keep the path up to where it leaves the disc that holds every
+  // voxel the sweep can reach (the cube's farthest corner from the centre plus the reach).
+  const double reach = radius + 3.0 * h;
+  double cubeRadius = 0.0;
+  std::vector<Vec3> cube;
+  for (int c = 0; c < 8; ++c)
+  {
+    cube.push_back({ c & 1 ? 1.0 : -1.0, c & 2 ? 1.0 : -1.0, c & 4 ? 1.0 : -1.0 });
+    cubeRadius = std::max(cubeRadius, Norm(Sub(cube.back(), frame.Origin)));
+  }
+  drawn = PathWithin(drawn, cubeRadius + reach + 2.0 * h);
+  if (drawn.size() < 2)
+  {
+    throw InputError("sweep: the path starts outside the modelling cube [-1, 1]^3");
+  }
+  Polyline2 path = ResampleEvenly(drawn, 1.0 * h, false);
   if (norm(path.front()) > std::max(radius, 2.0 * h))
   {
     path.insert(path.begin(), { 0.0, 0.0 });
@@ -133,31 +187,37 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
     }
   }
 
-  // Lateral offset per (u, t) cell over the path's box grown by the section's radius.
-  const double reach = radius + 3.0 * h;
-  Field2 lateral = [&] {
-    Mask2 around = MaskAround({ path }, h * 0.5, int(std::ceil(reach / (h * 0.5))));
-    Field2 field;
-    field.X0 = around.X0;
-    field.Y0 = around.Y0;
-    field.Cell = around.Cell;
-    field.Resize(around.Width, around.Height, std::numeric_limits<float>::quiet_NaN());
-    return field;
-  }();
-  vtkSMPTools::For(0, lateral.Height, [&](int first, int last) {
-    for (int y = first; y < last; ++y)
+  // Lateral offset per (u, t) cell over the path's box grown by the section's radius, within
+  // the cube's extent in (u, t).
+  Field2 lateral;
+  {
+    const Mask2 around = MaskAround({ path }, h * 0.5, int(std::ceil(reach / (h * 0.5))));
+    double lo[2] = { around.X0, around.Y0 };
+    double hi[2] = { around.X0 + around.Width * around.Cell, around.Y0 + around.Height * around.Cell };
+    double clo[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
+    double chi[2] = { -clo[0], -clo[1] };
+    for (const Vec3& c : cube)
     {
-      for (int x = 0; x < lateral.Width; ++x)
+      const Vec3 d = Sub(c, frame.Origin);
+      const double ut[2] = { Dot(d, frame.U), Dot(d, frame.T) };
+      for (int a = 0; a < 2; ++a)
       {
-        double l = 0.0;
-        const Point2 p{ lateral.X0 + (x + 0.5) * lateral.Cell, lateral.Y0 + (y + 0.5) * lateral.Cell };
-        if (Lateral(path, p, l) && std::abs(l) <= reach)
-        {
-          lateral(x, y) = float(l);
-        }
+        clo[a] = std::min(clo[a], ut[a] - 2.0 * h);
+        chi[a] = std::max(chi[a], ut[a] + 2.0 * h);
       }
     }
-  });
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::max(lo[a], clo[a]);
+      hi[a] = std::max(lo[a], std::min(hi[a], chi[a]));
+    }
+    lateral.Cell = around.Cell;
+    lateral.X0 = lo[0];
+    lateral.Y0 = lo[1];
+    lateral.Resize(int(std::ceil((hi[0] - lo[0]) / lateral.Cell)) + 1, int(std::ceil((hi[1] - lo[1]) / lateral.Cell)) + 1,
+      std::numeric_limits<float>::quiet_NaN());
+  }
+  LateralField(path, reach, lateral);
 
   std::vector<Vec3> corners;
   for (double u : { lateral.X0, lateral.X0 + lateral.Width * lateral.Cell })

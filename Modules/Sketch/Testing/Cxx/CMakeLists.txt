@@ -5,6 +5,7 @@ target_include_directories(PVGSketchTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_D
 
 add_executable(PVGSketchUnitTests
   TestFeatureLines.cxx
+  TestSketchGestures.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
   TestSketchScript.cxx)

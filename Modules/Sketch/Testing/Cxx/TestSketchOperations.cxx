@@ -131,7 +131,7 @@ TEST(SketchDeactivate, HidesTheSideTheTailPointsToUntilReactivated)
   EXPECT_EQ(At(model, -0.3, 0, 0), pvg::VoxelActive);
   EXPECT_GT(pvg::MeasureTopology(model.DeactivatedSurface()).Triangles, 0u);
   pvg::Stroke straight = script.Operations[1].First;
-  straight.Points.resize(straight.Points.size() - 6);
+  straight.Points.resize(straight.Points.size() - 8);
   EXPECT_THROW(model.Deactivate(straight), pvg::InputError); // no corner
   model.Reactivate();
   EXPECT_EQ(At(model, 0.3, 0, 0), pvg::VoxelActive);

@@ -82,28 +82,31 @@ SketchScript TorusScript(int size, bool perspective)
   return script;
 }
 
-SketchScript HollowSphereScript(int size)
+SketchScript HollowSphereScript(int size, double radius, double cornerDegrees)
 {
   SketchScript script;
   script.Size = size;
-  script.Operations.push_back(CreateSphere(0.6));
-  // Deactivate the +x half: down the middle, then a short tail up and to the right.
+  script.Operations.push_back(CreateSphere(radius));
+  // Deactivate the +x half: down the middle, then a tail of 64 px turning by cornerDegrees
+  // towards +x (90: an "L", 150: a hook back up).
   SketchOperation deactivate = Op("deactivate");
   std::vector<Vec3> line;
   for (int i = 0; i <= 40; ++i)
   {
     line.push_back({ 0.0, 1.1 - 2.2 * i / 40.0, 0.0 });
   }
-  for (int i = 1; i <= 6; ++i)
+  const double turn = cornerDegrees * M_PI / 180.0, tail = 64.0 / 250.0;
+  for (int i = 1; i <= 8; ++i)
   {
-    line.push_back({ 0.5 * 0.04 * i, -1.1 + 0.866 * 0.04 * i, 0.0 });
+    line.push_back({ std::sin(turn) * tail * i / 8.0, -1.1 - std::cos(turn) * tail * i / 8.0, 0.0 });
   }
   deactivate.First = Project(Front(), line, false);
   script.Operations.push_back(deactivate);
   // A contour on the cut face (seen from +x), then a loop around it seen from the front.
+  const double r = radius / 0.6;
   SketchOperation loop = Op("extrude");
-  loop.First = Circle(Side(), { 0, 0, 0 }, 0.3);
-  loop.Second = Ellipse(Front(), { 0, 0, 0 }, 0.3, 0.36);
+  loop.First = Circle(Side(), { 0, 0, 0 }, 0.3 * r);
+  loop.Second = Ellipse(Front(), { 0, 0, 0 }, 0.3 * r, 0.36 * r);
   script.Operations.push_back(loop);
   script.Operations.push_back(Op("reactivate"));
   return script;

@@ -35,7 +35,9 @@ Stroke Ellipse(const Camera& camera, const Vec3& centre, double right, double up
 
 /// Scenarios (the acceptance cases of the sketch modeling issue).
 SketchScript TorusScript(int size = 256, bool perspective = false);
-SketchScript HollowSphereScript(int size = 256);
+/// A ball of `radius` from a circle, its +x half deactivated by a stroke down the middle that
+/// ends in a 64 px tail turning by `cornerDegrees`, a loop extrusion on the cut face, reactivate.
+SketchScript HollowSphereScript(int size = 256, double radius = 0.6, double cornerDegrees = 90.0);
 SketchScript TubeScript(int size = 256);
 SketchScript ExtrudeScript(int size = 256, bool dig = false, double depth = 0.35, bool pierce = false);
 SketchScript CutScript(int size = 256);
