@@ -193,22 +193,45 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
       const int hi[3] = { std::min({ box.Max[0], bx * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
         std::min({ box.Max[1], by * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
         std::min({ box.Max[2], bz * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }) };
+      // Two passes over the brick: the rule once per voxel into a local buffer, then the
+      // words, allocated once at their exact size (no growth, no shrink_to_fit copy).
+      std::uint8_t now[SketchBrickSize * SketchBrickSize * SketchBrickSize];
+      std::size_t changes = 0;
+      for (int k = lo[2]; k <= hi[2]; ++k)
+      {
+        for (int j = lo[1]; j <= hi[1]; ++j)
+        {
+          const std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
+          std::uint8_t* local = now + ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
+          for (int i = lo[0]; i <= hi[0]; ++i)
+          {
+            const std::uint8_t value = static_cast<std::uint8_t>(rule(i, j, k, row[i]));
+            local[i % SketchBrickSize] = value;
+            changes += value != row[i];
+          }
+        }
+      }
+      if (changes == 0)
+      {
+        continue;
+      }
+      diff.Words.reserve(changes);
       for (int k = lo[2]; k <= hi[2]; ++k)
       {
         for (int j = lo[1]; j <= hi[1]; ++j)
         {
           std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
+          const int base = ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
           for (int i = lo[0]; i <= hi[0]; ++i)
           {
             const std::uint8_t old = row[i];
-            const std::uint8_t now = static_cast<std::uint8_t>(rule(i, j, k, old));
-            if (now != old)
+            const int local = base + (i % SketchBrickSize);
+            const std::uint8_t value = now[local];
+            if (value != old)
             {
-              row[i] = now;
-              const int local = ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize +
-                (i % SketchBrickSize);
-              diff.Words.push_back(static_cast<std::uint16_t>((local << 4) | (old << 2) | now));
-              occupancy += (now != VoxelEmpty) - (old != VoxelEmpty);
+              row[i] = value;
+              diff.Words.push_back(static_cast<std::uint16_t>((local << 4) | (old << 2) | value));
+              occupancy += (value != VoxelEmpty) - (old != VoxelEmpty);
             }
           }
         }
@@ -223,7 +246,6 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
     if (!diff.Words.empty())
     {
       changed += diff.Words.size();
-      diff.Words.shrink_to_fit();
       pass.push_back(std::move(diff));
     }
   }

@@ -19,11 +19,81 @@ namespace pvg
 namespace
 {
 constexpr double IsoValue = 0.49; // not a multiple of 1/64: never exactly on a lattice point
+// The most a vertex moves towards the smoother level set, in voxels: the surface stays within
+// one voxel of the model (the 0.49 level of one [1 2 1] pass lies within half a voxel of it).
+constexpr double MaxShift = 0.5;
+// [1 2 1] passes beyond the first for the field the vertices relax onto and the normals come
+// from: 2 (total variance 1.5 voxel^2). Measured on a ball of radius 0.6 at 256^3, the RMS
+// angle between vertex normals and the sphere's: 6.3 degrees from the once-blurred field, 3.7
+// with one more pass, 2.6 with two, 2.0 with three, 1.4 with five; each pass widens the apron
+// and costs extraction time (three passes: about 1.5 times one, measured on the loaded machine).
+constexpr int SmoothPasses = 2;
 }
 
 SketchSurface::SketchSurface(std::uint8_t state)
   : State(state)
 {
+}
+
+namespace
+{
+// A box of floats over voxels, indexed (i, j, k) from its low corner.
+struct Box3
+{
+  int D[3] = { 0, 0, 0 };
+  std::vector<float> V;
+  float& operator()(int i, int j, int k) { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
+  float operator()(int i, int j, int k) const { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
+};
+
+// The separable [1 2 1] / 4 kernel along x, y and z; values within `valid` of the box's faces
+// are left as they were (not enough neighbours), and `valid` grows by one.
+void Blur121(Box3& f, Box3& tmp, int& valid)
+{
+  tmp = f;
+  const int* d = f.D;
+  const int v = valid;
+  for (int k = v; k < d[2] - v; ++k)
+    for (int j = v; j < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        tmp(i, j, k) = 0.25f * (f(i - 1, j, k) + 2.0f * f(i, j, k) + f(i + 1, j, k));
+  for (int k = v; k < d[2] - v; ++k)
+    for (int j = v + 1; j + 1 < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        f(i, j, k) = 0.25f * (tmp(i, j - 1, k) + 2.0f * tmp(i, j, k) + tmp(i, j + 1, k));
+  tmp = f;
+  for (int k = v + 1; k + 1 < d[2] - v; ++k)
+    for (int j = v + 1; j + 1 < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        f(i, j, k) = 0.25f * (tmp(i, j, k - 1) + 2.0f * tmp(i, j, k) + tmp(i, j, k + 1));
+  valid = v + 1;
+}
+
+// Trilinear value and central-difference gradient (per voxel step) of `f` at box coordinates
+// x, which must lie at least one voxel inside the box's valid part.
+float Sample(const Box3& f, const double x[3], double gradient[3])
+{
+  int c[3];
+  double t[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = int(std::floor(x[a]));
+    t[a] = x[a] - c[a];
+  }
+  double value = 0.0;
+  gradient[0] = gradient[1] = gradient[2] = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const int o[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+    const int i = c[0] + o[0], j = c[1] + o[1], k = c[2] + o[2];
+    const double w = (o[0] ? t[0] : 1.0 - t[0]) * (o[1] ? t[1] : 1.0 - t[1]) * (o[2] ? t[2] : 1.0 - t[2]);
+    value += w * f(i, j, k);
+    gradient[0] += w * 0.5 * (f(i + 1, j, k) - f(i - 1, j, k));
+    gradient[1] += w * 0.5 * (f(i, j + 1, k) - f(i, j - 1, k));
+    gradient[2] += w * 0.5 * (f(i, j, k + 1) - f(i, j, k - 1));
+  }
+  return float(value);
+}
 }
 
 void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) const
@@ -53,52 +123,58 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     lo[a] = b[a] * SketchBrickSize - (b[a] == 0 ? 1 : 0);
     hi[a] = std::min(b[a] * SketchBrickSize + SketchBrickSize - 1, n - 1);
   }
-  // Indicator over voxels [lo - 1, hi + 2], blurred onto points [lo, hi + 1].
-  int vd[3], pd[3];
+  // Indicator over voxels [lo - A, hi + 1 + A]. One [1 2 1] pass gives the field whose 0.49
+  // level is the surface, on points [lo, hi + 1]; a second pass and its gradient, on points
+  // [lo - 1, hi + 2], give the smooth normals and the vertex relaxation.
+  constexpr int A = 3 + SmoothPasses;
+  Box3 field, tmp;
   for (int a = 0; a < 3; ++a)
   {
-    vd[a] = hi[a] - lo[a] + 4;
-    pd[a] = hi[a] - lo[a] + 2;
+    field.D[a] = hi[a] - lo[a] + 2 + 2 * A;
   }
-  std::vector<float> field(std::size_t(vd[0]) * vd[1] * vd[2]);
+  field.V.resize(std::size_t(field.D[0]) * field.D[1] * field.D[2]);
   std::size_t inside = 0;
-  for (int k = 0; k < vd[2]; ++k)
+  const std::uint8_t* voxels = grid.Data().data();
+  for (int k = 0; k < field.D[2]; ++k)
   {
-    for (int j = 0; j < vd[1]; ++j)
+    const int z = lo[2] - A + k;
+    for (int j = 0; j < field.D[1]; ++j)
     {
-      for (int i = 0; i < vd[0]; ++i)
+      const int y = lo[1] - A + j;
+      float* row = &field(0, j, k);
+      if (z < 0 || y < 0 || z >= n || y >= n)
       {
-        const bool in = grid.At(lo[0] - 1 + i, lo[1] - 1 + j, lo[2] - 1 + k) == this->State;
-        field[(std::size_t(k) * vd[1] + j) * vd[0] + i] = in ? 1.0f : 0.0f;
+        std::fill(row, row + field.D[0], 0.0f);
+        continue;
+      }
+      const std::uint8_t* source = voxels + grid.Offset(0, y, z);
+      for (int i = 0; i < field.D[0]; ++i)
+      {
+        const int x = lo[0] - A + i;
+        const bool in = x >= 0 && x < n && source[x] == this->State;
+        row[i] = in ? 1.0f : 0.0f;
         inside += in;
       }
     }
   }
-  if (inside == 0 || inside == field.size())
+  if (inside == 0 || inside == field.V.size())
   {
     return;
   }
-  // Separable [1 2 1] / 4 along x, y, z (interior of the voxel box = the points).
-  auto at = [&](std::vector<float>& f, int i, int j, int k) -> float& {
-    return f[(std::size_t(k) * vd[1] + j) * vd[0] + i];
-  };
-  std::vector<float> tmp(field.size(), 0.0f);
-  for (int k = 0; k < vd[2]; ++k)
-    for (int j = 0; j < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        at(tmp, i, j, k) = 0.25f * (at(field, i - 1, j, k) + 2.0f * at(field, i, j, k) + at(field, i + 1, j, k));
-  for (int k = 0; k < vd[2]; ++k)
-    for (int j = 1; j + 1 < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        at(field, i, j, k) = 0.25f * (at(tmp, i, j - 1, k) + 2.0f * at(tmp, i, j, k) + at(tmp, i, j + 1, k));
+  int valid = 0;
+  Blur121(field, tmp, valid);
   vtkNew<vtkFloatArray> scalars;
+  int pd[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    pd[a] = hi[a] - lo[a] + 2;
+  }
   scalars->SetNumberOfTuples(vtkIdType(pd[0]) * pd[1] * pd[2]);
   float* out = scalars->GetPointer(0);
-  for (int k = 1; k + 1 < vd[2]; ++k)
-    for (int j = 1; j + 1 < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        out[(std::size_t(k - 1) * pd[1] + (j - 1)) * pd[0] + (i - 1)] =
-          0.25f * (at(field, i, j, k - 1) + 2.0f * at(field, i, j, k) + at(field, i, j, k + 1));
+  for (int k = 0; k < pd[2]; ++k)
+    for (int j = 0; j < pd[1]; ++j)
+      for (int i = 0; i < pd[0]; ++i)
+        out[(std::size_t(k) * pd[1] + j) * pd[0] + i] = field(i + A, j + A, k + A);
 
   vtkNew<vtkImageData> image;
   image->SetExtent(lo[0], hi[0] + 1, lo[1], hi[1] + 1, lo[2], hi[2] + 1);
@@ -119,7 +195,15 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   {
     return;
   }
+  if (this->Smooth)
+  {
+    for (int pass = 0; pass < SmoothPasses; ++pass)
+    {
+      Blur121(field, tmp, valid);
+    }
+  }
   piece.Points.resize(std::size_t(points) * 3);
+  piece.Normals.resize(std::size_t(points) * 3);
   piece.Keys.assign(std::size_t(points), -1);
   const double h = grid.Spacing();
   const std::int64_t side = n + 2;
@@ -131,7 +215,6 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     bool seam = false;
     for (int a = 0; a < 3; ++a)
     {
-      piece.Points[3 * p + a] = float(x[a]);
       f[a] = (x[a] + 1.0) / h;
       seam = seam || std::abs(f[a] - lo[a]) < 1e-3 || std::abs(f[a] - (hi[a] + 1)) < 1e-3;
     }
@@ -154,6 +237,40 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
         l[a] = (a == edge ? std::int64_t(std::floor(f[a])) : std::int64_t(std::llround(f[a]))) + 1;
       }
       piece.Keys[p] = ((l[2] * side + l[1]) * side + l[0]) * 3 + edge;
+    }
+    // Box coordinates of the vertex; one Newton step onto the 0.49 level of the twice-blurred
+    // field, at most MaxShift voxels, then the normal from that field's gradient there. A
+    // vertex on a brick face is computed alike by both bricks (same field values).
+    double q[3] = { f[0] - lo[0] + A, f[1] - lo[1] + A, f[2] - lo[2] + A };
+    double g[3];
+    if (this->Smooth)
+    {
+      const double value = Sample(field, q, g);
+      const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+      if (g2 > 1e-12)
+      {
+        double step = (IsoValue - value) / g2;
+        const double length = std::abs(step) * std::sqrt(g2);
+        if (length > MaxShift)
+        {
+          step *= MaxShift / length;
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          q[a] += step * g[a];
+        }
+        Sample(field, q, g);
+      }
+    }
+    else
+    {
+      Sample(field, q, g);
+    }
+    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      piece.Points[3 * p + a] = float(-1.0 + (q[a] - A + lo[a]) * h);
+      piece.Normals[3 * p + a] = gn > 0.0 ? float(-g[a] / gn) : 0.0f; // the field rises inwards
     }
   }
   vtkCellArray* polys = mesh->GetPolys();
@@ -201,6 +318,15 @@ std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>
   return this->Extracted;
 }
 
+void SketchSurface::SetSmooth(bool smooth)
+{
+  if (smooth != this->Smooth)
+  {
+    this->Smooth = smooth;
+    this->GridSize = 0; // every brick again at the next Update
+  }
+}
+
 std::size_t SketchSurface::TriangleCount() const
 {
   std::size_t n = 0;
@@ -229,10 +355,14 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   }
   std::unordered_map<std::int64_t, vtkIdType> welded;
   welded.reserve(seams);
-  vtkNew<vtkFloatArray> coordinates;
+  vtkNew<vtkFloatArray> coordinates, normals;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(vtkIdType(points));
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(vtkIdType(points));
   float* xyz = coordinates->GetPointer(0);
+  float* nxyz = normals->GetPointer(0);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfTuples(vtkIdType(triangles) + 1);
   connectivity->SetNumberOfTuples(vtkIdType(triangles) * 3);
@@ -256,6 +386,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
       }
       map[p] = next;
       std::copy(&piece.Points[3 * p], &piece.Points[3 * p] + 3, xyz + 3 * next);
+      std::copy(&piece.Normals[3 * p], &piece.Normals[3 * p] + 3, nxyz + 3 * next);
       ++next;
     }
     for (std::size_t t = 0; t < piece.Triangles.size(); t += 3)
@@ -269,6 +400,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   }
   off[cell] = 3 * cell;
   coordinates->SetNumberOfTuples(next);
+  normals->SetNumberOfTuples(next);
   vtkNew<vtkPoints> pts;
   pts->SetData(coordinates);
   vtkNew<vtkCellArray> polys;
@@ -276,6 +408,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   this->Merged = vtkSmartPointer<vtkPolyData>::New();
   this->Merged->SetPoints(pts);
   this->Merged->SetPolys(polys);
+  this->Merged->GetPointData()->SetNormals(normals);
   this->Modified = false;
   return this->Merged;
 }

@@ -12,6 +12,13 @@
  * empty beyond its border, so surfaces close). Only dirty bricks are re-extracted; the pieces
  * are merged into one vtkPolyData whose points on brick faces are welded by their lattice
  * edge, so that the mesh is a closed manifold wherever the voxels are.
+ *
+ * Shading (issue 15): the once-blurred level set still shows the voxel steps as terraces under
+ * a light. Each vertex is therefore moved by one Newton step, at most half a voxel, onto the
+ * 0.49 level of the indicator blurred once more (variance 1 voxel^2 in all), and carries that
+ * field's normalised gradient as its normal ("Normals" on the mesh): the distance-field normal
+ * of the model, smooth across the terraces and across brick seams (both bricks compute the same
+ * field values there). Vertices stay within one voxel of the voxels' boundary.
  */
 #ifndef pvgSketchSurface_h
 #define pvgSketchSurface_h
@@ -41,6 +48,15 @@ public:
   vtkSmartPointer<vtkPolyData> Mesh();
 
   std::size_t TriangleCount() const;
+
+  ///@{
+  /// Smooth shading (default on): each vertex moves by at most half a voxel onto the 0.49
+  /// level of the indicator blurred twice by [1 2 1] (no terraces), and its normal is that
+  /// field's gradient. Off: vertices stay on the once-blurred level and normals come from its
+  /// gradient. Changing it re-extracts every brick at the next Update.
+  void SetSmooth(bool smooth);
+  bool GetSmooth() const { return this->Smooth; }
+  ///@}
   /// Bricks extracted by the last Update (those with both states present around them).
   std::size_t LastExtracted() const { return this->Extracted; }
 
@@ -48,12 +64,14 @@ private:
   struct Piece
   {
     std::vector<float> Points;
+    std::vector<float> Normals;     ///< unit outward normals, from the smoothed field
     std::vector<std::int64_t> Keys; ///< lattice edge of points on the brick's faces, else -1
     std::vector<vtkIdType> Triangles;
   };
   void Extract(const SketchGrid& grid, int brick, Piece& piece) const;
 
   std::uint8_t State;
+  bool Smooth = true;
   int GridSize = 0;
   std::vector<Piece> Pieces;
   vtkSmartPointer<vtkPolyData> Merged;

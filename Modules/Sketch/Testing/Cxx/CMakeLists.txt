@@ -8,7 +8,8 @@ add_executable(PVGSketchUnitTests
   TestSketchGestures.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
-  TestSketchScript.cxx)
+  TestSketchScript.cxx
+  TestSketchShading.cxx)
 target_link_libraries(PVGSketchUnitTests PRIVATE PVG::Sketch PVG::Core PVGSketchTestSupport
   VTK::CommonDataModel GTest::gtest GTest::gtest_main)
 target_compile_definitions(PVGSketchUnitTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
