@@ -19,6 +19,7 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPointData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -82,11 +83,20 @@ void WritePicture(const std::string& path, vtkPolyData* surface, vtkPolyData* hi
     {
       return;
     }
+    // The model's own normals (from its smoothed field) where the mesh has them; otherwise
+    // (after --smooth moved the points) averaged from the triangles.
     vtkNew<vtkPolyDataNormals> normals;
     normals->SetInputData(mesh);
     normals->SplittingOff();
     vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(normals->GetOutputPort());
+    if (mesh->GetPointData()->GetNormals())
+    {
+      mapper->SetInputData(mesh);
+    }
+    else
+    {
+      mapper->SetInputConnection(normals->GetOutputPort());
+    }
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->GetProperty()->SetColor(0.93, 0.86, 0.72);
@@ -191,6 +201,7 @@ int Sketch(const pvg::cli::Arguments& args)
     smoother->NonManifoldSmoothingOn();
     smoother->Update();
     surface = smoother->GetOutput();
+    surface->GetPointData()->SetNormals(nullptr); // the points moved: the field's normals no longer fit
   }
   nlohmann::json report;
   report["script"] = scriptPath;

@@ -6,6 +6,7 @@ set(classes
   vtkPVGSketchModel
   vtkPVGSketchNPRScene
   vtkPVGSketchOperation
+  vtkPVGSketchPendingStrokes
   vtkPVGSketchSweep)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.

@@ -4,6 +4,7 @@
 #include "pvgSketchCreate.h"
 #include "pvgSketchCut.h"
 
+#include <vtkMultiBlockDataSet.h>
 #include <vtkPolyData.h>
 
 namespace pvg
@@ -93,5 +94,20 @@ vtkSmartPointer<vtkPolyData> SketchModel::DeactivatedSurface()
 {
   this->UpdateSurfaces();
   return this->HiddenSurface.Mesh();
+}
+}
+
+namespace pvg
+{
+vtkMultiBlockDataSet* SketchModel::SurfacePieces()
+{
+  this->UpdateSurfaces();
+  return this->ActiveSurface.Pieces();
+}
+
+vtkMultiBlockDataSet* SketchModel::DeactivatedSurfacePieces()
+{
+  this->UpdateSurfaces();
+  return this->HiddenSurface.Pieces();
 }
 }

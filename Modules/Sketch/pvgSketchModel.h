@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+class vtkMultiBlockDataSet;
 class vtkPolyData;
 
 namespace pvg
@@ -55,6 +56,12 @@ public:
   vtkSmartPointer<vtkPolyData> Surface();
   /// The surface of the Deactivated voxels (updated first), for dashed silhouettes.
   vtkSmartPointer<vtkPolyData> DeactivatedSurface();
+  /// The surfaces for display, brick pieces as they are (updated first; SketchSurface::Pieces):
+  /// an edit costs what its bricks cost, where Surface() re-merges the whole mesh.
+  vtkMultiBlockDataSet* SurfacePieces();
+  vtkMultiBlockDataSet* DeactivatedSurfacePieces();
+  /// Blocks of the Active surface rebuilt by the last SurfacePieces().
+  std::size_t LastPiecesRebuilt() const { return this->ActiveSurface.LastPiecesRebuilt(); }
 
 private:
   std::unique_ptr<SketchGrid> Voxels;

@@ -180,12 +180,14 @@ SketchOutcome RunSketchOperation(SketchModel& model, const SketchOperation& oper
     options.Pierce = operation.Pierce;
     options.WallVoxels = operation.WallVoxels;
     const ExtrudeResult result = model.Extrude(operation.First, operation.Second, options);
+    outcome.Extrude = result;
     outcome.Changed = result.Changed;
     outcome.Detail = result.Type == ExtrudeResult::Add ? "add" : result.Type == ExtrudeResult::Dig ? "dig" : "loop";
   }
   else if (op == "sweep")
   {
     const SweepResult result = model.Sweep(operation.Strokes, operation.First);
+    outcome.Sweep = result;
     outcome.Changed = result.Removed + result.Added;
     outcome.Detail = "removed " + std::to_string(result.Removed) + ", added " + std::to_string(result.Added);
   }

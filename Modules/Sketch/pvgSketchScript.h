@@ -49,9 +49,16 @@ struct SketchOutcome
 {
   std::size_t Changed = 0;
   std::string Detail; ///< e.g. "add", "dig", "loop", "removed 123, added 456"
+  ExtrudeResult Extrude; ///< for "extrude"
+  SweepResult Sweep;     ///< for "sweep"
 };
 
-/// Runs one operation on a model; throws pvg::InputError (model unchanged) on bad input.
+/**
+ * Runs one operation on a model; throws pvg::InputError (model unchanged) on bad input.
+ * The one path to the model's operations: the CLI's script replay, the studio and the
+ * filters (vtkPVGSketchCreate, vtkPVGSketchCut, vtkPVGSketchExtrude, vtkPVGSketchSweep) all
+ * come through here, so they validate and report alike.
+ */
 PVGSKETCH_EXPORT SketchOutcome RunSketchOperation(SketchModel& model, const SketchOperation& operation);
 }
 

@@ -5,6 +5,7 @@
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -288,10 +289,12 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
 
 std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>& bricks)
 {
-  if (this->GridSize != grid.Size() || this->Pieces.size() != std::size_t(grid.BrickCount()))
+  if (this->GridSize != grid.Size() || this->Bricks.size() != std::size_t(grid.BrickCount()))
   {
     this->GridSize = grid.Size();
-    this->Pieces.assign(std::size_t(grid.BrickCount()), Piece());
+    this->Bricks.assign(std::size_t(grid.BrickCount()), Piece());
+    this->Stale.assign(std::size_t(grid.BrickCount()), 1);
+    this->Blocks = nullptr;
     std::vector<int> all(std::size_t(grid.BrickCount()));
     for (std::size_t b = 0; b < all.size(); ++b)
     {
@@ -303,10 +306,14 @@ std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>
   vtkSMPTools::For(0, vtkIdType(bricks.size()), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType t = first; t < last; ++t)
     {
-      Piece& piece = this->Pieces[bricks[t]];
+      Piece& piece = this->Bricks[bricks[t]];
       const bool before = !piece.Triangles.empty();
       this->Extract(grid, bricks[t], piece);
       had[t] = std::uint8_t((before ? 2 : 0) | (piece.Triangles.empty() ? 0 : 1));
+      if (had[t] != 0)
+      {
+        this->Stale[bricks[t]] = 1;
+      }
     }
   });
   this->Extracted = 0;
@@ -327,10 +334,79 @@ void SketchSurface::SetSmooth(bool smooth)
   }
 }
 
+vtkMultiBlockDataSet* SketchSurface::Pieces()
+{
+  const std::size_t count = this->Bricks.size();
+  if (!this->Blocks || this->Blocks->GetNumberOfBlocks() != count)
+  {
+    this->Blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    this->Blocks->SetNumberOfBlocks(unsigned(count));
+    this->Stale.assign(count, 1);
+  }
+  std::vector<unsigned> stale;
+  for (std::size_t b = 0; b < count; ++b)
+  {
+    if (this->Stale[b])
+    {
+      stale.push_back(unsigned(b));
+    }
+  }
+  // Build the changed blocks' arrays in parallel, then set them (vtkMultiBlockDataSet is not
+  // thread safe).
+  std::vector<vtkSmartPointer<vtkPolyData>> built(stale.size());
+  vtkSMPTools::For(0, vtkIdType(stale.size()), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      const Piece& piece = this->Bricks[stale[t]];
+      if (piece.Triangles.empty())
+      {
+        continue;
+      }
+      const vtkIdType points = vtkIdType(piece.Keys.size()), triangles = vtkIdType(piece.Triangles.size() / 3);
+      vtkNew<vtkFloatArray> coordinates, normals;
+      coordinates->SetNumberOfComponents(3);
+      coordinates->SetNumberOfTuples(points);
+      std::copy(piece.Points.begin(), piece.Points.end(), coordinates->GetPointer(0));
+      normals->SetName("Normals");
+      normals->SetNumberOfComponents(3);
+      normals->SetNumberOfTuples(points);
+      std::copy(piece.Normals.begin(), piece.Normals.end(), normals->GetPointer(0));
+      vtkNew<vtkIdTypeArray> offsets, connectivity;
+      offsets->SetNumberOfTuples(triangles + 1);
+      connectivity->SetNumberOfTuples(triangles * 3);
+      vtkIdType* off = offsets->GetPointer(0);
+      for (vtkIdType c = 0; c <= triangles; ++c)
+      {
+        off[c] = 3 * c;
+      }
+      std::copy(piece.Triangles.begin(), piece.Triangles.end(), connectivity->GetPointer(0));
+      vtkNew<vtkPoints> pts;
+      pts->SetData(coordinates);
+      vtkNew<vtkCellArray> polys;
+      polys->SetData(offsets, connectivity);
+      built[t] = vtkSmartPointer<vtkPolyData>::New();
+      built[t]->SetPoints(pts);
+      built[t]->SetPolys(polys);
+      built[t]->GetPointData()->SetNormals(normals);
+    }
+  });
+  for (std::size_t t = 0; t < stale.size(); ++t)
+  {
+    this->Blocks->SetBlock(stale[t], built[t]);
+    this->Stale[stale[t]] = 0;
+  }
+  this->Rebuilt = stale.size();
+  if (!stale.empty())
+  {
+    this->Blocks->Modified();
+  }
+  return this->Blocks;
+}
+
 std::size_t SketchSurface::TriangleCount() const
 {
   std::size_t n = 0;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     n += piece.Triangles.size() / 3;
   }
@@ -344,7 +420,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
     return this->Merged;
   }
   std::size_t points = 0, triangles = 0, seams = 0;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     points += piece.Keys.size();
     triangles += piece.Triangles.size() / 3;
@@ -370,7 +446,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   vtkIdType* conn = connectivity->GetPointer(0);
   vtkIdType next = 0, cell = 0;
   std::vector<vtkIdType> map;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     map.resize(piece.Keys.size());
     for (std::size_t p = 0; p < piece.Keys.size(); ++p)

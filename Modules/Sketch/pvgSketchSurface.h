@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <vector>
 
+class vtkMultiBlockDataSet;
 class vtkPolyData;
 
 namespace pvg
@@ -44,8 +45,20 @@ public:
   /// Re-extracts the given bricks (all of them after a resize). Returns how many had surface.
   std::size_t Update(const SketchGrid& grid, const std::vector<int>& bricks);
 
-  /// The merged mesh (triangles, float points), rebuilt when an update changed something.
+  /// The merged mesh (triangles, float points, normals), its brick faces welded: for export and
+  /// topology. Rebuilt when an update changed something; its cost follows the whole surface.
   vtkSmartPointer<vtkPolyData> Mesh();
+
+  /**
+   * The pieces as they are, for display: a vtkMultiBlockDataSet with one block per brick (in
+   * brick order), a vtkPolyData of the brick's triangles with points and "Normals", or nullptr
+   * where the brick has no surface. Pieces are not welded to their neighbours (seam points
+   * coincide exactly, so shading is seamless). Only the blocks of bricks re-extracted since
+   * the last call are rebuilt: an edit's display cost follows the bricks it changed.
+   */
+  vtkMultiBlockDataSet* Pieces();
+  /// Blocks rebuilt by the last Pieces() call.
+  std::size_t LastPiecesRebuilt() const { return this->Rebuilt; }
 
   std::size_t TriangleCount() const;
 
@@ -73,7 +86,10 @@ private:
   std::uint8_t State;
   bool Smooth = true;
   int GridSize = 0;
-  std::vector<Piece> Pieces;
+  std::vector<Piece> Bricks;
+  std::vector<std::uint8_t> Stale; ///< per brick: its block must be rebuilt
+  vtkSmartPointer<vtkMultiBlockDataSet> Blocks;
+  std::size_t Rebuilt = 0;
   vtkSmartPointer<vtkPolyData> Merged;
   bool Modified = true;
   std::size_t Extracted = 0;

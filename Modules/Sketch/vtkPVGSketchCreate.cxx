@@ -2,8 +2,10 @@
 
 #include "pvgError.h"
 #include "pvgSketchModel.h"
+#include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGStroke.h"
+
 
 #include <vtkObjectFactory.h>
 
@@ -44,7 +46,10 @@ int vtkPVGSketchCreate::GetNumberOfContours() { return int(this->Contours->size(
 
 vtkIdType vtkPVGSketchCreate::Run(vtkPVGSketchModel* model)
 {
-  return vtkIdType(model->GetModel().Create(*this->Contours));
+  pvg::SketchOperation operation;
+  operation.Op = "create";
+  operation.Strokes = *this->Contours;
+  return vtkIdType(pvg::RunSketchOperation(model->GetModel(), operation).Changed);
 }
 
 void vtkPVGSketchCreate::PrintSelf(ostream& os, vtkIndent indent)

@@ -3,6 +3,7 @@
 #include "pvgError.h"
 #include "pvgSketchCut.h"
 #include "pvgSketchModel.h"
+#include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGStroke.h"
 
@@ -50,8 +51,10 @@ vtkIdType vtkPVGSketchCut::Run(vtkPVGSketchModel* model)
     deactivate = pvg::DetectEndCorner(this->Data->Stroke.Points).Found;
   }
   this->Deactivated = deactivate;
-  return vtkIdType(deactivate ? model->GetModel().Deactivate(this->Data->Stroke)
-                              : model->GetModel().Cut(this->Data->Stroke));
+  pvg::SketchOperation operation;
+  operation.Op = deactivate ? "deactivate" : "cut";
+  operation.First = this->Data->Stroke;
+  return vtkIdType(pvg::RunSketchOperation(model->GetModel(), operation).Changed);
 }
 
 void vtkPVGSketchCut::GetFacingCamera(vtkCamera* camera)

@@ -2,6 +2,7 @@
 
 #include "pvgError.h"
 #include "pvgSketchModel.h"
+#include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGStroke.h"
 
@@ -52,10 +53,13 @@ vtkIdType vtkPVGSketchExtrude::Run(vtkPVGSketchModel* model)
   {
     throw pvg::InputError("extrude: needs a contour and a silhouette");
   }
-  pvg::ExtrudeOptions options;
-  options.Pierce = this->Pierce;
-  options.WallVoxels = this->WallVoxels;
-  const pvg::ExtrudeResult result = model->GetModel().Extrude(this->Data->Contour, this->Data->Silhouette, options);
+  pvg::SketchOperation operation;
+  operation.Op = "extrude";
+  operation.First = this->Data->Contour;
+  operation.Second = this->Data->Silhouette;
+  operation.Pierce = this->Pierce;
+  operation.WallVoxels = this->WallVoxels;
+  const pvg::ExtrudeResult result = pvg::RunSketchOperation(model->GetModel(), operation).Extrude;
   this->Kind = int(result.Type);
   this->DepthScale = result.DepthScale;
   return vtkIdType(result.Changed);

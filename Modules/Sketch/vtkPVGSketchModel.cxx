@@ -121,6 +121,18 @@ vtkPolyData* vtkPVGSketchModel::GetDeactivatedSurface()
   return this->Model->DeactivatedSurface();
 }
 
+vtkMultiBlockDataSet* vtkPVGSketchModel::GetSurfacePieces()
+{
+  this->UpdatedBricks = int(this->Model->UpdateSurfaces());
+  return this->Model->SurfacePieces();
+}
+
+vtkMultiBlockDataSet* vtkPVGSketchModel::GetDeactivatedSurfacePieces()
+{
+  this->UpdatedBricks = int(this->Model->UpdateSurfaces());
+  return this->Model->DeactivatedSurfacePieces();
+}
+
 void vtkPVGSketchModel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -22,6 +22,7 @@
 #include <string>
 
 class vtkImageData;
+class vtkMultiBlockDataSet;
 class vtkPolyData;
 
 namespace pvg
@@ -74,6 +75,14 @@ public:
   vtkPolyData* GetSurface();
   /// The surface of the Deactivated voxels, updated incrementally.
   vtkPolyData* GetDeactivatedSurface();
+  ///@{
+  /// The same surfaces for display: one block per 16^3 brick, each the brick's piece as it is
+  /// (points, "Normals", triangles; nullptr where the brick has none), rebuilt only where an
+  /// edit changed the bricks, so that an edit's display cost follows the bricks it changed.
+  /// Render with vtkCompositePolyDataMapper2; GetSurface() merges (welds) for export.
+  vtkMultiBlockDataSet* GetSurfacePieces();
+  vtkMultiBlockDataSet* GetDeactivatedSurfacePieces();
+  ///@}
   /// Bricks re-extracted by the last surface update.
   int GetNumberOfUpdatedBricks() { return this->UpdatedBricks; }
 

@@ -2,6 +2,7 @@
 
 #include "pvgError.h"
 #include "pvgSketchModel.h"
+#include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGStroke.h"
 
@@ -60,7 +61,11 @@ vtkIdType vtkPVGSketchSweep::Run(vtkPVGSketchModel* model)
   {
     throw pvg::InputError("sweep: needs a path");
   }
-  const pvg::SweepResult result = model->GetModel().Sweep(this->Data->Contours, this->Data->Path);
+  pvg::SketchOperation operation;
+  operation.Op = "sweep";
+  operation.Strokes = this->Data->Contours;
+  operation.First = this->Data->Path;
+  const pvg::SweepResult result = pvg::RunSketchOperation(model->GetModel(), operation).Sweep;
   this->RemovedVoxels = vtkIdType(result.Removed);
   this->AddedVoxels = vtkIdType(result.Added);
   return this->RemovedVoxels + this->AddedVoxels;

@@ -1,61 +1,110 @@
-// The sketch modeler's operations, each timed with its surface update (brick-local
-// re-extraction and merge), at 256^3 and 400^3; counters give the undo history's bytes per
-// changed voxel. The issue's budget: under 150 ms at 256^3 and 400 ms at 400^3 per operation.
+// The sketch modeler's operations at the size people model (issue 15): a ball from a circle
+// of radius 0.8 fills 27 % of the grid; the hollow-sphere sequence on it (create, an "L"
+// deactivation, a loop extrusion on the cut face, reactivate), then the smaller scenes of
+// issue 5. Each iteration times the operation with its display update (the dirty bricks
+// re-extracted and their pieces rebuilt, SketchModel::SurfacePieces); the merged export mesh
+// is timed apart (export_ms). The machine is shared: every run also times a reference pass,
+// vtkFlyingEdges3D over the model's own grid as the operation leaves it (a size^3 volume), and reports ratio = time /
+// reference. Budget: 150 ms at 256^3 and 400 ms at 400^3 per operation.
 #include "pvgSketchModel.h"
 #include "pvgSketchScript.h"
 #include "pvgSketchStrokes.h"
 
 #include <benchmark/benchmark.h>
 
-#include <functional>
+#include <vtkFlyingEdges3D.h>
+#include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkPointData.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
 
 namespace
 {
 using namespace pvg::sketchtest;
+using Clock = std::chrono::steady_clock;
 
 enum Operation
 {
   Create,
-  Cut,
   Deactivate,
+  LoopExtrude,
+  Reactivate,
+  Cut,
   ExtrudeAdd,
   ExtrudeDig,
-  LoopExtrude,
   Sweep,
   Undo
 };
 
+const char* Names[] = { "create (ball r 0.8)", "deactivate (L)", "loop extrusion", "reactivate", "cut", "extrude add",
+  "extrude dig", "sweep", "undo of the sweep" };
+
 // The script whose last operation is timed, the ones before it set the scene.
 pvg::SketchScript Scene(int op, int size)
 {
+  pvg::SketchScript s = HollowSphereScript(size, 0.8, 90.0);
   switch (op)
   {
-    case Create: return TorusScript(size);
+    case Create: s.Operations.resize(1); return s;
+    case Deactivate: s.Operations.resize(2); return s;
+    case LoopExtrude: s.Operations.resize(3); return s;
+    case Reactivate: return s;
     case Cut: return CutScript(size);
-    case Deactivate:
-    {
-      pvg::SketchScript s = HollowSphereScript(size);
-      s.Operations.resize(2);
-      return s;
-    }
     case ExtrudeAdd: return ExtrudeScript(size, false);
     case ExtrudeDig: return ExtrudeScript(size, true);
-    case LoopExtrude:
-    {
-      pvg::SketchScript s = HollowSphereScript(size);
-      s.Operations.resize(3);
-      return s;
-    }
     case Sweep: return TubeScript(size);
     default:
     {
-      pvg::SketchScript s = TubeScript(size);
+      s = TubeScript(size);
       pvg::SketchOperation undo;
       undo.Op = "undo";
       s.Operations.push_back(undo);
       return s;
     }
   }
+}
+
+double Milliseconds(Clock::time_point from, Clock::time_point to)
+{
+  return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+// The reference pass: vtkFlyingEdges3D over the grid's states as a size^3 unsigned char volume.
+double ReferenceMilliseconds(const pvg::SketchGrid& grid)
+{
+  vtkNew<vtkImageData> image;
+  const int n = grid.Size();
+  image->SetDimensions(n, n, n);
+  vtkNew<vtkUnsignedCharArray> states;
+  states->SetNumberOfTuples(vtkIdType(n) * n * n);
+  std::memcpy(states->GetPointer(0), grid.Data().data(), grid.Data().size());
+  image->GetPointData()->SetScalars(states);
+  double best = 1e300;
+  for (int repeat = 0; repeat < 3; ++repeat)
+  {
+    vtkNew<vtkFlyingEdges3D> contour;
+    contour->SetInputData(image);
+    contour->SetValue(0, 0.5);
+    contour->ComputeNormalsOff();
+    contour->ComputeGradientsOff();
+    contour->ComputeScalarsOff();
+    const auto start = Clock::now();
+    contour->Update();
+    best = std::min(best, Milliseconds(start, Clock::now()));
+  }
+  return best;
+}
+
+void Display(pvg::SketchModel& model)
+{
+  benchmark::DoNotOptimize(model.SurfacePieces());
+  benchmark::DoNotOptimize(model.DeactivatedSurfacePieces());
 }
 
 void SketchOperation(benchmark::State& state)
@@ -67,17 +116,27 @@ void SketchOperation(benchmark::State& state)
   {
     pvg::RunSketchOperation(model, script.Operations[i]);
   }
-  model.Surface();
-  model.DeactivatedSurface();
+  Display(model);
   const std::size_t historyBefore = model.Grid().HistoryBytes();
   std::size_t changed = 0, historyBytes = 0;
   const std::size_t undone = model.Grid().UndoHistory().empty() ? 0 : model.Grid().UndoHistory().back().ChangedVoxels();
+  double total = 0.0, exportTotal = 0.0, filled = 0.0;
+  int iterations = 0;
   for (auto _ : state)
   {
-    changed = pvg::RunSketchOperation(model, script.Operations.back()).Changed;
+    const auto start = Clock::now();
+    pvg::RunSketchOperation(model, script.Operations.back());
+    Display(model);
+    const double ms = Milliseconds(start, Clock::now());
+    state.SetIterationTime(ms / 1000.0);
+    total += ms;
+    ++iterations;
+    const auto merge = Clock::now();
     benchmark::DoNotOptimize(model.Surface());
     benchmark::DoNotOptimize(model.DeactivatedSurface());
-    state.PauseTiming();
+    exportTotal += Milliseconds(merge, Clock::now());
+    filled = double(model.Grid().Count(pvg::VoxelActive) + model.Grid().Count(pvg::VoxelDeactivated)) /
+      double(model.Grid().Data().size());
     if (op == Undo)
     {
       changed = undone;
@@ -90,23 +149,26 @@ void SketchOperation(benchmark::State& state)
       changed = model.Grid().UndoHistory().back().ChangedVoxels();
       model.Undo();
     }
-    model.Surface();
-    model.DeactivatedSurface();
-    state.ResumeTiming();
+    Display(model);
   }
+  // The reference over the grid as the operation leaves it (a ball filling a quarter of it).
+  pvg::RunSketchOperation(model, script.Operations.back());
+  const double reference = ReferenceMilliseconds(model.Grid());
   state.counters["changed_voxels"] = double(changed);
-  state.counters["history_bytes"] = double(historyBytes);
+  state.counters["filled"] = filled;
+  state.counters["export_ms"] = exportTotal / std::max(1, iterations);
+  state.counters["reference_ms"] = reference;
+  state.counters["ratio"] = total / std::max(1, iterations) / reference;
   if (changed > 0)
   {
     state.counters["history_bytes_per_voxel"] = double(historyBytes) / double(changed);
   }
-  static const char* names[] = { "create", "cut", "deactivate", "extrude-add", "extrude-dig", "loop-extrude",
-    "sweep", "undo-sweep" };
-  state.SetLabel(std::string(names[op]) + " " + std::to_string(size) + "^3");
+  state.SetLabel(std::string(Names[op]) + " " + std::to_string(size) + "^3");
 }
 }
 
 BENCHMARK(SketchOperation)
-  ->ArgsProduct({ { Create, Cut, Deactivate, ExtrudeAdd, ExtrudeDig, LoopExtrude, Sweep, Undo }, { 256, 400 } })
+  ->ArgsProduct({ { Create, Deactivate, LoopExtrude, Reactivate, Cut, ExtrudeAdd, ExtrudeDig, Sweep, Undo }, { 256, 400 } })
   ->Unit(benchmark::kMillisecond)
+  ->UseManualTime()
   ->Iterations(3);

@@ -8,10 +8,12 @@ add_executable(PVGSketchUnitTests
   TestSketchGestures.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
+  TestSketchPending.cxx
   TestSketchScript.cxx
   TestSketchShading.cxx)
 target_link_libraries(PVGSketchUnitTests PRIVATE PVG::Sketch PVG::Core PVGSketchTestSupport
-  VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PVGSketchUnitTests MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(PVGSketchUnitTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(PVGSketchUnitTests
   TEST_PREFIX "Sketch."

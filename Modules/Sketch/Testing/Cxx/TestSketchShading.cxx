@@ -6,6 +6,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
@@ -118,4 +119,45 @@ TEST(SketchShading, CreatedSphereIsSmoothWithinOneVoxel)
   // And the geometry itself: fewer terraces than the once-blurred level set.
   EXPECT_LT(smooth.FacetRms, terraced.FacetRms);
   EXPECT_LT(smooth.RadialRipple, terraced.RadialRipple);
+}
+
+TEST(SketchShading, DisplayPiecesFollowTheChangedBricks)
+{
+  // The display gets the bricks' pieces as they are: the same triangles as the merged mesh,
+  // and after a small edit only the blocks of the bricks it changed are rebuilt.
+  pvg::SketchModel model(128);
+  model.Create({ Circle(Front(), { 0, 0, 0 }, 0.8) });
+  vtkMultiBlockDataSet* pieces = model.SurfacePieces();
+  const unsigned blocks = pieces->GetNumberOfBlocks();
+  EXPECT_EQ(blocks, unsigned(model.Grid().BrickCount()));
+  vtkIdType triangles = 0, withSurface = 0;
+  for (unsigned b = 0; b < blocks; ++b)
+  {
+    if (auto* piece = vtkPolyData::SafeDownCast(pieces->GetBlock(b)))
+    {
+      triangles += piece->GetNumberOfPolys();
+      ++withSurface;
+      EXPECT_NE(piece->GetPointData()->GetNormals(), nullptr);
+    }
+  }
+  EXPECT_EQ(triangles, model.Surface()->GetNumberOfPolys());
+  EXPECT_GT(withSurface, 100);
+
+  // A cut trimming the +x cap: the blocks of the bricks it changed are rebuilt, no others.
+  model.Cut(Project(Front(), { { 0.7, 1.1, 0 }, { 0.7, -1.1, 0 } }, false));
+  const std::size_t dirty = model.UpdateSurfaces();
+  pieces = model.SurfacePieces();
+  EXPECT_GT(model.LastPiecesRebuilt(), 0u);
+  EXPECT_LE(model.LastPiecesRebuilt(), dirty);
+  EXPECT_LT(model.LastPiecesRebuilt() * 5, std::size_t(withSurface)) << "a small edit rebuilds few blocks";
+  vtkIdType after = 0;
+  for (unsigned b = 0; b < pieces->GetNumberOfBlocks(); ++b)
+  {
+    if (auto* piece = vtkPolyData::SafeDownCast(pieces->GetBlock(b)))
+    {
+      after += piece->GetNumberOfPolys();
+    }
+  }
+  EXPECT_EQ(after, model.Surface()->GetNumberOfPolys());
+  EXPECT_LT(after, triangles);
 }
