@@ -28,9 +28,10 @@ target_link_libraries(pvg-sketch-scripts PRIVATE PVGSketchTestSupport)
 # ../Data/Baseline/<Test>.png, label "image").
 vtk_add_test_cxx(PVGSketchCxxTests image_tests
   TestSketchNPRGeometry.cxx
-  TestSketchNPRModel.cxx)
+  TestSketchNPRModel.cxx
+  TestSketchSmoothSphere.cxx)
 vtk_test_cxx_executable(PVGSketchCxxTests image_tests)
-target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport)
+target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport VTK::RenderingOpenGL2)
 target_compile_definitions(PVGSketchCxxTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 foreach(test IN LISTS image_tests)
   get_filename_component(test_name "${test}" NAME_WE)
