@@ -5,6 +5,7 @@
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
+#include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -19,11 +20,81 @@ namespace pvg
 namespace
 {
 constexpr double IsoValue = 0.49; // not a multiple of 1/64: never exactly on a lattice point
+// The most a vertex moves towards the smoother level set, in voxels: the surface stays within
+// one voxel of the model (the 0.49 level of one [1 2 1] pass lies within half a voxel of it).
+constexpr double MaxShift = 0.5;
+// [1 2 1] passes beyond the first for the field the vertices relax onto and the normals come
+// from: 2 (total variance 1.5 voxel^2). Measured on a ball of radius 0.6 at 256^3, the RMS
+// angle between vertex normals and the sphere's: 6.3 degrees from the once-blurred field, 3.7
+// with one more pass, 2.6 with two, 2.0 with three, 1.4 with five; each pass widens the apron
+// and costs extraction time (three passes: about 1.5 times one, measured on the loaded machine).
+constexpr int SmoothPasses = 2;
 }
 
 SketchSurface::SketchSurface(std::uint8_t state)
   : State(state)
 {
+}
+
+namespace
+{
+// A box of floats over voxels, indexed (i, j, k) from its low corner.
+struct Box3
+{
+  int D[3] = { 0, 0, 0 };
+  std::vector<float> V;
+  float& operator()(int i, int j, int k) { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
+  float operator()(int i, int j, int k) const { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
+};
+
+// The separable [1 2 1] / 4 kernel along x, y and z; values within `valid` of the box's faces
+// are left as they were (not enough neighbours), and `valid` grows by one.
+void Blur121(Box3& f, Box3& tmp, int& valid)
+{
+  tmp = f;
+  const int* d = f.D;
+  const int v = valid;
+  for (int k = v; k < d[2] - v; ++k)
+    for (int j = v; j < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        tmp(i, j, k) = 0.25f * (f(i - 1, j, k) + 2.0f * f(i, j, k) + f(i + 1, j, k));
+  for (int k = v; k < d[2] - v; ++k)
+    for (int j = v + 1; j + 1 < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        f(i, j, k) = 0.25f * (tmp(i, j - 1, k) + 2.0f * tmp(i, j, k) + tmp(i, j + 1, k));
+  tmp = f;
+  for (int k = v + 1; k + 1 < d[2] - v; ++k)
+    for (int j = v + 1; j + 1 < d[1] - v; ++j)
+      for (int i = v + 1; i + 1 < d[0] - v; ++i)
+        f(i, j, k) = 0.25f * (tmp(i, j, k - 1) + 2.0f * tmp(i, j, k) + tmp(i, j, k + 1));
+  valid = v + 1;
+}
+
+// Trilinear value and central-difference gradient (per voxel step) of `f` at box coordinates
+// x, which must lie at least one voxel inside the box's valid part.
+float Sample(const Box3& f, const double x[3], double gradient[3])
+{
+  int c[3];
+  double t[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    c[a] = int(std::floor(x[a]));
+    t[a] = x[a] - c[a];
+  }
+  double value = 0.0;
+  gradient[0] = gradient[1] = gradient[2] = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const int o[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+    const int i = c[0] + o[0], j = c[1] + o[1], k = c[2] + o[2];
+    const double w = (o[0] ? t[0] : 1.0 - t[0]) * (o[1] ? t[1] : 1.0 - t[1]) * (o[2] ? t[2] : 1.0 - t[2]);
+    value += w * f(i, j, k);
+    gradient[0] += w * 0.5 * (f(i + 1, j, k) - f(i - 1, j, k));
+    gradient[1] += w * 0.5 * (f(i, j + 1, k) - f(i, j - 1, k));
+    gradient[2] += w * 0.5 * (f(i, j, k + 1) - f(i, j, k - 1));
+  }
+  return float(value);
+}
 }
 
 void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) const
@@ -53,52 +124,58 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     lo[a] = b[a] * SketchBrickSize - (b[a] == 0 ? 1 : 0);
     hi[a] = std::min(b[a] * SketchBrickSize + SketchBrickSize - 1, n - 1);
   }
-  // Indicator over voxels [lo - 1, hi + 2], blurred onto points [lo, hi + 1].
-  int vd[3], pd[3];
+  // Indicator over voxels [lo - A, hi + 1 + A]. One [1 2 1] pass gives the field whose 0.49
+  // level is the surface, on points [lo, hi + 1]; a second pass and its gradient, on points
+  // [lo - 1, hi + 2], give the smooth normals and the vertex relaxation.
+  constexpr int A = 3 + SmoothPasses;
+  Box3 field, tmp;
   for (int a = 0; a < 3; ++a)
   {
-    vd[a] = hi[a] - lo[a] + 4;
-    pd[a] = hi[a] - lo[a] + 2;
+    field.D[a] = hi[a] - lo[a] + 2 + 2 * A;
   }
-  std::vector<float> field(std::size_t(vd[0]) * vd[1] * vd[2]);
+  field.V.resize(std::size_t(field.D[0]) * field.D[1] * field.D[2]);
   std::size_t inside = 0;
-  for (int k = 0; k < vd[2]; ++k)
+  const std::uint8_t* voxels = grid.Data().data();
+  for (int k = 0; k < field.D[2]; ++k)
   {
-    for (int j = 0; j < vd[1]; ++j)
+    const int z = lo[2] - A + k;
+    for (int j = 0; j < field.D[1]; ++j)
     {
-      for (int i = 0; i < vd[0]; ++i)
+      const int y = lo[1] - A + j;
+      float* row = &field(0, j, k);
+      if (z < 0 || y < 0 || z >= n || y >= n)
       {
-        const bool in = grid.At(lo[0] - 1 + i, lo[1] - 1 + j, lo[2] - 1 + k) == this->State;
-        field[(std::size_t(k) * vd[1] + j) * vd[0] + i] = in ? 1.0f : 0.0f;
+        std::fill(row, row + field.D[0], 0.0f);
+        continue;
+      }
+      const std::uint8_t* source = voxels + grid.Offset(0, y, z);
+      for (int i = 0; i < field.D[0]; ++i)
+      {
+        const int x = lo[0] - A + i;
+        const bool in = x >= 0 && x < n && source[x] == this->State;
+        row[i] = in ? 1.0f : 0.0f;
         inside += in;
       }
     }
   }
-  if (inside == 0 || inside == field.size())
+  if (inside == 0 || inside == field.V.size())
   {
     return;
   }
-  // Separable [1 2 1] / 4 along x, y, z (interior of the voxel box = the points).
-  auto at = [&](std::vector<float>& f, int i, int j, int k) -> float& {
-    return f[(std::size_t(k) * vd[1] + j) * vd[0] + i];
-  };
-  std::vector<float> tmp(field.size(), 0.0f);
-  for (int k = 0; k < vd[2]; ++k)
-    for (int j = 0; j < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        at(tmp, i, j, k) = 0.25f * (at(field, i - 1, j, k) + 2.0f * at(field, i, j, k) + at(field, i + 1, j, k));
-  for (int k = 0; k < vd[2]; ++k)
-    for (int j = 1; j + 1 < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        at(field, i, j, k) = 0.25f * (at(tmp, i, j - 1, k) + 2.0f * at(tmp, i, j, k) + at(tmp, i, j + 1, k));
+  int valid = 0;
+  Blur121(field, tmp, valid);
   vtkNew<vtkFloatArray> scalars;
+  int pd[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    pd[a] = hi[a] - lo[a] + 2;
+  }
   scalars->SetNumberOfTuples(vtkIdType(pd[0]) * pd[1] * pd[2]);
   float* out = scalars->GetPointer(0);
-  for (int k = 1; k + 1 < vd[2]; ++k)
-    for (int j = 1; j + 1 < vd[1]; ++j)
-      for (int i = 1; i + 1 < vd[0]; ++i)
-        out[(std::size_t(k - 1) * pd[1] + (j - 1)) * pd[0] + (i - 1)] =
-          0.25f * (at(field, i, j, k - 1) + 2.0f * at(field, i, j, k) + at(field, i, j, k + 1));
+  for (int k = 0; k < pd[2]; ++k)
+    for (int j = 0; j < pd[1]; ++j)
+      for (int i = 0; i < pd[0]; ++i)
+        out[(std::size_t(k) * pd[1] + j) * pd[0] + i] = field(i + A, j + A, k + A);
 
   vtkNew<vtkImageData> image;
   image->SetExtent(lo[0], hi[0] + 1, lo[1], hi[1] + 1, lo[2], hi[2] + 1);
@@ -119,7 +196,15 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   {
     return;
   }
+  if (this->Smooth)
+  {
+    for (int pass = 0; pass < SmoothPasses; ++pass)
+    {
+      Blur121(field, tmp, valid);
+    }
+  }
   piece.Points.resize(std::size_t(points) * 3);
+  piece.Normals.resize(std::size_t(points) * 3);
   piece.Keys.assign(std::size_t(points), -1);
   const double h = grid.Spacing();
   const std::int64_t side = n + 2;
@@ -131,7 +216,6 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     bool seam = false;
     for (int a = 0; a < 3; ++a)
     {
-      piece.Points[3 * p + a] = float(x[a]);
       f[a] = (x[a] + 1.0) / h;
       seam = seam || std::abs(f[a] - lo[a]) < 1e-3 || std::abs(f[a] - (hi[a] + 1)) < 1e-3;
     }
@@ -155,6 +239,40 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
       }
       piece.Keys[p] = ((l[2] * side + l[1]) * side + l[0]) * 3 + edge;
     }
+    // Box coordinates of the vertex; one Newton step onto the 0.49 level of the twice-blurred
+    // field, at most MaxShift voxels, then the normal from that field's gradient there. A
+    // vertex on a brick face is computed alike by both bricks (same field values).
+    double q[3] = { f[0] - lo[0] + A, f[1] - lo[1] + A, f[2] - lo[2] + A };
+    double g[3];
+    if (this->Smooth)
+    {
+      const double value = Sample(field, q, g);
+      const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+      if (g2 > 1e-12)
+      {
+        double step = (IsoValue - value) / g2;
+        const double length = std::abs(step) * std::sqrt(g2);
+        if (length > MaxShift)
+        {
+          step *= MaxShift / length;
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          q[a] += step * g[a];
+        }
+        Sample(field, q, g);
+      }
+    }
+    else
+    {
+      Sample(field, q, g);
+    }
+    const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      piece.Points[3 * p + a] = float(-1.0 + (q[a] - A + lo[a]) * h);
+      piece.Normals[3 * p + a] = gn > 0.0 ? float(-g[a] / gn) : 0.0f; // the field rises inwards
+    }
   }
   vtkCellArray* polys = mesh->GetPolys();
   piece.Triangles.reserve(std::size_t(polys->GetNumberOfCells()) * 3);
@@ -171,10 +289,12 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
 
 std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>& bricks)
 {
-  if (this->GridSize != grid.Size() || this->Pieces.size() != std::size_t(grid.BrickCount()))
+  if (this->GridSize != grid.Size() || this->Bricks.size() != std::size_t(grid.BrickCount()))
   {
     this->GridSize = grid.Size();
-    this->Pieces.assign(std::size_t(grid.BrickCount()), Piece());
+    this->Bricks.assign(std::size_t(grid.BrickCount()), Piece());
+    this->Stale.assign(std::size_t(grid.BrickCount()), 1);
+    this->Blocks = nullptr;
     std::vector<int> all(std::size_t(grid.BrickCount()));
     for (std::size_t b = 0; b < all.size(); ++b)
     {
@@ -186,10 +306,14 @@ std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>
   vtkSMPTools::For(0, vtkIdType(bricks.size()), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType t = first; t < last; ++t)
     {
-      Piece& piece = this->Pieces[bricks[t]];
+      Piece& piece = this->Bricks[bricks[t]];
       const bool before = !piece.Triangles.empty();
       this->Extract(grid, bricks[t], piece);
       had[t] = std::uint8_t((before ? 2 : 0) | (piece.Triangles.empty() ? 0 : 1));
+      if (had[t] != 0)
+      {
+        this->Stale[bricks[t]] = 1;
+      }
     }
   });
   this->Extracted = 0;
@@ -201,10 +325,88 @@ std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>
   return this->Extracted;
 }
 
+void SketchSurface::SetSmooth(bool smooth)
+{
+  if (smooth != this->Smooth)
+  {
+    this->Smooth = smooth;
+    this->GridSize = 0; // every brick again at the next Update
+  }
+}
+
+vtkMultiBlockDataSet* SketchSurface::Pieces()
+{
+  const std::size_t count = this->Bricks.size();
+  if (!this->Blocks || this->Blocks->GetNumberOfBlocks() != count)
+  {
+    this->Blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    this->Blocks->SetNumberOfBlocks(unsigned(count));
+    this->Stale.assign(count, 1);
+  }
+  std::vector<unsigned> stale;
+  for (std::size_t b = 0; b < count; ++b)
+  {
+    if (this->Stale[b])
+    {
+      stale.push_back(unsigned(b));
+    }
+  }
+  // Build the changed blocks' arrays in parallel, then set them (vtkMultiBlockDataSet is not
+  // thread safe).
+  std::vector<vtkSmartPointer<vtkPolyData>> built(stale.size());
+  vtkSMPTools::For(0, vtkIdType(stale.size()), [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType t = first; t < last; ++t)
+    {
+      const Piece& piece = this->Bricks[stale[t]];
+      if (piece.Triangles.empty())
+      {
+        continue;
+      }
+      const vtkIdType points = vtkIdType(piece.Keys.size()), triangles = vtkIdType(piece.Triangles.size() / 3);
+      vtkNew<vtkFloatArray> coordinates, normals;
+      coordinates->SetNumberOfComponents(3);
+      coordinates->SetNumberOfTuples(points);
+      std::copy(piece.Points.begin(), piece.Points.end(), coordinates->GetPointer(0));
+      normals->SetName("Normals");
+      normals->SetNumberOfComponents(3);
+      normals->SetNumberOfTuples(points);
+      std::copy(piece.Normals.begin(), piece.Normals.end(), normals->GetPointer(0));
+      vtkNew<vtkIdTypeArray> offsets, connectivity;
+      offsets->SetNumberOfTuples(triangles + 1);
+      connectivity->SetNumberOfTuples(triangles * 3);
+      vtkIdType* off = offsets->GetPointer(0);
+      for (vtkIdType c = 0; c <= triangles; ++c)
+      {
+        off[c] = 3 * c;
+      }
+      std::copy(piece.Triangles.begin(), piece.Triangles.end(), connectivity->GetPointer(0));
+      vtkNew<vtkPoints> pts;
+      pts->SetData(coordinates);
+      vtkNew<vtkCellArray> polys;
+      polys->SetData(offsets, connectivity);
+      built[t] = vtkSmartPointer<vtkPolyData>::New();
+      built[t]->SetPoints(pts);
+      built[t]->SetPolys(polys);
+      built[t]->GetPointData()->SetNormals(normals);
+    }
+  });
+  for (std::size_t t = 0; t < stale.size(); ++t)
+  {
+    this->Blocks->SetBlock(stale[t], built[t]);
+    this->Stale[stale[t]] = 0;
+  }
+  this->Rebuilt = stale.size();
+  if (!stale.empty())
+  {
+    this->Blocks->Modified();
+  }
+  return this->Blocks;
+}
+
 std::size_t SketchSurface::TriangleCount() const
 {
   std::size_t n = 0;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     n += piece.Triangles.size() / 3;
   }
@@ -218,7 +420,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
     return this->Merged;
   }
   std::size_t points = 0, triangles = 0, seams = 0;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     points += piece.Keys.size();
     triangles += piece.Triangles.size() / 3;
@@ -229,10 +431,14 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   }
   std::unordered_map<std::int64_t, vtkIdType> welded;
   welded.reserve(seams);
-  vtkNew<vtkFloatArray> coordinates;
+  vtkNew<vtkFloatArray> coordinates, normals;
   coordinates->SetNumberOfComponents(3);
   coordinates->SetNumberOfTuples(vtkIdType(points));
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(vtkIdType(points));
   float* xyz = coordinates->GetPointer(0);
+  float* nxyz = normals->GetPointer(0);
   vtkNew<vtkIdTypeArray> offsets, connectivity;
   offsets->SetNumberOfTuples(vtkIdType(triangles) + 1);
   connectivity->SetNumberOfTuples(vtkIdType(triangles) * 3);
@@ -240,7 +446,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   vtkIdType* conn = connectivity->GetPointer(0);
   vtkIdType next = 0, cell = 0;
   std::vector<vtkIdType> map;
-  for (const Piece& piece : this->Pieces)
+  for (const Piece& piece : this->Bricks)
   {
     map.resize(piece.Keys.size());
     for (std::size_t p = 0; p < piece.Keys.size(); ++p)
@@ -256,6 +462,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
       }
       map[p] = next;
       std::copy(&piece.Points[3 * p], &piece.Points[3 * p] + 3, xyz + 3 * next);
+      std::copy(&piece.Normals[3 * p], &piece.Normals[3 * p] + 3, nxyz + 3 * next);
       ++next;
     }
     for (std::size_t t = 0; t < piece.Triangles.size(); t += 3)
@@ -269,6 +476,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   }
   off[cell] = 3 * cell;
   coordinates->SetNumberOfTuples(next);
+  normals->SetNumberOfTuples(next);
   vtkNew<vtkPoints> pts;
   pts->SetData(coordinates);
   vtkNew<vtkCellArray> polys;
@@ -276,6 +484,7 @@ vtkSmartPointer<vtkPolyData> SketchSurface::Mesh()
   this->Merged = vtkSmartPointer<vtkPolyData>::New();
   this->Merged->SetPoints(pts);
   this->Merged->SetPolys(polys);
+  this->Merged->GetPointData()->SetNormals(normals);
   this->Modified = false;
   return this->Merged;
 }

@@ -5,11 +5,15 @@ target_include_directories(PVGSketchTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_D
 
 add_executable(PVGSketchUnitTests
   TestFeatureLines.cxx
+  TestSketchGestures.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
-  TestSketchScript.cxx)
+  TestSketchPending.cxx
+  TestSketchScript.cxx
+  TestSketchShading.cxx)
 target_link_libraries(PVGSketchUnitTests PRIVATE PVG::Sketch PVG::Core PVGSketchTestSupport
-  VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PVGSketchUnitTests MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(PVGSketchUnitTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(PVGSketchUnitTests
   TEST_PREFIX "Sketch."
@@ -24,9 +28,10 @@ target_link_libraries(pvg-sketch-scripts PRIVATE PVGSketchTestSupport)
 # ../Data/Baseline/<Test>.png, label "image").
 vtk_add_test_cxx(PVGSketchCxxTests image_tests
   TestSketchNPRGeometry.cxx
-  TestSketchNPRModel.cxx)
+  TestSketchNPRModel.cxx
+  TestSketchSmoothSphere.cxx)
 vtk_test_cxx_executable(PVGSketchCxxTests image_tests)
-target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport)
+target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport VTK::RenderingOpenGL2)
 target_compile_definitions(PVGSketchCxxTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 foreach(test IN LISTS image_tests)
   get_filename_component(test_name "${test}" NAME_WE)
