@@ -44,6 +44,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(ITK 5.2 REQUIRED COMPONENTS
   ITKCommon ITKIOImageBase ITKIONIFTI ITKIONRRD ITKIOMeta ITKIOGDCM)
 find_package(nlohmann_json 3 REQUIRED)
+# CGAL 5.5 (header-only; GMP and MPFR for its exact kernel): PVG::Cutting's corefinement.
+find_package(CGAL 5.5 REQUIRED)
 
 if(PVG_BUILD_TESTING)
   enable_testing()
@@ -67,7 +69,7 @@ set(PVG_ITK_EXAMPLES_DATA_DIR "/usr/share/doc/insighttoolkit5-examples/examples/
 set(PVG_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 vtk_module_find_modules(pvg_module_files "${PROJECT_SOURCE_DIR}/Modules")
-set(pvg_requested_modules PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch PVG::Interaction)
+set(pvg_requested_modules PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch PVG::Cutting PVG::Interaction)
 set(pvg_rejected_modules "")
 if(PVG_BUILD_STUDIO)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)

@@ -5,6 +5,8 @@ add_executable(pvg-benchmarks
   pvgBenchmarkMain.cxx
   BenchmarkVolumeCatcher.cxx
   BenchmarkTopology.cxx
-  BenchmarkSketch.cxx)
-target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
-  PVGSegmentationTestSupport PVGSketchTestSupport VTK::ImagingCore benchmark::benchmark)
+  BenchmarkSketch.cxx
+  BenchmarkCutting.cxx)
+target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch PVG::Cutting
+  PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore
+  VTK::FiltersCore VTK::FiltersGeneral VTK::IOPLY benchmark::benchmark)

@@ -1,0 +1,28 @@
+# PVG::Cutting: closed meshes split by cutting surfaces (dissertation, chapters 4 and 7).
+# CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx and pvgMeshCut.cxx.
+set(classes
+  vtkPVGMeshCut
+  vtkPVGPieceSelection
+  vtkPVGCloseHoles)
+
+# Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
+set(sources
+  pvgMeshCut.cxx
+  pvgPolyDataMesh.cxx
+  pvgSolidMesh.cxx
+  pvgStrokeCutSurface.cxx)
+set(headers
+  pvgMeshCut.h
+  pvgPolyDataMesh.h
+  pvgSolidMesh.h
+  pvgStrokeCutSurface.h)
+# Shared by the CGAL .cxx files only; not installed.
+set(private_headers
+  pvgCGALTypes.h)
+
+vtk_module_add_module(PVG::Cutting
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(PVG::Cutting PRIVATE CGAL::CGAL)

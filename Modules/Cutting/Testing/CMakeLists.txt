@@ -1,0 +1,3 @@
+# Tests beside the code: C++ (GoogleTest units on the cores) and Python (the filters).
+add_subdirectory(Cxx)
+add_subdirectory(Python)
