@@ -9,4 +9,4 @@ add_executable(pvg-benchmarks
   BenchmarkCutting.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch PVG::Cutting
   PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore
-  VTK::FiltersCore VTK::FiltersGeneral VTK::IOPLY benchmark::benchmark)
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)

@@ -126,8 +126,9 @@ class MeshCut(unittest.TestCase):
 
     def test_bad_input_one_line(self):
         # An open mesh: a plane is not a solid.
+        source = vtkPlaneSource()  # kept: an output port does not hold its algorithm
         plane = vtkTriangleFilter()
-        plane.SetInputConnection(vtkPlaneSource().GetOutputPort())
+        plane.SetInputConnection(source.GetOutputPort())
         cut = pvg.vtkPVGMeshCut()
         cut.SetInputConnection(0, plane.GetOutputPort())
         cut.SetStroke(line_stroke(0.0, 0.0))
@@ -140,8 +141,9 @@ class MeshCut(unittest.TestCase):
                          "(close them first, e.g. vtkPVGCloseHoles)")
         self.assertEqual(cut.GetOutput().GetNumberOfCells(), 0)
         # A stroke that misses the model.
+        ball = sphere(1.0)
         miss = pvg.vtkPVGMeshCut()
-        miss.SetInputConnection(0, sphere(1.0).GetOutputPort())
+        miss.SetInputConnection(0, ball.GetOutputPort())
         miss.SetStroke(line_stroke(1.5, 1.8))
         miss.AddObserver(vtkCommand.ErrorEvent, observer)
         miss.Update()
@@ -150,7 +152,7 @@ class MeshCut(unittest.TestCase):
         self.assertNotIn("\n", miss.GetErrorMessage())
         # The selection wants a cut's output.
         select = pvg.vtkPVGPieceSelection()
-        select.SetInputConnection(sphere(1.0).GetOutputPort())
+        select.SetInputConnection(ball.GetOutputPort())
         select.AddObserver(vtkCommand.ErrorEvent, observer)
         select.Update()
         self.assertIn("PieceId", select.GetErrorMessage())
