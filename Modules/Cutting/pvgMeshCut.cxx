@@ -6,7 +6,9 @@
 #include "pvgError.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/box_intersection_d.h>
 
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -199,9 +201,152 @@ struct SolidCut
   std::size_t SectionEdges = 0;
 };
 
+CGAL::Bbox_3 FaceBox(const Mesh& mesh, Face f)
+{
+  CGAL::Bbox_3 box;
+  for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+  {
+    box += mesh.point(v).bbox();
+  }
+  return box;
+}
+
+/// The band: the solid's triangles whose boxes meet the box of a triangle of the surface. Only
+/// they can be split by corefinement; the rest of the solid is carried over as it is.
+std::vector<char> BandFaces(const Mesh& solid, const Mesh& surface)
+{
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+  const std::size_t offset = solid.num_faces();
+  CGAL::Bbox_3 surfaceBox;
+  std::vector<Box> surfaceBoxes;
+  for (Face g : surface.faces())
+  {
+    const CGAL::Bbox_3 box = FaceBox(surface, g);
+    surfaceBox += box;
+    surfaceBoxes.emplace_back(box, offset + static_cast<std::size_t>(g));
+  }
+  std::vector<Box> solidBoxes;
+  for (Face f : solid.faces())
+  {
+    const CGAL::Bbox_3 box = FaceBox(solid, f);
+    if (CGAL::do_overlap(box, surfaceBox))
+    {
+      solidBoxes.emplace_back(box, static_cast<std::size_t>(f));
+    }
+  }
+  std::vector<char> band(offset, 0);
+  CGAL::box_intersection_d(solidBoxes.begin(), solidBoxes.end(), surfaceBoxes.begin(),
+    surfaceBoxes.end(), [&](const Box& a, const Box& b) {
+      band[a.info() < offset ? a.info() : b.info()] = 1;
+    });
+  return band;
+}
+
+/**
+ * Copies the band's triangles into `band` (patch labels included); `bandToFull` maps its
+ * vertices to the solid's. Returns false when they do not form a surface whose every vertex is
+ * a single fan (the band then cannot be corefined alone).
+ */
+bool ExtractBand(const Mesh& full, const std::vector<char>& inBand, Mesh& band,
+  std::vector<std::uint32_t>& bandToFull)
+{
+  std::vector<Vertex> fullToBand(full.num_vertices(), Mesh::null_vertex());
+  const auto fullPatches = full.property_map<Face, int>(cgal::PatchProperty);
+  auto patches = cgal::PatchMap(band);
+  std::vector<std::uint32_t> incident;
+  for (Face f : full.faces())
+  {
+    if (!inBand[f])
+    {
+      continue;
+    }
+    Vertex v[3];
+    int k = 0;
+    for (Vertex u : CGAL::vertices_around_face(full.halfedge(f), full))
+    {
+      if (fullToBand[u] == Mesh::null_vertex())
+      {
+        fullToBand[u] = band.add_vertex(full.point(u));
+        bandToFull.push_back(static_cast<std::uint32_t>(u));
+        incident.push_back(0);
+      }
+      v[k++] = fullToBand[u];
+      ++incident[fullToBand[u]];
+    }
+    const Face g = band.add_face(v[0], v[1], v[2]);
+    if (g == Mesh::null_face())
+    {
+      return false;
+    }
+    patches[g] = fullPatches.second ? fullPatches.first[f] : SurfacePatch;
+  }
+  for (Vertex v : band.vertices())
+  {
+    std::uint32_t fan = 0;
+    for (Halfedge h : CGAL::halfedges_around_target(v, band))
+    {
+      fan += band.face(h) != Mesh::null_face() ? 1 : 0;
+    }
+    if (fan != incident[v])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Parts of the solid outside the band, connected across edges; returns their number.
+std::size_t LabelRest(const Mesh& full, const std::vector<char>& inBand, std::vector<int>& label)
+{
+  label.assign(full.num_faces(), -1);
+  std::vector<Face> stack;
+  int next = 0;
+  for (Face seed : full.faces())
+  {
+    if (inBand[seed] || label[seed] >= 0)
+    {
+      continue;
+    }
+    label[seed] = next;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const Face f = stack.back();
+      stack.pop_back();
+      for (Halfedge h : CGAL::halfedges_around_face(full.halfedge(f), full))
+      {
+        const Face g = full.face(full.opposite(h));
+        if (g != Mesh::null_face() && !inBand[g] && label[g] < 0)
+        {
+          label[g] = next;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++next;
+  }
+  return static_cast<std::size_t>(next);
+}
+
 SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& options)
 {
-  Mesh m = solid.Internal().Mesh;
+  const Mesh& full = solid.Internal().Mesh;
+  const std::uint32_t fullVertices = static_cast<std::uint32_t>(full.num_vertices());
+  std::vector<char> inBand = BandFaces(full, surface);
+  Mesh m;
+  std::vector<std::uint32_t> bandToFull; // band vertex -> solid vertex, for the band's own
+  if (!ExtractBand(full, inBand, m, bandToFull))
+  {
+    // Two fans of the band meet at a vertex: corefine the whole solid instead.
+    m = full;
+    inBand.assign(full.num_faces(), 1);
+    bandToFull.resize(fullVertices);
+    std::iota(bandToFull.begin(), bandToFull.end(), 0u);
+  }
+  if (m.is_empty())
+  {
+    return SolidCut(); // nothing of the solid near the surface
+  }
   Mesh s = surface;
   auto mCut = m.add_property_map<cgal::Edge, bool>("e:pvg_cut", false).first;
   auto sCut = s.add_property_map<cgal::Edge, bool>("e:pvg_cut", false).first;
@@ -283,10 +428,37 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   }
 
   // Sides of the solid's patches, inside/outside of the surface's, and how they join.
+  std::vector<int> restPart;
+  const std::size_t restParts = LabelRest(full, inBand, restPart);
   std::vector<int> mSide(mParts, Uncut);
   std::vector<int> sInside(sParts, -1); // -1 unknown, 0 outside, 1 inside
-  UnionFind groups(mParts + 2 * sParts);
-  auto capNode = [&](std::size_t part, int side) { return mParts + 2 * part + (side > 0 ? 1 : 0); };
+  // Nodes: the band's patches, the rest's parts, and each surface patch once per side.
+  const std::size_t nodes = mParts + restParts + 2 * sParts;
+  UnionFind groups(nodes);
+  auto capNode = [&](std::size_t part, int side) {
+    return mParts + restParts + 2 * part + (side > 0 ? 1 : 0);
+  };
+  // The band's border edges are edges of the solid, never split (their boxes lie in the boxes
+  // of triangles outside the band): join each band patch to the rest's part beyond it.
+  for (Halfedge h : m.halfedges())
+  {
+    if (!m.is_border(h))
+    {
+      continue;
+    }
+    const std::size_t a = m.source(h), b = m.target(h);
+    if (a >= bandToFull.size() || b >= bandToFull.size())
+    {
+      throw Error("cut: an edge on the border of the band of " + solid.Name() + " was split");
+    }
+    const auto beyond = CGAL::halfedge(Vertex(bandToFull[a]), Vertex(bandToFull[b]), full);
+    const Face f = beyond.second ? full.face(beyond.first) : Mesh::null_face();
+    if (f == Mesh::null_face() || inBand[f])
+    {
+      throw Error("cut: the border of the band of " + solid.Name() + " has no match");
+    }
+    groups.Join(mPatch[m.face(m.opposite(h))], mParts + restPart[f]);
+  }
   // A patch met again at another edge must get the same answer; otherwise the surface only
   // grazes the solid somewhere (a tangent contact).
   auto setOnce = [&](int& slot, int value, int unset) {
@@ -372,27 +544,57 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     }
   }
 
+  // The side of each group: that of its band patches (all agree, or the contact is tangent).
+  std::vector<int> groupSide(nodes, Uncut);
+  for (std::size_t p = 0; p < mParts; ++p)
+  {
+    if (mSide[p] != Uncut)
+    {
+      setOnce(groupSide[groups.Find(p)], mSide[p], Uncut);
+    }
+  }
   // Number the groups in order of their first solid face: deterministic pieces.
-  std::vector<int> pieceOf(mParts + 2 * sParts, -1);
-  auto pieceFor = [&](std::size_t node, int side) {
+  std::vector<int> pieceOf(nodes, -1);
+  auto pieceFor = [&](std::size_t node) -> PieceBuilder& {
     const std::size_t root = groups.Find(node);
     if (pieceOf[root] < 0)
     {
       pieceOf[root] = static_cast<int>(result.Pieces.size());
       result.Pieces.emplace_back();
-      result.Pieces.back().Side = side;
+      result.Pieces.back().Side = groupSide[root];
     }
-    return pieceOf[root];
+    return result.Pieces[pieceOf[root]];
   };
+  // Solid vertices keep their index as key; vertices corefinement made follow them.
+  auto keyOf = [&](Vertex u) -> std::uint32_t {
+    const std::size_t i = u;
+    return i < bandToFull.size() ? bandToFull[i] : fullVertices + static_cast<std::uint32_t>(i);
+  };
+  const auto fullPatches = full.property_map<Face, int>(cgal::PatchProperty);
+  for (Face f : full.faces())
+  {
+    if (inBand[f])
+    {
+      continue;
+    }
+    PieceBuilder& piece = pieceFor(mParts + restPart[f]);
+    Vertex v[3];
+    int k = 0;
+    for (Vertex u : CGAL::vertices_around_face(full.halfedge(f), full))
+    {
+      v[k++] = piece.Map(piece.FromSolid, static_cast<std::uint32_t>(u), full.point(u));
+    }
+    piece.AddFace(v[0], v[1], v[2], fullPatches.second ? fullPatches.first[f] : SurfacePatch);
+  }
   auto patches = cgal::PatchMap(m);
   for (Face f : m.faces())
   {
-    PieceBuilder& piece = result.Pieces[pieceFor(mPatch[f], mSide[mPatch[f]])];
+    PieceBuilder& piece = pieceFor(mPatch[f]);
     Vertex v[3];
     int k = 0;
     for (Vertex u : CGAL::vertices_around_face(m.halfedge(f), m))
     {
-      v[k++] = piece.Map(piece.FromSolid, u, m.point(u));
+      v[k++] = piece.Map(piece.FromSolid, keyOf(u), m.point(u));
     }
     piece.AddFace(v[0], v[1], v[2], patches[f]);
   }
@@ -404,14 +606,14 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     }
     for (int side : { NegativeSide, PositiveSide })
     {
-      PieceBuilder& piece = result.Pieces[pieceFor(capNode(sPatch[g], side), side)];
+      PieceBuilder& piece = pieceFor(capNode(sPatch[g], side));
       Vertex v[3];
       int k = 0;
       for (Vertex u : CGAL::vertices_around_face(s.halfedge(g), s))
       {
         const auto solidVertex = surfaceToSolid.find(u);
         v[k++] = solidVertex != surfaceToSolid.end()
-          ? piece.Map(piece.FromSolid, solidVertex->second, s.point(u))
+          ? piece.Map(piece.FromSolid, keyOf(solidVertex->second), s.point(u))
           : piece.Map(piece.FromSurface, u, s.point(u));
       }
       if (side == PositiveSide)
