@@ -49,3 +49,5 @@ pvg_add_e2e_test(e2e.studio.topology test_studio_topology.py STUDIO)
 # Sketch: a shipped script replays into the view (the torus with its hole); the script it
 # records replays with pvg sketch to the same surface; a bad script exits 2.
 pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
+# pvg cut: the shared pepper and bunny (holes closed) cut by a stroke; bad input.
+pvg_add_e2e_test(e2e.cli.cut test_cli_cut.py)
