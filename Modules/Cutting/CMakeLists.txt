@@ -1,5 +1,6 @@
 # PVG::Cutting: closed meshes split by cutting surfaces (dissertation, chapters 4 and 7).
-# CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx and pvgMeshCut.cxx.
+# CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx, pvgMeshCut.cxx and
+# pvgMeshBand.cxx (through the private pvgCGALTypes.h).
 set(classes
   vtkPVGMeshCut
   vtkPVGPieceSelection
@@ -7,6 +8,7 @@ set(classes
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
+  pvgMeshBand.cxx
   pvgMeshCut.cxx
   pvgPolyDataMesh.cxx
   pvgSolidMesh.cxx
@@ -18,7 +20,8 @@ set(headers
   pvgStrokeCutSurface.h)
 # Shared by the CGAL .cxx files only; not installed.
 set(private_headers
-  pvgCGALTypes.h)
+  pvgCGALTypes.h
+  pvgMeshBand.h)
 
 vtk_module_add_module(PVG::Cutting
   CLASSES ${classes}
