@@ -6,6 +6,9 @@ add_executable(pvg-benchmarks
   BenchmarkVolumeCatcher.cxx
   BenchmarkTopology.cxx
   BenchmarkSketch.cxx
-  BenchmarkTextureSynthesis.cxx)
-target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch PVG::TextureSynthesis
-  PVGSegmentationTestSupport PVGSketchTestSupport VTK::ImagingCore VTK::ImagingGeneral benchmark::benchmark)
+  BenchmarkTextureSynthesis.cxx
+  BenchmarkCutting.cxx)
+target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
+  PVG::TextureSynthesis PVG::Cutting
+  PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore VTK::ImagingGeneral
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)

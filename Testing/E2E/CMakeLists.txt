@@ -57,3 +57,5 @@ pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
 # pvg synthesize: a GIMP pattern and the ITK cryosection (exact copies, same seed same bytes,
 # the coarse preview, quality against the exemplar), bad input.
 pvg_add_e2e_test(e2e.cli.synthesize test_cli_synthesize.py)
+# pvg cut: the shared pepper and bunny (holes closed) cut by a stroke; bad input.
+pvg_add_e2e_test(e2e.cli.cut test_cli_cut.py)
