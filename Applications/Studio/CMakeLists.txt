@@ -24,6 +24,8 @@ set(PVG_STUDIO_KIT
   pvgStudioScene.h
   pvgStudioScreenshot.cxx
   pvgStudioScreenshot.h
+  pvgStudioSession.cxx
+  pvgStudioSession.h
   pvgStudioWorkflow.h
   pvgWorkflowPanel.cxx
   pvgWorkflowPanel.h)

@@ -21,11 +21,15 @@
  * volume shown.
  *
  * Command line: --stroke FILE (repeatable) runs stroke files as if drawn.
+ *
+ * Session (autosave, pvgStudioSession.h): the strokes that made the current region, each with
+ * its camera, mode and Q, since the last Clear or new volume; restoring replays them in order.
  */
 #include "pvgCamera.h"
 #include "pvgCatcherPanel.h"
 #include "pvgError.h"
 #include "pvgFilterRun.h"
+#include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioDocument.h"
@@ -39,6 +43,8 @@
 #include "vtkPVGVolumeCatcher.h"
 
 #include <QCheckBox>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
@@ -56,6 +62,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace pvg
@@ -75,6 +82,9 @@ struct RegionState
   QString What;    ///< "replace", "add", "subtract", "clear"
   QString Stroke;  ///< the stroke that made this state ("24 points, closed"), "" for none
   unsigned long Revision = 0; ///< the document revision (the volume) the mask was caught on
+  /// The strokes that made this state from no region, in order (the session's replay list):
+  /// {"stroke": the stroke JSON with its camera, "subtract": bool, "q": the Q asked, 0 auto}.
+  QJsonArray Steps;
 };
 
 /// Undo steps kept: a head mask is about 1 MB.
@@ -93,6 +103,8 @@ public:
   void documentChanged(StudioHost& host) override;
   bool hasUnsavedResults() const override { return this->hasRegion() && !this->Saved; }
   bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
+  QJsonObject sessionState() const override;
+  bool restoreSession(StudioHost& host, const QJsonObject& state, QString* error) override;
 
 private:
   static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);
@@ -127,6 +139,7 @@ private:
   std::vector<RegionState> History{ RegionState{} }; // [0]: no region
   std::size_t Current = 0;
   bool Saved = true; // the current region was saved (mask or surface) since it changed
+  double ReplayQ = -1.0; // >= 0 while a session replays: the Q its stroke was caught with
 };
 
 CatcherWorkflow::CatcherWorkflow()
@@ -209,10 +222,15 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   this->Catcher->SetInputData(volume);
   this->Catcher->SetStroke(this->LastStroke);
   this->Catcher->SetPreset(this->Host->scene().preset());
-  if (this->Panel)
+  if (this->ReplayQ >= 0.0)
+  {
+    this->Catcher->SetQ(this->ReplayQ);
+  }
+  else if (this->Panel)
   {
     this->Catcher->SetQ(this->Panel->q());
   }
+  const double askedQ = this->Catcher->GetQ();
   this->Catcher->SetMode(mode);
   this->Catcher->SetCurrentMask(
     mode == vtkPVGVolumeCatcher::REPLACE ? nullptr : this->current().Mask.Get());
@@ -244,6 +262,17 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
                    .arg(this->LastStroke->GetNumberOfPoints())
                    .arg(this->LastStroke->IsClosed() ? QStringLiteral("closed")
                                                      : QStringLiteral("open"));
+  if (mode != vtkPVGVolumeCatcher::REPLACE)
+  {
+    state.Steps = this->current().Steps;
+  }
+  QJsonObject step;
+  step.insert(QStringLiteral("stroke"),
+    QJsonDocument::fromJson(QByteArray::fromStdString(FormatStroke(this->LastStroke->GetStroke())))
+      .object());
+  step.insert(QStringLiteral("subtract"), subtract);
+  step.insert(QStringLiteral("q"), askedQ);
+  state.Steps.append(step);
   this->push(std::move(state));
 
   const RegionState& now = this->current();
@@ -489,6 +518,48 @@ bool CatcherWorkflow::runArguments(StudioHost&, const WorkflowArguments& argumen
       return false;
     }
   }
+  return true;
+}
+
+QJsonObject CatcherWorkflow::sessionState() const
+{
+  if (!this->hasRegion())
+  {
+    return {};
+  }
+  QJsonObject state;
+  state.insert(QStringLiteral("strokes"), this->current().Steps);
+  state.insert(QStringLiteral("saved"), this->Saved);
+  return state;
+}
+
+bool CatcherWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QString* error)
+{
+  const QJsonArray steps = state.value(QStringLiteral("strokes")).toArray();
+  for (int i = 0; i < steps.size(); ++i)
+  {
+    const QJsonObject step = steps.at(i).toObject();
+    vtkNew<vtkPVGStroke> stroke;
+    this->Runner.watchErrors(stroke);
+    try
+    {
+      const QByteArray text = QJsonDocument(step.value(QStringLiteral("stroke")).toObject()).toJson();
+      stroke->SetStroke(ParseStroke(text.toStdString(), "the session's stroke " + std::to_string(i + 1)));
+    }
+    catch (const std::exception& e)
+    {
+      return Fail(error, ErrorText(e));
+    }
+    this->ReplayQ = std::max(0.0, step.value(QStringLiteral("q")).toDouble());
+    const bool ok = this->catchStroke(stroke, step.value(QStringLiteral("subtract")).toBool(), error);
+    this->ReplayQ = -1.0;
+    if (!ok)
+    {
+      return false;
+    }
+  }
+  this->Saved = this->hasRegion() && state.value(QStringLiteral("saved")).toBool();
+  this->show();
   return true;
 }
 

@@ -356,6 +356,21 @@ bool SketchWorkflow::replayScript(const QString& path, QString* error)
   {
     return this->fail(ErrorText(e), error);
   }
+  if (!this->replayScript(script, path, error))
+  {
+    return false;
+  }
+  this->SavedOperations = this->Record.Operations.size(); // all of it is in the file
+  this->status(QStringLiteral("Replayed %1 operations of %2").arg(script.Operations.size()).arg(path));
+  return true;
+}
+
+bool SketchWorkflow::replayScript(const SketchScript& script, const QString& source, QString* error)
+{
+  if (!this->Host)
+  {
+    return Fail(error, QStringLiteral("the sketch workflow is not active"));
+  }
   this->Animate = false;
   this->newModel(script.Size);
   bool ok = true;
@@ -367,19 +382,49 @@ bool SketchWorkflow::replayScript(const QString& path, QString* error)
     {
       why.remove(QStringLiteral("Sketch: "));
       this->fail(QStringLiteral("%1: operation %2 (%3): %4")
-                .arg(path)
+                .arg(source)
                 .arg(i + 1)
                 .arg(QString::fromStdString(script.Operations[i].Op), why),
         error);
     }
   }
   this->Animate = true;
-  if (ok)
-  {
-    this->SavedOperations = this->Record.Operations.size(); // all of it is in the file
-    this->status(QStringLiteral("Replayed %1 operations of %2").arg(script.Operations.size()).arg(path));
-  }
   return ok;
+}
+
+QJsonObject SketchWorkflow::sessionState() const
+{
+  if (this->Record.Operations.empty())
+  {
+    return {};
+  }
+  QJsonObject state;
+  state.insert(QStringLiteral("script"), QString::fromStdString(FormatSketchScript(this->Record)));
+  state.insert(QStringLiteral("saved"), static_cast<qint64>(this->SavedOperations));
+  return state;
+}
+
+bool SketchWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QString* error)
+{
+  SketchScript script;
+  try
+  {
+    script = ParseSketchScript(
+      state.value(QStringLiteral("script")).toString().toStdString(), "the session's sketch script");
+  }
+  catch (const std::exception& e)
+  {
+    return this->fail(ErrorText(e), error);
+  }
+  if (!this->replayScript(script, QStringLiteral("the session's sketch script"), error))
+  {
+    return false;
+  }
+  // What had not been saved before the crash is still unsaved.
+  const auto saved = static_cast<std::size_t>(std::max<qint64>(0, state.value(QStringLiteral("saved")).toInteger()));
+  this->SavedOperations = std::min(saved, this->Record.Operations.size());
+  this->status(QStringLiteral("Restored %1 sketch operations").arg(script.Operations.size()));
+  return true;
 }
 
 bool SketchWorkflow::saveScript(const QString& path, QString* error)

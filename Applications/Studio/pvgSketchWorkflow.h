@@ -21,7 +21,8 @@
  * writes it. A failed operation reports in the status bar, leaves the model as it was and is
  * not recorded. The panel is pvgSketchPanel.h; the strokes and gestures are in
  * pvgSketchWorkflowStrokes.cxx. Command line: --script FILE replays a script, --save-script
- * OUT writes the recording when the studio quits.
+ * OUT writes the recording when the studio quits. The autosaved session holds the recording;
+ * restoring replays it (and what was not saved stays unsaved).
  *
  * This header is private to the workflow's own .cxx files. The sketch core reaches vtkSMPTools
  * and TBB, whose headers use the name `emit`: include this header before any Qt header.
@@ -68,6 +69,9 @@ public:
   void deactivate(StudioHost& host) override;
   bool hasUnsavedResults() const override;
   bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
+  /// The session: the recorded script (with its strokes' cameras) and how much of it was saved.
+  QJsonObject sessionState() const override;
+  bool restoreSession(StudioHost& host, const QJsonObject& state, QString* error) override;
 
 private:
   // pvgSketchWorkflow.cxx: running, showing, scripts.
@@ -79,6 +83,8 @@ private:
   bool fail(const QString& message, QString* error);
   void turnTo(vtkCamera* target);
   bool replayScript(const QString& path, QString* error);
+  /// Replays a parsed script (`source` names it in messages); the model starts anew.
+  bool replayScript(const SketchScript& script, const QString& source, QString* error);
   bool saveScript(const QString& path, QString* error);
   bool exportSurface(const QString& path, QString* error);
   void connectPanel(SketchPanel* panel);

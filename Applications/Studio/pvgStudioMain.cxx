@@ -8,8 +8,14 @@
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScreenshot.h"
+#include "pvgStudioSession.h"
 
 #include <QApplication>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonObject>
+#include <QMessageBox>
+#include <QPushButton>
 
 #include <vtkOutputWindow.h>
 
@@ -81,6 +87,68 @@ int main(int argc, char* argv[])
     vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
   }
 
+  // The autosave of a studio that did not quit cleanly (pvgStudioSession.h): restored with
+  // --restore, offered otherwise (never in --screenshot mode, which asks nothing).
+  QJsonObject session;
+  QString orphan;
+  const QStringList orphans = pvg::OrphanStudioSessions();
+  if (options.Restore && orphans.isEmpty())
+  {
+    return Fail("--restore: no session to restore in " + pvg::StudioSessionFolder().toStdString());
+  }
+  if (!orphans.isEmpty() && (options.Restore || !batch))
+  {
+    orphan = orphans.first();
+    try
+    {
+      session = pvg::ReadStudioSession(orphan);
+    }
+    catch (const std::exception& e)
+    {
+      if (options.Restore)
+      {
+        return Fail(e.what());
+      }
+      std::cerr << "pvg-studio: ignoring " << pvg::OneLine(e.what()) << std::endl;
+      orphan.clear();
+    }
+  }
+  if (!session.isEmpty() && !options.Restore)
+  {
+    const QString data = QFileInfo(session.value(QStringLiteral("file")).toString()).fileName();
+    QMessageBox ask(QMessageBox::Question, QStringLiteral("PVG Studio"),
+      QStringLiteral("PVG Studio did not quit cleanly last time. Restore its session (%1, %2)?")
+        .arg(data.isEmpty() ? QStringLiteral("no file") : data,
+          QStringList(session.value(QStringLiteral("workflows")).toObject().keys()).join(", ")));
+    QPushButton* restore = ask.addButton(QStringLiteral("Restore"), QMessageBox::AcceptRole);
+    QPushButton* discard = ask.addButton(QStringLiteral("Discard"), QMessageBox::DestructiveRole);
+    ask.addButton(QStringLiteral("Not now"), QMessageBox::RejectRole); // keeps the file
+    ask.setDefaultButton(restore);
+    ask.exec();
+    if (ask.clickedButton() != restore)
+    {
+      if (ask.clickedButton() == discard)
+      {
+        QFile::remove(orphan);
+      }
+      session = QJsonObject();
+    }
+  }
+  if (!session.isEmpty())
+  {
+    if (!options.File.isEmpty())
+    {
+      // The person chose to restore: the session's data, not the FILE given.
+      std::cerr << "pvg-studio: restoring the session's file instead of "
+                << options.File.toStdString() << std::endl;
+    }
+    options.File = session.value(QStringLiteral("file")).toString();
+    if (options.Preset.isEmpty())
+    {
+      options.Preset = session.value(QStringLiteral("preset")).toString();
+    }
+  }
+
   const pvg::StudioWorkflowInfo* chosen = pvg::FindStudioWorkflow(options.Workflow);
   const pvg::StudioStartData start = chosen ? chosen->StartData : pvg::StudioStartData::DefaultHead;
   QString file = options.File;
@@ -149,6 +217,25 @@ int main(int argc, char* argv[])
       return Fail(error.toStdString());
     }
     window.showStatus(error);
+  }
+  if (!session.isEmpty())
+  {
+    if (!window.restoreWorkflows(session, &error))
+    {
+      if (batch)
+      {
+        return Fail(error.toStdString());
+      }
+      window.showStatus(error);
+    }
+    if (!batch)
+    {
+      QFile::remove(orphan); // from here on this process autosaves what was restored
+    }
+  }
+  if (!batch)
+  {
+    window.startAutosave();
   }
 
   std::unique_ptr<pvg::ScreenshotTaker> taker;

@@ -8,6 +8,7 @@
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScene.h"
+#include "pvgStudioSession.h"
 #include "pvgTransferFunctionPresetFile.h"
 
 #include <QAction>
@@ -18,13 +19,17 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUrl>
 
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -127,6 +132,10 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
 
 StudioMainWindow::~StudioMainWindow()
 {
+  if (!this->SessionFile.isEmpty())
+  {
+    QFile::remove(this->SessionFile); // a clean exit: nothing to recover
+  }
   if (this->Internals->AnyActive)
   {
     this->Internals->active().deactivate(*this);
@@ -320,6 +329,95 @@ bool StudioMainWindow::hasUnsavedResults() const
     }
   }
   return false;
+}
+
+QJsonObject StudioMainWindow::sessionJson() const
+{
+  QJsonObject workflows;
+  for (const Private::Mode& mode : this->Internals->Modes)
+  {
+    const QJsonObject state = mode.Workflow->sessionState();
+    if (!state.isEmpty())
+    {
+      workflows.insert(mode.Info->Id, state);
+    }
+  }
+  if (workflows.isEmpty())
+  {
+    return {};
+  }
+  QJsonObject session;
+  session.insert(QStringLiteral("format"), StudioSessionFormat());
+  session.insert(QStringLiteral("version"), 1);
+  session.insert(QStringLiteral("pid"), static_cast<qint64>(QCoreApplication::applicationPid()));
+  session.insert(QStringLiteral("file"), this->Document->path());
+  session.insert(QStringLiteral("preset"), QString::fromStdString(this->Scene->presetName()));
+  session.insert(QStringLiteral("active"), this->activeWorkflowId());
+  session.insert(QStringLiteral("workflows"), workflows);
+  return session;
+}
+
+bool StudioMainWindow::restoreWorkflows(const QJsonObject& session, QString* error)
+{
+  const QJsonObject workflows = session.value(QStringLiteral("workflows")).toObject();
+  for (auto it = workflows.begin(); it != workflows.end(); ++it)
+  {
+    if (!this->activateWorkflowWithId(it.key()))
+    {
+      return Fail(error, tr("session: no workflow '%1' in this studio").arg(it.key()));
+    }
+    QString why;
+    if (!this->Internals->active().restoreSession(*this, it.value().toObject(), &why))
+    {
+      return Fail(error, tr("session: %1: %2").arg(it.key(), why));
+    }
+  }
+  const QString active = session.value(QStringLiteral("active")).toString();
+  if (!active.isEmpty())
+  {
+    this->activateWorkflowWithId(active);
+  }
+  this->showStatus(tr("Restored the session of %1").arg(QFileInfo(this->Document->path()).fileName()));
+  return true;
+}
+
+void StudioMainWindow::startAutosave(int intervalMs)
+{
+  this->SessionFile = StudioSessionPath(QCoreApplication::applicationPid());
+  auto* timer = new QTimer(this);
+  QObject::connect(timer, &QTimer::timeout, this, &StudioMainWindow::autosave);
+  timer->start(intervalMs);
+}
+
+void StudioMainWindow::autosave()
+{
+  if (this->SessionFile.isEmpty())
+  {
+    return;
+  }
+  const QJsonObject session = this->sessionJson();
+  const QByteArray text = session.isEmpty() ? QByteArray() : QJsonDocument(session).toJson();
+  if (text == this->LastSession)
+  {
+    return;
+  }
+  try
+  {
+    if (text.isEmpty())
+    {
+      QFile::remove(this->SessionFile);
+    }
+    else
+    {
+      WriteStudioSession(this->SessionFile, session);
+    }
+    this->LastSession = text;
+  }
+  catch (const std::exception& e)
+  {
+    // Not a message box every two seconds: the status bar says it, the next tick tries again.
+    this->showStatus(tr("Autosave failed: %1").arg(ErrorText(e)));
+  }
 }
 
 bool StudioMainWindow::activateWorkflowWithId(const QString& id)

@@ -8,7 +8,9 @@
  * file that cannot be opened is reported in the status bar and a message box (or, in batch
  * mode, returned to the caller) and what was shown stays. The status bar shows the stage and
  * progress of long operations (StudioHost::showProgress). Closing the window, or opening
- * other data from the menu or a drop, while a workflow holds unsaved results asks first.
+ * other data from the menu or a drop, while a workflow holds unsaved results asks first; so
+ * does File > Quit (Ctrl+Q), which closes the window. Interactive runs autosave the session
+ * (pvgStudioSession.h) every few seconds when it changed; a clean exit removes it.
  */
 #ifndef pvgStudioMainWindow_h
 #define pvgStudioMainWindow_h
@@ -64,6 +66,18 @@ public:
   bool runWorkflowArguments(const WorkflowArguments& arguments, QString* error);
   /// Whether any workflow holds unsaved results.
   bool hasUnsavedResults() const;
+
+  /// The session as the autosave writes it: format, pid, file, preset, active workflow and each
+  /// workflow's state (StudioWorkflow::sessionState). Empty when no workflow has any state.
+  QJsonObject sessionJson() const;
+  /// Restores the workflows' states of a session read from an earlier process, on the data
+  /// already opened (its "file"), and makes its active workflow active again. False and
+  /// `error` (one line naming the workflow) when one fails.
+  bool restoreWorkflows(const QJsonObject& session, QString* error);
+  /// Starts autosaving to StudioSessionPath(this process) every `intervalMs` when changed.
+  void startAutosave(int intervalMs = 2000);
+  /// Writes the session now if it changed since the last write (removes it when empty).
+  void autosave();
 
   // StudioHost
   StudioDocument& document() override { return *this->Document; }
@@ -124,6 +138,8 @@ private:
   bool WorkflowChosen = false; // by the menu or activateWorkflow: files opened keep the mode
   QString LastError;
   QString LastDirectory;
+  QString SessionFile;    // "" until startAutosave
+  QByteArray LastSession; // what was last written there
 };
 }
 

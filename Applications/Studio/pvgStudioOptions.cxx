@@ -71,7 +71,7 @@ QString StudioUsage()
 {
   QString usage = QStringLiteral(
     "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow ID]\n"
-    "                  [--size WxH] [--screenshot OUT.png] [WORKFLOW OPTIONS]\n"
+    "                  [--size WxH] [--screenshot OUT.png] [--restore] [WORKFLOW OPTIONS]\n"
     "\n"
     "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
     "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left. Volumes open in the volume\n"
@@ -90,6 +90,9 @@ QString StudioUsage()
   usage += UsageRow(QStringLiteral("--size WxH"), QStringLiteral("window size in pixels (1100x800)"));
   usage += UsageRow(QStringLiteral("--screenshot OUT"),
     QStringLiteral("render the window once, write it to OUT (PNG) and quit"));
+  usage += UsageRow(QStringLiteral("--restore"),
+    QStringLiteral("restore the newest autosaved session of a studio that did not quit\n"
+                   "cleanly, without asking (its FILE; give no other FILE)"));
   usage += UsageRow(QStringLiteral("--help"), QStringLiteral("this text"));
   for (const StudioWorkflowInfo& info : StudioWorkflows())
   {
@@ -148,6 +151,10 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
           "' is not a workflow (" + StudioWorkflowIds().toStdString() + ")");
       }
     }
+    else if (argument == "--restore")
+    {
+      options.Restore = true;
+    }
     else if (name == "--screenshot")
     {
       options.Screenshot = ValueOf(arguments, i, name);
@@ -201,6 +208,11 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       options.File = argument;
       fileSeen = true;
     }
+  }
+  if (options.Restore && fileSeen)
+  {
+    throw InputError("--restore opens the session's own file: give no FILE ('" +
+      options.File.toStdString() + "')");
   }
   if (owner)
   {

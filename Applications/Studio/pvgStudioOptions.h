@@ -3,7 +3,7 @@
  * @brief The command line of pvg-studio.
  *
  *   pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow ID] [--size WxH]
- *              [--screenshot OUT.png] [the options of the registered workflows]
+ *              [--screenshot OUT.png] [--restore] [the options of the registered workflows]
  *
  * The studio's own options are parsed here; every other option belongs to a registered
  * workflow (pvgStudioRegistry.h), which lists it, checks its values and runs it. Giving a
@@ -29,6 +29,7 @@ struct StudioOptions
   QString Screenshot;          ///< "" runs interactively
   QString Workflow;            ///< a registered id, or "" (the data chooses)
   WorkflowArguments Arguments; ///< the workflow's own options as given
+  bool Restore = false;         ///< restore the newest orphaned session without asking
   bool Help = false;
 };
 

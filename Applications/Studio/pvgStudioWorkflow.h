@@ -11,6 +11,7 @@
 #ifndef pvgStudioWorkflow_h
 #define pvgStudioWorkflow_h
 
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -86,6 +87,26 @@ public:
 
   /// Whether the workflow holds results that were changed since they were last saved.
   virtual bool hasUnsavedResults() const { return false; }
+
+  /**
+   * The workflow's part of the autosaved session (pvgStudioSession.h): what it needs to rebuild
+   * its results on the same data (strokes with their cameras, a script, contours), as JSON.
+   * Empty (the default) when there is nothing to keep. Called every few seconds: keep it cheap.
+   */
+  virtual QJsonObject sessionState() const { return {}; }
+
+  /**
+   * Rebuilds the results from what sessionState() returned in an earlier process, once the
+   * session's data is open and this workflow is active. Restored results count as unsaved.
+   * False and `error` (one line) when they cannot be rebuilt.
+   */
+  virtual bool restoreSession(StudioHost& host, const QJsonObject& state, QString* error)
+  {
+    (void)host;
+    (void)state;
+    (void)error;
+    return true;
+  }
 
   /**
    * Runs the workflow's own command-line options (those of its registration) once the studio

@@ -49,6 +49,8 @@ pvg_add_e2e_test(e2e.studio.topology test_studio_topology.py STUDIO)
 # The registry: a test-only workflow (pvg-studio-test) is in --help and opens with --workflow
 # test-cube --screenshot; workflow options select their workflow; unknown ones exit 2.
 pvg_add_e2e_test(e2e.studio.registry test_studio_registry.py STUDIO)
+# Autosave and recovery: a catch autosaved, the studio killed with SIGKILL, --restore shows it.
+pvg_add_e2e_test(e2e.studio.session test_studio_session.py STUDIO TIMEOUT 400)
 # Sketch: a shipped script replays into the view (the torus with its hole); the script it
 # records replays with pvg sketch to the same surface; a bad script exits 2.
 pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
