@@ -11,9 +11,17 @@
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTimer>
 #include <QLabel>
 #include <QProgressBar>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QStatusBar>
 
 #include <vtkCallbackCommand.h>
@@ -231,6 +239,141 @@ TEST(StudioWindow, ARegionDoesNotSurviveAnotherVolume)
   ASSERT_TRUE(window.activateWorkflow(QStringLiteral("catcher")));
   EXPECT_FALSE(window.hasUnsavedResults()) << "the old head's region was dropped";
   EXPECT_EQ(window.document().revision(), 2u);
+}
+
+namespace
+{
+/// Presses `button` of the next message box shown; records whether one was shown.
+void AnswerNextQuestion(QMessageBox::StandardButton button, bool* asked)
+{
+  QTimer::singleShot(200, [button, asked]() {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    *asked = box != nullptr;
+    if (box && box->button(button))
+    {
+      box->button(button)->click();
+    }
+  });
+}
+
+/// Runs the event loop for a while: a timer of AnswerNextQuestion that found no box fires here,
+/// not inside the next question.
+void Drain()
+{
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 400)
+  {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
+}
+
+QAction* QuitAction(QWidget& window)
+{
+  for (QAction* action : window.findChildren<QAction*>())
+  {
+    if (action->shortcut() == QKeySequence(QKeySequence::Quit))
+    {
+      return action;
+    }
+  }
+  return nullptr;
+}
+}
+
+// Issue 10's lost work: File > Quit (Ctrl+Q) with an unsaved caught region asks first;
+// Cancel keeps the window, Discard quits. Without unsaved results it quits at once.
+TEST(StudioWindow, QuitWithUnsavedResultsAsks)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  const std::string stroke = pvg::FindDataFile("Strokes/head-brain-left.json");
+  if (head.empty() || stroke.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head and Data/Strokes/head-brain-left.json";
+  }
+  pvg::StudioMainWindow window; // not batch mode: it may ask
+  window.resize(900, 700);
+  ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
+  window.show();
+  QApplication::processEvents();
+  QAction* quit = QuitAction(window);
+  ASSERT_NE(quit, nullptr) << "no action with the platform's Quit shortcut";
+  EXPECT_EQ(quit->shortcut(), QKeySequence(QStringLiteral("Ctrl+Q")));
+
+  bool asked = false;
+  AnswerNextQuestion(QMessageBox::Cancel, &asked);
+  quit->trigger();
+  Drain();
+  EXPECT_FALSE(asked) << "nothing unsaved yet: no question";
+  EXPECT_FALSE(window.isVisible()) << "nothing unsaved: Quit closes at once";
+
+  window.show();
+  QApplication::processEvents();
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--stroke"), { QString::fromStdString(stroke) } } }, &error))
+    << error.toStdString();
+  ASSERT_TRUE(window.hasUnsavedResults());
+  AnswerNextQuestion(QMessageBox::Cancel, &asked);
+  quit->trigger();
+  Drain();
+  EXPECT_TRUE(asked) << "an unsaved region: Quit must ask";
+  EXPECT_TRUE(window.isVisible()) << "Cancel keeps the window open";
+
+  asked = false;
+
+  AnswerNextQuestion(QMessageBox::Discard, &asked);
+  quit->trigger();
+  Drain();
+  EXPECT_TRUE(asked);
+  EXPECT_FALSE(window.isVisible()) << "Discard quits";
+}
+
+// The session the autosave writes: the catcher's strokes with their cameras, and nothing at
+// all when no workflow has results.
+TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  const std::string stroke = pvg::FindDataFile("Strokes/head-brain-left.json");
+  if (head.empty() || stroke.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head and Data/Strokes/head-brain-left.json";
+  }
+  pvg::StudioMainWindow window;
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
+  window.show();
+  QApplication::processEvents();
+  EXPECT_TRUE(window.sessionJson().isEmpty()) << "nothing caught: nothing to keep";
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--stroke"), { QString::fromStdString(stroke) } } }, &error))
+    << error.toStdString();
+  const QJsonObject session = window.sessionJson();
+  EXPECT_EQ(session.value(QStringLiteral("file")).toString().toStdString(), head);
+  const QJsonObject catcher =
+    session.value(QStringLiteral("workflows")).toObject().value(QStringLiteral("catcher")).toObject();
+  ASSERT_EQ(catcher.value(QStringLiteral("strokes")).toArray().size(), 1);
+  EXPECT_FALSE(catcher.value(QStringLiteral("saved")).toBool());
+
+  // Restored on a fresh window over the same head: the same region, still unsaved.
+  pvg::StudioMainWindow again;
+  again.setBatchMode(true);
+  again.resize(900, 700);
+  ASSERT_TRUE(again.openFile(QString::fromStdString(head)));
+  again.show();
+  QApplication::processEvents();
+  ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
+  EXPECT_TRUE(again.hasUnsavedResults());
+  EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
+    QJsonDocument(session.value(QStringLiteral("workflows")).toObject()))
+    << "restoring replays the same strokes";
+  // A session naming a workflow this studio lacks is refused with one line.
+  QJsonObject bad = session;
+  bad.insert(QStringLiteral("workflows"), QJsonObject{ { QStringLiteral("nope"), QJsonObject{} } });
+  EXPECT_FALSE(again.restoreWorkflows(bad, &error));
+  EXPECT_NE(error.indexOf(QStringLiteral("nope")), -1) << error.toStdString();
 }
 
 // The stage and progress a filter reports appear in the window's status bar while it runs.
