@@ -121,6 +121,43 @@ void TopologyWorkflow::setStack(ContourStack stack)
   this->setMode(TopologyView::Mode::Slice);
 }
 
+QJsonObject TopologyWorkflow::sessionState() const
+{
+  if (this->State.contourCount() == 0)
+  {
+    return {};
+  }
+  QJsonObject state;
+  state.insert(QStringLiteral("contours"), QString::fromStdString(FormatContourStack(this->State.stack())));
+  state.insert(QStringLiteral("unsaved"), this->Unsaved);
+  state.insert(QStringLiteral("slice"), this->Slice);
+  return state;
+}
+
+bool TopologyWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QString* error)
+{
+  ContourStack stack;
+  try
+  {
+    stack = ParseContourStack(
+      state.value(QStringLiteral("contours")).toString().toStdString(), "the session's contours");
+  }
+  catch (const std::exception& e)
+  {
+    return Fail(error, ErrorText(e));
+  }
+  this->setStack(std::move(stack));
+  this->Unsaved = state.value(QStringLiteral("unsaved")).toBool(true);
+  const int slice = state.value(QStringLiteral("slice")).toInt(this->Slice);
+  if (slice >= 0 && slice < this->sliceCount())
+  {
+    this->setSlice(slice);
+  }
+  this->status(QStringLiteral("Restored %1 contours").arg(this->State.contourCount()));
+  this->render();
+  return true;
+}
+
 bool TopologyWorkflow::loadContours(const QString& path, QString* error)
 {
   ContourStack stack;

@@ -49,6 +49,9 @@ public:
   void documentChanged(StudioHost& host) override;
   bool hasUnsavedResults() const override { return this->Unsaved; }
   bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
+  /// The session: the traced contours (a contour stack), whether they were saved, the slice.
+  QJsonObject sessionState() const override;
+  bool restoreSession(StudioHost& host, const QJsonObject& state, QString* error) override;
 
 private:
   static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);

@@ -376,6 +376,49 @@ TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
   EXPECT_NE(error.indexOf(QStringLiteral("nope")), -1) << error.toStdString();
 }
 
+// Contour topology's traced contours are in the session too, and come back as they were.
+TEST(StudioWindow, SessionHoldsTheTopologyContours)
+{
+  const std::string stack = pvg::FindDataFile("Contours/handle.json");
+  if (stack.empty())
+  {
+    GTEST_SKIP() << "needs Data/Contours/handle.json";
+  }
+  pvg::StudioMainWindow window;
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
+  window.show();
+  QApplication::processEvents();
+  EXPECT_TRUE(window.sessionJson().isEmpty()) << "no contours: nothing to keep";
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--contours"), { QString::fromStdString(stack) } } }, &error))
+    << error.toStdString();
+  const QJsonObject session = window.sessionJson();
+  const QJsonObject topology =
+    session.value(QStringLiteral("workflows")).toObject().value(QStringLiteral("topology")).toObject();
+  ASSERT_FALSE(topology.isEmpty());
+  EXPECT_NE(topology.value(QStringLiteral("contours")).toString().indexOf(QStringLiteral("slices")), -1);
+
+  pvg::StudioMainWindow again;
+  again.setBatchMode(true);
+  again.resize(900, 700);
+  again.show();
+  QApplication::processEvents();
+  ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
+  EXPECT_EQ(again.activeWorkflowId().toStdString(), "topology");
+  EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
+    QJsonDocument(session.value(QStringLiteral("workflows")).toObject()));
+  // Broken contours in a session are refused with one line, not half restored.
+  QJsonObject broken = topology;
+  broken.insert(QStringLiteral("contours"), QStringLiteral("{\"slices\": 3}"));
+  QJsonObject bad = session;
+  bad.insert(QStringLiteral("workflows"), QJsonObject{ { QStringLiteral("topology"), broken } });
+  EXPECT_FALSE(again.restoreWorkflows(bad, &error));
+  EXPECT_EQ(error.indexOf('\n'), -1) << error.toStdString();
+}
+
 // The stage and progress a filter reports appear in the window's status bar while it runs.
 TEST(StudioWindow, ShowsTheStageAndProgressOfARun)
 {
