@@ -41,6 +41,26 @@ class StudioSessionTest(StudioTestCase):
         self.assertIn("no session to restore", result.stderr)
         self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
 
+    def test_restore_with_a_file_fails_with_one_line(self):
+        out = os.path.join(self.folder, "x.png")
+        result = self.run_studio("--restore", find_head(), "--screenshot", out)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("--restore", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_a_broken_session_is_refused_by_restore(self):
+        os.makedirs(self.state)
+        broken = os.path.join(self.state, "session-999999999.json")  # no such process
+        with open(broken, "w") as f:
+            f.write('{"format": "something else"}')
+        out = os.path.join(self.folder, "x.png")
+        result = self.run_studio("--restore", "--screenshot", out)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("not a pvg-studio session", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertFalse(os.path.exists(out))
+
     def test_a_killed_catch_is_restored(self):
         if not os.path.isfile(STROKE):
             self.skipTest(f"no stroke file {STROKE}")
