@@ -16,6 +16,7 @@ set(PVG_STUDIO_KIT
   pvgStudioKit.h
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
+  pvgStudioMainWindowMenus.cxx
   pvgStudioOptions.cxx
   pvgStudioOptions.h
   pvgStudioRegistry.cxx

@@ -42,23 +42,6 @@
 
 namespace pvg
 {
-namespace
-{
-QString Capitalized(const std::string& text)
-{
-  QString result = QString::fromStdString(text);
-  if (!result.isEmpty())
-  {
-    result[0] = result[0].toUpper();
-  }
-  return result;
-}
-
-QString Number(double value)
-{
-  return QString::number(value, 'g', 4);
-}
-}
 
 struct StudioMainWindow::Private
 {
@@ -140,54 +123,6 @@ StudioMainWindow::~StudioMainWindow()
   {
     this->Internals->active().deactivate(*this);
   }
-}
-
-void StudioMainWindow::createMenus()
-{
-  QMenu* file = this->menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open..."), QKeySequence::Open, this, &StudioMainWindow::openFileDialog);
-  file->addAction(tr("Save &screenshot..."), QKeySequence(tr("Ctrl+Shift+S")), this,
-    &StudioMainWindow::saveScreenshotDialog);
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  this->PresetMenu = this->menuBar()->addMenu(tr("&Transfer function"));
-  this->PresetGroup = new QActionGroup(this);
-  for (const std::string& name : ShippedPresetNames())
-  {
-    QAction* action = this->PresetMenu->addAction(QString::fromStdString(name));
-    action->setCheckable(true);
-    action->setData(QString::fromStdString(name));
-    this->PresetGroup->addAction(action);
-    QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setPreset(QString::fromStdString(name)); });
-  }
-  this->PresetMenu->addSeparator();
-  this->PresetMenu->addAction(
-    tr("&Load preset file..."), this, &StudioMainWindow::loadPresetFileDialog);
-
-  QMenu* view = this->menuBar()->addMenu(tr("&View"));
-  this->ViewGroup = new QActionGroup(this);
-  int shortcut = 1;
-  for (const std::string& name : AnatomicalViewNames())
-  {
-    QAction* action = view->addAction(Capitalized(name));
-    action->setCheckable(true);
-    action->setData(QString::fromStdString(name));
-    action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(shortcut++)));
-    this->ViewGroup->addAction(action);
-    QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setView(QString::fromStdString(name)); });
-  }
-  view->addSeparator();
-  view->addAction(tr("&Reset view"), QKeySequence(tr("Ctrl+0")), this, [this]() {
-    const QSize size = this->viewPixelSize();
-    this->Scene->resetView(size.width(), size.height());
-    this->requestRender();
-  });
-
-  this->WorkflowMenu = this->menuBar()->addMenu(tr("&Workflow"));
-  this->WorkflowGroup = new QActionGroup(this);
 }
 
 QSize StudioMainWindow::viewPixelSize() const
@@ -544,50 +479,6 @@ void StudioMainWindow::reportError(const QString& message)
   {
     QMessageBox::warning(this, tr("PVG Studio"), message);
   }
-}
-
-void StudioMainWindow::updatePresetMenu()
-{
-  const QString current = QString::fromStdString(this->Scene->presetName());
-  for (QAction* action : this->PresetGroup->actions())
-  {
-    action->setChecked(action->data().toString() == current);
-  }
-}
-
-void StudioMainWindow::updateStatus()
-{
-  const StudioScene::Info& info = this->Scene->info();
-  if (info.What == StudioScene::Kind::None)
-  {
-    this->FileLabel->setText(tr("No data: File > Open, or drop a file here"));
-    for (QLabel* label :
-      { this->DimensionsLabel, this->SpacingLabel, this->RangeLabel, this->PresetLabel })
-    {
-      label->clear();
-      label->hide();
-    }
-    return;
-  }
-  this->FileLabel->setText(QFileInfo(QString::fromStdString(info.Path)).fileName());
-  this->FileLabel->setToolTip(QString::fromStdString(info.Path));
-  this->DimensionsLabel->setText(QString::fromStdString(DescribeDimensions(info)));
-  this->DimensionsLabel->show();
-  const bool volume = info.What == StudioScene::Kind::Volume;
-  this->SpacingLabel->setVisible(volume);
-  this->RangeLabel->setVisible(volume);
-  this->PresetLabel->setVisible(volume);
-  if (volume)
-  {
-    this->SpacingLabel->setText(tr("spacing %1 x %2 x %3")
-                                  .arg(Number(info.Spacing[0]), Number(info.Spacing[1]),
-                                    Number(info.Spacing[2])));
-    this->RangeLabel->setText(
-      tr("range %1 .. %2").arg(Number(info.ScalarRange[0]), Number(info.ScalarRange[1])));
-    this->PresetLabel->setText(
-      tr("preset %1").arg(QString::fromStdString(this->Scene->presetName())));
-  }
-  this->updatePresetMenu();
 }
 
 void StudioMainWindow::openFileDialog()
