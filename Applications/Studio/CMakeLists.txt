@@ -16,6 +16,7 @@ set(PVG_STUDIO_KIT
   pvgStudioKit.h
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
+  pvgStudioMainWindowMenus.cxx
   pvgStudioOptions.cxx
   pvgStudioOptions.h
   pvgStudioRegistry.cxx
@@ -24,6 +25,8 @@ set(PVG_STUDIO_KIT
   pvgStudioScene.h
   pvgStudioScreenshot.cxx
   pvgStudioScreenshot.h
+  pvgStudioSession.cxx
+  pvgStudioSession.h
   pvgStudioWorkflow.h
   pvgWorkflowPanel.cxx
   pvgWorkflowPanel.h)

@@ -8,6 +8,7 @@
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScene.h"
+#include "pvgStudioSession.h"
 #include "pvgTransferFunctionPresetFile.h"
 
 #include <QAction>
@@ -18,13 +19,17 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
 #include <QStatusBar>
+#include <QTimer>
 #include <QUrl>
 
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -37,23 +42,6 @@
 
 namespace pvg
 {
-namespace
-{
-QString Capitalized(const std::string& text)
-{
-  QString result = QString::fromStdString(text);
-  if (!result.isEmpty())
-  {
-    result[0] = result[0].toUpper();
-  }
-  return result;
-}
-
-QString Number(double value)
-{
-  return QString::number(value, 'g', 4);
-}
-}
 
 struct StudioMainWindow::Private
 {
@@ -127,58 +115,14 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
 
 StudioMainWindow::~StudioMainWindow()
 {
+  if (!this->SessionFile.isEmpty())
+  {
+    QFile::remove(this->SessionFile); // a clean exit: nothing to recover
+  }
   if (this->Internals->AnyActive)
   {
     this->Internals->active().deactivate(*this);
   }
-}
-
-void StudioMainWindow::createMenus()
-{
-  QMenu* file = this->menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Open..."), QKeySequence::Open, this, &StudioMainWindow::openFileDialog);
-  file->addAction(tr("Save &screenshot..."), QKeySequence(tr("Ctrl+Shift+S")), this,
-    &StudioMainWindow::saveScreenshotDialog);
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  this->PresetMenu = this->menuBar()->addMenu(tr("&Transfer function"));
-  this->PresetGroup = new QActionGroup(this);
-  for (const std::string& name : ShippedPresetNames())
-  {
-    QAction* action = this->PresetMenu->addAction(QString::fromStdString(name));
-    action->setCheckable(true);
-    action->setData(QString::fromStdString(name));
-    this->PresetGroup->addAction(action);
-    QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setPreset(QString::fromStdString(name)); });
-  }
-  this->PresetMenu->addSeparator();
-  this->PresetMenu->addAction(
-    tr("&Load preset file..."), this, &StudioMainWindow::loadPresetFileDialog);
-
-  QMenu* view = this->menuBar()->addMenu(tr("&View"));
-  this->ViewGroup = new QActionGroup(this);
-  int shortcut = 1;
-  for (const std::string& name : AnatomicalViewNames())
-  {
-    QAction* action = view->addAction(Capitalized(name));
-    action->setCheckable(true);
-    action->setData(QString::fromStdString(name));
-    action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(shortcut++)));
-    this->ViewGroup->addAction(action);
-    QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setView(QString::fromStdString(name)); });
-  }
-  view->addSeparator();
-  view->addAction(tr("&Reset view"), QKeySequence(tr("Ctrl+0")), this, [this]() {
-    const QSize size = this->viewPixelSize();
-    this->Scene->resetView(size.width(), size.height());
-    this->requestRender();
-  });
-
-  this->WorkflowMenu = this->menuBar()->addMenu(tr("&Workflow"));
-  this->WorkflowGroup = new QActionGroup(this);
 }
 
 QSize StudioMainWindow::viewPixelSize() const
@@ -322,6 +266,95 @@ bool StudioMainWindow::hasUnsavedResults() const
   return false;
 }
 
+QJsonObject StudioMainWindow::sessionJson() const
+{
+  QJsonObject workflows;
+  for (const Private::Mode& mode : this->Internals->Modes)
+  {
+    const QJsonObject state = mode.Workflow->sessionState();
+    if (!state.isEmpty())
+    {
+      workflows.insert(mode.Info->Id, state);
+    }
+  }
+  if (workflows.isEmpty())
+  {
+    return {};
+  }
+  QJsonObject session;
+  session.insert(QStringLiteral("format"), StudioSessionFormat());
+  session.insert(QStringLiteral("version"), 1);
+  session.insert(QStringLiteral("pid"), static_cast<qint64>(QCoreApplication::applicationPid()));
+  session.insert(QStringLiteral("file"), this->Document->path());
+  session.insert(QStringLiteral("preset"), QString::fromStdString(this->Scene->presetName()));
+  session.insert(QStringLiteral("active"), this->activeWorkflowId());
+  session.insert(QStringLiteral("workflows"), workflows);
+  return session;
+}
+
+bool StudioMainWindow::restoreWorkflows(const QJsonObject& session, QString* error)
+{
+  const QJsonObject workflows = session.value(QStringLiteral("workflows")).toObject();
+  for (auto it = workflows.begin(); it != workflows.end(); ++it)
+  {
+    if (!this->activateWorkflowWithId(it.key()))
+    {
+      return Fail(error, tr("session: no workflow '%1' in this studio").arg(it.key()));
+    }
+    QString why;
+    if (!this->Internals->active().restoreSession(*this, it.value().toObject(), &why))
+    {
+      return Fail(error, tr("session: %1: %2").arg(it.key(), why));
+    }
+  }
+  const QString active = session.value(QStringLiteral("active")).toString();
+  if (!active.isEmpty())
+  {
+    this->activateWorkflowWithId(active);
+  }
+  this->showStatus(tr("Restored the session of %1").arg(QFileInfo(this->Document->path()).fileName()));
+  return true;
+}
+
+void StudioMainWindow::startAutosave(int intervalMs)
+{
+  this->SessionFile = StudioSessionPath(QCoreApplication::applicationPid());
+  auto* timer = new QTimer(this);
+  QObject::connect(timer, &QTimer::timeout, this, &StudioMainWindow::autosave);
+  timer->start(intervalMs);
+}
+
+void StudioMainWindow::autosave()
+{
+  if (this->SessionFile.isEmpty())
+  {
+    return;
+  }
+  const QJsonObject session = this->sessionJson();
+  const QByteArray text = session.isEmpty() ? QByteArray() : QJsonDocument(session).toJson();
+  if (text == this->LastSession)
+  {
+    return;
+  }
+  try
+  {
+    if (text.isEmpty())
+    {
+      QFile::remove(this->SessionFile);
+    }
+    else
+    {
+      WriteStudioSession(this->SessionFile, session);
+    }
+    this->LastSession = text;
+  }
+  catch (const std::exception& e)
+  {
+    // Not a message box every two seconds: the status bar says it, the next tick tries again.
+    this->showStatus(tr("Autosave failed: %1").arg(ErrorText(e)));
+  }
+}
+
 bool StudioMainWindow::activateWorkflowWithId(const QString& id)
 {
   for (std::size_t i = 0; i < this->Internals->Modes.size(); ++i)
@@ -446,50 +479,6 @@ void StudioMainWindow::reportError(const QString& message)
   {
     QMessageBox::warning(this, tr("PVG Studio"), message);
   }
-}
-
-void StudioMainWindow::updatePresetMenu()
-{
-  const QString current = QString::fromStdString(this->Scene->presetName());
-  for (QAction* action : this->PresetGroup->actions())
-  {
-    action->setChecked(action->data().toString() == current);
-  }
-}
-
-void StudioMainWindow::updateStatus()
-{
-  const StudioScene::Info& info = this->Scene->info();
-  if (info.What == StudioScene::Kind::None)
-  {
-    this->FileLabel->setText(tr("No data: File > Open, or drop a file here"));
-    for (QLabel* label :
-      { this->DimensionsLabel, this->SpacingLabel, this->RangeLabel, this->PresetLabel })
-    {
-      label->clear();
-      label->hide();
-    }
-    return;
-  }
-  this->FileLabel->setText(QFileInfo(QString::fromStdString(info.Path)).fileName());
-  this->FileLabel->setToolTip(QString::fromStdString(info.Path));
-  this->DimensionsLabel->setText(QString::fromStdString(DescribeDimensions(info)));
-  this->DimensionsLabel->show();
-  const bool volume = info.What == StudioScene::Kind::Volume;
-  this->SpacingLabel->setVisible(volume);
-  this->RangeLabel->setVisible(volume);
-  this->PresetLabel->setVisible(volume);
-  if (volume)
-  {
-    this->SpacingLabel->setText(tr("spacing %1 x %2 x %3")
-                                  .arg(Number(info.Spacing[0]), Number(info.Spacing[1]),
-                                    Number(info.Spacing[2])));
-    this->RangeLabel->setText(
-      tr("range %1 .. %2").arg(Number(info.ScalarRange[0]), Number(info.ScalarRange[1])));
-    this->PresetLabel->setText(
-      tr("preset %1").arg(QString::fromStdString(this->Scene->presetName())));
-  }
-  this->updatePresetMenu();
 }
 
 void StudioMainWindow::openFileDialog()
