@@ -31,6 +31,7 @@
 #include "pvgFilterRun.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioDocument.h"
 #include "pvgStudioKit.h"
@@ -387,7 +388,11 @@ void CatcherWorkflow::saveSurface()
   }
   try
   {
-    WriteMesh(path.toStdString(), this->current().Surface);
+    // In the volume's patient frame, as `pvg catch --surface` writes it (3D Slicer overlays it).
+    vtkImageData* volume = this->Host->document().volume();
+    WriteMesh(path.toStdString(),
+      volume ? MeshToSpace(this->current().Surface, volume, DefaultMeshSpace).GetPointer()
+             : this->current().Surface.GetPointer());
     this->Saved = true;
     this->status(QStringLiteral("Saved the surface to %1").arg(path));
   }

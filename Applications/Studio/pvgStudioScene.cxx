@@ -4,6 +4,7 @@
 #include "pvgCamera.h"
 #include "pvgError.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGTransferFunctionPreset.h"
 #include "vtkPVGVolumeScene.h"
@@ -59,7 +60,9 @@ void StudioScene::open(const std::string& path)
 {
   if (IsMeshPath(path))
   {
-    vtkSmartPointer<vtkPolyData> mesh = ReadMesh(path);
+    // A mesh written for the volume shown (in its patient frame) is drawn in its data frame.
+    vtkSmartPointer<vtkPolyData> mesh =
+      this->Volume ? ReadMeshForVolume(path, this->Volume) : ReadMesh(path);
     if (!mesh || mesh->GetNumberOfPoints() == 0)
     {
       throw InputError(path + ": the mesh has no points");

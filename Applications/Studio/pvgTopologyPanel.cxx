@@ -22,7 +22,7 @@ namespace pvg
 {
 namespace
 {
-QString CandidateText(int index, const StackCandidate& c)
+QString CandidateText(int index, const ListedCandidate& c)
 {
   // "sp": singular points; the ranks are the candidate chosen in each interspace.
   QStringList ranks;
@@ -185,7 +185,7 @@ void TopologyPanel::showStack(const QString& line, bool contours, bool mesh)
   this->MeshButton->setEnabled(mesh);
 }
 
-void TopologyPanel::showCandidates(const std::vector<StackCandidate>& candidates, int picked)
+void TopologyPanel::showCandidates(const std::vector<ListedCandidate>& candidates, int picked)
 {
   const QSignalBlocker block(this->List);
   this->List->clear();

@@ -40,7 +40,7 @@ public:
   /// The slider over `count` slices at `slice`, and the line under it.
   void showSlices(int count, int slice, const QString& line);
   void showStack(const QString& line, bool contours, bool mesh);
-  void showCandidates(const std::vector<StackCandidate>& candidates, int picked);
+  void showCandidates(const std::vector<ListedCandidate>& candidates, int picked);
   void showPicked(int picked);
   void showMode(bool slice);
 

@@ -1,11 +1,15 @@
 #include "pvgTopologyState.h"
 
 #include "pvgContourGeometry.h"
-#include "pvgStackTopology.h"
+#include "pvgStackRanking.h"
 #include "pvgStudioKit.h"
 #include "pvgTopologyEnumerator.h"
 #include "vtkPVGContourStackMesher.h"
 #include "vtkPVGContourTopology.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <vtkPolyData.h>
 
@@ -14,55 +18,6 @@
 
 namespace pvg
 {
-namespace
-{
-bool Better(const StackCandidate& a, const StackCandidate& b)
-{
-  if (a.SingularPoints != b.SingularPoints)
-  {
-    return a.SingularPoints < b.SingularPoints;
-  }
-  return a.Objective < b.Objective;
-}
-}
-
-/**
- * THE STUDIO'S ONE PLACE OF STACK-WIDE RANKING. The topology developer is moving this ranking
- * into PVG::Topology (issue 8, item 1), where `pvg topology` will use it too; switch this
- * function's body to that entry point when it is merged, and the studio ranks as the CLI does.
- *
- * The key (singular points, objective) adds up over interspaces and its order is compatible
- * with that sum, so keeping the best k after adding each interspace loses none of the best k
- * overall.
- */
-std::vector<StackCandidate> RankStackCandidates(
-  const std::vector<InterspaceCandidates>& interspaces, std::size_t k)
-{
-  std::vector<StackCandidate> best(1);
-  for (const InterspaceCandidates& interspace : interspaces)
-  {
-    std::vector<StackCandidate> next;
-    for (const StackCandidate& partial : best)
-    {
-      for (std::size_t r = 0; r < interspace.Top.size(); ++r)
-      {
-        StackCandidate c = partial;
-        c.Ranks.push_back(int(r));
-        c.SingularPoints += interspace.Top[r].SingularPoints;
-        c.Objective += interspace.Top[r].Objective;
-        next.push_back(std::move(c));
-      }
-    }
-    std::stable_sort(next.begin(), next.end(), Better);
-    if (next.size() > k)
-    {
-      next.resize(k);
-    }
-    best = std::move(next);
-  }
-  return best;
-}
-
 TopologyState::TopologyState()
 {
   this->Runner.watch(this->Topology);
@@ -126,20 +81,15 @@ bool TopologyState::addContour(double z, double tolerance, const Polygon2& conto
   return true;
 }
 
-vtkSmartPointer<vtkPolyData> TopologyState::meshRanks(
-  const std::vector<int>& ranks, int smoothing, StudioHost* host, QString* error)
+vtkSmartPointer<vtkPolyData> TopologyState::meshCandidate(
+  std::size_t index, int smoothing, StudioHost* host, QString* error)
 {
-  vtkNew<vtkPolyData> contours;
-  ContourStackToPolyData(this->Stack, contours);
-  this->Mesher->SetInputData(contours);
+  // The mesher reads the topology filter's table of stack candidates (its second port): the
+  // candidate is meshed as ranked there, and the stack is not enumerated again.
+  this->Mesher->SetInputConnection(0, this->Topology->GetInputConnection(0, 0));
+  this->Mesher->SetTopologyConnection(this->Topology->GetOutputPort(1));
+  this->Mesher->SetCandidate(int(index));
   this->Mesher->SetSmoothing(smoothing);
-  this->Mesher->SetSingularPoints(this->Topology->GetSingularPoints());
-  this->Mesher->SetMaximumCandidates(this->Topology->GetMaximumCandidates());
-  this->Mesher->ClearChoices();
-  for (std::size_t i = 0; i < ranks.size(); ++i)
-  {
-    this->Mesher->SetChoice(int(i), ranks[i]);
-  }
   if (!this->Runner.update(this->Mesher, host, QStringLiteral("Mesh"), error,
         [this]() { return QString::fromUtf8(this->Mesher->GetErrorMessage()); }))
   {
@@ -158,7 +108,7 @@ vtkSmartPointer<vtkPolyData> TopologyState::mesh(
     Fail(error, QStringLiteral("No candidate %1").arg(index));
     return nullptr;
   }
-  return this->meshRanks(this->Candidates[index].Ranks, smoothing, host, error);
+  return this->meshCandidate(index, smoothing, host, error);
 }
 
 int TopologyState::eulerCharacteristic() const
@@ -181,7 +131,8 @@ bool TopologyState::enumerate(
   vtkNew<vtkPolyData> contours;
   ContourStackToPolyData(this->Stack, contours);
   this->Topology->SetInputData(contours);
-  this->Topology->SetTopK(topK);
+  // The filter's own per-interspace TopK (as `pvg topology` keeps by default), so that the
+  // studio ranks the stack exactly as the CLI does; the panel lists the best topK of it.
   this->Topology->SetSingularPoints(singularPoints);
   this->Topology->Modified();
   if (!this->Runner.update(this->Topology, host, QStringLiteral("Contour topology"), error,
@@ -200,15 +151,22 @@ bool TopologyState::enumerate(
           .arg(i));
     }
   }
-  std::vector<StackCandidate> candidates = RankStackCandidates(results, std::size_t(topK));
-  if (candidates.empty())
+  const std::vector<pvg::StackCandidate>& ranked = this->Topology->GetStackTopology().Candidates;
+  if (ranked.empty())
   {
     return Fail(error, QStringLiteral("Contour topology: no candidate"));
   }
-  for (StackCandidate& c : candidates)
+  std::vector<ListedCandidate> candidates;
+  for (std::size_t i = 0; i < ranked.size() && int(i) < topK; ++i)
   {
+    ListedCandidate c;
+    c.Ranks = ranked[i].Ranks;
+    c.Components = ranked[i].Components;
+    c.SingularPoints = ranked[i].SingularPoints;
+    c.Objective = ranked[i].Objective;
     QString ignored; // a candidate that cannot be meshed is listed with "(no mesh)"
-    c.Preview = this->meshRanks(c.Ranks, vtkPVGContourStackMesher::NONE, host, &ignored);
+    c.Preview = this->meshCandidate(i, vtkPVGContourStackMesher::NONE, host, &ignored);
+    candidates.push_back(std::move(c));
   }
   double total = 1.0;
   for (const InterspaceCandidates& r : results)
@@ -224,5 +182,22 @@ bool TopologyState::enumerate(
                  .arg(this->Candidates.size());
   }
   return true;
+}
+
+std::string TopologyState::candidatesJSON() const
+{
+  QJsonArray list;
+  for (std::size_t i = 0; i < this->Candidates.size(); ++i)
+  {
+    const ListedCandidate& c = this->Candidates[i];
+    QJsonArray ranks;
+    for (int r : c.Ranks)
+    {
+      ranks.append(r);
+    }
+    list.append(QJsonObject{ { "rank", int(i) }, { "ranks", ranks }, { "components", c.Components },
+      { "singular_points", c.SingularPoints }, { "objective", c.Objective } });
+  }
+  return QJsonDocument(QJsonObject{ { "stack_candidates", list } }).toJson().toStdString();
 }
 }

@@ -2,9 +2,10 @@
  * @file pvgTopologyState.h
  * @brief What the contour-topology workflow works on: the contour stack and its candidates.
  *
- * The stack is traced, loaded or extracted; enumerating runs vtkPVGContourTopology over it and
- * ranks the candidates of the whole stack (RankStackCandidates); meshing one runs
- * vtkPVGContourStackMesher with its ranks. No widgets and no view: pvgTopologyPanel.h and
+ * The stack is traced, loaded or extracted; enumerating runs vtkPVGContourTopology over it,
+ * which ranks the candidates of the whole stack (pvg::RankStack, as `pvg topology` does);
+ * meshing one runs vtkPVGContourStackMesher on the topology filter's candidate table, so the
+ * stack is not enumerated again. No widgets and no view: pvgTopologyPanel.h and
  * pvgTopologyView.h show it.
  */
 #ifndef pvgTopologyState_h
@@ -29,21 +30,16 @@ namespace pvg
 class StudioHost;
 struct InterspaceCandidates;
 
-/// One candidate of the whole stack: a ranked candidate per interspace.
-struct StackCandidate
+/// A candidate of the whole stack as the panel lists it: pvg::RankStack's candidate (a ranked
+/// candidate per interspace) with its preview.
+struct ListedCandidate
 {
   std::vector<int> Ranks;
+  int Components = 0;
   int SingularPoints = 0;
   double Objective = 0.0;
   vtkSmartPointer<vtkPolyData> Preview; ///< unsmoothed; empty when it could not be meshed
 };
-
-/**
- * The best `k` candidates of the whole stack from the ranked candidates of each interspace,
- * ordered by (singular points, objective) summed over interspaces.
- */
-std::vector<StackCandidate> RankStackCandidates(
-  const std::vector<InterspaceCandidates>& interspaces, std::size_t k);
 
 class TopologyState
 {
@@ -71,7 +67,11 @@ public:
    * the status bar.
    */
   bool enumerate(int topK, int singularPoints, StudioHost* host, QString* summary, QString* error);
-  const std::vector<StackCandidate>& candidates() const { return this->Candidates; }
+  const std::vector<ListedCandidate>& candidates() const { return this->Candidates; }
+  /// The listed candidates as JSON, in the shape of `pvg topology --report`'s
+  /// "stack_candidates": {"stack_candidates": [{"rank", "ranks", "components",
+  /// "singular_points", "objective"}, ...]}.
+  std::string candidatesJSON() const;
 
   /// The mesh of candidate `index` with the mesher's smoothing (vtkPVGContourStackMesher::LOOP,
   /// ...), or nullptr and `error`.
@@ -80,11 +80,11 @@ public:
   int eulerCharacteristic() const;
 
 private:
-  vtkSmartPointer<vtkPolyData> meshRanks(
-    const std::vector<int>& ranks, int smoothing, StudioHost* host, QString* error);
+  vtkSmartPointer<vtkPolyData> meshCandidate(
+    std::size_t index, int smoothing, StudioHost* host, QString* error);
 
   ContourStack Stack;
-  std::vector<StackCandidate> Candidates;
+  std::vector<ListedCandidate> Candidates;
   vtkNew<vtkPVGContourTopology> Topology;
   vtkNew<vtkPVGContourStackMesher> Mesher;
   FilterRun Runner;

@@ -124,7 +124,7 @@ void TopologyView::detach(vtkRenderWindow* window)
 }
 
 void TopologyView::setCandidates(
-  const std::vector<StackCandidate>& candidates, vtkRenderWindow* window)
+  const std::vector<ListedCandidate>& candidates, vtkRenderWindow* window)
 {
   if (window)
   {
@@ -148,7 +148,7 @@ void TopologyView::setCandidates(
     thumb->SetViewport(double(i) / places, 0.0, double(i + 1) / places, StripFraction);
     thumb->SetBackground(ThumbBackground);
     thumb->InteractiveOff(); // clicks pick (thumbnailAt), they do not move its camera
-    const StackCandidate& c = candidates[i];
+    const ListedCandidate& c = candidates[i];
     if (c.Preview && c.Preview->GetNumberOfPoints() > 0)
     {
       vtkNew<vtkActor> actor;

@@ -54,7 +54,7 @@ public:
 
   /// One thumbnail per candidate (its preview), in a strip of at least four slots; `window`
   /// (may be null) is the render window the view is attached to.
-  void setCandidates(const std::vector<StackCandidate>& candidates, vtkRenderWindow* window);
+  void setCandidates(const std::vector<ListedCandidate>& candidates, vtkRenderWindow* window);
   /// Highlights thumbnail `index` (-1: none).
   void markPicked(int index);
   /// The thumbnail under window pixel (x, y), or -1.

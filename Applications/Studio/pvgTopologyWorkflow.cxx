@@ -10,8 +10,8 @@
  * slice plane and becomes a contour of that slice.
  *
  * Enumerate runs vtkPVGContourTopology over the stack. A candidate of the whole stack is one
- * ranked candidate per interspace; they are ranked by the sum of singular points, then the sum
- * of objectives (RankStackCandidates), and the best (6 by default) are listed in the panel and
+ * ranked candidate per interspace; the filter ranks them (pvg::RankStack: by the evidence in the
+ * contours, as `pvg topology` does), and the best (6 by default) are listed in the panel and
  * drawn as small unsmoothed meshes in a strip of thumbnails along the bottom of the view.
  * Clicking a thumbnail (or a row of the list) picks a candidate: the main view shows its
  * smoothed mesh (Loop subdivision, or the subdivision that keeps the traced contours on the
@@ -22,6 +22,7 @@
  */
 #include "pvgTopologyWorkflow.h"
 
+#include "pvgAtomicFile.h"
 #include "pvgCamera.h"
 #include "pvgContourGeometry.h"
 #include "pvgError.h"
@@ -145,7 +146,7 @@ bool TopologyWorkflow::enumerate(QString* error)
 
 bool TopologyWorkflow::choose(int index, QString* error)
 {
-  const std::vector<StackCandidate>& candidates = this->State.candidates();
+  const std::vector<ListedCandidate>& candidates = this->State.candidates();
   if (index < 0 || index >= int(candidates.size()))
   {
     return Fail(error,
@@ -165,7 +166,7 @@ bool TopologyWorkflow::choose(int index, QString* error)
   }
   this->Picked = index;
   this->PickedMesh = smoothed;
-  const StackCandidate& c = candidates[index];
+  const ListedCandidate& c = candidates[index];
   this->View.setMesh(smoothed, this->State.stack(),
     QStringLiteral("Candidate %1 of %2: %3 singular point%4, objective %5 (%6)")
       .arg(index)
@@ -348,8 +349,24 @@ bool TopologyWorkflow::runArguments(StudioHost&, const WorkflowArguments& argume
   }
   const auto choice = arguments.find(QStringLiteral("--choose"));
   const int index = choice == arguments.end() ? 0 : choice->second.last().toInt();
-  return this->loadContours(contours->second.last(), error) && this->enumerate(error) &&
-    (index <= 0 || this->choose(index, error));
+  if (!(this->loadContours(contours->second.last(), error) && this->enumerate(error) &&
+        (index <= 0 || this->choose(index, error))))
+  {
+    return false;
+  }
+  const auto out = arguments.find(QStringLiteral("--candidates-out"));
+  if (out != arguments.end())
+  {
+    try
+    {
+      WriteTextFile(out->second.last().toStdString(), this->State.candidatesJSON());
+    }
+    catch (const Error& e)
+    {
+      return Fail(error, ErrorText(e));
+    }
+  }
+  return true;
 }
 
 namespace
@@ -375,11 +392,17 @@ const StudioWorkflowRegistration Registration({
           throw InputError("--choose: '" + value.toStdString() +
             "' must be a candidate number, 0 or more (0 is the best)");
         }
-      } } },
+      } },
+    { QStringLiteral("--candidates-out"), QStringLiteral("FILE"),
+      QStringLiteral("with --contours: write the listed candidates as JSON (as pvg topology's report)"),
+      false, {} } },
   [](const WorkflowArguments& arguments) {
-    if (arguments.count(QStringLiteral("--choose")) && !arguments.count(QStringLiteral("--contours")))
+    for (const char* option : { "--choose", "--candidates-out" })
     {
-      throw InputError("--choose: needs --contours STACK.json");
+      if (arguments.count(QString::fromLatin1(option)) && !arguments.count(QStringLiteral("--contours")))
+      {
+        throw InputError(std::string(option) + ": needs --contours STACK.json");
+      }
     }
   },
   []() { return std::make_unique<TopologyWorkflow>(); },

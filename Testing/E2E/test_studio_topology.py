@@ -7,12 +7,16 @@ must show the picked candidate's smoothed mesh in the main view and, in the stri
 bottom of the view, one small preview per listed candidate (vessel-branch has 6: 1 x 3 x 2
 over its three interspaces), the picked one on a blue background; --choose 1 shows another
 mesh than --choose 0; a bad contour file exits 2 with one line on stderr and writes no PNG.
+The studio lists the stack's candidates in the order `pvg topology` ranks them (both go through
+pvg::RankStack): its --candidates-out JSON equals the head of the CLI report's stack_candidates.
 
 Run with /usr/bin/python3 under an X server (xvfb-run -a); the binary comes from PVG_STUDIO_BIN,
 the source tree from PVG_SOURCE_DIR (default: this file's checkout). Reads PNGs with vtkmodules
 (never `import vtk`, which maps Debian's Qt5 VTK support in).
 """
+import json
 import os
+import subprocess
 import unittest
 
 import numpy as np
@@ -113,6 +117,30 @@ class StudioTopologyTest(StudioTestCase):
         self.assertIn("crossing.json", self.assert_fails("--contours", bad))
         self.assertIn("missing.json",
                       self.assert_fails("--contours", os.path.join(self.folder, "missing.json")))
+
+    def test_studio_ranks_as_the_cli(self):
+        """Same ranks, components and singular points, in the same order, for several stacks."""
+        for name in ("vessel-branch.json", "siblings-3-6.json", "ring-closing.json"):
+            stack = os.path.join(SOURCE, "Data", "Contours", name)
+            listed = os.path.join(self.folder, "listed-" + name)
+            result = self.run_studio("--workflow", "topology", "--contours", stack,
+                                     "--candidates-out", listed, "--size", "600x400",
+                                     "--screenshot", os.path.join(self.folder, "x.png"))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            report = os.path.join(self.folder, "report-" + name)
+            cli = subprocess.run([os.environ["PVG_BIN"], "topology", stack, "--report", report],
+                                 capture_output=True, text=True, env=self.env)
+            self.assertEqual(cli.returncode, 0, cli.stderr)
+            with open(listed) as f:
+                studio = json.load(f)["stack_candidates"]
+            with open(report) as f:
+                expected = json.load(f)["stack_candidates"]
+            self.assertGreater(len(studio), 0, name)
+            self.assertEqual(len(studio), min(CANDIDATES, len(expected)), name)
+            for a, b in zip(studio, expected):
+                self.assertEqual(a["ranks"], b["ranks"], name)
+                self.assertEqual(a["components"], b["components"], name)
+                self.assertEqual(a["singular_points"], b["singular_points"], name)
 
     def test_choose_past_the_candidates_exits_2(self):
         self.assertIn("candidate", self.assert_fails("--contours", STACK, "--choose", "99"))
