@@ -1,4 +1,5 @@
 // pvg: every PVG capability as a batch subcommand (`pvg --help` lists them).
+#include "pvgAtomicFile.h"
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgConfigure.h"
@@ -8,8 +9,10 @@
 #include <vtkObject.h>
 
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
+#include <new>
 
 namespace pvg
 {
@@ -53,6 +56,9 @@ int main(int argc, char* argv[])
   // report problems themselves as one line: keep VTK's logger quiet below errors.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_ERROR);
   vtkObject::GlobalWarningDisplayOff();
+  // Past a file-size limit (ulimit -f) a write then fails, which PVG reports, rather than the
+  // signal killing pvg with its temporaries left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
   {
@@ -78,7 +84,20 @@ int main(int argc, char* argv[])
       }
       try
       {
-        return command.Run(args);
+        // Every output of the command is staged and committed together, only on success:
+        // a command that fails part-way leaves every existing file as it was.
+        pvg::OutputTransaction outputs;
+        const int code = command.Run(args);
+        if (code == pvg::cli::ExitSuccess)
+        {
+          outputs.Commit();
+        }
+        return code;
+      }
+      catch (const std::bad_alloc&)
+      {
+        pvg::cli::PrintError(name + ": not enough memory for this input");
+        return pvg::cli::ExitBadInput;
       }
       catch (const pvg::Error& e)
       {

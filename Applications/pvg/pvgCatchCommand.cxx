@@ -97,6 +97,9 @@ int Catch(const pvg::cli::Arguments& args)
   const pvg::cli::ParsedArguments parsed(
     args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "report" }, {});
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
+  // Outputs checked before any work: kinds, folders, and never an input (issue 9).
+  parsed.CheckOutputs({ { "mask", pvg::cli::OutputKind::Volume }, { "surface", pvg::cli::OutputKind::Mesh },
+    { "report", pvg::cli::OutputKind::Json } });
   if (!parsed.Has("stroke"))
   {
     throw pvg::InputError("missing --stroke STROKE.json");

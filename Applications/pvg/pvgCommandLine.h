@@ -21,6 +21,21 @@ namespace pvg
 {
 namespace cli
 {
+/// What an output option writes; its file name must end in an extension of that kind.
+enum class OutputKind
+{
+  Volume, ///< .nii, .nii.gz, .nrrd, .mha, .vti, .vtk
+  Mesh,   ///< .vtp, .stl, .obj, .ply, .off
+  Json,   ///< .json
+  Png     ///< .png
+};
+
+struct OutputOption
+{
+  std::string Option; ///< without the dashes, e.g. "mask"
+  OutputKind Kind;
+};
+
 class ParsedArguments
 {
 public:
@@ -39,6 +54,14 @@ public:
   /// "WxH" parsed into two positive integers; throws pvg::InputError otherwise.
   std::optional<std::pair<int, int>> Size(const std::string& option) const;
   bool WantsHelp() const { return this->Help; }
+
+  /**
+   * Checks a command's outputs before any work: each given output's extension fits its
+   * kind, its folder exists, no two outputs name one file, and no output is the same file
+   * (device and inode) as any positional or other option's value, so an input is never
+   * overwritten. Throws pvg::InputError naming the option.
+   */
+  void CheckOutputs(const std::vector<OutputOption>& outputs) const;
 
   /// Throws pvg::InputError unless the number of positionals lies in [min, max].
   void ExpectPositionals(std::size_t min, std::size_t max, const std::string& what) const;

@@ -2,14 +2,19 @@
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
+#include "pvgVTKErrorCatcher.h"
 
 #include <vtkNew.h>
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 namespace pvg
 {
@@ -40,11 +45,38 @@ void WritePicture(vtkRenderer* renderer, int width, int height, AtomicFile& file
   vtkNew<vtkPNGWriter> writer;
   writer->SetFileName(file.TemporaryPath().c_str());
   writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
+  {
+    // libpng reports a failed write on stderr itself; PVG says it as its one line.
+    QuietStderr quiet;
+    writer->Write();
+  }
   window->RemoveRenderer(renderer);
   if (writer->GetErrorCode() != 0)
   {
     throw Error(file.Destination() + ": cannot write the PNG");
+  }
+  // Read back: libpng's writes are not checked for a full disk.
+  vtkNew<vtkPNGReader> reader;
+  int dims[3] = { 0, 0, 0 };
+  if (reader->CanReadFile(file.TemporaryPath().c_str()))
+  {
+    reader->SetFileName(file.TemporaryPath().c_str());
+    reader->Update();
+    reader->GetOutput()->GetDimensions(dims);
+  }
+  // A complete PNG ends with its IEND chunk (type, then that chunk's fixed CRC).
+  char tail[8] = {};
+  {
+    std::ifstream in(file.TemporaryPath(), std::ios::binary | std::ios::ate);
+    if (in && in.tellg() >= 8)
+    {
+      in.seekg(-8, std::ios::end);
+      in.read(tail, 8);
+    }
+  }
+  if (dims[0] != width || dims[1] != height || std::memcmp(tail, "IEND\xAE\x42\x60\x82", 8) != 0)
+  {
+    throw Error(file.Destination() + ": cannot write the PNG (the file written is incomplete: disk full?)");
   }
   file.Commit();
 }

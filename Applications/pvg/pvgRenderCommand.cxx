@@ -119,6 +119,8 @@ int Render(const pvg::cli::Arguments& args)
   const pvg::cli::ParsedArguments parsed(
     args, { "view", "camera", "tf", "size", "png", "camera-out", "stroke", "surface", "fade" }, {});
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg render --help')");
+  // Outputs checked before any work: kinds, folders, and never an input (issue 9).
+  parsed.CheckOutputs({ { "png", pvg::cli::OutputKind::Png }, { "camera-out", pvg::cli::OutputKind::Json } });
   const auto png = parsed.Value("png");
   if (!png)
   {

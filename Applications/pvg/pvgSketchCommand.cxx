@@ -105,6 +105,9 @@ int Sketch(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(args, { "surface", "volume", "report", "png", "camera", "smooth" }, {});
   parsed.ExpectPositionals(1, 1, "SCRIPT.json (see 'pvg sketch --help')");
+  // Outputs checked before any work: kinds, folders, and never an input (issue 9).
+  parsed.CheckOutputs({ { "surface", pvg::cli::OutputKind::Mesh }, { "volume", pvg::cli::OutputKind::Volume },
+    { "report", pvg::cli::OutputKind::Json }, { "png", pvg::cli::OutputKind::Png } });
   const auto surfacePath = parsed.Value("surface");
   const auto volumePath = parsed.Value("volume");
   const auto reportPath = parsed.Value("report");

@@ -143,6 +143,9 @@ int Topology(const pvg::cli::Arguments& args)
   const bool fromLabels = parsed.Has("from-labels");
   parsed.ExpectPositionals(fromLabels ? 0 : 1, fromLabels ? 0 : 1,
     fromLabels ? "no CONTOURS.json with --from-labels" : "CONTOURS.json (see 'pvg topology --help')");
+  // Outputs checked before any work: kinds, folders, and never an input (issue 9).
+  parsed.CheckOutputs({ { "mesh", pvg::cli::OutputKind::Mesh }, { "report", pvg::cli::OutputKind::Json },
+    { "png", pvg::cli::OutputKind::Png }, { "contours-out", pvg::cli::OutputKind::Json } });
   const bool countOnly = parsed.Has("count");
   const int top = parsed.Value("top") ? ParseCount(*parsed.Value("top"), "top") : 20;
   if (top < 1)

@@ -12,17 +12,24 @@ set(sources
   pvgCamera.cxx
   pvgError.cxx
   pvgJsonFormats.cxx
+  pvgJsonValue.cxx
   pvgStrokeGeometry.cxx
   pvgSweepLattice.cxx
   pvgDataLocator.cxx
   pvgAtomicFile.cxx
   pvgVolumeIO.cxx
+  pvgVolumeIOChecks.cxx
+  pvgVolumeIOITK.cxx
+  pvgVolumeIOSLC.cxx
+  pvgVolumeIOVTK.cxx
   pvgMeshIO.cxx
+  pvgMeshIOChecks.cxx
   pvgVTKErrorCatcher.cxx)
 set(headers
   pvgCamera.h
   pvgError.h
   pvgJsonFormats.h
+  pvgJsonValue.h
   pvgStrokeGeometry.h
   pvgSweepLattice.h
   pvgDataLocator.h
@@ -38,6 +45,7 @@ vtk_module_add_module(PVG::Core
   SOURCES ${sources}
   NOWRAP_HEADERS ${headers})
 
-# JSON and ITK stay private: only pvgJsonFormats.cxx and pvgVolumeIO.cxx include them.
-vtk_module_link(PVG::Core PRIVATE nlohmann_json::nlohmann_json ${ITK_LIBRARIES})
+# JSON and ITK stay private: ITK's image IO is included by pvgVolumeIOITK.cxx alone.
+find_package(ZLIB REQUIRED)
+vtk_module_link(PVG::Core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB ${ITK_LIBRARIES})
 vtk_module_include(PVG::Core PRIVATE ${ITK_INCLUDE_DIRS})

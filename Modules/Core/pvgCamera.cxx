@@ -68,10 +68,10 @@ bool CheckCamera(const Camera& camera, std::string& field, std::string& problem)
   {
     return fail("clipping_range", "must be [near, far] with 0 < near < far");
   }
-  if (camera.WindowSize[0] <= 0 || camera.WindowSize[1] <= 0 || camera.WindowSize[0] > 65536 ||
-    camera.WindowSize[1] > 65536)
+  if (camera.WindowSize[0] <= 0 || camera.WindowSize[1] <= 0 ||
+    camera.WindowSize[0] > MaximumWindowSize || camera.WindowSize[1] > MaximumWindowSize)
   {
-    return fail("window_size", "must be 2 positive pixel counts");
+    return fail("window_size", "must be 2 pixel counts in [1, 8192]");
   }
   return true;
 }

@@ -20,6 +20,11 @@ namespace pvg
 {
 using Vec3 = std::array<double, 3>;
 
+/// The largest window side a camera may name, in pixels. An 8K display (7680 x 4320) fits;
+/// one frame of 8192 x 8192 RGBA is 256 MB, so rendering stays well within memory, while
+/// larger windows exceed what an X server and Mesa's llvmpipe reliably create.
+constexpr int MaximumWindowSize = 8192;
+
 struct PVGCORE_EXPORT Camera
 {
   Vec3 Position{ 0.0, 0.0, 1.0 };

@@ -2,6 +2,7 @@
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
+#include "pvgJsonValue.h"
 
 #include <nlohmann/json.hpp>
 
@@ -19,16 +20,19 @@ namespace
   throw InputError(source + ": field '" + field + "' " + what);
 }
 
+// Limits on what a camera or stroke may hold (Documentation/formats.md, "Limits").
+// World coordinates: beyond 1e15 a double no longer resolves a unit, and products of two
+// coordinates (distances squared) must stay finite.
+constexpr double WorldLimit = 1e15;
+// Display coordinates: X11 reports pointer positions as signed 16-bit integers, so no mouse
+// ever gives a point further out than this, on or off the window.
+constexpr double DisplayLimit = 32767;
+// Points of one stroke: a mouse at 1000 events a second for over 15 minutes.
+constexpr std::size_t StrokePointLimit = 1000000;
+
 json ParseDocument(const std::string& text, const std::string& source)
 {
-  try
-  {
-    return json::parse(text);
-  }
-  catch (const json::parse_error& e)
-  {
-    throw InputError(source + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  return ParseJson(text, source);
 }
 
 const json& Require(const json& object, const char* key, const std::string& source,
@@ -42,17 +46,15 @@ const json& Require(const json& object, const char* key, const std::string& sour
   return *it;
 }
 
-double Number(const json& value, const std::string& source, const std::string& field)
+double Number(const json& value, const std::string& source, const std::string& field,
+  double limit = WorldLimit)
 {
-  if (!value.is_number() || !std::isfinite(value.get<double>()))
-  {
-    Fail(source, field, "must be a finite number");
-  }
-  return value.get<double>();
+  return JsonReal(value, source, field, limit);
 }
 
 template <std::size_t N>
-std::array<double, N> Numbers(const json& value, const std::string& source, const std::string& field)
+std::array<double, N> Numbers(const json& value, const std::string& source,
+  const std::string& field, double limit = WorldLimit)
 {
   if (!value.is_array() || value.size() != N)
   {
@@ -61,7 +63,7 @@ std::array<double, N> Numbers(const json& value, const std::string& source, cons
   std::array<double, N> out{};
   for (std::size_t i = 0; i < N; ++i)
   {
-    out[i] = Number(value[i], source, field + "[" + std::to_string(i) + "]");
+    out[i] = Number(value[i], source, field + "[" + std::to_string(i) + "]", limit);
   }
   return out;
 }
@@ -110,13 +112,15 @@ Camera CameraFromJson(const json& j, const std::string& source, const std::strin
     camera.ClippingRange = { std::max(1e-3 * distance, 1e-6), 1e3 * std::max(distance, 1e-3) };
   }
   const json& size = Require(j, "window_size", source, prefix);
-  const auto wh = Numbers<2>(size, source, prefix + "window_size");
-  if (wh[0] != std::floor(wh[0]) || wh[1] != std::floor(wh[1]) || wh[0] < 1 || wh[1] < 1 ||
-    wh[0] > 65536 || wh[1] > 65536)
+  if (!size.is_array() || size.size() != 2)
   {
     Fail(source, prefix + "window_size", "must be an array of 2 positive integers");
   }
-  camera.WindowSize = { static_cast<int>(wh[0]), static_cast<int>(wh[1]) };
+  for (std::size_t k = 0; k < 2; ++k)
+  {
+    camera.WindowSize[k] = static_cast<int>(JsonInteger(size[k], source,
+      prefix + "window_size[" + std::to_string(k) + "]", 1, MaximumWindowSize));
+  }
   std::string field, problem;
   if (!CheckCamera(camera, field, problem))
   {
@@ -169,10 +173,17 @@ Stroke ParseStroke(const std::string& text, const std::string& source)
   {
     Fail(source, "points", "must be an array of [x, y] pairs");
   }
+  if (points.size() > StrokePointLimit)
+  {
+    Fail(source, "points", "holds " + std::to_string(points.size()) + " points, more than the limit of " +
+        std::to_string(StrokePointLimit));
+  }
   stroke.Points.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    stroke.Points.push_back(Numbers<2>(points[i], source, "points[" + std::to_string(i) + "]"));
+    // Display pixels: a point beyond X11's 16-bit range is no mouse position.
+    stroke.Points.push_back(
+      Numbers<2>(points[i], source, "points[" + std::to_string(i) + "]", DisplayLimit));
   }
   if (stroke.Points.size() < 2)
   {

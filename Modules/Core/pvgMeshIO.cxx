@@ -2,6 +2,7 @@
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
+#include "pvgMeshIOChecks.h"
 #include "pvgVTKErrorCatcher.h"
 
 #include <vtkCellArray.h>
@@ -352,54 +353,25 @@ vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path)
   return Adopt(path, reader->GetOutput(), errors, MeshFormat::Vtp);
 }
 
-// The element counts a PLY header declares ("element vertex N"), -1 where absent.
-std::pair<long long, long long> PlyCounts(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  long long vertices = -1, faces = -1;
-  for (int i = 0; i < 1000 && std::getline(in, line); ++i)
-  {
-    std::istringstream words(line);
-    std::string keyword, element;
-    long long count = -1;
-    words >> keyword;
-    if (keyword == "end_header")
-    {
-      break;
-    }
-    if (keyword == "element" && words >> element >> count)
-    {
-      if (element == "vertex")
-      {
-        vertices = count;
-      }
-      else if (element == "face")
-      {
-        faces = count;
-      }
-    }
-  }
-  return { vertices, faces };
-}
-
 vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
 {
   if (!vtkPLYReader::CanReadFile(path.c_str()))
   {
     throw InputError(path + ": not a PLY file");
   }
+  // Before VTK's reader allocates what the header declares: the counts must fit the file.
+  std::pair<std::int64_t, std::int64_t> counts;
+  meshio::CheckPlyHeader(path, counts.first, counts.second);
   QuietStderr quiet;
   auto mesh = ReadWith<vtkPLYReader>(path, MeshFormat::Ply);
   // VTK's PLY reader keeps what it read of a truncated file, saying so only on stderr.
-  const auto counts = PlyCounts(path);
   const vtkIdType faces = mesh->GetNumberOfCells();
   if ((counts.first >= 0 && mesh->GetNumberOfPoints() < counts.first) ||
     (counts.second >= 0 && faces < counts.second) ||
     quiet.Text().find("unexpected end of file") != std::string::npos)
   {
     throw InputError(path + ": truncated PLY file (expected " + std::to_string(counts.first) +
-      " vertices and " + std::to_string(std::max(0LL, counts.second)) + " faces, read " +
+      " vertices and " + std::to_string(std::max<std::int64_t>(0, counts.second)) + " faces, read " +
       std::to_string(mesh->GetNumberOfPoints()) + " and " + std::to_string(faces) + ")");
   }
   return mesh;
@@ -514,20 +486,33 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     throw InputError(path + ": empty file");
   }
-  QuietStderr quiet;
-  switch (format)
+  vtkSmartPointer<vtkPolyData> mesh;
   {
-    case MeshFormat::Vtp:
-      return ReadVtp(path);
-    case MeshFormat::Stl:
-      return ReadWith<vtkSTLReader>(path, format);
-    case MeshFormat::Obj:
-      return ReadWith<vtkOBJReader>(path, format);
-    case MeshFormat::Ply:
-      return ReadPly(path);
-    default:
-      return ReadOff(path);
+    QuietStderr quiet;
+    switch (format)
+    {
+      case MeshFormat::Vtp:
+        mesh = ReadVtp(path);
+        break;
+      case MeshFormat::Stl:
+        meshio::CheckStlFile(path);
+        mesh = ReadWith<vtkSTLReader>(path, format);
+        break;
+      case MeshFormat::Obj:
+        meshio::CheckObjIndices(path);
+        mesh = ReadWith<vtkOBJReader>(path, format);
+        break;
+      case MeshFormat::Ply:
+        mesh = ReadPly(path);
+        break;
+      default:
+        mesh = ReadOff(path);
+        break;
+    }
   }
+  // Whatever the format: no vertex at NaN and no cell naming a vertex that is not there.
+  meshio::CheckMesh(path, mesh);
+  return mesh;
 }
 
 void WriteMesh(const std::string& path, vtkPolyData* mesh)
@@ -547,8 +532,25 @@ void WriteMesh(const std::string& path, vtkPolyData* mesh)
     throw Error(path + ": cannot write this format (use " + ExtensionList() + ")");
   }
   AtomicFile file(path);
-  QuietStderr quiet;
-  WriteWithVTK(path, file.TemporaryPath(), format, mesh);
+  {
+    QuietStderr quiet;
+    WriteWithVTK(path, file.TemporaryPath(), format, mesh);
+  }
+  // Read back: VTK's XML, PLY and OBJ writers commit a truncated file on a full disk.
+  vtkSmartPointer<vtkPolyData> back;
+  try
+  {
+    back = ReadMesh(file.TemporaryPath());
+  }
+  catch (const Error&)
+  {
+    throw Error(path + ": cannot write (the file written does not read back: disk full?)");
+  }
+  if (back->GetNumberOfPoints() != mesh->GetNumberOfPoints() && format != MeshFormat::Stl)
+  {
+    throw Error(path + ": cannot write (the file written holds " + std::to_string(back->GetNumberOfPoints()) +
+      " of " + std::to_string(mesh->GetNumberOfPoints()) + " vertices)");
+  }
   file.Commit();
 }
 

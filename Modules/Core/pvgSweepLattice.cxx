@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -102,6 +103,30 @@ SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6], con
   // Along the stroke the interval is one lattice step at the depth of the volume's centre.
   const double centerDepth = std::max(frame.Depth(center), nearDepth);
   lattice.PixelsPerStep = lattice.Step / frame.WorldPerPixel(centerDepth);
+  // Bound the lattice before building any of it: a stroke far off screen or a camera whose
+  // pixel covers almost nothing of the volume would otherwise resample into billions of
+  // points before the size guard below is reached.
+  double strokeLength = 0.0;
+  for (std::size_t k = 1; k < stroke.Points.size(); ++k)
+  {
+    strokeLength += std::hypot(stroke.Points[k][0] - stroke.Points[k - 1][0],
+      stroke.Points[k][1] - stroke.Points[k - 1][1]);
+  }
+  if (lattice.Closed && stroke.Points.size() > 1)
+  {
+    strokeLength += std::hypot(stroke.Points.back()[0] - stroke.Points.front()[0],
+      stroke.Points.back()[1] - stroke.Points.front()[1]);
+  }
+  const double estimate = (strokeLength / lattice.PixelsPerStep + 2.0) * lattice.DepthSamples;
+  if (!(lattice.PixelsPerStep > 0.0) || !std::isfinite(estimate) ||
+    estimate > static_cast<double>(options.MaximumPoints))
+  {
+    char about[32];
+    std::snprintf(about, sizeof(about), "%.3g", estimate);
+    throw InputError(std::string("the sweep lattice would need about ") + about +
+      " points, more than the limit of " + std::to_string(options.MaximumPoints) +
+      " (the stroke is too long for this camera and volume)");
+  }
   lattice.DisplayPoints = ResampleEvenly(stroke.Points, lattice.PixelsPerStep, lattice.Closed);
   if (lattice.DisplayPoints.size() < 2)
   {

@@ -3,6 +3,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgDataLocator.h"
 #include "pvgError.h"
+#include "pvgJsonValue.h"
 
 #include <nlohmann/json.hpp>
 
@@ -62,15 +63,21 @@ std::vector<std::array<double, 4>> Quads(
     Fail(where, std::string("field '") + field + "' must hold " + std::to_string(stride) +
         " numbers per point");
   }
+  if (values.size() / stride > MaximumPresetPoints)
+  {
+    Fail(where, std::string("field '") + field + "' holds " + std::to_string(values.size() / stride) +
+        " points, more than the limit of " + std::to_string(MaximumPresetPoints));
+  }
   std::vector<std::array<double, 4>> points;
   for (std::size_t i = 0; i < values.size(); i += stride)
   {
     std::array<double, 4> p{ 0.0, 0.0, 0.5, 0.0 };
     for (std::size_t k = 0; k < stride; ++k)
     {
-      if (!values[i + k].is_number() || !std::isfinite(values[i + k].get<double>()))
+      if (!values[i + k].is_number() || !std::isfinite(values[i + k].get<double>()) ||
+        std::fabs(values[i + k].get<double>()) > 1e15)
       {
-        Fail(where, std::string("field '") + field + "' holds a value that is not a number");
+        Fail(where, std::string("field '") + field + "' holds a value that is not a finite number (|x| <= 1e15)");
       }
       p[k] = values[i + k].get<double>();
     }
@@ -138,15 +145,8 @@ TransferFunctionPreset PresetFromJson(const json& j, const std::string& where)
 
 std::vector<TransferFunctionPreset> ParsePresets(const std::string& text, const std::string& source)
 {
-  json j;
-  try
-  {
-    j = json::parse(text);
-  }
-  catch (const json::parse_error& e)
-  {
-    throw InputError(source + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  // Every parser failure, a number such as 1e999 included, is one InputError.
+  const json j = ParseJson(text, source);
   std::vector<TransferFunctionPreset> presets;
   if (j.is_array())
   {

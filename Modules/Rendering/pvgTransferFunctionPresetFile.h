@@ -19,6 +19,11 @@
 
 namespace pvg
 {
+/// The most points a preset's "RGBPoints" or "Points" may hold. ParaView's own maps hold up
+/// to a few hundred; VTK's transfer functions re-sort on every added point (quadratic), and
+/// 4096 points load in well under a second, while 200,000 took minutes.
+constexpr std::size_t MaximumPresetPoints = 4096;
+
 struct PVGRENDERING_EXPORT TransferFunctionPreset
 {
   std::string Name;

@@ -3,6 +3,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
+#include "pvgJsonValue.h"
 
 #include <nlohmann/json.hpp>
 
@@ -40,15 +41,8 @@ json StrokeJson(const Stroke& stroke) { return json::parse(FormatStroke(stroke))
 
 SketchScript ParseSketchScript(const std::string& text, const std::string& source)
 {
-  json root;
-  try
-  {
-    root = json::parse(text);
-  }
-  catch (const json::parse_error& error)
-  {
-    throw InputError(source + ": not JSON (" + OneLine(error.what()) + ")");
-  }
+  // Every parser failure, a number such as 1e999 included, is one InputError.
+  const json root = ParseJson(text, source);
   if (!root.is_object())
   {
     throw InputError(source + ": a sketch script is a JSON object with 'operations'");
@@ -56,11 +50,8 @@ SketchScript ParseSketchScript(const std::string& text, const std::string& sourc
   SketchScript script;
   if (root.contains("size"))
   {
-    if (!root["size"].is_number_integer() || root["size"].get<int>() < 16 || root["size"].get<int>() > 512)
-    {
-      throw InputError(source + ": field 'size' must be an integer in [16, 512]");
-    }
-    script.Size = root["size"].get<int>();
+    // Checked before conversion: 4294967360 must not wrap to 64.
+    script.Size = static_cast<int>(JsonInteger(root["size"], source, "size", 16, 512));
   }
   if (!root.contains("operations") || !root["operations"].is_array())
   {
@@ -95,9 +86,10 @@ SketchScript ParseSketchScript(const std::string& text, const std::string& sourc
       }
       if (op.contains("wall_voxels"))
       {
-        if (!op["wall_voxels"].is_number() || op["wall_voxels"].get<double>() < 0.0)
+        if (!op["wall_voxels"].is_number() || !(op["wall_voxels"].get<double>() >= 0.0) ||
+          !(op["wall_voxels"].get<double>() <= 1e6))
         {
-          throw InputError(where + ": field 'wall_voxels' must be a non-negative number");
+          throw InputError(where + ": field 'wall_voxels' must be a number in [0, 1e6]");
         }
         operation.WallVoxels = op["wall_voxels"].get<double>();
       }

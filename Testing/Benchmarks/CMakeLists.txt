@@ -5,6 +5,7 @@ add_executable(pvg-benchmarks
   pvgBenchmarkMain.cxx
   BenchmarkVolumeCatcher.cxx
   BenchmarkTopology.cxx
-  BenchmarkSketch.cxx)
+  BenchmarkSketch.cxx
+  BenchmarkVolumeIO.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
-  PVGSegmentationTestSupport PVGSketchTestSupport VTK::ImagingCore benchmark::benchmark)
+  PVGSegmentationTestSupport PVGSketchTestSupport VTK::ImagingCore VTK::IOImage benchmark::benchmark)

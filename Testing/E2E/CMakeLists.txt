@@ -37,6 +37,9 @@ pvg_add_e2e_test(e2e.cli.topology test_cli_topology.py)
 # pvg sketch: the example scripts of Data/Sketch (torus, hollow sphere, tube, extrusions),
 # undo, and bad input.
 pvg_add_e2e_test(e2e.cli.sketch test_cli_sketch.py)
+# Nothing crashes, nothing is lost: bad inputs of every kind exit 2 with one line, quickly;
+# outputs naming inputs are refused; a full disk commits nothing; stale temporaries go.
+pvg_add_e2e_test(e2e.cli.reliability test_cli_reliability.py TIMEOUT 300)
 
 # pvg-studio --screenshot on the default head: the VTK frame is inside the grabbed window.
 pvg_add_e2e_test(e2e.studio.screenshot test_studio_screenshot.py STUDIO)

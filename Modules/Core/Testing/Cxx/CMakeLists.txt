@@ -3,12 +3,16 @@ add_executable(PVGCoreUnitTests
   TestAtomicFile.cxx
   TestCamera.cxx
   TestJsonFormats.cxx
+  TestJsonLimits.cxx
   TestStrokeGeometry.cxx
   TestStrokeSweep.cxx
   TestVolumeIO.cxx
-  TestMeshIO.cxx)
+  TestVolumeIOLimits.cxx
+  TestMeshIO.cxx
+  TestMeshIOLimits.cxx
+  TestOutputTransaction.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
   GTest::gtest GTest::gtest_main)
 vtk_module_autoinit(TARGETS PVGCoreUnitTests MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(PVGCoreUnitTests

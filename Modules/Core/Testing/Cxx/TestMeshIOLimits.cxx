@@ -1,0 +1,162 @@
+// Mesh files that lie (issue 9): truncated or byte-flipped PLY, OBJ faces naming vertices that
+// do not exist, element counts beyond the file. Each is one InputError naming the file; a
+// mesh that reads has only valid cells, so nothing downstream can crash on it.
+#include "pvgError.h"
+#include "pvgMeshIO.h"
+
+#include "pvgCoreTestSupport.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+using pvg::testing::ExpectOneLineNaming;
+using pvg::testing::TestFolder;
+
+std::string ReadError(const std::string& path)
+{
+  return pvg::testing::InputErrorOf([&] { pvg::ReadMesh(path); }, "reading " + path);
+}
+
+std::string Bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void Write(const std::string& path, const std::string& bytes)
+{
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(16);
+  sphere->SetPhiResolution(12);
+  sphere->Update();
+  return sphere->GetOutput();
+}
+
+// Every cell of a mesh names one of its points.
+bool CellsValid(vtkPolyData* mesh)
+{
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= mesh->GetNumberOfPoints())
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+}
+
+TEST(MeshIOLimits, ObjFaceNamingAMissingVertex)
+{
+  // Passed `info` and crashed `render --surface`.
+  const fs::path folder = TestFolder("MeshIOLimitsObj");
+  const std::string path = (folder / "missing.obj").string();
+  Write(path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find(":5:"), std::string::npos) << "names the line: " << message;
+  const std::string negative = (folder / "negative.obj").string();
+  Write(negative, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
+  ExpectOneLineNaming(ReadError(negative), negative);
+  const std::string good = (folder / "good.obj").string();
+  Write(good, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 -1/1\n");
+  EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);
+}
+
+TEST(MeshIOLimits, PlyCountsBeyondTheFile)
+{
+  const fs::path folder = TestFolder("MeshIOLimitsPlyCounts");
+  const std::string path = (folder / "huge.ply").string();
+  Write(path, "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+              "property float y\nproperty float z\nend_header\n" + std::string(120, '\0'));
+  ExpectOneLineNaming(ReadError(path), path);
+  const std::string claims = (folder / "claims.ply").string();
+  Write(claims, "ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\n"
+                "property float y\nproperty float z\nelement face 2000000\nproperty list uchar int vertex_indices\n"
+                "end_header\n" + std::string(1200, '\0'));
+  EXPECT_NE(ReadError(claims).find("truncated"), std::string::npos) << ReadError(claims);
+  const std::string unknown = (folder / "unknown.ply").string();
+  Write(unknown, "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n");
+  ExpectOneLineNaming(ReadError(unknown), unknown);
+}
+
+TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
+{
+  // Truncated and byte-flipped PLY and OBJ crashed `info` and `render --surface`.
+  const fs::path folder = TestFolder("MeshIOLimitsFlipped");
+  auto sphere = Sphere();
+  std::mt19937 random(9);
+  for (const char* name : { "sphere.ply", "sphere.obj", "sphere.vtp", "sphere.stl", "sphere.off" })
+  {
+    SCOPED_TRACE(name);
+    const std::string whole = (folder / name).string();
+    pvg::WriteMesh(whole, sphere);
+    const std::string bytes = Bytes(whole);
+    const std::string half = (folder / (std::string("half-") + name)).string();
+    Write(half, bytes.substr(0, bytes.size() / 2));
+    if (std::string(name) != "sphere.obj")
+    {
+      ExpectOneLineNaming(ReadError(half), half);
+    }
+    else
+    {
+      // OBJ declares no counts: cut between lines it is a smaller mesh, which must be valid.
+      try
+      {
+        EXPECT_TRUE(CellsValid(pvg::ReadMesh(half)));
+      }
+      catch (const pvg::InputError& e)
+      {
+        ExpectOneLineNaming(e.what(), half);
+      }
+    }
+    // Flipped bytes after the first 64 (past the headers): either refused, or a mesh whose
+    // every cell is valid.
+    for (int trial = 0; trial < 20; ++trial)
+    {
+      std::string flipped = bytes;
+      for (int k = 0; k < 8; ++k)
+      {
+        const std::size_t at = 64 + random() % (flipped.size() - 64);
+        flipped[at] = static_cast<char>(flipped[at] ^ (1 << (random() % 8)));
+      }
+      const std::string path = (folder / (std::string("flipped-") + name)).string();
+      Write(path, flipped);
+      try
+      {
+        auto mesh = pvg::ReadMesh(path);
+        EXPECT_TRUE(CellsValid(mesh)) << "trial " << trial;
+      }
+      catch (const pvg::InputError& e)
+      {
+        ExpectOneLineNaming(e.what(), path);
+      }
+    }
+  }
+}

@@ -1,0 +1,469 @@
+#include "pvgMeshIOChecks.h"
+
+#include "pvgError.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <cerrno>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace pvg
+{
+namespace meshio
+{
+namespace
+{
+// Bytes of a PLY scalar type (the PLY 1.0 names and their sized aliases); 0 if unknown.
+int PlyTypeSize(const std::string& type)
+{
+  static const std::map<std::string, int> sizes = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 },
+    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 }, { "int", 4 },
+    { "uint", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float", 4 }, { "float32", 4 },
+    { "double", 8 }, { "float64", 8 } };
+  const auto it = sizes.find(type);
+  return it == sizes.end() ? 0 : it->second;
+}
+
+std::string At(const std::string& path, long long line)
+{
+  return path + ":" + std::to_string(line) + ": ";
+}
+}
+
+void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_t& faces)
+{
+  vertices = faces = -1;
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.substr(0, 3) != "ply")
+  {
+    throw InputError(path + ": not a PLY file");
+  }
+  std::uint64_t headerBytes = line.size() + 1;
+  bool ascii = false, ended = false, haveFormat = false;
+  std::string format;
+  struct Property
+  {
+    bool List = false;
+    int Size = 0;      ///< bytes of the value, or of each list item
+    int CountSize = 0; ///< bytes of a list's count
+    bool CountSigned = false;
+    bool ItemSigned = false;
+    bool Indices = false; ///< a face's vertex_indices: each must name a vertex
+  };
+  struct Element
+  {
+    std::string Name;
+    std::int64_t Count = 0;
+    std::uint64_t MinimumBytes = 0;
+    std::vector<Property> Properties;
+  };
+  std::vector<Element> elements;
+  for (long long number = 2; number < 10000 && std::getline(in, line); ++number)
+  {
+    headerBytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "end_header")
+    {
+      ended = true;
+      break;
+    }
+    if (keyword == "format")
+    {
+      words >> format;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+      {
+        throw InputError(At(path, number) + "unknown PLY format '" + format + "'");
+      }
+      ascii = format == "ascii";
+      haveFormat = true;
+    }
+    else if (keyword == "element")
+    {
+      Element element;
+      std::string count;
+      words >> element.Name >> count;
+      char* end = nullptr;
+      errno = 0;
+      const long long value = std::strtoll(count.c_str(), &end, 10);
+      if (count.empty() || *end != '\0' || errno == ERANGE || value < 0 || value > MaximumElements)
+      {
+        throw InputError(At(path, number) + "bad PLY element count '" + count + "' (at most " +
+          std::to_string(MaximumElements) + ")");
+      }
+      element.Count = value;
+      elements.push_back(element);
+      if (element.Name == "vertex")
+      {
+        vertices = value;
+      }
+      else if (element.Name == "face")
+      {
+        faces = value;
+      }
+    }
+    else if (keyword == "property")
+    {
+      if (elements.empty())
+      {
+        throw InputError(At(path, number) + "PLY property before any element");
+      }
+      std::string type;
+      words >> type;
+      int bytes = 0;
+      Property property;
+      if (type == "list")
+      {
+        std::string countType, itemType;
+        words >> countType >> itemType;
+        bytes = PlyTypeSize(countType); // an empty list holds its count only
+        if (bytes == 0 || PlyTypeSize(itemType) == 0 || countType.find("float") != std::string::npos ||
+          countType == "double")
+        {
+          throw InputError(At(path, number) + "unknown PLY list types '" + countType + " " + itemType + "'");
+        }
+        std::string name;
+        words >> name;
+        property.List = true;
+        property.CountSize = bytes;
+        property.CountSigned = countType[0] != 'u';
+        property.Size = PlyTypeSize(itemType);
+        property.ItemSigned = itemType[0] != 'u';
+        // VTK's reader builds cells from these at once, so a bad index crashes it there.
+        property.Indices = elements.back().Name == "face" && (name == "vertex_indices" || name == "vertex_index");
+        if (property.Indices && (itemType.find("float") != std::string::npos || itemType == "double"))
+        {
+          throw InputError(At(path, number) + "PLY face indices must be integers, not " + itemType);
+        }
+      }
+      else if ((bytes = PlyTypeSize(type)) == 0)
+      {
+        throw InputError(At(path, number) + "unknown PLY property type '" + type + "'");
+      }
+      else
+      {
+        property.Size = bytes;
+      }
+      elements.back().Properties.push_back(property);
+      // In ASCII every value takes at least a digit and a separator.
+      elements.back().MinimumBytes += ascii ? 2 : static_cast<std::uint64_t>(bytes);
+    }
+  }
+  if (!haveFormat || !ended)
+  {
+    throw InputError(path + ": bad PLY header (" + std::string(haveFormat ? "no end_header" : "no format line") + ")");
+  }
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  const std::uint64_t available = !ec && size > headerBytes ? size - headerBytes : 0;
+  double needed = 0.0;
+  for (const Element& element : elements)
+  {
+    needed += static_cast<double>(element.Count) * static_cast<double>(element.MinimumBytes);
+  }
+  // ASCII: the last value of the file needs no separator.
+  if (needed > static_cast<double>(available) + (ascii ? 1.0 : 0.0))
+  {
+    throw InputError(path + ": truncated PLY file (its header declares " + std::to_string(vertices) +
+      " vertices and " + std::to_string(std::max<std::int64_t>(faces, 0)) + " faces, which need at least " +
+      std::to_string(static_cast<std::uint64_t>(needed)) + " bytes; " + std::to_string(available) + " follow the header)");
+  }
+  // Walk every element as VTK's reader will, which checks none of its reads: a list count
+  // that runs past the file, or an ASCII line short of its values, ends here instead.
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(headerBytes));
+  const bool bigEndian = !ascii && format == "binary_big_endian";
+  std::vector<char> value(8);
+  std::string text;
+  for (const Element& element : elements)
+  {
+    for (std::int64_t n = 0; n < element.Count; ++n)
+    {
+      if (ascii)
+      {
+        if (!std::getline(in, text))
+        {
+          throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " + std::to_string(n) +
+            " of " + std::to_string(element.Count) + " is missing)");
+        }
+        std::istringstream words(text);
+        for (const Property& property : element.Properties)
+        {
+          double x = 0;
+          if (!(words >> x) || !std::isfinite(x))
+          {
+            throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
+              " has too few values or one that is not a number)");
+          }
+          for (long long k = 0; property.List && k < static_cast<long long>(x); ++k)
+          {
+            double item = 0;
+            if (x < 0 || x > 1e6 || !(words >> item))
+            {
+              throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
+                " has a list shorter than its count)");
+            }
+            if (property.Indices && !(item >= 0 && item < static_cast<double>(vertices)))
+            {
+              throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " + std::to_string(item) +
+                ", but the file has " + std::to_string(vertices) + " vertices");
+            }
+          }
+        }
+        continue;
+      }
+      for (const Property& property : element.Properties)
+      {
+        if (!property.List)
+        {
+          in.seekg(property.Size, std::ios::cur);
+          continue;
+        }
+        if (!in.read(value.data(), property.CountSize))
+        {
+          break;
+        }
+        if (bigEndian)
+        {
+          std::reverse(value.begin(), value.begin() + property.CountSize);
+        }
+        long long count = 0;
+        switch (property.CountSize)
+        {
+          case 1:
+            count = property.CountSigned ? static_cast<signed char>(value[0]) : static_cast<unsigned char>(value[0]);
+            break;
+          case 2:
+          {
+            std::uint16_t u;
+            std::memcpy(&u, value.data(), 2);
+            count = property.CountSigned ? static_cast<std::int16_t>(u) : u;
+            break;
+          }
+          default:
+          {
+            std::uint32_t u;
+            std::memcpy(&u, value.data(), 4);
+            count = property.CountSigned ? static_cast<std::int32_t>(u) : u;
+            break;
+          }
+        }
+        if (count < 0)
+        {
+          throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
+            " has a list of " + std::to_string(count) + " items)");
+        }
+        if (!property.Indices)
+        {
+          in.seekg(static_cast<std::streamoff>(count) * property.Size, std::ios::cur);
+          continue;
+        }
+        for (long long k = 0; k < count; ++k)
+        {
+          if (!in.read(value.data(), property.Size))
+          {
+            break;
+          }
+          if (bigEndian)
+          {
+            std::reverse(value.begin(), value.begin() + property.Size);
+          }
+          long long index = 0;
+          if (property.Size == 1)
+          {
+            index = property.ItemSigned ? static_cast<signed char>(value[0]) : static_cast<unsigned char>(value[0]);
+          }
+          else if (property.Size == 2)
+          {
+            std::uint16_t u;
+            std::memcpy(&u, value.data(), 2);
+            index = property.ItemSigned ? static_cast<std::int16_t>(u) : u;
+          }
+          else
+          {
+            std::uint32_t u;
+            std::memcpy(&u, value.data(), 4);
+            index = property.ItemSigned ? static_cast<std::int32_t>(u) : u;
+          }
+          if (index < 0 || index >= vertices)
+          {
+            throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " + std::to_string(index) +
+              ", but the file has " + std::to_string(std::max<std::int64_t>(vertices, 0)) + " vertices");
+          }
+        }
+      }
+      if (!in || static_cast<std::uint64_t>(in.tellg()) > size)
+      {
+        throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " + std::to_string(n) +
+          " of " + std::to_string(element.Count) + " runs past the end of the file)");
+      }
+    }
+  }
+}
+
+void CheckObjIndices(const std::string& path)
+{
+  // Positive indices may name any element the file defines; negative ones count back from
+  // the latest definition, so the first pass counts and the second checks.
+  std::int64_t totals[3] = { 0, 0, 0 };
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    while (std::getline(in, line))
+    {
+      const std::size_t first = line.find_first_not_of(" \t");
+      if (first != std::string::npos && line[first] == 'v' && first + 1 < line.size())
+      {
+        const char next = line[first + 1];
+        totals[next == 't' ? 1 : next == 'n' ? 2 : 0] += (next == ' ' || next == '\t' || next == 't' || next == 'n') ? 1 : 0;
+      }
+    }
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::int64_t counts[3] = { 0, 0, 0 }; // v, vt, vn so far
+  for (long long number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if (keyword == "v")
+    {
+      ++counts[0];
+    }
+    else if (keyword == "vt")
+    {
+      ++counts[1];
+    }
+    else if (keyword == "vn")
+    {
+      ++counts[2];
+    }
+    else if (keyword == "f" || keyword == "l" || keyword == "p")
+    {
+      std::string token;
+      int corners = 0;
+      while (words >> token)
+      {
+        // v, v/vt, v//vn or v/vt/vn: each present index must name a defined element; OBJ
+        // indices are 1-based, negative ones count back from the latest definition.
+        std::size_t start = 0;
+        for (int part = 0; part < 3 && start <= token.size(); ++part)
+        {
+          const std::size_t slash = token.find('/', start);
+          const std::string piece = token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+          if (!piece.empty())
+          {
+            char* end = nullptr;
+            errno = 0;
+            const long long index = std::strtoll(piece.c_str(), &end, 10);
+            const std::int64_t defined = index < 0 ? counts[part] : totals[part];
+            if (*end != '\0' || errno == ERANGE || index == 0 || index > defined || index < -defined)
+            {
+              static const char* kinds[] = { "vertex", "texture coordinate", "normal" };
+              throw InputError(At(path, number) + "'" + keyword + "' refers to " + kinds[part] + " " +
+                piece + ", but the file defines " + std::to_string(defined) + (index < 0 ? " before it" : ""));
+            }
+          }
+          else if (part == 0)
+          {
+            throw InputError(At(path, number) + "'" + keyword + "' has a corner without a vertex index");
+          }
+          if (slash == std::string::npos)
+          {
+            break;
+          }
+          start = slash + 1;
+        }
+        ++corners;
+      }
+      if (corners == 0)
+      {
+        throw InputError(At(path, number) + "'" + keyword + "' without indices");
+      }
+    }
+  }
+}
+
+void CheckStlFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1024, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
+  {
+    return; // ASCII
+  }
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
+  if (ec || size < 84)
+  {
+    throw InputError(path + ": truncated STL file (shorter than a binary STL header)");
+  }
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, head.data() + 80, 4); // little-endian, as binary STL is
+  if (84 + 50 * static_cast<std::uint64_t>(triangles) > size)
+  {
+    throw InputError(path + ": truncated STL file (its header declares " + std::to_string(triangles) +
+      " triangles, which need " + std::to_string(84 + 50 * static_cast<std::uint64_t>(triangles)) +
+      " bytes; the file has " + std::to_string(size) + ")");
+  }
+}
+
+void CheckMesh(const std::string& path, vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType i = 0; points && i < n; ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      throw InputError(path + ": vertex " + std::to_string(i) + " has a coordinate that is not finite");
+    }
+  }
+  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= n)
+        {
+          throw InputError(path + ": cell " + std::to_string(it->GetCurrentCellId()) + " refers to vertex " +
+            std::to_string(ids[k]) + ", but the file has " + std::to_string(n) + " vertices");
+        }
+      }
+    }
+  }
+}
+}
+}
