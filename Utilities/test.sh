@@ -3,13 +3,46 @@
 #
 # Arguments go to ctest, e.g. `Utilities/test.sh -L unit` or `-R Stroke`.
 # Labels: unit, image, python, e2e.
+#
+# Utilities/test.sh --sanitize [ctest arguments]: the same suite built with AddressSanitizer
+# and UndefinedBehaviorSanitizer in its own folder (build-sanitize/, or
+# $PVG_SANITIZE_BUILD_DIR); the first report fails the test that made it. Leak checking is
+# off (VTK, ITK and Qt keep singletons to exit). Python tests run with the sanitizer
+# runtimes preloaded (/usr/bin/python3 is not instrumented).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/pvg-environment.sh"
+
+sanitize=0
+if [ "${1:-}" = "--sanitize" ]; then
+  sanitize=1
+  shift
+  PVG_BUILD_DIR=${PVG_SANITIZE_BUILD_DIR:-$PVG_SOURCE_DIR/build-sanitize}
+fi
+
 pvg_install_packages
-pvg_configure_and_build
+if [ $sanitize -eq 1 ]; then
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  pvg_configure_and_build -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DPVG_BUILD_BENCHMARKS=OFF
+  export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+else
+  pvg_configure_and_build
+fi
 pvg_fetch_cgal_demo_data || pvg_log "libcgal-demo's data could not be fetched: the liver tests will skip"
 cd "$PVG_BUILD_DIR"
 pvg_log "running tests"
-# One X server for the whole run; rendering tests draw into it with Mesa llvmpipe.
-exec xvfb-run -a -s "-screen 0 1280x1024x24" \
-  ctest --output-on-failure --timeout 300 -j "$PVG_JOBS" "$@"
+if [ $sanitize -eq 0 ]; then
+  # One X server for the whole run; rendering tests draw into it with Mesa llvmpipe.
+  exec xvfb-run -a -s "-screen 0 1280x1024x24" \
+    ctest --output-on-failure --timeout 300 -j "$PVG_JOBS" "$@"
+fi
+# Sanitized: everything but Python, then Python with the runtimes preloaded (the python
+# label, or none when the arguments select other tests).
+preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
+exec xvfb-run -a -s "-screen 0 1280x1024x24" bash -c '
+  status=0
+  ctest --output-on-failure --timeout 900 -j "$1" -LE python "${@:3}" || status=$?
+  LD_PRELOAD="$2" ctest --output-on-failure --timeout 900 -j "$1" -L python "${@:3}" || status=$?
+  exit $status' sanitize "$PVG_JOBS" "$preload" "$@"

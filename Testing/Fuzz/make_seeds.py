@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""Writes the seed corpus of PVG's fuzz targets into corpus/ beside this script.
+
+Every seed is made here, small and from scratch (vtkmodules writers or text), so the corpus
+holds no copy of any data set. Run once; the seeds are committed. Uses vtkmodules, never
+`import vtk`.
+"""
+import gzip
+import json
+import os
+import struct
+
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+from vtkmodules.vtkImagingSources import vtkImageEllipsoidSource
+from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
+from vtkmodules.vtkIOImage import vtkMetaImageWriter, vtkNIFTIImageWriter
+from vtkmodules.vtkIOLegacy import vtkStructuredPointsWriter
+from vtkmodules.vtkIOPLY import vtkPLYWriter
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
+
+HERE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
+
+
+def put(target, name, data):
+    folder = os.path.join(HERE, target)
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, name), "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def through(writer, target, name, configure=None):
+    folder = os.path.join(HERE, target)
+    os.makedirs(folder, exist_ok=True)
+    writer.SetFileName(os.path.join(folder, name))
+    if configure:
+        configure(writer)
+    writer.Write()
+
+
+camera = {"position": [0, 0, 60], "focal_point": [0, 0, 0], "view_up": [0, 1, 0], "view_angle": 30,
+          "parallel_projection": False, "parallel_scale": 1, "clipping_range": [1, 200],
+          "window_size": [64, 48]}
+stroke = {"camera": camera, "closed": True, "points": [[10, 10], [50, 12], [40, 40], [12, 36]]}
+put("camera", "camera.json", json.dumps(camera))
+put("camera", "parallel.json", json.dumps(dict(camera, parallel_projection=True, parallel_scale=20)))
+put("stroke", "closed.json", json.dumps(stroke))
+put("stroke", "open.json", json.dumps(dict(stroke, closed=False, points=[[1, 2], [30.5, 4e2]])))
+put("contour-stack", "two.json", json.dumps({"slices": [
+    {"z": 0, "contours": [[[0, 0], [4, 0], [4, 4], [0, 4]]]},
+    {"z": 2, "contours": [[[0, 0], [1, 0], [1, 1]], [[3, 3], [4, 3], [4, 4]]]}]}))
+put("sketch-script", "create.json", json.dumps({"size": 32, "operations": [
+    {"op": "create", "strokes": [stroke]}, {"op": "cut", "stroke": stroke}, {"op": "undo"}]}))
+put("sketch-script", "extrude.json", json.dumps({"operations": [
+    {"op": "extrude", "contour": stroke, "silhouette": stroke, "pierce": True, "wall_voxels": 2}]}))
+put("preset", "one.json", json.dumps({"Name": "g", "ColorSpace": "RGB", "RGBPoints": [0, 0, 0, 0, 1, 1, 1, 1],
+                                     "Points": [0, 0, 0.5, 0, 1, 1, 0.5, 0]}))
+put("preset", "list.json", json.dumps([{"Name": "a", "RGBPoints": [0, 1, 0, 0, 5, 0, 0, 1],
+                                        "AbsoluteRange": True}]))
+
+# Volumes: a small ball, 6 x 5 x 4.
+ball = vtkImageEllipsoidSource()
+ball.SetWholeExtent(0, 5, 0, 4, 0, 3)
+ball.SetCenter(3, 2, 2)
+ball.SetRadius(2, 2, 1.5)
+ball.SetInValue(200)
+ball.SetOutValue(5)
+ball.Update()
+for name, writer, target in (("ball.nii", vtkNIFTIImageWriter(), "volume-nii"),
+                             ("ball.nii.gz", vtkNIFTIImageWriter(), "volume-nii-gz"),
+                             ("ball.mha", vtkMetaImageWriter(), "volume-mha"),
+                             ("ball.vti", vtkXMLImageDataWriter(), "volume-vti")):
+    writer.SetInputConnection(ball.GetOutputPort())
+    through(writer, target, name)
+raw = vtkXMLImageDataWriter()
+raw.SetInputConnection(ball.GetOutputPort())
+through(raw, "volume-vti", "appended-raw.vti", lambda w: (w.SetDataModeToAppended(), w.EncodeAppendedDataOff()))
+for mode in ("ascii", "binary"):
+    legacy = vtkStructuredPointsWriter()
+    legacy.SetInputConnection(ball.GetOutputPort())
+    through(legacy, "volume-vtk", mode + ".vtk",
+            lambda w: w.SetFileTypeToASCII() if mode == "ascii" else w.SetFileTypeToBinary())
+voxels = bytes(ball.GetOutput().GetPointData().GetScalars().GetValue(i) for i in range(120))
+header = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 6 5 4\nspacings: 1 1 2\nencoding: {}\n\n"
+put("volume-nrrd", "raw.nrrd", header.format("raw").encode() + voxels)
+put("volume-nrrd", "gzip.nrrd", header.format("gzip").encode() + gzip.compress(voxels))
+put("volume-nrrd", "ascii.nrrd", header.format("ascii") + " ".join(str(v) for v in voxels) + "\n")
+slc = "11111\n6 5 4 8\n1.0 1.0 2.0\n1 6 0 {}\n2 1 X"
+icon = bytes(6)
+put("volume-slc", "raw.slc", slc.format(0).encode() + icon + voxels)
+rle = b""
+for z in range(4):
+    plane = voxels[z * 30:(z + 1) * 30]
+    runs = bytes([0x80 | 30]) + plane + bytes([0])
+    rle += f"{len(runs)} X".encode() + runs
+put("volume-slc", "rle.slc", slc.format(1).encode() + icon + rle)
+
+# Meshes: a coarse sphere.
+sphere = vtkSphereSource()
+sphere.SetThetaResolution(6)
+sphere.SetPhiResolution(5)
+sphere.Update()
+for name, writer, target, configure in (
+        ("ascii.ply", vtkPLYWriter(), "mesh-ply", lambda w: w.SetFileTypeToASCII()),
+        ("binary.ply", vtkPLYWriter(), "mesh-ply", lambda w: w.SetFileTypeToBinary()),
+        ("sphere.obj", vtkOBJWriter(), "mesh-obj", None),
+        ("ascii.stl", vtkSTLWriter(), "mesh-stl", lambda w: w.SetFileTypeToASCII()),
+        ("binary.stl", vtkSTLWriter(), "mesh-stl", lambda w: w.SetFileTypeToBinary()),
+        ("ascii.vtp", vtkXMLPolyDataWriter(), "mesh-vtp", lambda w: w.SetDataModeToAscii()),
+        ("appended.vtp", vtkXMLPolyDataWriter(), "mesh-vtp", None)):
+    writer.SetInputConnection(sphere.GetOutputPort())
+    through(writer, target, name, configure)
+put("mesh-obj", "texture.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 -1/1/1\nl 1 2\n")
+points = sphere.GetOutput().GetPoints()
+off = f"OFF\n{points.GetNumberOfPoints()} 2 0\n"
+off += "".join("{} {} {}\n".format(*points.GetPoint(i)) for i in range(points.GetNumberOfPoints()))
+off += "3 0 1 2\n4 0 1 2 3\n"
+put("mesh-off", "sphere.off", off)
