@@ -7,8 +7,9 @@ add_executable(pvg-benchmarks
   BenchmarkTopology.cxx
   BenchmarkSketch.cxx
   BenchmarkTextureSynthesis.cxx
-  BenchmarkCutting.cxx)
+  BenchmarkCutting.cxx
+  BenchmarkVolumeIO.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
   PVG::TextureSynthesis PVG::Cutting
   PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore VTK::ImagingGeneral
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)
+  VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)

@@ -3,14 +3,18 @@ add_executable(PVGCoreUnitTests
   TestAtomicFile.cxx
   TestCamera.cxx
   TestJsonFormats.cxx
+  TestJsonLimits.cxx
   TestStrokeGeometry.cxx
   TestStrokeSweep.cxx
   TestVolumeIO.cxx
+  TestVolumeIOLimits.cxx
   TestMeshIO.cxx
+  TestMeshIOLimits.cxx
+  TestOutputTransaction.cxx
   TestFilterError.cxx
   TestPatientSpace.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::FiltersGeneral GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
 # TestPatientSpace reads masks with ITK itself: ITK's index-to-physical mapping is the reference.
 target_include_directories(PVGCoreUnitTests PRIVATE ${ITK_INCLUDE_DIRS})
