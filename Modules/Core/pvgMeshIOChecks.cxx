@@ -69,6 +69,7 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
     std::int64_t Count = 0;
     std::uint64_t MinimumBytes = 0;
     std::vector<Property> Properties;
+    int Coordinates = 0; ///< bits 1, 2, 4 for properties x, y, z
   };
   std::vector<Element> elements;
   for (long long number = 2; number < 10000 && std::getline(in, line); ++number)
@@ -161,10 +162,28 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       else
       {
         property.Size = bytes;
+        std::string name;
+        words >> name;
+        elements.back().Coordinates |= name == "x" ? 1 : name == "y" ? 2 : name == "z" ? 4 : 0;
       }
       elements.back().Properties.push_back(property);
       // In ASCII every value takes at least a digit and a separator.
       elements.back().MinimumBytes += ascii ? 2 : static_cast<std::uint64_t>(bytes);
+    }
+  }
+  // VTK's reader needs x, y, z on vertices and vertex_indices on faces: without them it
+  // frees memory it never allocated.
+  for (const Element& element : elements)
+  {
+    const bool hasIndices = std::any_of(element.Properties.begin(), element.Properties.end(),
+      [](const Property& p) { return p.Indices; });
+    if (element.Name == "face" && element.Count > 0 && !hasIndices)
+    {
+      throw InputError(path + ": bad PLY header (element 'face' has no vertex_indices list)");
+    }
+    if (element.Name == "vertex" && element.Count > 0 && element.Coordinates != 7)
+    {
+      throw InputError(path + ": bad PLY header (element 'vertex' lacks an x, y or z property)");
     }
   }
   if (!haveFormat || !ended)
@@ -329,12 +348,14 @@ void CheckObjIndices(const std::string& path)
     std::string line;
     while (std::getline(in, line))
     {
-      const std::size_t first = line.find_first_not_of(" \t");
-      if (first != std::string::npos && line[first] == 'v' && first + 1 < line.size())
-      {
-        const char next = line[first + 1];
-        totals[next == 't' ? 1 : next == 'n' ? 2 : 0] += (next == ' ' || next == '\t' || next == 't' || next == 'n') ? 1 : 0;
-      }
+      // The keyword is the whole first word, as VTK's reader takes it: "vt\xe0" is no "vt"
+      // (a face naming a texture coordinate that does not exist crashed vtkOBJReader).
+      std::istringstream words(line);
+      std::string keyword;
+      words >> keyword;
+      totals[0] += keyword == "v" ? 1 : 0;
+      totals[1] += keyword == "vt" ? 1 : 0;
+      totals[2] += keyword == "vn" ? 1 : 0;
     }
   }
   std::ifstream in(path, std::ios::binary);

@@ -84,6 +84,11 @@ TEST(MeshIOLimits, ObjFaceNamingAMissingVertex)
   const std::string negative = (folder / "negative.obj").string();
   Write(negative, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n");
   ExpectOneLineNaming(ReadError(negative), negative);
+  // Found by fuzz-mesh-obj: a garbled "vt" line is no texture coordinate, and a face naming
+  // one crashed vtkOBJReader.
+  const std::string garbled = (folder / "garbled.obj").string();
+  Write(garbled, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt\xe0\xd7 0\nvn 0 0 1\nf 1/1//1/1\n");
+  ExpectOneLineNaming(ReadError(garbled), garbled);
   const std::string good = (folder / "good.obj").string();
   Write(good, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 -1/1\n");
   EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);
@@ -101,6 +106,12 @@ TEST(MeshIOLimits, PlyCountsBeyondTheFile)
                 "property float y\nproperty float z\nelement face 2000000\nproperty list uchar int vertex_indices\n"
                 "end_header\n" + std::string(1200, '\0'));
   EXPECT_NE(ReadError(claims).find("truncated"), std::string::npos) << ReadError(claims);
+  // Found by fuzz-mesh-ply: a face element without vertex_indices made vtkPLYReader free
+  // memory it never allocated.
+  const std::string noIndices = (folder / "no-indices.ply").string();
+  Write(noIndices, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n\n");
+  EXPECT_NE(ReadError(noIndices).find("vertex_indices"), std::string::npos) << ReadError(noIndices);
   const std::string unknown = (folder / "unknown.ply").string();
   Write(unknown, "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n");
   ExpectOneLineNaming(ReadError(unknown), unknown);
