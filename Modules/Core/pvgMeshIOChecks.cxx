@@ -171,8 +171,12 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       elements.back().MinimumBytes += ascii ? 2 : static_cast<std::uint64_t>(bytes);
     }
   }
-  // VTK's reader needs x, y, z on vertices and vertex_indices on faces: without them it
-  // frees memory it never allocated.
+  // VTK's reader needs a vertex element (without one it dereferences null), x, y, z on
+  // vertices and vertex_indices on faces (without them it frees memory it never allocated).
+  if (vertices < 1)
+  {
+    throw InputError(path + ": bad PLY header (no 'element vertex' with at least one vertex)");
+  }
   for (const Element& element : elements)
   {
     const bool hasIndices = std::any_of(element.Properties.begin(), element.Properties.end(),

@@ -112,6 +112,10 @@ TEST(MeshIOLimits, PlyCountsBeyondTheFile)
   Write(noIndices, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                    "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n\n");
   EXPECT_NE(ReadError(noIndices).find("vertex_indices"), std::string::npos) << ReadError(noIndices);
+  // Also found by fuzz-mesh-ply: no vertex element at all (a null dereference in vtkPLY).
+  const std::string noVertex = (folder / "no-vertex.ply").string();
+  Write(noVertex, "ply\nformat ascii 1.0\nelement vertmx 1\nproperty float x\nend_header\n0\n");
+  EXPECT_NE(ReadError(noVertex).find("element vertex"), std::string::npos) << ReadError(noVertex);
   const std::string unknown = (folder / "unknown.ply").string();
   Write(unknown, "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n");
   ExpectOneLineNaming(ReadError(unknown), unknown);
