@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG: Practical Volume Graphics.
 # Builds the modules under Modules/ with VTK's module system against the installed VTK 9.1,
 # wraps them for Python into the package `pvg`, and builds the `pvg` CLI and `pvg-studio`.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # pvg_add_python_test(<module> <script.py>): runs a Python test with build/bin/pvgpython
 # (the build's `pvg` importable), labelled "python", named Python.<module>.<script>.
 # A script that exits with 125 has skipped (for example, real data is absent).

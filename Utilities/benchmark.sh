@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Utilities/benchmark.sh: build and run PVG's benchmarks (Google Benchmark), one process per
 # benchmark so that each one's peak memory is its own; JSON to build/benchmarks/*.json.
 # Arguments go to every run (e.g. --benchmark_repetitions=5).

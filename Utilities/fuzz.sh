@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Utilities/fuzz.sh TARGET SECONDS [libFuzzer options...]
 #
 # Builds PVG's libFuzzer targets (Testing/Fuzz) with clang, ASan and UBSan into their own

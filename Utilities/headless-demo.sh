@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Headless demo: catch the brain of the default head MRI with the stroke shipped in Data/, and
 # write the mask, the surface and pictures of both, under an X server of our own if needed.
 set -euo pipefail

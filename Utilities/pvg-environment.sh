@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Sourced by run.sh, test.sh and benchmark.sh: installs what is missing, configures and builds.
 #
 # Everything PVG needs comes from Debian's packages by name. The build goes to build/ (or

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Utilities/run.sh: install what is missing, build, and start PVG.
 #
 # With a display: pvg-studio on the default data set (the ITK example T1 head MRI).

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Utilities/test.sh: install what is missing, build, and run every test under Xvfb.
 #
 # Arguments go to ctest, e.g. `Utilities/test.sh -L unit` or `-R Stroke`.

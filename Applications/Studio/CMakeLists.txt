@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # pvg-studio: the Qt6 desktop shell. VTK is hosted by PVG::GUISupportQt6 (never Debian's
 # Qt5-based VTK::GUISupportQt: PLATFORM.md, "Qt6 and VTK").
 #
@@ -35,6 +37,8 @@ set(PVG_STUDIO_WORKFLOWS
   pvgCatcherPanel.cxx
   pvgCatcherPanel.h
   pvgCatcherWorkflow.cxx
+  pvgCatcherWorkflow.h
+  pvgCatcherWorkflowFiles.cxx
   pvgTopologyPanel.cxx
   pvgTopologyPanel.h
   pvgTopologyState.cxx

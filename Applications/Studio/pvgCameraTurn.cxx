@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCameraTurn.h"
 
 #include <vtkCamera.h>
@@ -25,7 +27,7 @@ V3 Rotate(const V3& v, const V3& k, double angle)
   const double kv = vtkMath::Dot(k.data(), v.data());
   const double c = std::cos(angle), s = std::sin(angle);
   return { v[0] * c + kxv[0] * s + k[0] * kv * (1 - c), v[1] * c + kxv[1] * s + k[1] * kv * (1 - c),
-    v[2] * c + kxv[2] * s + k[2] * kv * (1 - c) };
+           v[2] * c + kxv[2] * s + k[2] * kv * (1 - c) };
 }
 }
 
@@ -105,9 +107,9 @@ void CameraTurn::place(double t)
       axis = { up[0], up[1], up[2] };
     }
     const V3 direction = Rotate(d0, axis, s * angle);
-    const V3 turnedUp = Rotate({ this->From->GetViewUp()[0], this->From->GetViewUp()[1],
-                                 this->From->GetViewUp()[2] },
-      axis, s * angle);
+    const V3 turnedUp =
+      Rotate({ this->From->GetViewUp()[0], this->From->GetViewUp()[1], this->From->GetViewUp()[2] },
+             axis, s * angle);
     const double* up1 = this->To->GetViewUp();
     const double* f0 = this->From->GetFocalPoint();
     const double* f1 = this->To->GetFocalPoint();
@@ -119,12 +121,12 @@ void CameraTurn::place(double t)
       up[i] = turnedUp[i] + s * (up1[i] - turnedUp[i]);
     }
     camera->SetFocalPoint(focal);
-    camera->SetPosition(
-      focal[0] + r * direction[0], focal[1] + r * direction[1], focal[2] + r * direction[2]);
+    camera->SetPosition(focal[0] + r * direction[0], focal[1] + r * direction[1],
+                        focal[2] + r * direction[2]);
     camera->SetViewUp(up);
     camera->OrthogonalizeViewUp();
     camera->SetParallelScale(this->From->GetParallelScale() +
-      s * (this->To->GetParallelScale() - this->From->GetParallelScale()));
+                             s * (this->To->GetParallelScale() - this->From->GetParallelScale()));
   }
   if (this->Render)
   {

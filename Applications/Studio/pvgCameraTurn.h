@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCameraTurn.h
  * @brief Turns a VTK camera smoothly to a target view: the sketch workflow's animation assistance.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCatcherPanel.h"
 
 #include "pvgStudioKit.h"
@@ -36,10 +38,12 @@ QString TimingsText(const QString& json)
 CatcherPanel::CatcherPanel(QWidget* parent, double defaultQ)
   : QWidget(parent)
 {
-  QVBoxLayout* layout = SetUpWorkflowPanel(this, QStringLiteral("CatcherPanel"), QStringLiteral(
-    "Draw around a structure with the <b>left</b> button: its 3D region is caught.<br>"
-    "Later strokes add; <b>Shift</b>+drag subtracts.<br>"
-    "Right drag rotates, wheel zooms, middle drag pans."));
+  QVBoxLayout* layout = SetUpWorkflowPanel(
+    this, QStringLiteral("CatcherPanel"),
+    QStringLiteral(
+      "Draw around a structure with the <b>left</b> button: its 3D region is caught.<br>"
+      "Later strokes add; <b>Shift</b>+drag subtracts.<br>"
+      "Right drag rotates, wheel zooms, middle drag pans."));
 
   auto* settings = new QGroupBox(QStringLiteral("Segmentation"), this);
   auto* form = new QFormLayout(settings);
@@ -59,10 +63,10 @@ CatcherPanel::CatcherPanel(QWidget* parent, double defaultQ)
 
   auto* figures = new QGroupBox(QStringLiteral("Region"), this);
   auto* grid = new QFormLayout(figures);
-  for (auto [label, name] : { std::pair{ &this->Voxels, "Voxels" },
-         std::pair{ &this->MM3, "Volume (mm\u00b3)" }, std::pair{ &this->ML, "Volume (mL)" },
-         std::pair{ &this->QUsed, "Q used" }, std::pair{ &this->Stroke, "Last stroke" },
-         std::pair{ &this->Timings, "Time" } })
+  for (auto [label, name] :
+       { std::pair{ &this->Voxels, "Voxels" }, std::pair{ &this->MM3, "Volume (mm\u00b3)" },
+         std::pair{ &this->ML, "Volume (mL)" }, std::pair{ &this->QUsed, "Q used" },
+         std::pair{ &this->Stroke, "Last stroke" }, std::pair{ &this->Timings, "Time" } })
   {
     *label = CreateFigureLabel(figures);
     grid->addRow(QString::fromUtf8(name), *label);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCatcherPanel.h
  * @brief The volume catcher's dock panel: the Q control, the region's figures, the buttons.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCatcherWorkflow.cxx
  * @brief The studio's volume-catcher mode: draw around a structure, get its 3D region.
@@ -25,6 +27,8 @@
  * Session (autosave, pvgStudioSession.h): the strokes that made the current region, each with
  * its camera, mode and Q, since the last Clear or new volume; restoring replays them in order.
  */
+#include "pvgCatcherWorkflow.h"
+
 #include "pvgCamera.h"
 #include "pvgCatcherPanel.h"
 #include "pvgError.h"
@@ -33,11 +37,11 @@
 #include "pvgMeshIO.h"
 #include "pvgPatientSpace.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgStrokeInput.h"
 #include "pvgStudioDocument.h"
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScene.h"
-#include "pvgStrokeInput.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGInteractorStyleStroke.h"
 #include "vtkPVGStroke.h"
@@ -53,12 +57,12 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -68,81 +72,6 @@
 
 namespace pvg
 {
-namespace
-{
-/// Figures and data of one state of the region (one entry of the undo stack).
-struct RegionState
-{
-  vtkSmartPointer<vtkImageData> Mask;   ///< nullptr: no region
-  vtkSmartPointer<vtkPolyData> Surface; ///< nullptr: no region
-  vtkSmartPointer<vtkPolyData> Path;    ///< the 3D path and constraints of the last stroke
-  long long Voxels = 0;
-  double MM3 = 0.0;
-  double QUsed = 0.0;
-  QString Timings; ///< the catcher's JSON
-  QString What;    ///< "replace", "add", "subtract", "clear"
-  QString Stroke;  ///< the stroke that made this state ("24 points, closed"), "" for none
-  unsigned long Revision = 0; ///< the document revision (the volume) the mask was caught on
-  /// The strokes that made this state from no region, in order (the session's replay list):
-  /// {"stroke": the stroke JSON with its camera, "subtract": bool, "q": the Q asked, 0 auto}.
-  QJsonArray Steps;
-};
-
-/// Undo steps kept: a head mask is about 1 MB.
-constexpr std::size_t MaxUndo = 24;
-
-class CatcherWorkflow : public StudioWorkflow
-{
-public:
-  CatcherWorkflow();
-  ~CatcherWorkflow() override;
-
-  QWidget* createPanel(QWidget* parent) override;
-  vtkInteractorObserver* interactorStyle() override { return this->Style; }
-  void activate(StudioHost& host) override;
-  void deactivate(StudioHost& host) override;
-  void documentChanged(StudioHost& host) override;
-  bool hasUnsavedResults() const override { return this->hasRegion() && !this->Saved; }
-  bool runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error) override;
-  QJsonObject sessionState() const override;
-  bool restoreSession(StudioHost& host, const QJsonObject& state, QString* error) override;
-
-private:
-  static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);
-
-  const RegionState& current() const { return this->History[this->Current]; }
-  bool hasRegion() const { return this->current().Mask && this->current().Voxels > 0; }
-  bool catchStroke(vtkPVGStroke* stroke, bool subtract, QString* error);
-  bool run(vtkPVGStroke* stroke, bool subtract, QString* error);
-  void push(RegionState state);
-  void show();
-  void reset();
-  bool undo();
-  bool redo();
-  void clearRegion();
-  void saveMask();
-  void saveSurface();
-  void saveStroke();
-  void status(const QString& message);
-  void report(const QString& message);
-
-  StudioHost* Host = nullptr; // while active
-  vtkNew<vtkPVGInteractorStyleStroke> Style;
-  StrokeCompression Compression{ this->Style };
-  vtkNew<vtkPVGVolumeCatcher> Catcher;
-  FilterRun Runner;
-  vtkNew<vtkPVGStroke> LastStroke; // the stroke run last (drawn or replayed)
-  vtkNew<vtkRenderer> Overlay;     // layer 1: the region over the volume rendering
-  vtkNew<vtkActor> RegionActor;
-  vtkNew<vtkActor> PathActor;
-  QPointer<CatcherPanel> Panel;    // the dock owns it
-
-  std::vector<RegionState> History{ RegionState{} }; // [0]: no region
-  std::size_t Current = 0;
-  bool Saved = true; // the current region was saved (mask or surface) since it changed
-  double ReplayQ = -1.0; // >= 0 while a session replays: the Q its stroke was caught with
-};
-
 CatcherWorkflow::CatcherWorkflow()
 {
   this->Runner.watch(this->Catcher);
@@ -233,11 +162,12 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   }
   const double askedQ = this->Catcher->GetQ();
   this->Catcher->SetMode(mode);
-  this->Catcher->SetCurrentMask(
-    mode == vtkPVGVolumeCatcher::REPLACE ? nullptr : this->current().Mask.Get());
+  this->Catcher->SetCurrentMask(mode == vtkPVGVolumeCatcher::REPLACE ? nullptr
+                                                                     : this->current().Mask.Get());
   this->Catcher->Modified(); // a replayed stroke may equal the last one: run it all the same
-  const bool ok = this->Runner.update(this->Catcher, this->Host, QStringLiteral("Volume catcher"),
-    error, [this]() { return QString::fromUtf8(this->Catcher->GetErrorMessage()); });
+  const bool ok =
+    this->Runner.update(this->Catcher, this->Host, QStringLiteral("Volume catcher"), error,
+                        [this]() { return QString::fromUtf8(this->Catcher->GetErrorMessage()); });
   this->Catcher->SetCurrentMask(nullptr);
   if (!ok)
   {
@@ -259,16 +189,17 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   state.What = mode == vtkPVGVolumeCatcher::REPLACE
     ? QStringLiteral("replace")
     : (mode == vtkPVGVolumeCatcher::ADD ? QStringLiteral("add") : QStringLiteral("subtract"));
-  state.Stroke = QStringLiteral("%1 points, %2")
-                   .arg(this->LastStroke->GetNumberOfPoints())
-                   .arg(this->LastStroke->IsClosed() ? QStringLiteral("closed")
-                                                     : QStringLiteral("open"));
+  state.Stroke =
+    QStringLiteral("%1 points, %2")
+      .arg(this->LastStroke->GetNumberOfPoints())
+      .arg(this->LastStroke->IsClosed() ? QStringLiteral("closed") : QStringLiteral("open"));
   if (mode != vtkPVGVolumeCatcher::REPLACE)
   {
     state.Steps = this->current().Steps;
   }
   QJsonObject step;
-  step.insert(QStringLiteral("stroke"),
+  step.insert(
+    QStringLiteral("stroke"),
     QJsonDocument::fromJson(QByteArray::fromStdString(FormatStroke(this->LastStroke->GetStroke())))
       .object());
   step.insert(QStringLiteral("subtract"), subtract);
@@ -306,8 +237,8 @@ void CatcherWorkflow::show()
   vtkPolyDataMapper::SafeDownCast(this->RegionActor->GetMapper())
     ->SetInputData(region ? state.Surface.Get() : vtkNew<vtkPolyData>().GetPointer());
   this->RegionActor->SetVisibility(region);
-  const bool path = state.Path && state.Path->GetNumberOfLines() > 0 && this->Panel &&
-    this->Panel->showPath();
+  const bool path =
+    state.Path && state.Path->GetNumberOfLines() > 0 && this->Panel && this->Panel->showPath();
   if (state.Path)
   {
     vtkPolyDataMapper::SafeDownCast(this->PathActor->GetMapper())->SetInputData(state.Path);
@@ -344,86 +275,6 @@ void CatcherWorkflow::reset()
   this->show();
 }
 
-void CatcherWorkflow::saveMask()
-{
-  if (!this->hasRegion() || !this->Host)
-  {
-    return;
-  }
-  vtkImageData* volume = this->Host->document().volume();
-  if (!volume || this->current().Revision != this->Host->document().revision())
-  {
-    // documentChanged drops the region with its volume; never write one on another grid.
-    this->report(QStringLiteral("The region does not belong to the volume shown: not saved"));
-    return;
-  }
-  const QString path = AskSavePath(*this->Host, QStringLiteral("Save mask"),
-    QStringLiteral("NIfTI (*.nii.gz *.nii);;NRRD (*.nrrd);;MetaImage (*.mha);;VTK image (*.vti)"));
-  if (path.isEmpty())
-  {
-    return;
-  }
-  try
-  {
-    WriteVolume(path.toStdString(), this->current().Mask, volume);
-    this->Saved = true;
-    this->status(QStringLiteral("Saved the mask to %1").arg(path));
-  }
-  catch (const std::exception& e)
-  {
-    this->report(ErrorText(e));
-  }
-}
-
-void CatcherWorkflow::saveSurface()
-{
-  if (!this->hasRegion() || !this->Host)
-  {
-    return;
-  }
-  const QString path = AskSavePath(*this->Host, QStringLiteral("Save surface"), MeshSaveFilters());
-  if (path.isEmpty())
-  {
-    return;
-  }
-  try
-  {
-    // In the volume's patient frame, as `pvg catch --surface` writes it (3D Slicer overlays it).
-    vtkImageData* volume = this->Host->document().volume();
-    WriteMesh(path.toStdString(),
-      volume ? MeshToSpace(this->current().Surface, volume, DefaultMeshSpace).GetPointer()
-             : this->current().Surface.GetPointer());
-    this->Saved = true;
-    this->status(QStringLiteral("Saved the surface to %1").arg(path));
-  }
-  catch (const std::exception& e)
-  {
-    this->report(ErrorText(e));
-  }
-}
-
-void CatcherWorkflow::saveStroke()
-{
-  if (this->LastStroke->GetNumberOfPoints() < 2 || !this->Host)
-  {
-    return;
-  }
-  const QString path =
-    AskSavePath(*this->Host, QStringLiteral("Save stroke"), QStringLiteral("PVG stroke JSON (*.json)"));
-  if (path.isEmpty())
-  {
-    return;
-  }
-  if (this->LastStroke->Save(path.toUtf8().constData()))
-  {
-    this->status(QStringLiteral("Saved the stroke to %1").arg(path));
-  }
-  else
-  {
-    this->report(QString::fromUtf8(this->LastStroke->GetErrorMessage()));
-  }
-}
-
 void CatcherWorkflow::report(const QString& message)
 {
   this->status(message);
@@ -436,16 +287,17 @@ void CatcherWorkflow::report(const QString& message)
 QWidget* CatcherWorkflow::createPanel(QWidget* parent)
 {
   auto* panel = new CatcherPanel(parent, vtkNew<vtkPVGVolumeCatcher>()->GetQ());
-  AddUndoRedoShortcuts(panel, [this]() { this->undo(); }, [this]() { this->redo(); });
+  AddUndoRedoShortcuts(
+    panel, [this]() { this->undo(); }, [this]() { this->redo(); });
   QObject::connect(panel->UndoButton, &QPushButton::clicked, panel, [this]() { this->undo(); });
   QObject::connect(panel->RedoButton, &QPushButton::clicked, panel, [this]() { this->redo(); });
-  QObject::connect(
-    panel->ClearButton, &QPushButton::clicked, panel, [this]() { this->clearRegion(); });
+  QObject::connect(panel->ClearButton, &QPushButton::clicked, panel,
+                   [this]() { this->clearRegion(); });
   QObject::connect(panel->SaveMask, &QPushButton::clicked, panel, [this]() { this->saveMask(); });
-  QObject::connect(
-    panel->SaveSurface, &QPushButton::clicked, panel, [this]() { this->saveSurface(); });
-  QObject::connect(
-    panel->SaveStroke, &QPushButton::clicked, panel, [this]() { this->saveStroke(); });
+  QObject::connect(panel->SaveSurface, &QPushButton::clicked, panel,
+                   [this]() { this->saveSurface(); });
+  QObject::connect(panel->SaveStroke, &QPushButton::clicked, panel,
+                   [this]() { this->saveStroke(); });
   QObject::connect(panel->ShowPath, &QCheckBox::toggled, panel, [this]() { this->show(); });
   this->Panel = panel;
   this->show();
@@ -526,48 +378,6 @@ bool CatcherWorkflow::runArguments(StudioHost&, const WorkflowArguments& argumen
   return true;
 }
 
-QJsonObject CatcherWorkflow::sessionState() const
-{
-  if (!this->hasRegion())
-  {
-    return {};
-  }
-  QJsonObject state;
-  state.insert(QStringLiteral("strokes"), this->current().Steps);
-  state.insert(QStringLiteral("saved"), this->Saved);
-  return state;
-}
-
-bool CatcherWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QString* error)
-{
-  const QJsonArray steps = state.value(QStringLiteral("strokes")).toArray();
-  for (int i = 0; i < steps.size(); ++i)
-  {
-    const QJsonObject step = steps.at(i).toObject();
-    vtkNew<vtkPVGStroke> stroke;
-    this->Runner.watchErrors(stroke);
-    try
-    {
-      const QByteArray text = QJsonDocument(step.value(QStringLiteral("stroke")).toObject()).toJson();
-      stroke->SetStroke(ParseStroke(text.toStdString(), "the session's stroke " + std::to_string(i + 1)));
-    }
-    catch (const std::exception& e)
-    {
-      return Fail(error, ErrorText(e));
-    }
-    this->ReplayQ = std::max(0.0, step.value(QStringLiteral("q")).toDouble());
-    const bool ok = this->catchStroke(stroke, step.value(QStringLiteral("subtract")).toBool(), error);
-    this->ReplayQ = -1.0;
-    if (!ok)
-    {
-      return false;
-    }
-  }
-  this->Saved = this->hasRegion() && state.value(QStringLiteral("saved")).toBool();
-  this->show();
-  return true;
-}
-
 bool CatcherWorkflow::undo()
 {
   if (this->Current == 0)
@@ -606,6 +416,8 @@ void CatcherWorkflow::clearRegion()
   this->push(std::move(empty));
 }
 
+namespace
+{
 const StudioWorkflowRegistration Registration({
   QStringLiteral("catcher"),
   QStringLiteral("Volume catcher"),
@@ -614,10 +426,12 @@ const StudioWorkflowRegistration Registration({
   StudioStartData::DefaultHead,
   true, // volumes open here
   false,
-  { { QStringLiteral("--stroke"), QStringLiteral("FILE"),
-    QStringLiteral("run a stroke JSON file through the volume catcher as if it had\n"
-                   "been drawn (the view takes the stroke's camera); later ones add"),
-    true, {} } },
+  { { QStringLiteral("--stroke"),
+      QStringLiteral("FILE"),
+      QStringLiteral("run a stroke JSON file through the volume catcher as if it had\n"
+                     "been drawn (the view takes the stroke's camera); later ones add"),
+      true,
+      {} } },
   {},
   []() { return std::make_unique<CatcherWorkflow>(); },
 });

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgFilterRun.h"
 
 #include "pvgStudioKit.h"
@@ -66,8 +68,8 @@ void FilterRun::OnEvent(vtkObject* caller, unsigned long event, void* clientData
   // Warnings are observed only to keep them off the terminal.
 }
 
-bool FilterRun::update(vtkAlgorithm* filter, StudioHost* host, const QString& what,
-  QString* error, const std::function<QString()>& ownMessage)
+bool FilterRun::update(vtkAlgorithm* filter, StudioHost* host, const QString& what, QString* error,
+                       const std::function<QString()>& ownMessage)
 {
   this->LastError.clear();
   this->Host = host;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgFilterRun.h
  * @brief Runs the VTK filters of a workflow: busy cursor, stage and progress, error message.
@@ -46,7 +48,7 @@ public:
    * `ownMessage` (a filter's own error getter, may be empty) returns a non-empty message.
    */
   bool update(vtkAlgorithm* filter, StudioHost* host, const QString& what, QString* error,
-    const std::function<QString()>& ownMessage = {});
+              const std::function<QString()>& ownMessage = {});
 
   /// The message of the first error observed since the last update() began ("" if none).
   const QString& lastError() const { return this->LastError; }

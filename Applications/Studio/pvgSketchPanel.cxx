@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchPanel.h"
 
 #include "pvgWorkflowPanel.h"
@@ -15,10 +17,12 @@ namespace pvg
 SketchPanel::SketchPanel(QWidget* parent)
   : QWidget(parent)
 {
-  QVBoxLayout* layout = SetUpWorkflowPanel(this, QStringLiteral("SketchPanel"), QStringLiteral(
-    "<b>Left</b> drag draws: closed contours, then <b>Create</b> or <b>Extrude/Sweep</b>; "
-    "an open stroke across the model cuts, one ending in a sharp corner deactivates. "
-    "Click on empty space to reactivate. <b>Right</b> drag rotates, wheel zooms."));
+  QVBoxLayout* layout = SetUpWorkflowPanel(
+    this, QStringLiteral("SketchPanel"),
+    QStringLiteral(
+      "<b>Left</b> drag draws: closed contours, then <b>Create</b> or <b>Extrude/Sweep</b>; "
+      "an open stroke across the model cuts, one ending in a sharp corner deactivates. "
+      "Click on empty space to reactivate. <b>Right</b> drag rotates, wheel zooms."));
 
   auto* model = new QGroupBox(QStringLiteral("Model"), this);
   auto* grid = new QGridLayout(model);
@@ -79,7 +83,8 @@ int SketchPanel::size() const
 void SketchPanel::showState(const SketchPanelState& s)
 {
   // (A "%1" followed by "³" would read as placeholder 13: the size goes in on its own.)
-  this->Figures->setText(QString::number(s.Size) +
+  this->Figures->setText(
+    QString::number(s.Size) +
     QStringLiteral("\u00b3 voxels\n%1 active, %2 deactivated\n%3 undo steps, %4 operations "
                    "recorded")
       .arg(s.Active)

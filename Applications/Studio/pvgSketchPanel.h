@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchPanel.h
  * @brief The sketch workflow's dock panel: model size, the operation buttons, the state.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchWorkflow.h" // first: the sketch core's TBB headers precede Qt's (see there)
 
 #include "pvgAtomicFile.h"
@@ -17,11 +19,11 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkOutlineSource.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindow.h>
 
 #include <fstream>
@@ -219,7 +221,8 @@ void SketchWorkflow::updatePanel()
   }
   else
   {
-    state.Next = QStringLiteral("Draw a closed contour, or an open stroke across the model to cut.");
+    state.Next =
+      QStringLiteral("Draw a closed contour, or an open stroke across the model to cut.");
   }
   state.CanCreate = !this->Contours.empty() && !this->WaitingSecond;
   state.CanExtrude = this->WaitingSecond || !this->Contours.empty();
@@ -228,7 +231,6 @@ void SketchWorkflow::updatePanel()
   state.CanRedo = this->Model->CanRedo();
   this->Panel->showState(state);
 }
-
 
 bool SketchWorkflow::hasUnsavedResults() const
 {
@@ -252,19 +254,19 @@ void SketchWorkflow::connectPanel(SketchPanel* panel)
   QObject::connect(panel->UndoButton, &QPushButton::clicked, panel, undo);
   QObject::connect(panel->RedoButton, &QPushButton::clicked, panel, redo);
   QObject::connect(panel->ReactivateButton, &QPushButton::clicked, panel,
-    [this]() { this->history("reactivate", nullptr); });
+                   [this]() { this->history("reactivate", nullptr); });
   QObject::connect(panel->NewButton, &QPushButton::clicked, panel,
-    [this, panel]() { this->newModel(panel->size()); });
-  QObject::connect(
-    panel->PierceBox, &QCheckBox::toggled, panel, [this](bool on) { this->Pierce = on; });
-  QObject::connect(
-    panel->CreateButton, &QPushButton::clicked, panel, [this]() { this->create(nullptr); });
+                   [this, panel]() { this->newModel(panel->size()); });
+  QObject::connect(panel->PierceBox, &QCheckBox::toggled, panel,
+                   [this](bool on) { this->Pierce = on; });
+  QObject::connect(panel->CreateButton, &QPushButton::clicked, panel,
+                   [this]() { this->create(nullptr); });
   QObject::connect(panel->ExtrudeButton, &QPushButton::clicked, panel,
-    [this]() { this->extrudeSweep(nullptr); });
+                   [this]() { this->extrudeSweep(nullptr); });
   QObject::connect(panel->ExportButton, &QPushButton::clicked, panel, [this]() {
-    const QString path =
-      this->Host ? AskSavePath(*this->Host, QStringLiteral("Export surface"), MeshSaveFilters())
-                 : QString();
+    const QString path = this->Host
+      ? AskSavePath(*this->Host, QStringLiteral("Export surface"), MeshSaveFilters())
+      : QString();
     QString error;
     if (!path.isEmpty() && !this->exportSurface(path, &error))
     {
@@ -273,7 +275,7 @@ void SketchWorkflow::connectPanel(SketchPanel* panel)
   });
   QObject::connect(panel->SaveButton, &QPushButton::clicked, panel, [this]() {
     const QString path = this->Host ? AskSavePath(*this->Host, QStringLiteral("Save script"),
-                                        QStringLiteral("PVG sketch script (*.json)"))
+                                                  QStringLiteral("PVG sketch script (*.json)"))
                                     : QString();
     QString error;
     if (!path.isEmpty() && !this->saveScript(path, &error))
@@ -312,7 +314,8 @@ void SketchWorkflow::deactivate(StudioHost& host)
   this->Host = nullptr;
 }
 
-bool SketchWorkflow::runArguments(StudioHost& host, const WorkflowArguments& arguments, QString* error)
+bool SketchWorkflow::runArguments(StudioHost& host, const WorkflowArguments& arguments,
+                                  QString* error)
 {
   // --script: replayed through the buttons and strokes, and recorded again.
   const auto script = arguments.find(QStringLiteral("--script"));
@@ -361,7 +364,8 @@ bool SketchWorkflow::replayScript(const QString& path, QString* error)
     return false;
   }
   this->SavedOperations = this->Record.Operations.size(); // all of it is in the file
-  this->status(QStringLiteral("Replayed %1 operations of %2").arg(script.Operations.size()).arg(path));
+  this->status(
+    QStringLiteral("Replayed %1 operations of %2").arg(script.Operations.size()).arg(path));
   return true;
 }
 
@@ -382,10 +386,10 @@ bool SketchWorkflow::replayScript(const SketchScript& script, const QString& sou
     {
       why.remove(QStringLiteral("Sketch: "));
       this->fail(QStringLiteral("%1: operation %2 (%3): %4")
-                .arg(source)
-                .arg(i + 1)
-                .arg(QString::fromStdString(script.Operations[i].Op), why),
-        error);
+                   .arg(source)
+                   .arg(i + 1)
+                   .arg(QString::fromStdString(script.Operations[i].Op), why),
+                 error);
     }
   }
   this->Animate = true;
@@ -409,8 +413,8 @@ bool SketchWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QStri
   SketchScript script;
   try
   {
-    script = ParseSketchScript(
-      state.value(QStringLiteral("script")).toString().toStdString(), "the session's sketch script");
+    script = ParseSketchScript(state.value(QStringLiteral("script")).toString().toStdString(),
+                               "the session's sketch script");
   }
   catch (const std::exception& e)
   {
@@ -421,7 +425,8 @@ bool SketchWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QStri
     return false;
   }
   // What had not been saved before the crash is still unsaved.
-  const auto saved = static_cast<std::size_t>(std::max<qint64>(0, state.value(QStringLiteral("saved")).toInteger()));
+  const auto saved =
+    static_cast<std::size_t>(std::max<qint64>(0, state.value(QStringLiteral("saved")).toInteger()));
   this->SavedOperations = std::min(saved, this->Record.Operations.size());
   this->status(QStringLiteral("Restored %1 sketch operations").arg(script.Operations.size()));
   return true;
@@ -447,7 +452,8 @@ bool SketchWorkflow::saveScript(const QString& path, QString* error)
     return this->fail(ErrorText(e), error);
   }
   this->SavedOperations = this->Record.Operations.size();
-  this->status(QStringLiteral("Saved %1 operations to %2").arg(this->Record.Operations.size()).arg(path));
+  this->status(
+    QStringLiteral("Saved %1 operations to %2").arg(this->Record.Operations.size()).arg(path));
   return true;
 }
 
@@ -472,7 +478,7 @@ void CheckScriptName(const QString& option, const QString& value)
   if (!value.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
   {
     throw InputError(option.toStdString() + ": '" + value.toStdString() +
-      "' must name a sketch script .json file");
+                     "' must name a sketch script .json file");
   }
 }
 

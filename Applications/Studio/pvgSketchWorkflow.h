@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchWorkflow.h
  * @brief The studio's sketch-modeling mode: buttons, gestures, animated turns, recording.
@@ -119,14 +121,14 @@ private:
   std::unique_ptr<CameraTurn> Turn;
   QPointer<SketchPanel> Panel; // the dock owns it
 
-  SketchScript Record;          // what the person did, replayable by `pvg sketch`
+  SketchScript Record;             // what the person did, replayable by `pvg sketch`
   std::size_t SavedOperations = 0; // Record.Operations.size() when the script was last saved
-  std::vector<Stroke> Contours; // closed strokes drawn since the last operation
-  std::vector<Stroke> Taken;    // the contours taken by Extrude/Sweep, waiting for the 2nd stroke
+  std::vector<Stroke> Contours;    // closed strokes drawn since the last operation
+  std::vector<Stroke> Taken; // the contours taken by Extrude/Sweep, waiting for the 2nd stroke
   bool WaitingSecond = false;
-  bool Animate = true;          // off while a script replays
-  bool DrawingStarted = false;  // the interaction that ends was a left-button drawing
-  bool Pierce = false;          // the panel's "Dig through", or the replayed operation's
+  bool Animate = true;         // off while a script replays
+  bool DrawingStarted = false; // the interaction that ends was a left-button drawing
+  bool Pierce = false;         // the panel's "Dig through", or the replayed operation's
   double WallVoxels = 4.0;
 };
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sketch workflow's buttons, strokes and gestures (pvgSketchWorkflow.h), and the replay of a
 // script's operations through the same paths.
 #include "pvgSketchWorkflow.h" // first: the sketch core's TBB headers precede Qt's (see there)
@@ -74,7 +76,8 @@ bool SketchWorkflow::create(QString* error)
 {
   if (this->WaitingSecond)
   {
-    return this->fail(QStringLiteral("Sketch: draw the second stroke of the extrusion first"), error);
+    return this->fail(QStringLiteral("Sketch: draw the second stroke of the extrusion first"),
+                      error);
   }
   if (this->Contours.empty())
   {
@@ -138,7 +141,8 @@ bool SketchWorkflow::stroke(const Stroke& stroke, const std::string& forced, QSt
   {
     this->Contours.push_back(stroke);
     this->updatePanel();
-    this->status(QStringLiteral("Contour %1: press Create or Extrude/Sweep").arg(this->Contours.size()));
+    this->status(
+      QStringLiteral("Contour %1: press Create or Extrude/Sweep").arg(this->Contours.size()));
     return true;
   }
   std::string op = forced;
@@ -182,13 +186,14 @@ bool SketchWorkflow::second(const Stroke& stroke, const std::string& forced, QSt
     {
       try
       {
-        const ContourFrame frame = FrameContour(
-          this->Model->GetModel().Grid(), this->Taken, stroke.Camera, "extrude/sweep");
+        const ContourFrame frame =
+          FrameContour(this->Model->GetModel().Grid(), this->Taken, stroke.Camera, "extrude/sweep");
         op = EndsNearContour(frame, stroke) ? "extrude" : "sweep";
       }
       catch (const std::exception& e)
       {
-        return this->fail(QStringLiteral("Sketch: %1 (draw again, or press Cancel)").arg(Q(e.what())), error);
+        return this->fail(
+          QStringLiteral("Sketch: %1 (draw again, or press Cancel)").arg(Q(e.what())), error);
       }
     }
   }
@@ -253,7 +258,7 @@ void SketchWorkflow::OnInteraction(vtkObject*, unsigned long event, void* client
   }
   // EndInteractionEvent: a drawing of fewer than 2 points is a click.
   if (self->DrawingStarted && self->Style->GetStroke()->GetNumberOfPoints() < 2 &&
-    self->Style->GetInteractor())
+      self->Style->GetInteractor())
   {
     const int* p = self->Style->GetInteractor()->GetEventPosition();
     const int x = p[0], y = p[1];

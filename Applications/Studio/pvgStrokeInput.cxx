@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStrokeInput.h"
 
 #include "vtkPVGInteractorStyleStroke.h"
@@ -31,7 +33,7 @@ void StrokeCompression::OnInteraction(vtkObject*, unsigned long event, void* cli
 {
   auto* self = static_cast<StrokeCompression*>(clientData);
   if (event == vtkCommand::StartInteractionEvent && self->Style->IsDrawing() &&
-    !self->CompressionOff)
+      !self->CompressionOff)
   {
     self->CompressionWas = QCoreApplication::testAttribute(Qt::AA_CompressHighFrequencyEvents);
     QCoreApplication::setAttribute(Qt::AA_CompressHighFrequencyEvents, false);

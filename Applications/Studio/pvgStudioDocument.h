@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioDocument.h
  * @brief The data the studio has open: one volume or one mesh, its path, and a revision.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioKit.h"
 
 #include "pvgError.h"
@@ -87,8 +89,8 @@ QString WithExtension(QString path, const QString& filter, const QStringList& ex
 QString AskSavePath(StudioHost& host, const QString& title, const QString& filters)
 {
   QString filter;
-  const QString path = QFileDialog::getSaveFileName(
-    host.dialogParent(), title, host.lastDirectory(), filters, &filter);
+  const QString path = QFileDialog::getSaveFileName(host.dialogParent(), title,
+                                                    host.lastDirectory(), filters, &filter);
   if (path.isEmpty())
   {
     return path;
@@ -111,14 +113,17 @@ QString AskOpenPath(StudioHost& host, const QString& title, const QString& filte
 QString MeshSaveFilters()
 {
   static const std::map<std::string, QString> names = { { ".vtp", "VTK polydata" },
-    { ".stl", "STL" }, { ".obj", "OBJ" }, { ".ply", "PLY" }, { ".off", "OFF" } };
+                                                        { ".stl", "STL" },
+                                                        { ".obj", "OBJ" },
+                                                        { ".ply", "PLY" },
+                                                        { ".off", "OFF" } };
   QStringList filters;
   for (const std::string& extension : WritableMeshExtensions())
   {
     const auto name = names.find(extension);
     const QString e = QString::fromStdString(extension);
-    filters << QStringLiteral("%1 (*%2)")
-                 .arg(name != names.end() ? name->second : e.mid(1).toUpper(), e);
+    filters
+      << QStringLiteral("%1 (*%2)").arg(name != names.end() ? name->second : e.mid(1).toUpper(), e);
   }
   return filters.join(QStringLiteral(";;"));
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioKit.h
  * @brief Small helpers every studio workflow uses: the busy cursor, failing with a message,
@@ -15,7 +17,7 @@
 class QRegularExpression;
 class QRegularExpressionMatch;
 class QWidget;
-template <typename T>
+template<typename T>
 class QList;
 
 namespace pvg

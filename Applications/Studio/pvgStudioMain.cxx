@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg-studio: the Qt6 desktop shell of PVG. See Documentation/studio.md. The workflows and
 // their options come from the registry (pvgStudioRegistry.h): nothing here names one.
 #include "pvgAtomicFile.h"
@@ -116,10 +118,11 @@ int main(int argc, char* argv[])
   if (!session.isEmpty() && !options.Restore)
   {
     const QString data = QFileInfo(session.value(QStringLiteral("file")).toString()).fileName();
-    QMessageBox ask(QMessageBox::Question, QStringLiteral("PVG Studio"),
+    QMessageBox ask(
+      QMessageBox::Question, QStringLiteral("PVG Studio"),
       QStringLiteral("PVG Studio did not quit cleanly last time. Restore its session (%1, %2)?")
         .arg(data.isEmpty() ? QStringLiteral("no file") : data,
-          QStringList(session.value(QStringLiteral("workflows")).toObject().keys()).join(", ")));
+             QStringList(session.value(QStringLiteral("workflows")).toObject().keys()).join(", ")));
     QPushButton* restore = ask.addButton(QStringLiteral("Restore"), QMessageBox::AcceptRole);
     QPushButton* discard = ask.addButton(QStringLiteral("Discard"), QMessageBox::DestructiveRole);
     ask.addButton(QStringLiteral("Not now"), QMessageBox::RejectRole); // keeps the file

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioMainWindow.h"
 
 #include "pvgAnatomicalView.h"
@@ -18,8 +20,8 @@
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
-#include <QFileDialog>
 #include <QFile>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -87,9 +89,8 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
   this->SpacingLabel = new QLabel(this);
   this->RangeLabel = new QLabel(this);
   this->PresetLabel = new QLabel(this);
-  for (QLabel* label :
-    { this->FileLabel, this->DimensionsLabel, this->SpacingLabel, this->RangeLabel,
-      this->PresetLabel })
+  for (QLabel* label : { this->FileLabel, this->DimensionsLabel, this->SpacingLabel,
+                         this->RangeLabel, this->PresetLabel })
   {
     label->setContentsMargins(6, 0, 6, 0);
     this->statusBar()->addPermanentWidget(label);
@@ -107,8 +108,8 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
 
   this->createMenus();
   this->addWorkflows();
-  QObject::connect(
-    this->Document, &StudioDocument::changed, this, &StudioMainWindow::documentChanged);
+  QObject::connect(this->Document, &StudioDocument::changed, this,
+                   &StudioMainWindow::documentChanged);
   this->activateWorkflowAt(0);
   this->updateStatus();
 }
@@ -129,7 +130,7 @@ QSize StudioMainWindow::viewPixelSize() const
 {
   const qreal ratio = this->View->devicePixelRatioF();
   return QSize(static_cast<int>(std::lround(this->View->width() * ratio)),
-    static_cast<int>(std::lround(this->View->height() * ratio)));
+               static_cast<int>(std::lround(this->View->height() * ratio)));
 }
 
 bool StudioMainWindow::openFile(const QString& path)
@@ -312,7 +313,8 @@ bool StudioMainWindow::restoreWorkflows(const QJsonObject& session, QString* err
   {
     this->activateWorkflowWithId(active);
   }
-  this->showStatus(tr("Restored the session of %1").arg(QFileInfo(this->Document->path()).fileName()));
+  this->showStatus(
+    tr("Restored the session of %1").arg(QFileInfo(this->Document->path()).fileName()));
   return true;
 }
 
@@ -431,7 +433,7 @@ void StudioMainWindow::showProgress(const QString& stage, double fraction)
   }
   const int percent = static_cast<int>(std::lround(100.0 * std::min(fraction, 1.0)));
   if (this->Progress->isVisible() && this->Progress->value() == percent &&
-    (stage.isEmpty() || this->StageLabel->text() == stage))
+      (stage.isEmpty() || this->StageLabel->text() == stage))
   {
     return; // nothing new to draw
   }
@@ -454,9 +456,9 @@ bool StudioMainWindow::mayDiscardResults(const QString& question)
     return true;
   }
   return QMessageBox::question(this, tr("PVG Studio"),
-           tr("A workflow has results that were not saved. %1").arg(question),
-           QMessageBox::Discard | QMessageBox::Cancel,
-           QMessageBox::Cancel) == QMessageBox::Discard;
+                               tr("A workflow has results that were not saved. %1").arg(question),
+                               QMessageBox::Discard | QMessageBox::Cancel,
+                               QMessageBox::Cancel) == QMessageBox::Discard;
 }
 
 void StudioMainWindow::closeEvent(QCloseEvent* event)
@@ -483,7 +485,8 @@ void StudioMainWindow::reportError(const QString& message)
 
 void StudioMainWindow::openFileDialog()
 {
-  const QString path = AskOpenPath(*this, tr("Open volume or mesh"),
+  const QString path = AskOpenPath(
+    *this, tr("Open volume or mesh"),
     tr("Volumes and meshes (*.nii *.nii.gz *.nrrd *.nhdr *.mha *.mhd *.vti *.vtk *.slc *.vtp "
        "*.stl *.obj *.ply *.off);;All files (*)"));
   if (!path.isEmpty() && this->mayDiscardResults(tr("Open another file anyway?")))
@@ -494,8 +497,8 @@ void StudioMainWindow::openFileDialog()
 
 void StudioMainWindow::loadPresetFileDialog()
 {
-  const QString path = AskOpenPath(
-    *this, tr("Load transfer function preset"), tr("ParaView presets (*.json);;All files (*)"));
+  const QString path = AskOpenPath(*this, tr("Load transfer function preset"),
+                                   tr("ParaView presets (*.json);;All files (*)"));
   if (!path.isEmpty())
   {
     this->setPreset(path);
@@ -504,7 +507,8 @@ void StudioMainWindow::loadPresetFileDialog()
 
 void StudioMainWindow::saveScreenshotDialog()
 {
-  const QString path = AskSavePath(*this, tr("Save screenshot of the view"), tr("PNG images (*.png)"));
+  const QString path =
+    AskSavePath(*this, tr("Save screenshot of the view"), tr("PNG images (*.png)"));
   if (path.isEmpty())
   {
     return;

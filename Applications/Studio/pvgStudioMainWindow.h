@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioMainWindow.h
  * @brief The studio's main window: one VTK view, menus, status bar, and workflow modes.
@@ -33,7 +35,9 @@ namespace pvg
 class StudioDocument;
 class StudioScene;
 
-class StudioMainWindow : public QMainWindow, public StudioHost
+class StudioMainWindow
+  : public QMainWindow
+  , public StudioHost
 {
   Q_OBJECT
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // StudioMainWindow's menus and status bar labels (split from pvgStudioMainWindow.cxx to keep
 // each file to one job: this one builds and updates what the window shows around the view).
 #include "pvgStudioMainWindow.h"
@@ -37,7 +39,7 @@ void StudioMainWindow::createMenus()
   QMenu* file = this->menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open..."), QKeySequence::Open, this, &StudioMainWindow::openFileDialog);
   file->addAction(tr("Save &screenshot..."), QKeySequence(tr("Ctrl+Shift+S")), this,
-    &StudioMainWindow::saveScreenshotDialog);
+                  &StudioMainWindow::saveScreenshotDialog);
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -50,11 +52,11 @@ void StudioMainWindow::createMenus()
     action->setData(QString::fromStdString(name));
     this->PresetGroup->addAction(action);
     QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setPreset(QString::fromStdString(name)); });
+                     [this, name]() { this->setPreset(QString::fromStdString(name)); });
   }
   this->PresetMenu->addSeparator();
-  this->PresetMenu->addAction(
-    tr("&Load preset file..."), this, &StudioMainWindow::loadPresetFileDialog);
+  this->PresetMenu->addAction(tr("&Load preset file..."), this,
+                              &StudioMainWindow::loadPresetFileDialog);
 
   QMenu* view = this->menuBar()->addMenu(tr("&View"));
   this->ViewGroup = new QActionGroup(this);
@@ -67,7 +69,7 @@ void StudioMainWindow::createMenus()
     action->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(shortcut++)));
     this->ViewGroup->addAction(action);
     QObject::connect(action, &QAction::triggered, this,
-      [this, name]() { this->setView(QString::fromStdString(name)); });
+                     [this, name]() { this->setView(QString::fromStdString(name)); });
   }
   view->addSeparator();
   view->addAction(tr("&Reset view"), QKeySequence(tr("Ctrl+0")), this, [this]() {
@@ -96,7 +98,7 @@ void StudioMainWindow::updateStatus()
   {
     this->FileLabel->setText(tr("No data: File > Open, or drop a file here"));
     for (QLabel* label :
-      { this->DimensionsLabel, this->SpacingLabel, this->RangeLabel, this->PresetLabel })
+         { this->DimensionsLabel, this->SpacingLabel, this->RangeLabel, this->PresetLabel })
     {
       label->clear();
       label->hide();
@@ -113,9 +115,9 @@ void StudioMainWindow::updateStatus()
   this->PresetLabel->setVisible(volume);
   if (volume)
   {
-    this->SpacingLabel->setText(tr("spacing %1 x %2 x %3")
-                                  .arg(Number(info.Spacing[0]), Number(info.Spacing[1]),
-                                    Number(info.Spacing[2])));
+    this->SpacingLabel->setText(
+      tr("spacing %1 x %2 x %3")
+        .arg(Number(info.Spacing[0]), Number(info.Spacing[1]), Number(info.Spacing[2])));
     this->RangeLabel->setText(
       tr("range %1 .. %2").arg(Number(info.ScalarRange[0]), Number(info.ScalarRange[1])));
     this->PresetLabel->setText(

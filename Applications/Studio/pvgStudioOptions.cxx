@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioOptions.h"
 
 #include "pvgAnatomicalView.h"
@@ -15,8 +17,8 @@ QString UsageRow(const QString& option, const QString& help)
 {
   constexpr int column = 21;
   QString row = QStringLiteral("  ") + option;
-  row += row.size() < column ? QString(column - row.size(), ' ') : QStringLiteral("\n") +
-      QString(column, ' ');
+  row += row.size() < column ? QString(column - row.size(), ' ')
+                             : QStringLiteral("\n") + QString(column, ' ');
   row += QString(help).replace('\n', QStringLiteral("\n") + QString(column, ' '));
   return row + '\n';
 }
@@ -61,7 +63,7 @@ QSize ParseSize(const QString& value)
   if (width < 200 || height < 150 || width > 8192 || height > 8192)
   {
     throw InputError("--size: '" + value.toStdString() +
-      "' must be WIDTHxHEIGHT in pixels, at least 200x150 (e.g. 900x700)");
+                     "' must be WIDTHxHEIGHT in pixels, at least 200x150 (e.g. 900x700)");
   }
   return QSize(width, height);
 }
@@ -77,30 +79,35 @@ QString StudioUsage()
     "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left. Volumes open in the volume\n"
     "catcher (draw around a structure to segment it), meshes in Inspect.\n"
     "\n");
-  usage += UsageRow(QStringLiteral("FILE"),
-    QStringLiteral(".nii .nii.gz .nrrd .nhdr .mha .mhd .vti .vtk .slc, a DICOM folder,\n"
-                   "or a mesh: .vtp .stl .obj .ply .off"));
-  usage += UsageRow(QStringLiteral("--preset NAME|FILE"),
-    QStringLiteral("transfer function: a shipped preset name or a ParaView preset JSON"));
-  usage += UsageRow(QStringLiteral("--view VIEW"),
-    QStringLiteral("left, right, anterior, posterior, superior or inferior (left)"));
-  usage += UsageRow(QStringLiteral("--workflow ID"),
-    QStringLiteral("the mode to start in: %1\n(the data chooses: catcher for volumes)")
-      .arg(StudioWorkflowIds()));
-  usage += UsageRow(QStringLiteral("--size WxH"), QStringLiteral("window size in pixels (1100x800)"));
+  usage +=
+    UsageRow(QStringLiteral("FILE"),
+             QStringLiteral(".nii .nii.gz .nrrd .nhdr .mha .mhd .vti .vtk .slc, a DICOM folder,\n"
+                            "or a mesh: .vtp .stl .obj .ply .off"));
+  usage +=
+    UsageRow(QStringLiteral("--preset NAME|FILE"),
+             QStringLiteral("transfer function: a shipped preset name or a ParaView preset JSON"));
+  usage +=
+    UsageRow(QStringLiteral("--view VIEW"),
+             QStringLiteral("left, right, anterior, posterior, superior or inferior (left)"));
+  usage +=
+    UsageRow(QStringLiteral("--workflow ID"),
+             QStringLiteral("the mode to start in: %1\n(the data chooses: catcher for volumes)")
+               .arg(StudioWorkflowIds()));
+  usage +=
+    UsageRow(QStringLiteral("--size WxH"), QStringLiteral("window size in pixels (1100x800)"));
   usage += UsageRow(QStringLiteral("--screenshot OUT"),
-    QStringLiteral("render the window once, write it to OUT (PNG) and quit"));
-  usage += UsageRow(QStringLiteral("--restore"),
-    QStringLiteral("restore the newest autosaved session of a studio that did not quit\n"
-                   "cleanly, without asking (its FILE; give no other FILE)"));
+                    QStringLiteral("render the window once, write it to OUT (PNG) and quit"));
+  usage +=
+    UsageRow(QStringLiteral("--restore"),
+             QStringLiteral("restore the newest autosaved session of a studio that did not quit\n"
+                            "cleanly, without asking (its FILE; give no other FILE)"));
   usage += UsageRow(QStringLiteral("--help"), QStringLiteral("this text"));
   for (const StudioWorkflowInfo& info : StudioWorkflows())
   {
     usage += QStringLiteral("\n%1 (--workflow %2): %3\n").arg(info.Title, info.Id, info.Summary);
     for (const StudioOption& option : info.Options)
     {
-      const QString name =
-        option.Value.isEmpty() ? option.Name : option.Name + ' ' + option.Value;
+      const QString name = option.Value.isEmpty() ? option.Name : option.Name + ' ' + option.Value;
       usage += UsageRow(name, option.Help + (option.Repeatable ? " (repeatable)" : ""));
     }
   }
@@ -148,7 +155,7 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       if (!FindStudioWorkflow(options.Workflow))
       {
         throw InputError("--workflow: '" + options.Workflow.toStdString() +
-          "' is not a workflow (" + StudioWorkflowIds().toStdString() + ")");
+                         "' is not a workflow (" + StudioWorkflowIds().toStdString() + ")");
       }
     }
     else if (argument == "--restore")
@@ -161,7 +168,7 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       if (!options.Screenshot.endsWith(".png", Qt::CaseInsensitive))
       {
         throw InputError("--screenshot: '" + options.Screenshot.toStdString() +
-          "' must name a .png file");
+                         "' must name a .png file");
       }
     }
     else if (option)
@@ -169,14 +176,14 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       const QString value = option->Value.isEmpty() ? QString() : ValueOf(arguments, i, name);
       if (!option->Value.isEmpty() && value.isEmpty())
       {
-        throw InputError(name.toStdString() + ": needs a value (" +
-          option->Value.toStdString() + ")");
+        throw InputError(name.toStdString() + ": needs a value (" + option->Value.toStdString() +
+                         ")");
       }
       if (owner && owner != info)
       {
-        throw InputError(name.toStdString() + " (--workflow " + info->Id.toStdString() +
-          ") and " + firstOption.toStdString() + " (--workflow " + owner->Id.toStdString() +
-          ") belong to different workflows");
+        throw InputError(name.toStdString() + " (--workflow " + info->Id.toStdString() + ") and " +
+                         firstOption.toStdString() + " (--workflow " + owner->Id.toStdString() +
+                         ") belong to different workflows");
       }
       if (option->Check)
       {
@@ -201,7 +208,7 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
     else if (fileSeen)
     {
       throw InputError("only one FILE can be opened, got '" + options.File.toStdString() +
-        "' and '" + argument.toStdString() + "'");
+                       "' and '" + argument.toStdString() + "'");
     }
     else
     {
@@ -212,7 +219,7 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
   if (options.Restore && fileSeen)
   {
     throw InputError("--restore opens the session's own file: give no FILE ('" +
-      options.File.toStdString() + "')");
+                     options.File.toStdString() + "')");
   }
   if (owner)
   {
@@ -223,7 +230,8 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
     else if (options.Workflow != owner->Id)
     {
       throw InputError(firstOption.toStdString() + ": belongs to --workflow " +
-        owner->Id.toStdString() + ", not --workflow " + options.Workflow.toStdString());
+                       owner->Id.toStdString() + ", not --workflow " +
+                       options.Workflow.toStdString());
     }
     if (owner->Validate)
     {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioOptions.h
  * @brief The command line of pvg-studio.
@@ -29,7 +31,7 @@ struct StudioOptions
   QString Screenshot;          ///< "" runs interactively
   QString Workflow;            ///< a registered id, or "" (the data chooses)
   WorkflowArguments Arguments; ///< the workflow's own options as given
-  bool Restore = false;         ///< restore the newest orphaned session without asking
+  bool Restore = false;        ///< restore the newest orphaned session without asking
   bool Help = false;
 };
 

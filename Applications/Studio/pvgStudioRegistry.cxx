@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioRegistry.h"
 
 #include <algorithm>
@@ -18,9 +20,9 @@ StudioWorkflowRegistration::StudioWorkflowRegistration(StudioWorkflowInfo info)
   std::vector<StudioWorkflowInfo>& registry = Registry();
   registry.push_back(std::move(info));
   std::stable_sort(registry.begin(), registry.end(),
-    [](const StudioWorkflowInfo& a, const StudioWorkflowInfo& b) {
-      return a.Order != b.Order ? a.Order < b.Order : a.Id < b.Id;
-    });
+                   [](const StudioWorkflowInfo& a, const StudioWorkflowInfo& b) {
+                     return a.Order != b.Order ? a.Order < b.Order : a.Id < b.Id;
+                   });
 }
 
 const std::vector<StudioWorkflowInfo>& StudioWorkflows()

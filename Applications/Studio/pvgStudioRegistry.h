@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioRegistry.h
  * @brief How a studio workflow registers: its name, command-line options, data and factory.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioScene.h
  * @brief The data the studio shows: one volume (volume rendered) or one mesh, with its camera.
@@ -42,12 +44,12 @@ public:
   {
     std::string Path;
     Kind What = Kind::None;
-    std::array<int, 3> Dimensions{ 0, 0, 0 };     ///< volumes
+    std::array<int, 3> Dimensions{ 0, 0, 0 };       ///< volumes
     std::array<double, 3> Spacing{ 0.0, 0.0, 0.0 }; ///< volumes
     std::array<double, 2> ScalarRange{ 0.0, 0.0 };  ///< volumes: first component
-    int Components = 0;                              ///< volumes
-    long long Points = 0;                            ///< meshes
-    long long Cells = 0;                             ///< meshes
+    int Components = 0;                             ///< volumes
+    long long Points = 0;                           ///< meshes
+    long long Cells = 0;                            ///< meshes
   };
 
   /// The renderer holding the scene's props (dark background, one light kit).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioScreenshot.h"
 
 #include "pvgAtomicFile.h"
@@ -28,7 +30,8 @@ long CountDifferent(const QImage& image, const QRect& region, QRgb colour)
     {
       const QRgb p = image.pixel(x, y);
       if (std::abs(qRed(p) - qRed(colour)) + std::abs(qGreen(p) - qGreen(colour)) +
-          std::abs(qBlue(p) - qBlue(colour)) > 24)
+            std::abs(qBlue(p) - qBlue(colour)) >
+          24)
       {
         ++count;
       }
@@ -43,7 +46,7 @@ ScreenshotTaker::ScreenshotTaker(StudioMainWindow& window, QString path)
   , Path(std::move(path))
 {
   QObject::connect(window.view(), &QVTKOpenGLWidget::frameRendered, this,
-    [this](const QSize& size) { this->frameRendered(size); });
+                   [this](const QSize& size) { this->frameRendered(size); });
   // A frame should come within seconds even on llvmpipe; never hang a batch run.
   QTimer::singleShot(120000, this, []() {
     std::cerr << "pvg-studio: no frame was rendered within 120 s (no X server with GLX?)"
@@ -55,8 +58,8 @@ ScreenshotTaker::ScreenshotTaker(StudioMainWindow& window, QString path)
 void ScreenshotTaker::frameRendered(const QSize& size)
 {
   const qreal ratio = this->Window.view()->devicePixelRatioF();
-  const QSize expected(
-    qRound(this->Window.view()->width() * ratio), qRound(this->Window.view()->height() * ratio));
+  const QSize expected(qRound(this->Window.view()->width() * ratio),
+                       qRound(this->Window.view()->height() * ratio));
   if (this->Scheduled || size != expected)
   {
     return; // a frame of an earlier size: the layout is still settling
@@ -73,7 +76,7 @@ int ScreenshotTaker::grabAndWrite()
   const QRect viewRect(view->mapTo(&this->Window, QPoint(0, 0)), view->size());
   const qreal ratio = image.width() / static_cast<qreal>(this->Window.width());
   const QRect viewPixels(qRound(viewRect.x() * ratio), qRound(viewRect.y() * ratio),
-    qRound(viewRect.width() * ratio), qRound(viewRect.height() * ratio));
+                         qRound(viewRect.width() * ratio), qRound(viewRect.height() * ratio));
   // A view of nothing but background means the VTK frame did not reach the window.
   const QRgb background = image.pixel(viewPixels.left() + 2, viewPixels.top() + 2);
   if (CountDifferent(image, viewPixels, background) == 0)

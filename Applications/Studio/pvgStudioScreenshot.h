@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioScreenshot.h
  * @brief --screenshot: the whole window, once its view has drawn a frame at its final size.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStudioSession.h"
 
 #include "pvgAtomicFile.h"
@@ -56,7 +58,8 @@ QStringList OrphanStudioSessions()
   const QDir folder(StudioSessionFolder());
   const QRegularExpression name(QStringLiteral("^session-(\\d+)\\.json$"));
   QFileInfoList found;
-  for (const QFileInfo& file : folder.entryInfoList({ QStringLiteral("session-*.json") }, QDir::Files))
+  for (const QFileInfo& file :
+       folder.entryInfoList({ QStringLiteral("session-*.json") }, QDir::Files))
   {
     const QRegularExpressionMatch match = name.match(file.fileName());
     if (match.hasMatch() && !ProcessRuns(match.captured(1).toLongLong()))
@@ -64,8 +67,9 @@ QStringList OrphanStudioSessions()
       found << file;
     }
   }
-  std::sort(found.begin(), found.end(),
-    [](const QFileInfo& a, const QFileInfo& b) { return a.lastModified() > b.lastModified(); });
+  std::sort(found.begin(), found.end(), [](const QFileInfo& a, const QFileInfo& b) {
+    return a.lastModified() > b.lastModified();
+  });
   QStringList paths;
   for (const QFileInfo& file : found)
   {
@@ -93,7 +97,8 @@ QJsonObject ReadStudioSession(const QString& path)
   {
     throw InputError(path.toStdString() + ": not JSON (" + parse.errorString().toStdString() + ")");
   }
-  if (!json.isObject() || json.object().value(QStringLiteral("format")).toString() != StudioSessionFormat())
+  if (!json.isObject() ||
+      json.object().value(QStringLiteral("format")).toString() != StudioSessionFormat())
   {
     throw InputError(path.toStdString() + ": not a pvg-studio session file");
   }

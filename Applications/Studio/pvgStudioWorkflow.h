@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStudioWorkflow.h
  * @brief What a studio workflow (catcher, topology, sketch, ...) plugs into the main window.

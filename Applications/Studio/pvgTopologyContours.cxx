@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The contour-topology workflow's contours (drawn, loaded, extracted, cleared, saved) and its
 // panel's connections. See pvgTopologyWorkflow.cxx.
 #include "pvgTopologyWorkflow.h"
@@ -55,8 +57,9 @@ bool TopologyWorkflow::addStroke(vtkPVGStroke* stroke, QString* error)
   const Stroke& drawn = stroke->GetStroke();
   if (drawn.Points.size() < 3 || !drawn.IsClosed())
   {
-    return Fail(error, QStringLiteral("The stroke is open: end it near where it began to draw "
-                                      "a closed contour"));
+    return Fail(error,
+                QStringLiteral("The stroke is open: end it near where it began to draw "
+                               "a closed contour"));
   }
   // The stroke is in window pixels; the camera covers the main renderer's viewport only.
   const int* origin = this->View.main()->GetOrigin();
@@ -74,12 +77,13 @@ bool TopologyWorkflow::addStroke(vtkPVGStroke* stroke, QString* error)
       const Ray ray = frame.RayThrough(p[0] - origin[0], p[1] - origin[1]);
       if (std::abs(ray.Direction[2]) < 1e-6)
       {
-        return Fail(error, QStringLiteral("The view looks along the slice: reset the slice "
-                                          "view to draw"));
+        return Fail(error,
+                    QStringLiteral("The view looks along the slice: reset the slice "
+                                   "view to draw"));
       }
       const double t = (z - ray.Origin[2]) / ray.Direction[2];
-      contour.push_back({ ray.Origin[0] + t * ray.Direction[0],
-        ray.Origin[1] + t * ray.Direction[1] });
+      contour.push_back(
+        { ray.Origin[0] + t * ray.Direction[0], ray.Origin[1] + t * ray.Direction[1] });
     }
     worldPerPixel = frame.WorldPerPixel(frame.Depth({ contour[0][0], contour[0][1], z }));
   }
@@ -128,7 +132,8 @@ QJsonObject TopologyWorkflow::sessionState() const
     return {};
   }
   QJsonObject state;
-  state.insert(QStringLiteral("contours"), QString::fromStdString(FormatContourStack(this->State.stack())));
+  state.insert(QStringLiteral("contours"),
+               QString::fromStdString(FormatContourStack(this->State.stack())));
   state.insert(QStringLiteral("unsaved"), this->Unsaved);
   state.insert(QStringLiteral("slice"), this->Slice);
   return state;
@@ -139,8 +144,8 @@ bool TopologyWorkflow::restoreSession(StudioHost&, const QJsonObject& state, QSt
   ContourStack stack;
   try
   {
-    stack = ParseContourStack(
-      state.value(QStringLiteral("contours")).toString().toStdString(), "the session's contours");
+    stack = ParseContourStack(state.value(QStringLiteral("contours")).toString().toStdString(),
+                              "the session's contours");
   }
   catch (const std::exception& e)
   {
@@ -228,12 +233,12 @@ void TopologyWorkflow::extractFromLabels()
     const std::size_t replaced = this->State.contourCount();
     this->setStack(std::move(stack));
     this->Unsaved = true;
-    this->status(QStringLiteral("Extracted %1 contours on %2 slices (every %3)%4")
-                   .arg(contours)
-                   .arg(this->State.stack().Slices.size())
-                   .arg(step)
-                   .arg(replaced > 0 ? QStringLiteral(", replacing %1 traced").arg(replaced)
-                                     : QString()));
+    this->status(
+      QStringLiteral("Extracted %1 contours on %2 slices (every %3)%4")
+        .arg(contours)
+        .arg(this->State.stack().Slices.size())
+        .arg(step)
+        .arg(replaced > 0 ? QStringLiteral(", replacing %1 traced").arg(replaced) : QString()));
   }
   catch (const std::exception& e)
   {
@@ -245,7 +250,7 @@ void TopologyWorkflow::extractFromLabels()
 void TopologyWorkflow::saveContours()
 {
   const QString path = this->Host ? AskSavePath(*this->Host, QStringLiteral("Save contours"),
-                                      QStringLiteral("Contour stack JSON (*.json)"))
+                                                QStringLiteral("Contour stack JSON (*.json)"))
                                   : QString();
   if (path.isEmpty())
   {
@@ -287,8 +292,8 @@ void TopologyWorkflow::exportMesh()
 
 QWidget* TopologyWorkflow::createPanel(QWidget* parent)
 {
-  auto* panel = new TopologyPanel(
-    parent, CandidatesShown, vtkNew<vtkPVGContourTopology>()->GetSingularPoints());
+  auto* panel = new TopologyPanel(parent, CandidatesShown,
+                                  vtkNew<vtkPVGContourTopology>()->GetSingularPoints());
   this->Panel = panel;
   this->connectPanel(panel);
   panel->showCandidates(this->State.candidates(), this->Picked);
@@ -315,36 +320,37 @@ void TopologyWorkflow::connectPanel(TopologyPanel* panel)
     }
   };
   QObject::connect(panel->NextSlice, &QAction::triggered, panel,
-    [this]() { this->setSlice(this->Slice + 1); });
+                   [this]() { this->setSlice(this->Slice + 1); });
   QObject::connect(panel->PreviousSlice, &QAction::triggered, panel,
-    [this]() { this->setSlice(this->Slice - 1); });
+                   [this]() { this->setSlice(this->Slice - 1); });
   QObject::connect(panel->Enumerate, &QAction::triggered, panel, runEnumerate);
   QObject::connect(panel->EnumerateButton, &QPushButton::clicked, panel, runEnumerate);
   QObject::connect(panel->LoadButton, &QPushButton::clicked, panel, [this]() {
-    const QString path = this->Host ? AskOpenPath(*this->Host, QStringLiteral("Load contours"),
-                                        QStringLiteral("Contour stack JSON (*.json);;All files (*)"))
-                                    : QString();
+    const QString path = this->Host
+      ? AskOpenPath(*this->Host, QStringLiteral("Load contours"),
+                    QStringLiteral("Contour stack JSON (*.json);;All files (*)"))
+      : QString();
     QString error;
     if (!path.isEmpty() && !this->loadContours(path, &error))
     {
       this->status(error);
     }
   });
-  QObject::connect(
-    panel->SaveButton, &QPushButton::clicked, panel, [this]() { this->saveContours(); });
-  QObject::connect(
-    panel->ExportButton, &QPushButton::clicked, panel, [this]() { this->exportMesh(); });
-  QObject::connect(
-    panel->ClearSliceButton, &QPushButton::clicked, panel, [this]() { this->clearSlice(); });
-  QObject::connect(
-    panel->ClearAllButton, &QPushButton::clicked, panel, [this]() { this->clearAll(); });
-  QObject::connect(
-    panel->ExtractButton, &QPushButton::clicked, panel, [this]() { this->extractFromLabels(); });
+  QObject::connect(panel->SaveButton, &QPushButton::clicked, panel,
+                   [this]() { this->saveContours(); });
+  QObject::connect(panel->ExportButton, &QPushButton::clicked, panel,
+                   [this]() { this->exportMesh(); });
+  QObject::connect(panel->ClearSliceButton, &QPushButton::clicked, panel,
+                   [this]() { this->clearSlice(); });
+  QObject::connect(panel->ClearAllButton, &QPushButton::clicked, panel,
+                   [this]() { this->clearAll(); });
+  QObject::connect(panel->ExtractButton, &QPushButton::clicked, panel,
+                   [this]() { this->extractFromLabels(); });
   QObject::connect(panel->SliceSlider, &QSlider::valueChanged, panel,
-    [this](int value) { this->setSlice(value); });
+                   [this](int value) { this->setSlice(value); });
   QObject::connect(panel->List, &QListWidget::currentRowChanged, panel, rechoose);
   QObject::connect(panel->KeepContours, &QCheckBox::toggled, panel,
-    [this, rechoose]() { rechoose(this->Picked); });
+                   [this, rechoose]() { rechoose(this->Picked); });
   QObject::connect(panel->SliceButton, &QPushButton::clicked, panel, [this]() {
     this->setMode(TopologyView::Mode::Slice);
     this->render();

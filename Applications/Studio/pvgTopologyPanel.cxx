@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTopologyPanel.h"
 
 #include "pvgWorkflowPanel.h"
@@ -52,7 +54,8 @@ QHBoxLayout* Row(QVBoxLayout* parent, std::initializer_list<QWidget*> widgets)
 TopologyPanel::TopologyPanel(QWidget* parent, int defaultTopK, int defaultSingular)
   : QWidget(parent)
 {
-  QVBoxLayout* layout = SetUpWorkflowPanel(this, QStringLiteral("TopologyPanel"),
+  QVBoxLayout* layout = SetUpWorkflowPanel(
+    this, QStringLiteral("TopologyPanel"),
     QStringLiteral(
       "Trace closed contours on slices with the <b>left</b> button (or load a stack), then "
       "<b>Enumerate</b>. Click a thumbnail to pick a candidate.<br>"
@@ -74,8 +77,8 @@ TopologyPanel::TopologyPanel(QWidget* parent, int defaultTopK, int defaultSingul
   this->ClearAllButton = new QPushButton(QStringLiteral("Clear all"), contours);
   Row(contoursLayout, { this->ClearSliceButton, this->ClearAllButton });
   this->ExtractButton = new QPushButton(QStringLiteral("Extract from labels"), contours);
-  this->ExtractButton->setToolTip(QStringLiteral(
-    "Outline the non-zero voxels of the volume (a label map) on every N-th slice"));
+  this->ExtractButton->setToolTip(
+    QStringLiteral("Outline the non-zero voxels of the volume (a label map) on every N-th slice"));
   this->EveryBox = new QSpinBox(contours);
   this->EveryBox->setRange(1, 100);
   this->EveryBox->setValue(5);
@@ -128,8 +131,8 @@ TopologyPanel::TopologyPanel(QWidget* parent, int defaultTopK, int defaultSingul
   group->addButton(this->SliceButton);
   group->addButton(this->MeshButton);
   this->SliceButton->setChecked(true);
-  Row(meshLayout, { new QLabel(QStringLiteral("Show"), meshBox), this->SliceButton,
-                    this->MeshButton });
+  Row(meshLayout,
+      { new QLabel(QStringLiteral("Show"), meshBox), this->SliceButton, this->MeshButton });
   this->ExportButton = new QPushButton(QStringLiteral("Export mesh..."), meshBox);
   meshLayout->addWidget(this->ExportButton);
   layout->addWidget(meshBox);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyPanel.h
  * @brief The contour-topology workflow's dock panel: contours, topology, mesh.

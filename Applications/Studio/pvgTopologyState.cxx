@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTopologyState.h"
 
 #include "pvgContourGeometry.h"
@@ -81,8 +83,8 @@ bool TopologyState::addContour(double z, double tolerance, const Polygon2& conto
   return true;
 }
 
-vtkSmartPointer<vtkPolyData> TopologyState::meshCandidate(
-  std::size_t index, int smoothing, StudioHost* host, QString* error)
+vtkSmartPointer<vtkPolyData> TopologyState::meshCandidate(std::size_t index, int smoothing,
+                                                          StudioHost* host, QString* error)
 {
   // The mesher reads the topology filter's table of stack candidates (its second port): the
   // candidate is meshed as ranked there, and the stack is not enumerated again.
@@ -91,7 +93,7 @@ vtkSmartPointer<vtkPolyData> TopologyState::meshCandidate(
   this->Mesher->SetCandidate(int(index));
   this->Mesher->SetSmoothing(smoothing);
   if (!this->Runner.update(this->Mesher, host, QStringLiteral("Mesh"), error,
-        [this]() { return QString::fromUtf8(this->Mesher->GetErrorMessage()); }))
+                           [this]() { return QString::fromUtf8(this->Mesher->GetErrorMessage()); }))
   {
     return nullptr;
   }
@@ -100,8 +102,8 @@ vtkSmartPointer<vtkPolyData> TopologyState::meshCandidate(
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> TopologyState::mesh(
-  std::size_t index, int smoothing, StudioHost* host, QString* error)
+vtkSmartPointer<vtkPolyData> TopologyState::mesh(std::size_t index, int smoothing, StudioHost* host,
+                                                 QString* error)
 {
   if (index >= this->Candidates.size())
   {
@@ -116,8 +118,8 @@ int TopologyState::eulerCharacteristic() const
   return this->Mesher->GetEulerCharacteristic();
 }
 
-bool TopologyState::enumerate(
-  int topK, int singularPoints, StudioHost* host, QString* summary, QString* error)
+bool TopologyState::enumerate(int topK, int singularPoints, StudioHost* host, QString* summary,
+                              QString* error)
 {
   std::size_t nonEmpty = 0;
   for (const ContourSlice& s : this->Stack.Slices)
@@ -135,7 +137,8 @@ bool TopologyState::enumerate(
   // studio ranks the stack exactly as the CLI does; the panel lists the best topK of it.
   this->Topology->SetSingularPoints(singularPoints);
   this->Topology->Modified();
-  if (!this->Runner.update(this->Topology, host, QStringLiteral("Contour topology"), error,
+  if (!this->Runner.update(
+        this->Topology, host, QStringLiteral("Contour topology"), error,
         [this]() { return QString::fromUtf8(this->Topology->GetErrorMessage()); }))
   {
     return false;
@@ -146,9 +149,9 @@ bool TopologyState::enumerate(
     if (results[i].Top.empty())
     {
       return Fail(error,
-        QStringLiteral("Contour topology: interspace %1 has no candidate with that many "
-                       "singular points")
-          .arg(i));
+                  QStringLiteral("Contour topology: interspace %1 has no candidate with that many "
+                                 "singular points")
+                    .arg(i));
     }
   }
   const std::vector<pvg::StackCandidate>& ranked = this->Topology->GetStackTopology().Candidates;
@@ -195,8 +198,11 @@ std::string TopologyState::candidatesJSON() const
     {
       ranks.append(r);
     }
-    list.append(QJsonObject{ { "rank", int(i) }, { "ranks", ranks }, { "components", c.Components },
-      { "singular_points", c.SingularPoints }, { "objective", c.Objective } });
+    list.append(QJsonObject{ { "rank", int(i) },
+                             { "ranks", ranks },
+                             { "components", c.Components },
+                             { "singular_points", c.SingularPoints },
+                             { "objective", c.Objective } });
   }
   return QJsonDocument(QJsonObject{ { "stack_candidates", list } }).toJson().toStdString();
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyState.h
  * @brief What the contour-topology workflow works on: the contour stack and its candidates.
@@ -75,13 +77,14 @@ public:
 
   /// The mesh of candidate `index` with the mesher's smoothing (vtkPVGContourStackMesher::LOOP,
   /// ...), or nullptr and `error`.
-  vtkSmartPointer<vtkPolyData> mesh(std::size_t index, int smoothing, StudioHost* host, QString* error);
+  vtkSmartPointer<vtkPolyData> mesh(std::size_t index, int smoothing, StudioHost* host,
+                                    QString* error);
   /// The Euler characteristic of the last mesh made.
   int eulerCharacteristic() const;
 
 private:
-  vtkSmartPointer<vtkPolyData> meshCandidate(
-    std::size_t index, int smoothing, StudioHost* host, QString* error);
+  vtkSmartPointer<vtkPolyData> meshCandidate(std::size_t index, int smoothing, StudioHost* host,
+                                             QString* error);
 
   ContourStack Stack;
   std::vector<ListedCandidate> Candidates;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTopologyView.h"
 
 #include "pvgContourGeometry.h"
@@ -38,7 +40,7 @@ void PlaceMeshCamera(vtkRenderer* renderer, const double bounds[6], double zoom)
 {
   vtkCamera* camera = renderer->GetActiveCamera();
   const double c[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+                        0.5 * (bounds[4] + bounds[5]) };
   camera->ParallelProjectionOff();
   camera->SetFocalPoint(c);
   camera->SetPosition(c[0] + 0.55, c[1] - 1.5, c[2] + 0.75);
@@ -123,8 +125,8 @@ void TopologyView::detach(vtkRenderWindow* window)
   }
 }
 
-void TopologyView::setCandidates(
-  const std::vector<ListedCandidate>& candidates, vtkRenderWindow* window)
+void TopologyView::setCandidates(const std::vector<ListedCandidate>& candidates,
+                                 vtkRenderWindow* window)
 {
   if (window)
   {
@@ -161,13 +163,13 @@ void TopologyView::setCandidates(
       PlaceMeshCamera(thumb, c.Preview->GetBounds(), 1.3);
     }
     vtkNew<vtkTextActor> label;
-    label->SetInput((c.Preview ? QStringLiteral("#%1  %2 sp  %3")
-                               : QStringLiteral("#%1  %2 sp  %3  (no mesh)"))
-                      .arg(i)
-                      .arg(c.SingularPoints)
-                      .arg(c.Objective, 0, 'f', 1)
-                      .toUtf8()
-                      .constData());
+    label->SetInput(
+      (c.Preview ? QStringLiteral("#%1  %2 sp  %3") : QStringLiteral("#%1  %2 sp  %3  (no mesh)"))
+        .arg(i)
+        .arg(c.SingularPoints)
+        .arg(c.Objective, 0, 'f', 1)
+        .toUtf8()
+        .constData());
     label->GetTextProperty()->SetFontSize(13);
     label->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
     label->SetPosition(6, 6);
@@ -217,8 +219,8 @@ void TopologyView::setMode(Mode mode, bool volume)
   this->MeshContours->SetVisibility(!slice);
 }
 
-void TopologyView::setMesh(
-  vtkPolyData* mesh, const ContourStack& stack, const QString& caption, bool resetCamera)
+void TopologyView::setMesh(vtkPolyData* mesh, const ContourStack& stack, const QString& caption,
+                           bool resetCamera)
 {
   this->HasMesh = mesh != nullptr;
   SetInput(this->MeshActor, mesh ? mesh : vtkNew<vtkPolyData>().GetPointer());
@@ -230,8 +232,8 @@ void TopologyView::setMesh(
   {
     this->Main->SetActiveCamera(this->MeshCamera);
     PlaceMeshCamera(this->Main, mesh->GetBounds(), 1.2);
-    this->Main->SetActiveCamera(
-      this->Shown == Mode::Slice ? this->SliceCamera.Get() : this->MeshCamera.Get());
+    this->Main->SetActiveCamera(this->Shown == Mode::Slice ? this->SliceCamera.Get()
+                                                           : this->MeshCamera.Get());
   }
 }
 
@@ -252,7 +254,7 @@ void TopologyView::resetSliceCamera(vtkImageData* v, double z)
 }
 
 void TopologyView::showSlice(vtkImageData* v, int k, double z, const ContourStack& stack, int at,
-  const QString& caption)
+                             const QString& caption)
 {
   ContourStack current;
   ContourStack rest;

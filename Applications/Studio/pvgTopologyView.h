@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyView.h
  * @brief What the contour-topology workflow draws: a slice with its contours, or a candidate's
@@ -64,11 +66,12 @@ public:
   void setMode(Mode mode, bool volume);
   /// The mesh of the candidate picked, with the stack's contours as lines; `resetCamera` places
   /// the mesh camera to fit it.
-  void setMesh(vtkPolyData* mesh, const ContourStack& stack, const QString& caption, bool resetCamera);
+  void setMesh(vtkPolyData* mesh, const ContourStack& stack, const QString& caption,
+               bool resetCamera);
   /// The slice `k` (index above the extent's start) of `volume` (may be null) at z, with the
   /// contours of the stack's slice `at` drawn bright and the others faint, flat on it.
   void showSlice(vtkImageData* volume, int k, double z, const ContourStack& stack, int at,
-    const QString& caption);
+                 const QString& caption);
   /// The next showSlice places the slice camera afresh (a new volume).
   void forgetSliceCamera() { this->SliceCameraSet = false; }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyWorkflow.cxx
  * @brief The studio's contour-topology mode: trace contours on slices, pick how they connect.
@@ -50,12 +52,12 @@
 #include <QSlider>
 
 #include <vtkCallbackCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -122,16 +124,16 @@ bool TopologyWorkflow::enumerate(QString* error)
 {
   QString summary;
   const int topK = this->Panel ? this->Panel->topK() : CandidatesShown;
-  const int singular =
-    this->Panel ? this->Panel->singularPoints() : vtkNew<vtkPVGContourTopology>()->GetSingularPoints();
+  const int singular = this->Panel ? this->Panel->singularPoints()
+                                   : vtkNew<vtkPVGContourTopology>()->GetSingularPoints();
   if (!this->State.enumerate(topK, singular, this->Host, &summary, error))
   {
     return false;
   }
   this->Picked = -1;
   this->ResetMeshCamera = true;
-  this->View.setCandidates(
-    this->State.candidates(), this->Host ? this->Host->view()->renderWindow() : nullptr);
+  this->View.setCandidates(this->State.candidates(),
+                           this->Host ? this->Host->view()->renderWindow() : nullptr);
   if (this->Panel)
   {
     this->Panel->showCandidates(this->State.candidates(), -1);
@@ -150,14 +152,16 @@ bool TopologyWorkflow::choose(int index, QString* error)
   if (index < 0 || index >= int(candidates.size()))
   {
     return Fail(error,
-      candidates.empty() ? QStringLiteral("No candidates: enumerate first")
-                         : QStringLiteral("No candidate %1: the enumeration listed %2 (0 to %3)")
-                             .arg(index)
-                             .arg(candidates.size())
-                             .arg(candidates.size() - 1));
+                candidates.empty()
+                  ? QStringLiteral("No candidates: enumerate first")
+                  : QStringLiteral("No candidate %1: the enumeration listed %2 (0 to %3)")
+                      .arg(index)
+                      .arg(candidates.size())
+                      .arg(candidates.size() - 1));
   }
   const bool keep = this->Panel && this->Panel->keepContours();
-  vtkSmartPointer<vtkPolyData> smoothed = this->State.mesh(std::size_t(index),
+  vtkSmartPointer<vtkPolyData> smoothed = this->State.mesh(
+    std::size_t(index),
     keep ? vtkPVGContourStackMesher::INTERPOLATING : vtkPVGContourStackMesher::LOOP, this->Host,
     error);
   if (!smoothed)
@@ -168,14 +172,14 @@ bool TopologyWorkflow::choose(int index, QString* error)
   this->PickedMesh = smoothed;
   const ListedCandidate& c = candidates[index];
   this->View.setMesh(smoothed, this->State.stack(),
-    QStringLiteral("Candidate %1 of %2: %3 singular point%4, objective %5 (%6)")
-      .arg(index)
-      .arg(candidates.size())
-      .arg(c.SingularPoints)
-      .arg(c.SingularPoints == 1 ? "" : "s")
-      .arg(c.Objective, 0, 'f', 2)
-      .arg(keep ? "contours kept" : "Loop subdivision"),
-    this->ResetMeshCamera);
+                     QStringLiteral("Candidate %1 of %2: %3 singular point%4, objective %5 (%6)")
+                       .arg(index)
+                       .arg(candidates.size())
+                       .arg(c.SingularPoints)
+                       .arg(c.SingularPoints == 1 ? "" : "s")
+                       .arg(c.Objective, 0, 'f', 2)
+                       .arg(keep ? "contours kept" : "Loop subdivision"),
+                     this->ResetMeshCamera);
   this->ResetMeshCamera = false;
   this->View.markPicked(index);
   if (this->Panel)
@@ -224,9 +228,9 @@ void TopologyWorkflow::setMode(TopologyView::Mode mode)
   if (this->Host)
   {
     // Drawing needs the stroke style; the mesh is turned with the left button.
-    this->Host->view()->interactor()->SetInteractorStyle(slice
-        ? static_cast<vtkInteractorObserver*>(this->Style)
-        : static_cast<vtkInteractorObserver*>(this->MeshStyle));
+    this->Host->view()->interactor()->SetInteractorStyle(
+      slice ? static_cast<vtkInteractorObserver*>(this->Style)
+            : static_cast<vtkInteractorObserver*>(this->MeshStyle));
   }
   if (this->Panel)
   {
@@ -278,16 +282,16 @@ void TopologyWorkflow::updatePanel()
   const int n = this->sliceCount();
   const int at = this->State.sliceAt(this->sliceZ(), this->zTolerance());
   this->Panel->showSlices(n, this->Slice,
-    n > 0 ? QStringLiteral("slice %1 of %2, z %3, %4 contours")
-              .arg(this->Slice)
-              .arg(n)
-              .arg(this->sliceZ(), 0, 'g', 5)
-              .arg(at >= 0 ? this->State.stack().Slices[at].Contours.size() : 0)
-          : QStringLiteral("no volume to draw on"));
+                          n > 0
+                            ? QStringLiteral("slice %1 of %2, z %3, %4 contours")
+                                .arg(this->Slice)
+                                .arg(n)
+                                .arg(this->sliceZ(), 0, 'g', 5)
+                                .arg(at >= 0 ? this->State.stack().Slices[at].Contours.size() : 0)
+                            : QStringLiteral("no volume to draw on"));
   const std::size_t contours = this->State.contourCount();
-  this->Panel->showStack(QStringLiteral("%1 slices, %2 contours")
-                           .arg(this->State.stack().Slices.size())
-                           .arg(contours),
+  this->Panel->showStack(
+    QStringLiteral("%1 slices, %2 contours").arg(this->State.stack().Slices.size()).arg(contours),
     contours > 0, this->PickedMesh != nullptr);
 }
 
@@ -379,9 +383,11 @@ const StudioWorkflowRegistration Registration({
   StudioStartData::OptionalHead,
   false,
   false,
-  { { QStringLiteral("--contours"), QStringLiteral("FILE"),
+  { { QStringLiteral("--contours"),
+      QStringLiteral("FILE"),
       QStringLiteral("load a contour stack JSON, enumerate its topologies and show the best"),
-      false, {} },
+      false,
+      {} },
     { QStringLiteral("--choose"), QStringLiteral("I"),
       QStringLiteral("with --contours: show candidate I instead (0 is the best)"), false,
       [](const QString& value) {
@@ -390,16 +396,20 @@ const StudioWorkflowRegistration Registration({
         if (!ok || index < 0)
         {
           throw InputError("--choose: '" + value.toStdString() +
-            "' must be a candidate number, 0 or more (0 is the best)");
+                           "' must be a candidate number, 0 or more (0 is the best)");
         }
       } },
-    { QStringLiteral("--candidates-out"), QStringLiteral("FILE"),
-      QStringLiteral("with --contours: write the listed candidates as JSON (as pvg topology's report)"),
-      false, {} } },
+    { QStringLiteral("--candidates-out"),
+      QStringLiteral("FILE"),
+      QStringLiteral(
+        "with --contours: write the listed candidates as JSON (as pvg topology's report)"),
+      false,
+      {} } },
   [](const WorkflowArguments& arguments) {
     for (const char* option : { "--choose", "--candidates-out" })
     {
-      if (arguments.count(QString::fromLatin1(option)) && !arguments.count(QStringLiteral("--contours")))
+      if (arguments.count(QString::fromLatin1(option)) &&
+          !arguments.count(QStringLiteral("--contours")))
       {
         throw InputError(std::string(option) + ": needs --contours STACK.json");
       }

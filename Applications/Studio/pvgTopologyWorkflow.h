@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyWorkflow.h
  * @brief The contour-topology workflow's class, private to its .cxx files.
@@ -78,7 +80,7 @@ private:
   void exportMesh();
   void connectPanel(TopologyPanel* panel);
 
-  StudioHost* Host = nullptr; // while active
+  StudioHost* Host = nullptr;           // while active
   vtkSmartPointer<vtkImageData> Volume; // the document's volume (follows documentChanged)
   vtkNew<vtkPVGInteractorStyleStroke> Style;
   StrokeCompression Compression{ this->Style };

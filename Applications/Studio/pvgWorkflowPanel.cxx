@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgWorkflowPanel.h"
 
 #include <QLabel>
@@ -6,8 +8,8 @@
 
 namespace pvg
 {
-QVBoxLayout* SetUpWorkflowPanel(
-  QWidget* panel, const QString& objectName, const QString& help, int minimumWidth)
+QVBoxLayout* SetUpWorkflowPanel(QWidget* panel, const QString& objectName, const QString& help,
+                                int minimumWidth)
 {
   panel->setObjectName(objectName);
   panel->setMinimumWidth(minimumWidth);
@@ -20,7 +22,7 @@ QVBoxLayout* SetUpWorkflowPanel(
 }
 
 QWidget* CreateWorkflowPanel(QWidget* parent, const QString& objectName, const QString& help,
-  QVBoxLayout*& layout, int minimumWidth)
+                             QVBoxLayout*& layout, int minimumWidth)
 {
   auto* panel = new QWidget(parent);
   layout = SetUpWorkflowPanel(panel, objectName, help, minimumWidth);

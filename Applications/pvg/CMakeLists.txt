@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The `pvg` command-line tool: one pvg<Name>Command.cxx per subcommand.
 add_executable(pvg
   pvg.cxx

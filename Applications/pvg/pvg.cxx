@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg: every PVG capability as a batch subcommand (`pvg --help` lists them).
 #include "pvgAtomicFile.h"
 #include "pvgCommand.h"
@@ -29,7 +31,7 @@ Registration::Registration(Command command)
   auto& commands = Commands();
   commands.push_back(std::move(command));
   std::sort(commands.begin(), commands.end(),
-    [](const Command& a, const Command& b) { return a.Name < b.Name; });
+            [](const Command& a, const Command& b) { return a.Name < b.Name; });
 }
 }
 }
@@ -43,8 +45,9 @@ void PrintUsage(std::ostream& out)
          "commands:\n";
   for (const auto& command : pvg::cli::Commands())
   {
-    out << "  " << command.Name << std::string(std::max<std::size_t>(2, 10 - command.Name.size()), ' ')
-        << command.Summary << "\n";
+    out << "  " << command.Name
+        << std::string(std::max<std::size_t>(2, 10 - command.Name.size()), ' ') << command.Summary
+        << "\n";
   }
   out << "\n'pvg COMMAND --help' explains a command. Bad input exits with status 2.\n";
 }
@@ -77,7 +80,7 @@ int main(int argc, char* argv[])
     {
       pvg::cli::Arguments args(argv + 2, argv + argc);
       if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-        std::find(args.begin(), args.end(), "-h") != args.end())
+          std::find(args.begin(), args.end(), "-h") != args.end())
       {
         std::cout << command.Usage;
         return pvg::cli::ExitSuccess;

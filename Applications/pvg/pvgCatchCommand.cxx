@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg catch: Owada's volume catcher in batch. A stroke (with the camera of the view it was
 // drawn over, e.g. from `pvg render --camera-out`) in; a mask, a surface and a report out.
 #include "pvgAtomicFile.h"
@@ -10,10 +12,10 @@
 #include "pvgPatientSpace.h"
 #include "pvgProgressBar.h"
 #include "pvgTransferFunctionPresetFile.h"
+#include "pvgVolumeCatcher.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGStroke.h"
 #include "vtkPVGTransferFunctionPreset.h"
-#include "pvgVolumeCatcher.h"
 #include "vtkPVGVolumeCatcher.h"
 
 #include <vtkDataArray.h>
@@ -32,7 +34,8 @@ namespace
 {
 // Defaults and format lists come from the catcher's options and Core: written once, there.
 const std::string Usage = std::string() +
-  "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json ...]\n"
+  "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json "
+  "...]\n"
   "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n" +
   "                 [--space lps|ras|data] [--report REPORT.json] [--keep-holes]\n\n"
   "Segments the region a stroke traces on a volume rendering (Owada's volume catcher):\n"
@@ -44,10 +47,13 @@ const std::string Usage = std::string() +
   "  --subtract FILE   a correction stroke removing from the result (repeatable)\n"
   "  --tf PRESET       the transfer function of the view the stroke was drawn on (a ParaView\n"
   "                    preset file or a shipped name); default: as `pvg render` chooses\n"
-  "  --q Q|auto        SRM's complexity (default " + pvg::cli::DefaultText(pvg::CatcherOptions{}.Q) +
+  "  --q Q|auto        SRM's complexity (default " +
+  pvg::cli::DefaultText(pvg::CatcherOptions{}.Q) +
   "; auto: chosen per stroke, 6x slower)\n"
   "  --mask FILE       the label mask (.nii.gz, .nii, .nrrd, .mha, .vti), with VOLUME's header\n"
-  "  --surface FILE    the region's surface (" + pvg::MeshExtensionList() + ")\n"
+  "  --surface FILE    the region's surface (" +
+  pvg::MeshExtensionList() +
+  ")\n"
   "  --space SPACE     the surface's frame: lps (default: VOLUME's patient frame, as 3D Slicer\n"
   "                    and ITK-SNAP read meshes), ras, or data (origin + index x spacing)\n"
   "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n"
@@ -97,8 +103,10 @@ nlohmann::json MaskBounds(vtkImageData* mask)
   nlohmann::json box;
   box["index_min"] = { lo[0], lo[1], lo[2] };
   box["index_max"] = { hi[0], hi[1], hi[2] };
-  box["world_min"] = { origin[0] + lo[0] * spacing[0], origin[1] + lo[1] * spacing[1], origin[2] + lo[2] * spacing[2] };
-  box["world_max"] = { origin[0] + hi[0] * spacing[0], origin[1] + hi[1] * spacing[1], origin[2] + hi[2] * spacing[2] };
+  box["world_min"] = { origin[0] + lo[0] * spacing[0], origin[1] + lo[1] * spacing[1],
+                       origin[2] + lo[2] * spacing[2] };
+  box["world_max"] = { origin[0] + hi[0] * spacing[0], origin[1] + hi[1] * spacing[1],
+                       origin[2] + hi[2] * spacing[2] };
   return box;
 }
 
@@ -109,8 +117,9 @@ int Catch(const pvg::cli::Arguments& args)
     { "keep-holes" });
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
   // Outputs checked before any work: kinds, folders, and never an input (issue 9).
-  parsed.CheckOutputs({ { "mask", pvg::cli::OutputKind::Volume }, { "surface", pvg::cli::OutputKind::Mesh },
-    { "report", pvg::cli::OutputKind::Json } });
+  parsed.CheckOutputs({ { "mask", pvg::cli::OutputKind::Volume },
+                        { "surface", pvg::cli::OutputKind::Mesh },
+                        { "report", pvg::cli::OutputKind::Json } });
   if (!parsed.Has("stroke"))
   {
     throw pvg::InputError("missing --stroke STROKE.json");
@@ -134,11 +143,13 @@ int Catch(const pvg::cli::Arguments& args)
   const auto reportPath = parsed.Value("report");
   if (maskPath && !pvg::IsVolumePath(*maskPath))
   {
-    throw pvg::InputError(*maskPath + ": not a volume format PVG writes (.nii.gz, .nii, .nrrd, .mha, .vti)");
+    throw pvg::InputError(*maskPath +
+                          ": not a volume format PVG writes (.nii.gz, .nii, .nrrd, .mha, .vti)");
   }
   if (surfacePath && !pvg::IsMeshPath(*surfacePath))
   {
-    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (" + pvg::MeshExtensionList() + ")");
+    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (" +
+                          pvg::MeshExtensionList() + ")");
   }
   const pvg::MeshSpace space =
     parsed.Value("space") ? pvg::ParseMeshSpace(*parsed.Value("space")) : pvg::DefaultMeshSpace;
@@ -149,12 +160,16 @@ int Catch(const pvg::cli::Arguments& args)
   {
     if ((args[i] == "--add" || args[i] == "--subtract") && i + 1 < args.size())
     {
-      steps.push_back({ args[i + 1], args[i] == "--add" ? vtkPVGVolumeCatcher::ADD : vtkPVGVolumeCatcher::SUBTRACT });
+      steps.push_back(
+        { args[i + 1],
+          args[i] == "--add" ? vtkPVGVolumeCatcher::ADD : vtkPVGVolumeCatcher::SUBTRACT });
     }
     else if (args[i].rfind("--add=", 0) == 0 || args[i].rfind("--subtract=", 0) == 0)
     {
       const auto eq = args[i].find('=');
-      steps.push_back({ args[i].substr(eq + 1), args[i][2] == 'a' ? vtkPVGVolumeCatcher::ADD : vtkPVGVolumeCatcher::SUBTRACT });
+      steps.push_back(
+        { args[i].substr(eq + 1),
+          args[i][2] == 'a' ? vtkPVGVolumeCatcher::ADD : vtkPVGVolumeCatcher::SUBTRACT });
     }
   }
   std::vector<vtkSmartPointer<vtkPVGStroke>> strokes;
@@ -207,9 +222,13 @@ int Catch(const pvg::cli::Arguments& args)
     current = vtkSmartPointer<vtkImageData>::New();
     current->DeepCopy(catcher->GetMask());
     report["strokes"].push_back({ { "file", steps[k].File },
-      { "mode", steps[k].Mode == 0 ? "replace" : steps[k].Mode == 1 ? "add" : "subtract" },
-      { "path_points", catcher->GetNumberOfPathPoints() }, { "q", catcher->GetQUsed() },
-      { "voxels", catcher->GetVoxelCount() } });
+                                  { "mode",
+                                    steps[k].Mode == 0     ? "replace"
+                                      : steps[k].Mode == 1 ? "add"
+                                                           : "subtract" },
+                                  { "path_points", catcher->GetNumberOfPathPoints() },
+                                  { "q", catcher->GetQUsed() },
+                                  { "voxels", catcher->GetVoxelCount() } });
     timings.push_back(nlohmann::json::parse(catcher->GetTimingsJSON()));
   }
   progress.Done();
@@ -246,12 +265,13 @@ int Catch(const pvg::cli::Arguments& args)
   {
     pvg::WriteTextFile(*reportPath, report.dump(2) + "\n");
   }
-  std::cout << "caught " << voxels << " voxels (" << report["volume_ml"].get<double>() << " mL) with Q "
-            << catcher->GetQUsed() << " in " << (timings.back().contains("total") ? timings.back()["total"].get<double>() : 0.0)
+  std::cout << "caught " << voxels << " voxels (" << report["volume_ml"].get<double>()
+            << " mL) with Q " << catcher->GetQUsed() << " in "
+            << (timings.back().contains("total") ? timings.back()["total"].get<double>() : 0.0)
             << " ms\n";
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration CatchRegistration({ "catch",
-  "segment the region a stroke traces on a rendering (volume catcher)", Usage, Catch });
+const pvg::cli::Registration CatchRegistration(
+  { "catch", "segment the region a stroke traces on a rendering (volume catcher)", Usage, Catch });
 }

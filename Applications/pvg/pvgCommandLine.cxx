@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCommandLine.h"
 
 #include "pvgAtomicFile.h"
@@ -19,7 +21,7 @@ namespace pvg
 namespace cli
 {
 ParsedArguments::ParsedArguments(const Arguments& args, const std::set<std::string>& valued,
-  const std::set<std::string>& flags)
+                                 const std::set<std::string>& flags)
 {
   for (std::size_t i = 0; i < args.size(); ++i)
   {
@@ -126,15 +128,17 @@ std::optional<std::pair<int, int>> ParsedArguments::Size(const std::string& opti
     const long height = std::strtol(h.c_str(), &end2, 10);
     // The same bound as a camera's window_size (pvg::MaximumWindowSize).
     if (*end1 == '\0' && *end2 == '\0' && width > 0 && height > 0 && width <= MaximumWindowSize &&
-      height <= MaximumWindowSize)
+        height <= MaximumWindowSize)
     {
       return std::make_pair(static_cast<int>(width), static_cast<int>(height));
     }
   }
-  throw InputError("option --" + option + " needs a size WxH (e.g. 800x600, each at most 8192), not '" + *value + "'");
+  throw InputError("option --" + option +
+                   " needs a size WxH (e.g. 800x600, each at most 8192), not '" + *value + "'");
 }
 
-void ParsedArguments::ExpectPositionals(std::size_t min, std::size_t max, const std::string& what) const
+void ParsedArguments::ExpectPositionals(std::size_t min, std::size_t max,
+                                        const std::string& what) const
 {
   if (this->Positional.size() < min)
   {
@@ -197,8 +201,10 @@ bool EndsWithNoCase(const std::string& text, const std::string& end)
   {
     return false;
   }
-  return std::equal(end.begin(), end.end(), text.end() - end.size(),
-    [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
+  return std::equal(end.begin(), end.end(), text.end() - end.size(), [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) ==
+      std::tolower(static_cast<unsigned char>(b));
+  });
 }
 }
 
@@ -212,31 +218,34 @@ void ParsedArguments::CheckOutputs(const std::vector<OutputOption>& outputs) con
     {
       const std::vector<std::string> extensions = ExtensionsOf(output.Kind);
       if (std::none_of(extensions.begin(), extensions.end(),
-            [&](const std::string& e) { return EndsWithNoCase(path, e); }))
+                       [&](const std::string& e) { return EndsWithNoCase(path, e); }))
       {
         std::string list;
         for (const auto& e : extensions)
         {
           list += (list.empty() ? "" : ", ") + e;
         }
-        throw InputError("option --" + output.Option + ": " + path + " is not a " + KindName(output.Kind) +
-          " file name (use " + list + ")");
+        throw InputError("option --" + output.Option + ": " + path + " is not a " +
+                         KindName(output.Kind) + " file name (use " + list + ")");
       }
       std::error_code ec;
       if (fs::is_directory(path, ec))
       {
         throw InputError("option --" + output.Option + ": " + path + " is a folder");
       }
-      const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+      const fs::path folder =
+        fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
       if (!fs::is_directory(folder, ec))
       {
-        throw InputError("option --" + output.Option + ": folder " + folder.string() + " does not exist");
+        throw InputError("option --" + output.Option + ": folder " + folder.string() +
+                         " does not exist");
       }
       for (const auto& other : given)
       {
         if (other.second == path || SameFile(other.second, path))
         {
-          throw InputError("options --" + other.first + " and --" + output.Option + " name the same file " + path);
+          throw InputError("options --" + other.first + " and --" + output.Option +
+                           " name the same file " + path);
         }
       }
       given.emplace_back(output.Option, path);
@@ -246,8 +255,9 @@ void ParsedArguments::CheckOutputs(const std::vector<OutputOption>& outputs) con
   std::vector<std::string> inputs = this->Positional;
   for (const auto& option : this->Given)
   {
-    const bool isOutput = std::any_of(outputs.begin(), outputs.end(),
-      [&](const OutputOption& o) { return o.Option == option.first; });
+    const bool isOutput = std::any_of(outputs.begin(), outputs.end(), [&](const OutputOption& o) {
+      return o.Option == option.first;
+    });
     if (!isOutput)
     {
       inputs.insert(inputs.end(), option.second.begin(), option.second.end());
@@ -260,7 +270,7 @@ void ParsedArguments::CheckOutputs(const std::vector<OutputOption>& outputs) con
       if (SameFile(input, output.second))
       {
         throw InputError("option --" + output.first + ": " + output.second +
-          " is an input of this command (" + input + "); it would be overwritten");
+                         " is an input of this command (" + input + "); it would be overwritten");
       }
     }
   }

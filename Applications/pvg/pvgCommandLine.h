@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCommandLine.h
  * @brief A small parser for `pvg` subcommand arguments: positionals and --options.
@@ -41,7 +43,7 @@ class ParsedArguments
 public:
   /// `valued` options take a value, `flags` do not. Throws pvg::InputError.
   ParsedArguments(const Arguments& args, const std::set<std::string>& valued,
-    const std::set<std::string>& flags);
+                  const std::set<std::string>& flags);
 
   const std::vector<std::string>& Positionals() const { return this->Positional; }
   bool Has(const std::string& option) const;

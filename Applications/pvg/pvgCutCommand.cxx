@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg cut: split closed meshes by a stroke swept along its view (PVG::Cutting).
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
@@ -92,11 +94,13 @@ int Cut(const pvg::cli::Arguments& args)
     pvg::CutResultToPolyData(single, data);
     const std::string file = "piece-" + std::to_string(p) + ".vtp";
     pvg::WriteMesh((std::filesystem::path(*outDir) / file).string(), data);
-    report["pieces"].push_back({ { "file", file }, { "source", piece.Source },
-      { "side", piece.Side }, { "volume", piece.Volume },
-      { "closed", piece.Solid.IsClosedManifold() },
-      { "triangles", piece.Solid.NumberOfTriangles() },
-      { "cap_triangles", piece.Solid.NumberOfCapTriangles() } });
+    report["pieces"].push_back({ { "file", file },
+                                 { "source", piece.Source },
+                                 { "side", piece.Side },
+                                 { "volume", piece.Volume },
+                                 { "closed", piece.Solid.IsClosedManifold() },
+                                 { "triangles", piece.Solid.NumberOfTriangles() },
+                                 { "cap_triangles", piece.Solid.NumberOfCapTriangles() } });
   }
   if (const auto reportPath = parsed.Value("report"))
   {
@@ -107,6 +111,6 @@ int Cut(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration CutRegistration({ "cut",
-  "split closed meshes by a stroke swept along its view (pieces with caps)", Usage, Cut });
+const pvg::cli::Registration CutRegistration(
+  { "cut", "split closed meshes by a stroke swept along its view (pieces with caps)", Usage, Cut });
 }

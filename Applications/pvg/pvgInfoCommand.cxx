@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg info: what a volume or mesh file holds, as JSON on stdout, so that scripts can check a
 // file before they use it (and so that a bad file is reported as one line, exit status 2).
 #include "pvgCommand.h"
@@ -34,7 +36,8 @@ const char* Usage =
   "   float32, ...), \"range\" ([min, max] per component), \"voxels\", \"bounds\"}\n"
   "A mesh (.vtp, .stl, .obj, .ply, .off):\n"
   "  {\"file\", \"kind\": \"mesh\", \"format\", \"points\", \"cells\", \"polys\", \"lines\",\n"
-  "   \"strips\", \"verts\", \"bounds\", \"point_arrays\" ([{\"name\", \"components\", \"type\"}])}\n\n"
+  "   \"strips\", \"verts\", \"bounds\", \"point_arrays\" ([{\"name\", \"components\", "
+  "\"type\"}])}\n\n"
   "A file that cannot be read is reported as one line on stderr, with exit status 2.\n";
 
 // Numpy-style names: the same on every platform, unlike C type names.
@@ -91,15 +94,18 @@ nlohmann::ordered_json VolumeInfo(const std::string& path)
     ranges.push_back({ range[0], range[1] });
   }
   const auto direction = pvg::PatientDirection(image);
-  return { { "file", path }, { "kind", "volume" },
-    { "format", format && format->GetNumberOfValues() ? format->GetValue(0) : "unknown" },
-    { "dimensions", { dims[0], dims[1], dims[2] } }, { "spacing", Triple(image->GetSpacing()) },
-    { "origin", Triple(image->GetOrigin()) },
-    { "direction", std::vector<double>(direction.begin(), direction.end()) },
-    { "components", scalars->GetNumberOfComponents() },
-    { "scalar_type", TypeName(scalars->GetDataType(), scalars->GetDataTypeSize()) },
-    { "range", ranges }, { "voxels", image->GetNumberOfPoints() },
-    { "bounds", Bounds(image->GetBounds()) } };
+  return { { "file", path },
+           { "kind", "volume" },
+           { "format", format && format->GetNumberOfValues() ? format->GetValue(0) : "unknown" },
+           { "dimensions", { dims[0], dims[1], dims[2] } },
+           { "spacing", Triple(image->GetSpacing()) },
+           { "origin", Triple(image->GetOrigin()) },
+           { "direction", std::vector<double>(direction.begin(), direction.end()) },
+           { "components", scalars->GetNumberOfComponents() },
+           { "scalar_type", TypeName(scalars->GetDataType(), scalars->GetDataTypeSize()) },
+           { "range", ranges },
+           { "voxels", image->GetNumberOfPoints() },
+           { "bounds", Bounds(image->GetBounds()) } };
 }
 
 nlohmann::ordered_json MeshInfo(const std::string& path)
@@ -111,17 +117,23 @@ nlohmann::ordered_json MeshInfo(const std::string& path)
   {
     vtkAbstractArray* array = pointData->GetAbstractArray(i);
     arrays.push_back({ { "name", array->GetName() ? array->GetName() : "" },
-      { "components", array->GetNumberOfComponents() },
-      { "type", TypeName(array->GetDataType(), array->GetDataTypeSize()) } });
+                       { "components", array->GetNumberOfComponents() },
+                       { "type", TypeName(array->GetDataType(), array->GetDataTypeSize()) } });
   }
   std::string format = fs::path(path).extension().string().substr(1);
   std::transform(format.begin(), format.end(), format.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return { { "file", path }, { "kind", "mesh" }, { "format", format },
-    { "points", mesh->GetNumberOfPoints() }, { "cells", mesh->GetNumberOfCells() },
-    { "polys", mesh->GetNumberOfPolys() }, { "lines", mesh->GetNumberOfLines() },
-    { "strips", mesh->GetNumberOfStrips() }, { "verts", mesh->GetNumberOfVerts() },
-    { "bounds", Bounds(mesh->GetBounds()) }, { "point_arrays", arrays } };
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return { { "file", path },
+           { "kind", "mesh" },
+           { "format", format },
+           { "points", mesh->GetNumberOfPoints() },
+           { "cells", mesh->GetNumberOfCells() },
+           { "polys", mesh->GetNumberOfPolys() },
+           { "lines", mesh->GetNumberOfLines() },
+           { "strips", mesh->GetNumberOfStrips() },
+           { "verts", mesh->GetNumberOfVerts() },
+           { "bounds", Bounds(mesh->GetBounds()) },
+           { "point_arrays", arrays } };
 }
 
 int Info(const pvg::cli::Arguments& args)
@@ -145,7 +157,8 @@ int Info(const pvg::cli::Arguments& args)
   }
   else
   {
-    throw pvg::InputError(path +
+    throw pvg::InputError(
+      path +
       ": unknown format (volumes: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti, .vtk, .slc or a "
       "DICOM folder; meshes: .vtp, .stl, .obj, .ply, .off)");
   }
@@ -153,6 +166,7 @@ int Info(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration InfoRegistration(
-  { "info", "print what a volume or mesh file holds, as JSON", Usage, Info });
+const pvg::cli::Registration InfoRegistration({ "info",
+                                                "print what a volume or mesh file holds, as JSON",
+                                                Usage, Info });
 }

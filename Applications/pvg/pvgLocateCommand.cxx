@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg locate: the full path of a data set PVG uses but does not ship (Debian's data packages,
 // ../shared/data), so that scripts can name data by file name alone.
 #include "pvgCommand.h"
@@ -29,12 +31,14 @@ int Locate(const pvg::cli::Arguments& args)
     {
       folders += (folders.empty() ? "" : ", ") + folder;
     }
-    throw pvg::InputError(name + ": not found (searched " + (folders.empty() ? "nothing" : folders) + ")");
+    throw pvg::InputError(name + ": not found (searched " +
+                          (folders.empty() ? "nothing" : folders) + ")");
   }
   std::cout << path << "\n";
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration LocateRegistration(
-  { "locate", "print the full path of a data set found by name", Usage, Locate });
+const pvg::cli::Registration LocateRegistration({ "locate",
+                                                  "print the full path of a data set found by name",
+                                                  Usage, Locate });
 }

@@ -1,11 +1,13 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgOffscreenPicture.h"
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgVTKErrorCatcher.h"
 
-#include <vtkNew.h>
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
@@ -76,7 +78,8 @@ void WritePicture(vtkRenderer* renderer, int width, int height, AtomicFile& file
   }
   if (dims[0] != width || dims[1] != height || std::memcmp(tail, "IEND\xAE\x42\x60\x82", 8) != 0)
   {
-    throw Error(file.Destination() + ": cannot write the PNG (the file written is incomplete: disk full?)");
+    throw Error(file.Destination() +
+                ": cannot write the PNG (the file written is incomplete: disk full?)");
   }
   file.Commit();
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgOffscreenPicture.h
  * @brief Pictures the `pvg` commands render offscreen (render, topology --png, sketch --png).

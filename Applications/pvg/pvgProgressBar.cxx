@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgProgressBar.h"
 
 #include <vtkAlgorithm.h>
@@ -56,7 +58,8 @@ void ProgressBar::Update(double fraction)
   }
   this->Drawn = filled;
   std::fprintf(stderr, "\r%s [%.*s%*s] %3d%%", this->Label.c_str(), filled,
-    "##############################", width - filled, "", static_cast<int>(fraction * 100 + 0.5));
+               "##############################", width - filled, "",
+               static_cast<int>(fraction * 100 + 0.5));
   std::fflush(stderr);
 }
 

@@ -1,7 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgProgressBar.h
  * @brief A progress bar on stderr for long `pvg` commands, drawn only when stderr is a
- *        terminal (Documentation/architecture.md, "Progress": the CLI draws a progress bar when it writes to a terminal).
+ *        terminal (Documentation/architecture.md, "Progress": the CLI draws a progress bar when it
+ * writes to a terminal).
  */
 #ifndef pvgProgressBar_h
 #define pvgProgressBar_h

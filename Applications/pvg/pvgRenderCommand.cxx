@@ -1,5 +1,8 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg render: a volume rendered offscreen to PNG, with the camera it used written as JSON so
-// that a stroke can be drawn over exactly that image (Documentation/formats.md, camera and stroke JSON).
+// that a stroke can be drawn over exactly that image (Documentation/formats.md, camera and stroke
+// JSON).
 #include "pvgAnatomicalView.h"
 #include "pvgAtomicFile.h"
 #include "pvgCommand.h"
@@ -7,8 +10,8 @@
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
-#include "pvgPatientSpace.h"
 #include "pvgOffscreenPicture.h"
+#include "pvgPatientSpace.h"
 #include "pvgVolumeIO.h"
 #include "vtkPVGTransferFunctionPreset.h"
 #include "vtkPVGVolumeScene.h"
@@ -17,6 +20,8 @@
 #include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -24,17 +29,15 @@
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
 #include <vtkProperty2D.h>
-#include <vtkVolumeProperty.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
+#include <vtkVolumeProperty.h>
 
 #include <cstdlib>
 #include <iostream>
 #include <numeric>
-#include <vector>
 #include <optional>
+#include <vector>
 
 namespace
 {
@@ -122,7 +125,8 @@ int Render(const pvg::cli::Arguments& args)
     args, { "view", "camera", "tf", "size", "png", "camera-out", "stroke", "surface", "fade" }, {});
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg render --help')");
   // Outputs checked before any work: kinds, folders, and never an input (issue 9).
-  parsed.CheckOutputs({ { "png", pvg::cli::OutputKind::Png }, { "camera-out", pvg::cli::OutputKind::Json } });
+  parsed.CheckOutputs(
+    { { "png", pvg::cli::OutputKind::Png }, { "camera-out", pvg::cli::OutputKind::Json } });
   const auto png = parsed.Value("png");
   if (!png)
   {
@@ -188,8 +192,8 @@ int Render(const pvg::cli::Arguments& args)
   {
     double bounds[6];
     volume->GetBounds(bounds);
-    camera = pvg::AnatomicalCamera(
-      *view, bounds, pvg::PatientDirection(volume), size.first, size.second);
+    camera =
+      pvg::AnatomicalCamera(*view, bounds, pvg::PatientDirection(volume), size.first, size.second);
   }
 
   scene->SetInputData(volume);
@@ -220,6 +224,6 @@ int Render(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration RenderRegistration({ "render",
-  "render a volume offscreen to PNG and write the camera used", Usage, Render });
+const pvg::cli::Registration RenderRegistration(
+  { "render", "render a volume offscreen to PNG and write the camera used", Usage, Render });
 }

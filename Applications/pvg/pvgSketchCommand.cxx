@@ -1,13 +1,15 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg sketch: replays a sketch script (Owada's volumetric sketch modeler, dissertation chapter
 // 3) on a voxel model and writes its surface, its voxels and a report.
 #include "pvgAtomicFile.h"
-#include "pvgOffscreenPicture.h"
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
 #include "pvgMeshTopology.h"
+#include "pvgOffscreenPicture.h"
 #include "pvgSketchModel.h"
 #include "pvgSketchScript.h"
 #include "pvgVolumeIO.h"
@@ -17,9 +19,9 @@
 #include <vtkCamera.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPointData.h>
 #include <vtkPolyDataNormals.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
@@ -38,9 +40,12 @@ const char* Usage =
   "                  [--report REPORT.json] [--png OUT.png [--camera CAMERA.json]] [--smooth N]\n\n"
   "Replays a sketch script on a voxel model spanning [-1, 1]^3 (Owada's volumetric sketch\n"
   "modeler): {\"size\":256, \"operations\":[{\"op\":\"create\",\"strokes\":[STROKE,...]},\n"
-  "{\"op\":\"extrude\",\"contour\":STROKE,\"silhouette\":STROKE}, {\"op\":\"sweep\",\"contours\":[...],\n"
-  "\"path\":STROKE}, {\"op\":\"cut\",\"stroke\":STROKE}, {\"op\":\"deactivate\",\"stroke\":STROKE},\n"
-  "{\"op\":\"reactivate\"}, {\"op\":\"undo\"}, {\"op\":\"redo\"}, {\"op\":\"new\"}]}; every stroke carries\n"
+  "{\"op\":\"extrude\",\"contour\":STROKE,\"silhouette\":STROKE}, "
+  "{\"op\":\"sweep\",\"contours\":[...],\n"
+  "\"path\":STROKE}, {\"op\":\"cut\",\"stroke\":STROKE}, "
+  "{\"op\":\"deactivate\",\"stroke\":STROKE},\n"
+  "{\"op\":\"reactivate\"}, {\"op\":\"undo\"}, {\"op\":\"redo\"}, {\"op\":\"new\"}]}; every stroke "
+  "carries\n"
   "its camera. An extrude whose silhouette is closed around the contour is a loop extrusion.\n\n"
   "  --surface FILE   the surface of the active voxels\n"
   "  --volume FILE    the voxels (0 empty, 1 active, 2 deactivated; .vti, .nii.gz, .mha, ...)\n"
@@ -55,7 +60,8 @@ const char* Usage =
 
 double Since(std::chrono::steady_clock::time_point start)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 const pvg::Camera* LastCamera(const pvg::SketchScript& script)
@@ -74,7 +80,8 @@ const pvg::Camera* LastCamera(const pvg::SketchScript& script)
   return nullptr;
 }
 
-void WritePicture(const std::string& path, vtkPolyData* surface, vtkPolyData* hidden, const pvg::Camera& camera)
+void WritePicture(const std::string& path, vtkPolyData* surface, vtkPolyData* hidden,
+                  const pvg::Camera& camera)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -113,11 +120,14 @@ void WritePicture(const std::string& path, vtkPolyData* surface, vtkPolyData* hi
 
 int Sketch(const pvg::cli::Arguments& args)
 {
-  const pvg::cli::ParsedArguments parsed(args, { "surface", "volume", "report", "png", "camera", "smooth" }, {});
+  const pvg::cli::ParsedArguments parsed(
+    args, { "surface", "volume", "report", "png", "camera", "smooth" }, {});
   parsed.ExpectPositionals(1, 1, "SCRIPT.json (see 'pvg sketch --help')");
   // Outputs checked before any work: kinds, folders, and never an input (issue 9).
-  parsed.CheckOutputs({ { "surface", pvg::cli::OutputKind::Mesh }, { "volume", pvg::cli::OutputKind::Volume },
-    { "report", pvg::cli::OutputKind::Json }, { "png", pvg::cli::OutputKind::Png } });
+  parsed.CheckOutputs({ { "surface", pvg::cli::OutputKind::Mesh },
+                        { "volume", pvg::cli::OutputKind::Volume },
+                        { "report", pvg::cli::OutputKind::Json },
+                        { "png", pvg::cli::OutputKind::Png } });
   const auto surfacePath = parsed.Value("surface");
   const auto volumePath = parsed.Value("volume");
   const auto reportPath = parsed.Value("report");
@@ -138,11 +148,13 @@ int Sketch(const pvg::cli::Arguments& args)
   }
   if (surfacePath && !pvg::IsMeshPath(*surfacePath))
   {
-    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
+    throw pvg::InputError(*surfacePath +
+                          ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
   }
   if (volumePath && !pvg::IsVolumePath(*volumePath))
   {
-    throw pvg::InputError(*volumePath + ": not a volume format PVG writes (.vti, .nii.gz, .nii, .nrrd, .mha)");
+    throw pvg::InputError(*volumePath +
+                          ": not a volume format PVG writes (.vti, .nii.gz, .nii, .nrrd, .mha)");
   }
   std::optional<pvg::Camera> pictureCamera;
   if (const auto cameraPath = parsed.Value("camera"))
@@ -171,7 +183,8 @@ int Sketch(const pvg::cli::Arguments& args)
     }
     catch (const pvg::InputError& error)
     {
-      throw pvg::InputError(scriptPath + ": operations[" + std::to_string(i) + "] (" + op.Op + "): " + error.what());
+      throw pvg::InputError(scriptPath + ": operations[" + std::to_string(i) + "] (" + op.Op +
+                            "): " + error.what());
     }
     const double operationMs = Since(start);
     const auto surfaceStart = std::chrono::steady_clock::now();
@@ -179,14 +192,18 @@ int Sketch(const pvg::cli::Arguments& args)
     model.Surface();
     model.DeactivatedSurface();
     const double surfaceMs = Since(surfaceStart);
-    nlohmann::json entry{ { "op", op.Op }, { "changed_voxels", outcome.Changed }, { "operation_ms", operationMs },
-      { "surface_ms", surfaceMs }, { "total_ms", operationMs + surfaceMs }, { "dirty_bricks", bricks } };
+    nlohmann::json entry{ { "op", op.Op },
+                          { "changed_voxels", outcome.Changed },
+                          { "operation_ms", operationMs },
+                          { "surface_ms", surfaceMs },
+                          { "total_ms", operationMs + surfaceMs },
+                          { "dirty_bricks", bricks } };
     if (!outcome.Detail.empty())
     {
       entry["detail"] = outcome.Detail;
     }
-    std::cout << op.Op << (outcome.Detail.empty() ? "" : " (" + outcome.Detail + ")") << ": " << outcome.Changed
-              << " voxels in " << int(operationMs + surfaceMs + 0.5) << " ms\n";
+    std::cout << op.Op << (outcome.Detail.empty() ? "" : " (" + outcome.Detail + ")") << ": "
+              << outcome.Changed << " voxels in " << int(operationMs + surfaceMs + 0.5) << " ms\n";
     operations.push_back(entry);
   }
 
@@ -204,7 +221,8 @@ int Sketch(const pvg::cli::Arguments& args)
     smoother->NonManifoldSmoothingOn();
     smoother->Update();
     surface = smoother->GetOutput();
-    surface->GetPointData()->SetNormals(nullptr); // the points moved: the field's normals no longer fit
+    surface->GetPointData()->SetNormals(
+      nullptr); // the points moved: the field's normals no longer fit
   }
   nlohmann::json report;
   report["script"] = scriptPath;
@@ -213,10 +231,16 @@ int Sketch(const pvg::cli::Arguments& args)
   report["active_voxels"] = model.Grid().Count(pvg::VoxelActive);
   report["deactivated_voxels"] = model.Grid().Count(pvg::VoxelDeactivated);
   report["history_bytes"] = model.Grid().HistoryBytes();
-  report["surface"] = { { "triangles", topology.Triangles }, { "points", topology.Vertices },
-    { "components", topology.Components }, { "euler_characteristic", topology.Euler },
-    { "closed", topology.Closed }, { "component_euler", topology.ComponentEuler },
-    { "genus", topology.Closed && topology.Components == 1 ? nlohmann::json((2 - topology.Euler) / 2) : nlohmann::json() } };
+  report["surface"] = { { "triangles", topology.Triangles },
+                        { "points", topology.Vertices },
+                        { "components", topology.Components },
+                        { "euler_characteristic", topology.Euler },
+                        { "closed", topology.Closed },
+                        { "component_euler", topology.ComponentEuler },
+                        { "genus",
+                          topology.Closed && topology.Components == 1
+                            ? nlohmann::json((2 - topology.Euler) / 2)
+                            : nlohmann::json() } };
 
   if (surfacePath)
   {
@@ -241,11 +265,13 @@ int Sketch(const pvg::cli::Arguments& args)
   {
     pvg::WriteTextFile(*reportPath, report.dump(2) + "\n");
   }
-  std::cout << "surface: " << topology.Triangles << " triangles, " << topology.Components << " component(s), Euler "
-            << topology.Euler << (topology.Closed ? ", closed" : ", open") << "\n";
+  std::cout << "surface: " << topology.Triangles << " triangles, " << topology.Components
+            << " component(s), Euler " << topology.Euler
+            << (topology.Closed ? ", closed" : ", open") << "\n";
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration SketchRegistration({ "sketch",
-  "replay a sketch script on a voxel model (create, extrude, sweep, cut, ...)", Usage, Sketch });
+const pvg::cli::Registration SketchRegistration(
+  { "sketch", "replay a sketch script on a voxel model (create, extrude, sweep, cut, ...)", Usage,
+    Sketch });
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg synthesize: 2D texture synthesis in batch (PVG::TextureSynthesis). An exemplar image in
 // (PNG or GIMP pattern); a synthesized texture, its timings and quality figures out.
 #include "pvgAtomicFile.h"
@@ -32,14 +34,17 @@
 namespace
 {
 const char* Usage =
-  "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel] [--seed N] [--level coarse|fine]\n"
-  "                      [--k K] [--png OUT.png] [--compare OUT.png] [--report REPORT.json] [--quality]\n\n"
+  "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel] [--seed N] [--level "
+  "coarse|fine]\n"
+  "                      [--k K] [--png OUT.png] [--compare OUT.png] [--report REPORT.json] "
+  "[--quality]\n\n"
   "Synthesizes a texture that looks like the exemplar (Wei & Levoy's pixel-based synthesis:\n"
   "a three-level Gaussian pyramid, 3x3 neighbourhoods at the coarse level and 5x5 L-shaped ones\n"
   "above it, k-coherence search). Every output pixel is a copy of an exemplar pixel. The same\n"
   "exemplar, size and seed always give the same image.\n\n"
   "  --size WxH        output size in pixels (required)\n"
-  "  --method pixel    the method (pixel, the default; patch-based synthesis is not available yet)\n"
+  "  --method pixel    the method (pixel, the default; patch-based synthesis is not available "
+  "yet)\n"
   "  --seed N          seed of the coarse level's noise (default 0)\n"
   "  --level L         coarse: the coarse preview only (a quarter of the size); fine (default)\n"
   "  --k K             k of the k-coherence candidate sets (default 4)\n"
@@ -48,7 +53,8 @@ const char* Usage =
   "  --report FILE     JSON: sizes, seed, seconds per level, exhaustive searches, the largest\n"
   "                    verbatim copy; with --quality the patch-coherence energy and the\n"
   "                    exemplar's leave-one-out energy\n"
-  "  --quality         also measure the energies (seconds: every 3rd patch position is evaluated)\n\n"
+  "  --quality         also measure the energies (seconds: every 3rd patch position is "
+  "evaluated)\n\n"
   "Prints the figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
 int ParseSeed(const std::string& text)
@@ -125,7 +131,8 @@ vtkSmartPointer<vtkImageData> SideBySide(vtkImageData* left, vtkImageData* right
     {
       for (int j = 0; j < c; ++j)
       {
-        pixels->SetComponent(static_cast<vtkIdType>(y + h - a[1]) * w + x, j, la->GetComponent(y * a[0] + x, j));
+        pixels->SetComponent(static_cast<vtkIdType>(y + h - a[1]) * w + x, j,
+                             la->GetComponent(y * a[0] + x, j));
       }
     }
   }
@@ -135,8 +142,8 @@ vtkSmartPointer<vtkImageData> SideBySide(vtkImageData* left, vtkImageData* right
     {
       for (int j = 0; j < c; ++j)
       {
-        pixels->SetComponent(
-          static_cast<vtkIdType>(y + h - b[1]) * w + a[0] + gap + x, j, ra->GetComponent(y * b[0] + x, j));
+        pixels->SetComponent(static_cast<vtkIdType>(y + h - b[1]) * w + a[0] + gap + x, j,
+                             ra->GetComponent(y * b[0] + x, j));
       }
     }
   }
@@ -158,14 +165,17 @@ void WritePNG(vtkImageData* image, pvg::AtomicFile& file)
 
 int Synthesize(const pvg::cli::Arguments& args)
 {
-  const pvg::cli::ParsedArguments parsed(
-    args, { "size", "method", "seed", "level", "k", "png", "compare", "report", "curves", "field", "points" }, { "quality" });
+  const pvg::cli::ParsedArguments parsed(args,
+                                         { "size", "method", "seed", "level", "k", "png", "compare",
+                                           "report", "curves", "field", "points" },
+                                         { "quality" });
   parsed.ExpectPositionals(1, 1, "one EXEMPLAR image (see 'pvg synthesize --help')");
   const std::string exemplarPath = parsed.Positionals()[0];
   const std::string method = parsed.Value("method").value_or("pixel");
   if (method == "patch")
   {
-    throw pvg::InputError("--method patch is not available yet (patch-based synthesis is planned); use --method pixel");
+    throw pvg::InputError(
+      "--method patch is not available yet (patch-based synthesis is planned); use --method pixel");
   }
   if (method != "pixel")
   {
@@ -175,7 +185,8 @@ int Synthesize(const pvg::cli::Arguments& args)
   {
     if (parsed.Has(option))
     {
-      throw pvg::InputError(std::string("option --") + option +
+      throw pvg::InputError(
+        std::string("option --") + option +
         " belongs to patch-based distorted synthesis, which is not available yet");
     }
   }
@@ -211,10 +222,12 @@ int Synthesize(const pvg::cli::Arguments& args)
   const auto reportPath = parsed.Value("report");
   const auto comparePath = parsed.Value("compare");
   // Check where the outputs go before the work (a missing folder is refused here).
-  std::unique_ptr<pvg::AtomicFile> png = pngPath ? std::make_unique<pvg::AtomicFile>(*pngPath) : nullptr;
+  std::unique_ptr<pvg::AtomicFile> png =
+    pngPath ? std::make_unique<pvg::AtomicFile>(*pngPath) : nullptr;
   std::unique_ptr<pvg::AtomicFile> compare =
     comparePath ? std::make_unique<pvg::AtomicFile>(*comparePath) : nullptr;
-  std::unique_ptr<pvg::AtomicFile> report = reportPath ? std::make_unique<pvg::AtomicFile>(*reportPath) : nullptr;
+  std::unique_ptr<pvg::AtomicFile> report =
+    reportPath ? std::make_unique<pvg::AtomicFile>(*reportPath) : nullptr;
 
   const vtkSmartPointer<vtkImageData> exemplar = pvg::ReadExemplarImage(exemplarPath);
   vtkNew<vtkPVGTextureSynthesis> synthesis;
@@ -228,7 +241,8 @@ int Synthesize(const pvg::cli::Arguments& args)
   progress.Watch(synthesis);
   const auto start = std::chrono::steady_clock::now();
   synthesis->Update();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   progress.Done();
   synthesis->GlobalWarningDisplayOn();
   if (std::string(synthesis->GetErrorMessage()) != "")
@@ -268,7 +282,8 @@ int Synthesize(const pvg::cli::Arguments& args)
   }
   figures["seconds_per_level"] = perLevel;
   figures["seconds"] = seconds;
-  figures["exhaustive_searches"] = output->GetFieldData()->GetArray("ExhaustiveSearches")->GetTuple1(0);
+  figures["exhaustive_searches"] =
+    output->GetFieldData()->GetArray("ExhaustiveSearches")->GetTuple1(0);
   figures["largest_copy_pixels"] = copy.Pixels;
   figures["largest_copy_share"] = static_cast<double>(copy.Pixels) / (static_cast<double>(rw) * rh);
   if (parsed.Has("quality"))
@@ -280,7 +295,8 @@ int Synthesize(const pvg::cli::Arguments& args)
     figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 3);
   }
 
-  const bool sixteenBit = exemplar->GetPointData()->GetScalars()->GetDataType() != VTK_UNSIGNED_CHAR;
+  const bool sixteenBit =
+    exemplar->GetPointData()->GetScalars()->GetDataType() != VTK_UNSIGNED_CHAR;
   const vtkSmartPointer<vtkImageData> picture = PictureOf(output, sixteenBit);
   if (png)
   {
@@ -310,6 +326,7 @@ int Synthesize(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration registration({ "synthesize",
-  "synthesize a texture like an exemplar image (pixel-based, k-coherence)", Usage, Synthesize });
+const pvg::cli::Registration registration(
+  { "synthesize", "synthesize a texture like an exemplar image (pixel-based, k-coherence)", Usage,
+    Synthesize });
 }

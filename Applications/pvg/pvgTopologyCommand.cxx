@@ -1,8 +1,9 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg topology: Owada's contour topology enumerator in batch. A contour stack (JSON, or cut
 // from a label volume) in; per interspace the candidate counts and the ranked topologies, a
 // report, and the mesh of the chosen candidates out.
 #include "pvgAtomicFile.h"
-#include "pvgOffscreenPicture.h"
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgContourStack.h"
@@ -10,6 +11,7 @@
 #include "pvgINRReader.h"
 #include "pvgLabelContours.h"
 #include "pvgMeshIO.h"
+#include "pvgOffscreenPicture.h"
 #include "pvgPatientSpace.h"
 #include "pvgStackMesher.h"
 #include "pvgStackRanking.h"
@@ -51,23 +53,30 @@ const std::string Usage = std::string() +
   "                    auto (default): the smallest number for which a candidate exists\n"
   "  --count           print the candidate counts only (never refused)\n"
   "  --top K           candidates listed per interspace (default " +
-  pvg::cli::DefaultText(pvg::EnumerationOptions{}.TopK) + ")\n"
-  "  --rank MODE       evidence (default): overlap of consecutive contours, cap costs growing with\n"
+  pvg::cli::DefaultText(pvg::EnumerationOptions{}.TopK) +
+  ")\n"
+  "  --rank MODE       evidence (default): overlap of consecutive contours, cap costs growing "
+  "with\n"
   "                    the contour's area and the spacing, fewest components of the whole object,\n"
-  "                    then the dissertation's criteria; dissertation: fewest singular points, then\n"
+  "                    then the dissertation's criteria; dissertation: fewest singular points, "
+  "then\n"
   "                    the smallest sum of distances\n"
   "  --candidate K     the stack-wide candidate meshed (default 0, the best)\n"
   "  --choose I,...    instead: the rank meshed in each interspace (one value: all)\n"
-  "  --mesh FILE       the surface (" + pvg::MeshExtensionList() + ")\n"
+  "  --mesh FILE       the surface (" +
+  pvg::MeshExtensionList() +
+  ")\n"
   "  --smoothing MODE  loop (default): Loop subdivision; interpolating: keeps the traced contours\n"
   "                    on the surface; none: the initial mesh\n"
   "  --subdivisions N  smoothing levels (default 2, at most 6)\n"
   "  --report FILE     JSON: per interspace the contour counts, singular points, candidates and\n"
   "                    the top K with their operators, correspondence and objective\n"
   "  --max-candidates N  refuse interspaces with more candidates (default " +
-  pvg::cli::DefaultText(pvg::EnumerationOptions{}.MaximumCandidates) + ")\n"
+  pvg::cli::DefaultText(pvg::EnumerationOptions{}.MaximumCandidates) +
+  ")\n"
   "  --png FILE        a picture of the mesh with the traced contours (needs a display: xvfb-run)\n"
-  "  --from-labels F   cut the stack from a label volume (.nii.gz, .nrrd, .mha, .vti, .inr, .inr.gz)\n"
+  "  --from-labels F   cut the stack from a label volume (.nii.gz, .nrrd, .mha, .vti, .inr, "
+  ".inr.gz)\n"
   "  --slices LIST     z indices to cut; --every N: every Nth slice; --every-mm MM: every MM\n"
   "  --label L         the label to outline (default: every non-zero voxel)\n"
   "  --contours-out F  write the cut stack as contour stack JSON\n"
@@ -140,11 +149,13 @@ void WritePicture(const std::string& path, vtkPolyData* mesh, const pvg::Contour
   pvg::cli::WritePicture(renderer, 640, 480, path);
 }
 
-std::string Describe(const pvg::ContourStack& stack, std::size_t i, const pvg::InterspaceCandidates& r)
+std::string Describe(const pvg::ContourStack& stack, std::size_t i,
+                     const pvg::InterspaceCandidates& r)
 {
   std::ostringstream line;
-  line << "interspace " << i << " (z " << stack.Slices[i].Z << " to " << stack.Slices[i + 1].Z << "): "
-       << r.LowerContours << " and " << r.UpperContours << " contours, " << r.SingularPoints << " singular points, "
+  line << "interspace " << i << " (z " << stack.Slices[i].Z << " to " << stack.Slices[i + 1].Z
+       << "): " << r.LowerContours << " and " << r.UpperContours << " contours, "
+       << r.SingularPoints << " singular points, "
        << (r.Saturated ? std::string("more than 2^64") : std::to_string(r.Count)) << " candidates";
   return line.str();
 }
@@ -152,17 +163,23 @@ std::string Describe(const pvg::ContourStack& stack, std::size_t i, const pvg::I
 int Topology(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(args,
-    { "singularities", "top", "choose", "mesh", "smoothing", "subdivisions", "report", "max-candidates", "png",
-      "from-labels", "slices", "every", "every-mm", "label", "contours-out", "space", "rank", "candidate" },
-    { "count" });
+                                         { "singularities", "top", "choose", "mesh", "smoothing",
+                                           "subdivisions", "report", "max-candidates", "png",
+                                           "from-labels", "slices", "every", "every-mm", "label",
+                                           "contours-out", "space", "rank", "candidate" },
+                                         { "count" });
   const bool fromLabels = parsed.Has("from-labels");
   parsed.ExpectPositionals(fromLabels ? 0 : 1, fromLabels ? 0 : 1,
-    fromLabels ? "no CONTOURS.json with --from-labels" : "CONTOURS.json (see 'pvg topology --help')");
+                           fromLabels ? "no CONTOURS.json with --from-labels"
+                                      : "CONTOURS.json (see 'pvg topology --help')");
   // Outputs checked before any work: kinds, folders, and never an input (issue 9).
-  parsed.CheckOutputs({ { "mesh", pvg::cli::OutputKind::Mesh }, { "report", pvg::cli::OutputKind::Json },
-    { "png", pvg::cli::OutputKind::Png }, { "contours-out", pvg::cli::OutputKind::Json } });
+  parsed.CheckOutputs({ { "mesh", pvg::cli::OutputKind::Mesh },
+                        { "report", pvg::cli::OutputKind::Json },
+                        { "png", pvg::cli::OutputKind::Png },
+                        { "contours-out", pvg::cli::OutputKind::Json } });
   const bool countOnly = parsed.Has("count");
-  const int top = parsed.Value("top") ? ParseCount(*parsed.Value("top"), "top") : pvg::EnumerationOptions{}.TopK;
+  const int top =
+    parsed.Value("top") ? ParseCount(*parsed.Value("top"), "top") : pvg::EnumerationOptions{}.TopK;
   if (top < 1)
   {
     throw pvg::InputError("option --top needs a positive integer");
@@ -201,13 +218,17 @@ int Topology(const pvg::cli::Arguments& args)
     else if (*value == "none")
       smoothing = pvg::StackSmoothing::None;
     else
-      throw pvg::InputError("option --smoothing takes loop, interpolating or none, not '" + *value + "'");
+      throw pvg::InputError("option --smoothing takes loop, interpolating or none, not '" + *value +
+                            "'");
   }
-  const int subdivisions = parsed.Value("subdivisions") ? ParseCount(*parsed.Value("subdivisions"), "subdivisions") : 2;
+  const int subdivisions =
+    parsed.Value("subdivisions") ? ParseCount(*parsed.Value("subdivisions"), "subdivisions") : 2;
   pvg::CheckSubdivisions(subdivisions, 0.0); // the level limit, before any work
-  const pvg::TopologyRanking ranking =
-    parsed.Value("rank") ? pvg::ParseTopologyRanking(*parsed.Value("rank")) : pvg::TopologyRanking::Evidence;
-  const int candidate = parsed.Value("candidate") ? ParseCount(*parsed.Value("candidate"), "candidate") : 0;
+  const pvg::TopologyRanking ranking = parsed.Value("rank")
+    ? pvg::ParseTopologyRanking(*parsed.Value("rank"))
+    : pvg::TopologyRanking::Evidence;
+  const int candidate =
+    parsed.Value("candidate") ? ParseCount(*parsed.Value("candidate"), "candidate") : 0;
   const auto meshPath = parsed.Value("mesh");
   const auto reportPath = parsed.Value("report");
   const auto pngPath = parsed.Value("png");
@@ -217,13 +238,16 @@ int Topology(const pvg::cli::Arguments& args)
   }
   if (meshPath && !pvg::IsMeshPath(*meshPath))
   {
-    throw pvg::InputError(*meshPath + ": not a mesh format PVG writes (" + pvg::MeshExtensionList() + ")");
+    throw pvg::InputError(*meshPath + ": not a mesh format PVG writes (" +
+                          pvg::MeshExtensionList() + ")");
   }
-  const pvg::MeshSpace space = parsed.Value("space") ? pvg::ParseMeshSpace(*parsed.Value("space"))
-                                                     : (fromLabels ? pvg::DefaultMeshSpace : pvg::MeshSpace::Data);
+  const pvg::MeshSpace space = parsed.Value("space")
+    ? pvg::ParseMeshSpace(*parsed.Value("space"))
+    : (fromLabels ? pvg::DefaultMeshSpace : pvg::MeshSpace::Data);
   if (space != pvg::MeshSpace::Data && !fromLabels)
   {
-    throw pvg::InputError("--space " + *parsed.Value("space") + " needs --from-labels: a contour stack has no patient frame");
+    throw pvg::InputError("--space " + *parsed.Value("space") +
+                          " needs --from-labels: a contour stack has no patient frame");
   }
   vtkSmartPointer<vtkImageData> labelVolume; // the patient frame of a mesh from labels
 
@@ -251,7 +275,8 @@ int Topology(const pvg::cli::Arguments& args)
     }
     else if (parsed.Value("every"))
     {
-      slices = pvg::EveryNthSlice(labels, std::max(1, ParseCount(*parsed.Value("every"), "every")), options.Label);
+      slices = pvg::EveryNthSlice(labels, std::max(1, ParseCount(*parsed.Value("every"), "every")),
+                                  options.Label);
     }
     else if (parsed.Value("every-mm"))
     {
@@ -260,7 +285,8 @@ int Topology(const pvg::cli::Arguments& args)
       {
         throw pvg::InputError("option --every-mm needs a positive number");
       }
-      slices = pvg::EveryNthSlice(labels, std::max(1, int(std::lround(mm / labels->GetSpacing()[2]))), options.Label);
+      slices = pvg::EveryNthSlice(
+        labels, std::max(1, int(std::lround(mm / labels->GetSpacing()[2]))), options.Label);
     }
     else
     {
@@ -304,18 +330,19 @@ int Topology(const pvg::cli::Arguments& args)
   const std::size_t interspaces = stack.Slices.empty() ? 0 : stack.Slices.size() - 1;
   if (singular.size() > 1 && singular.size() != interspaces)
   {
-    throw pvg::InputError("--singularities lists " + std::to_string(singular.size()) + " values for " +
-      std::to_string(interspaces) + " interspaces");
+    throw pvg::InputError("--singularities lists " + std::to_string(singular.size()) +
+                          " values for " + std::to_string(interspaces) + " interspaces");
   }
   if (choose.size() > 1 && choose.size() != interspaces)
   {
     throw pvg::InputError("--choose lists " + std::to_string(choose.size()) + " values for " +
-      std::to_string(interspaces) + " interspaces");
+                          std::to_string(interspaces) + " interspaces");
   }
   for (std::size_t i = 0; i < interspaces; ++i)
   {
-    options.Topology.SingularPoints.push_back(
-      singular.empty() ? -1 : singular.size() == 1 ? singular[0] : singular[i]);
+    options.Topology.SingularPoints.push_back(singular.empty()         ? -1
+                                                : singular.size() == 1 ? singular[0]
+                                                                       : singular[i]);
   }
   pvg::StackTopology topology;
   try
@@ -334,7 +361,8 @@ int Topology(const pvg::cli::Arguments& args)
     if (candidate >= int(topology.Candidates.size()))
     {
       throw pvg::InputError(source + ": " + std::to_string(topology.Candidates.size()) +
-        " stack candidates are listed; there is no candidate " + std::to_string(candidate));
+                            " stack candidates are listed; there is no candidate " +
+                            std::to_string(candidate));
     }
     chosenRanks = topology.Candidates.empty() ? std::vector<int>(interspaces, 0)
                                               : topology.Candidates[std::size_t(candidate)].Ranks;
@@ -359,8 +387,8 @@ int Topology(const pvg::cli::Arguments& args)
         {
           std::cout << "cost " << c.Cost << "  ";
         }
-        std::cout << c.SingularPoints << " sp  objective " << c.Objective << "  " << pvg::DescribeOperators(c)
-                  << "  [" << pvg::DescribeCorrespondence(c) << "]\n";
+        std::cout << c.SingularPoints << " sp  objective " << c.Objective << "  "
+                  << pvg::DescribeOperators(c) << "  [" << pvg::DescribeCorrespondence(c) << "]\n";
       }
     }
   }
@@ -368,7 +396,8 @@ int Topology(const pvg::cli::Arguments& args)
   {
     if (reportPath)
     {
-      pvg::WriteTextFile(*reportPath, pvg::StackTopologyReportJSON(stack, topology, {}, std::size_t(top)));
+      pvg::WriteTextFile(*reportPath,
+                         pvg::StackTopologyReportJSON(stack, topology, {}, std::size_t(top)));
     }
     return pvg::cli::ExitSuccess;
   }
@@ -376,9 +405,9 @@ int Topology(const pvg::cli::Arguments& args)
   for (std::size_t k = 0; k < topology.Candidates.size() && k < std::size_t(top); ++k)
   {
     const pvg::StackCandidate& c = topology.Candidates[k];
-    std::cout << "  " << (int(k) == candidate && choose.empty() ? "*" : " ") << k << "  " << c.Components
-              << " component(s), cost " << c.Cost << ", " << c.SingularPoints << " singular points, objective "
-              << c.Objective << "  [";
+    std::cout << "  " << (int(k) == candidate && choose.empty() ? "*" : " ") << k << "  "
+              << c.Components << " component(s), cost " << c.Cost << ", " << c.SingularPoints
+              << " singular points, objective " << c.Objective << "  [";
     for (std::size_t i = 0; i < c.Ranks.size(); ++i)
     {
       std::cout << (i ? "," : "") << c.Ranks[i];
@@ -396,9 +425,10 @@ int Topology(const pvg::cli::Arguments& args)
   }
   if (meshPath || pngPath || reportPath)
   {
-    nlohmann::json report =
-      nlohmann::json::parse(pvg::StackTopologyReportJSON(stack, topology, chosenRanks, std::size_t(top)));
-    report["chosen_candidate"] = choose.empty() ? nlohmann::json(candidate) : nlohmann::json(nullptr);
+    nlohmann::json report = nlohmann::json::parse(
+      pvg::StackTopologyReportJSON(stack, topology, chosenRanks, std::size_t(top)));
+    report["chosen_candidate"] =
+      choose.empty() ? nlohmann::json(candidate) : nlohmann::json(nullptr);
     report["components"] = pvg::CountStackComponents(stack, chosen);
     if (meshPath || pngPath)
     {
@@ -406,17 +436,20 @@ int Topology(const pvg::cli::Arguments& args)
       report["mesh"] = nlohmann::json::parse(pvg::StackMeshReport(result));
       if (meshPath)
       {
-        pvg::WriteMesh(*meshPath, labelVolume ? pvg::MeshToSpace(result.Smoothed, labelVolume, space).GetPointer()
-                                              : result.Smoothed.GetPointer());
+        pvg::WriteMesh(*meshPath,
+                       labelVolume
+                         ? pvg::MeshToSpace(result.Smoothed, labelVolume, space).GetPointer()
+                         : result.Smoothed.GetPointer());
       }
       if (pngPath)
       {
         WritePicture(*pngPath, result.Smoothed, stack);
       }
-      std::cout << "mesh: " << result.Smoothed->GetNumberOfPolys() << " triangles, " << result.Check.Components
-                << " component(s), Euler characteristic " << result.Check.EulerCharacteristic << " (expected "
-                << result.ExpectedEuler << "), "
-                << (result.SelfIntersecting ? "self-intersecting" : "no self-intersection") << "\n";
+      std::cout << "mesh: " << result.Smoothed->GetNumberOfPolys() << " triangles, "
+                << result.Check.Components << " component(s), Euler characteristic "
+                << result.Check.EulerCharacteristic << " (expected " << result.ExpectedEuler
+                << "), " << (result.SelfIntersecting ? "self-intersecting" : "no self-intersection")
+                << "\n";
     }
     if (reportPath)
     {
@@ -426,6 +459,7 @@ int Topology(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
-const pvg::cli::Registration TopologyRegistration({ "topology",
-  "enumerate, rank and mesh the topologies connecting traced contours", Usage, Topology });
+const pvg::cli::Registration TopologyRegistration(
+  { "topology", "enumerate, rank and mesh the topologies connecting traced contours", Usage,
+    Topology });
 }

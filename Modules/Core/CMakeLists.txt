@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Core: strokes and cameras, the sweep surface of a stroke, JSON formats, volume and mesh IO.
 set(classes
   vtkPVGStroke

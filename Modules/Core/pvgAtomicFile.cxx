@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgAtomicFile.h"
 
 #include "pvgError.h"
@@ -114,7 +116,8 @@ long ParsePid(const std::string& name, const std::string& marker)
   std::size_t i = at + marker.size();
   long pid = 0;
   std::size_t digits = 0;
-  for (; i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && digits < 10; ++i, ++digits)
+  for (; i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && digits < 10;
+       ++i, ++digits)
   {
     pid = pid * 10 + (name[i] - '0');
   }
@@ -123,8 +126,8 @@ long ParsePid(const std::string& name, const std::string& marker)
 
 bool ProcessIsGone(long pid)
 {
-  return pid > 0 && pid != static_cast<long>(::getpid()) && ::kill(static_cast<pid_t>(pid), 0) == -1 &&
-    errno == ESRCH;
+  return pid > 0 && pid != static_cast<long>(::getpid()) &&
+    ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH;
 }
 
 void CleanFolderOnce(const fs::path& folder)
@@ -164,8 +167,9 @@ AtomicFile::AtomicFile(const std::string& destination)
   CleanFolderOnce(folder);
   const std::string stem = target.filename().string().substr(
     0, target.filename().string().size() - Extensions(target).size());
-  this->Temporary = (folder / ("." + stem + ".pvg-tmp-" + std::to_string(::getpid()) + "-" +
-                       std::to_string(Counter++) + Extensions(target)))
+  this->Temporary = (folder /
+                     ("." + stem + ".pvg-tmp-" + std::to_string(::getpid()) + "-" +
+                      std::to_string(Counter++) + Extensions(target)))
                       .string();
   this->Slot = ClaimSlot(this->Temporary);
 }
@@ -259,7 +263,8 @@ std::vector<std::string> OutputTransaction::Staged() const
   return names;
 }
 
-void OutputTransaction::Stage(const std::string& temporary, const std::string& destination, int slot)
+void OutputTransaction::Stage(const std::string& temporary, const std::string& destination,
+                              int slot)
 {
   // Written twice in one command: the later file wins.
   for (auto& entry : this->Entries)
@@ -291,9 +296,11 @@ void OutputTransaction::Commit()
     const fs::path destination(entry->Destination);
     if (fs::exists(destination, ec))
     {
-      const fs::path folder = destination.parent_path().empty() ? fs::path(".") : destination.parent_path();
-      entry->Backup = (folder / ("." + destination.filename().string() + ".pvg-bak-" +
-                                  std::to_string(::getpid()) + "-" + std::to_string(Counter++)))
+      const fs::path folder =
+        destination.parent_path().empty() ? fs::path(".") : destination.parent_path();
+      entry->Backup = (folder /
+                       ("." + destination.filename().string() + ".pvg-bak-" +
+                        std::to_string(::getpid()) + "-" + std::to_string(Counter++)))
                         .string();
       if (::link(entry->Destination.c_str(), entry->Backup.c_str()) != 0)
       {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgAtomicFile.h
  * @brief Write files so that a failure never leaves a half-written file behind, and a command's

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCamera.h"
 
 #include "pvgError.h"
@@ -69,7 +71,7 @@ bool CheckCamera(const Camera& camera, std::string& field, std::string& problem)
     return fail("clipping_range", "must be [near, far] with 0 < near < far");
   }
   if (camera.WindowSize[0] <= 0 || camera.WindowSize[1] <= 0 ||
-    camera.WindowSize[0] > MaximumWindowSize || camera.WindowSize[1] > MaximumWindowSize)
+      camera.WindowSize[0] > MaximumWindowSize || camera.WindowSize[1] > MaximumWindowSize)
   {
     return fail("window_size", "must be 2 pixel counts in [1, 8192]");
   }
@@ -136,16 +138,17 @@ Ray CameraFrame::RayThrough(double displayX, double displayY) const
   if (this->Parallel)
   {
     ray.Origin = Add(this->EyePosition,
-      Add(Scale(this->RightAxis, nx * this->HalfHeight * aspect),
-        Scale(this->UpAxis, ny * this->HalfHeight)));
+                     Add(Scale(this->RightAxis, nx * this->HalfHeight * aspect),
+                         Scale(this->UpAxis, ny * this->HalfHeight)));
     ray.Direction = this->Forward;
   }
   else
   {
     ray.Origin = this->EyePosition;
-    ray.Direction = Normalized(Add(this->Forward,
-      Add(Scale(this->RightAxis, nx * this->HalfHeightPerDepth * aspect),
-        Scale(this->UpAxis, ny * this->HalfHeightPerDepth))));
+    ray.Direction =
+      Normalized(Add(this->Forward,
+                     Add(Scale(this->RightAxis, nx * this->HalfHeightPerDepth * aspect),
+                         Scale(this->UpAxis, ny * this->HalfHeightPerDepth))));
   }
   return ray;
 }
@@ -171,10 +174,12 @@ double CameraFrame::WorldPerPixel(double depth) const
 std::array<double, 2> CameraFrame::Project(const Vec3& world) const
 {
   const Vec3 d = Sub(world, this->EyePosition);
-  return this->ProjectCameraCoordinates(Dot(d, this->RightAxis), Dot(d, this->UpAxis), Dot(d, this->Forward));
+  return this->ProjectCameraCoordinates(Dot(d, this->RightAxis), Dot(d, this->UpAxis),
+                                        Dot(d, this->Forward));
 }
 
-std::array<double, 2> CameraFrame::ProjectCameraCoordinates(double right, double up, double depth) const
+std::array<double, 2> CameraFrame::ProjectCameraCoordinates(double right, double up,
+                                                            double depth) const
 {
   const double halfHeight = this->Parallel ? this->HalfHeight : depth * this->HalfHeightPerDepth;
   const double aspect = this->Width / this->Height;

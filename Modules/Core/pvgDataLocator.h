@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgDataLocator.h
  * @brief Finds data sets PVG uses but does not ship: Debian's data packages and ../shared/data.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgError.h
  * @brief Exceptions of PVG's plain C++ cores.
@@ -38,7 +40,7 @@ PVGCORE_EXPORT std::string OneLine(const std::string& message);
  * one-line message of the pvg::Error it threw. How the VTK classes turn the cores' exceptions
  * into a boolean and GetErrorMessage().
  */
-template <typename Action>
+template<typename Action>
 bool CaptureError(Action&& action, std::string& message)
 {
   try

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgFilterError.h"
 
 #include "pvgVTKErrorCatcher.h"
@@ -49,7 +51,8 @@ void QuietExecutiveFailure(vtkAlgorithm* filter)
 }
 }
 
-int FailRequest(vtkAlgorithm* filter, vtkInformationVector* outputs, std::string& message, const std::string& text)
+int FailRequest(vtkAlgorithm* filter, vtkInformationVector* outputs, std::string& message,
+                const std::string& text)
 {
   message = OneLine(text);
   if (message.empty())

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgFilterError.h
  * @brief VTK's error convention for PVG's filters, in one place.
@@ -42,15 +44,16 @@ class ErrorCollector;
  * every data object in `outputs` initialised (outputs may be null). Returns 0, the value
  * RequestData returns.
  */
-PVGCORE_EXPORT int FailRequest(
-  vtkAlgorithm* filter, vtkInformationVector* outputs, std::string& message, const std::string& text);
+PVGCORE_EXPORT int FailRequest(vtkAlgorithm* filter, vtkInformationVector* outputs,
+                               std::string& message, const std::string& text);
 
 /**
  * Runs `core` (a callable) inside RequestData. Returns 1 and clears `message` when it
  * succeeds; when it throws pvg::Error, returns FailRequest(filter, outputs, message, what).
  */
-template <typename Core>
-int RunRequest(vtkAlgorithm* filter, vtkInformationVector* outputs, std::string& message, Core&& core)
+template<typename Core>
+int RunRequest(vtkAlgorithm* filter, vtkInformationVector* outputs, std::string& message,
+               Core&& core)
 {
   try
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgJsonFormats.h"
 
 #include "pvgAtomicFile.h"
@@ -36,7 +38,7 @@ json ParseDocument(const std::string& text, const std::string& source)
 }
 
 const json& Require(const json& object, const char* key, const std::string& source,
-  const std::string& prefix)
+                    const std::string& prefix)
 {
   const auto it = object.find(key);
   if (it == object.end())
@@ -47,14 +49,14 @@ const json& Require(const json& object, const char* key, const std::string& sour
 }
 
 double Number(const json& value, const std::string& source, const std::string& field,
-  double limit = WorldLimit)
+              double limit = WorldLimit)
 {
   return JsonReal(value, source, field, limit);
 }
 
-template <std::size_t N>
+template<std::size_t N>
 std::array<double, N> Numbers(const json& value, const std::string& source,
-  const std::string& field, double limit = WorldLimit)
+                              const std::string& field, double limit = WorldLimit)
 {
   if (!value.is_array() || value.size() != N)
   {
@@ -82,7 +84,7 @@ Camera CameraFromJson(const json& j, const std::string& source, const std::strin
   if (!j.is_object())
   {
     throw InputError(source + ": " + (prefix.empty() ? "the camera" : "field 'camera'") +
-      " must be a JSON object");
+                     " must be a JSON object");
   }
   Camera camera;
   camera.Position = Numbers<3>(Require(j, "position", source, prefix), source, prefix + "position");
@@ -118,8 +120,8 @@ Camera CameraFromJson(const json& j, const std::string& source, const std::strin
   }
   for (std::size_t k = 0; k < 2; ++k)
   {
-    camera.WindowSize[k] = static_cast<int>(JsonInteger(size[k], source,
-      prefix + "window_size[" + std::to_string(k) + "]", 1, MaximumWindowSize));
+    camera.WindowSize[k] = static_cast<int>(JsonInteger(
+      size[k], source, prefix + "window_size[" + std::to_string(k) + "]", 1, MaximumWindowSize));
   }
   std::string field, problem;
   if (!CheckCamera(camera, field, problem))
@@ -131,11 +133,14 @@ Camera CameraFromJson(const json& j, const std::string& source, const std::strin
 
 json CameraToJson(const Camera& camera)
 {
-  return json{ { "position", camera.Position }, { "focal_point", camera.FocalPoint },
-    { "view_up", camera.ViewUp }, { "view_angle", camera.ViewAngle },
-    { "parallel_projection", camera.ParallelProjection },
-    { "parallel_scale", camera.ParallelScale }, { "clipping_range", camera.ClippingRange },
-    { "window_size", camera.WindowSize } };
+  return json{ { "position", camera.Position },
+               { "focal_point", camera.FocalPoint },
+               { "view_up", camera.ViewUp },
+               { "view_angle", camera.ViewAngle },
+               { "parallel_projection", camera.ParallelProjection },
+               { "parallel_scale", camera.ParallelScale },
+               { "clipping_range", camera.ClippingRange },
+               { "window_size", camera.WindowSize } };
 }
 }
 
@@ -175,8 +180,9 @@ Stroke ParseStroke(const std::string& text, const std::string& source)
   }
   if (points.size() > StrokePointLimit)
   {
-    Fail(source, "points", "holds " + std::to_string(points.size()) + " points, more than the limit of " +
-        std::to_string(StrokePointLimit));
+    Fail(source, "points",
+         "holds " + std::to_string(points.size()) + " points, more than the limit of " +
+           std::to_string(StrokePointLimit));
   }
   stroke.Points.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -187,8 +193,8 @@ Stroke ParseStroke(const std::string& text, const std::string& source)
   }
   if (stroke.Points.size() < 2)
   {
-    Fail(source, "points", "must hold at least 2 points (it holds " +
-        std::to_string(stroke.Points.size()) + ")");
+    Fail(source, "points",
+         "must hold at least 2 points (it holds " + std::to_string(stroke.Points.size()) + ")");
   }
   if (j.contains("closed") && !j["closed"].is_null())
   {

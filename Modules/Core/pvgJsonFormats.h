@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgJsonFormats.h
  * @brief Read, write and validate PVG's JSON formats (Documentation/formats.md).

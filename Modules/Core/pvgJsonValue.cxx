@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgJsonValue.h"
 
 #include "pvgError.h"
@@ -14,7 +16,8 @@ nlohmann::json ParseJson(const std::string& text, const std::string& source)
   }
   catch (const nlohmann::json::parse_error& e)
   {
-    throw InputError(source + ": not valid JSON (syntax error at byte " + std::to_string(e.byte) + ")");
+    throw InputError(source + ": not valid JSON (syntax error at byte " + std::to_string(e.byte) +
+                     ")");
   }
   catch (const nlohmann::json::out_of_range&)
   {
@@ -28,7 +31,7 @@ nlohmann::json ParseJson(const std::string& text, const std::string& source)
 }
 
 double JsonReal(const nlohmann::json& value, const std::string& source, const std::string& field,
-  double limit)
+                double limit)
 {
   if (!value.is_number())
   {
@@ -39,15 +42,17 @@ double JsonReal(const nlohmann::json& value, const std::string& source, const st
   {
     char bound[32];
     std::snprintf(bound, sizeof(bound), "%g", limit);
-    throw InputError(source + ": field '" + field + "' must be a finite number of magnitude at most " + bound);
+    throw InputError(source + ": field '" + field +
+                     "' must be a finite number of magnitude at most " + bound);
   }
   return x;
 }
 
 long long JsonInteger(const nlohmann::json& value, const std::string& source,
-  const std::string& field, long long lo, long long hi)
+                      const std::string& field, long long lo, long long hi)
 {
-  const std::string expected = "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  const std::string expected =
+    "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   if (value.is_number_unsigned())
   {
     const auto u = value.get<unsigned long long>();
@@ -69,7 +74,8 @@ long long JsonInteger(const nlohmann::json& value, const std::string& source,
   if (value.is_number_float())
   {
     const double x = value.get<double>();
-    if (std::isfinite(x) && x == std::floor(x) && x >= static_cast<double>(lo) && x <= static_cast<double>(hi))
+    if (std::isfinite(x) && x == std::floor(x) && x >= static_cast<double>(lo) &&
+        x <= static_cast<double>(hi))
     {
       return static_cast<long long>(x);
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgJsonValue.h
  * @brief Parsing JSON text and reading its numbers within limits, for every PVG JSON format.
@@ -26,12 +28,12 @@ PVGCORE_EXPORT nlohmann::json ParseJson(const std::string& text, const std::stri
 
 /// A finite number with |value| <= limit, or InputError "SOURCE: field 'FIELD' must be ...".
 PVGCORE_EXPORT double JsonReal(const nlohmann::json& value, const std::string& source,
-  const std::string& field, double limit = 1e15);
+                               const std::string& field, double limit = 1e15);
 
 /// An integer in [lo, hi] written as a JSON integer (or a real with no fraction), checked
 /// before any conversion, so 4294967360 is refused rather than taken as 64.
 PVGCORE_EXPORT long long JsonInteger(const nlohmann::json& value, const std::string& source,
-  const std::string& field, long long lo, long long hi);
+                                     const std::string& field, long long lo, long long hi);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMeshIO.h"
 
 #include "pvgAtomicFile.h"
@@ -50,7 +52,7 @@ std::string LowerExtension(const std::string& path)
 {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -210,13 +212,13 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
   if (nv <= 0 || nf < 0 || nv > 1000000000LL || nf > 1000000000LL)
   {
     throw InputError(At(path, countsLine) + "bad OFF counts (" + std::to_string(nv) +
-      " vertices, " + std::to_string(nf) + " faces)");
+                     " vertices, " + std::to_string(nf) + " faces)");
   }
   if (lines.size() - next < static_cast<std::size_t>(nv + nf))
   {
     throw InputError(path + ": truncated OFF file (expected " + std::to_string(nv) +
-      " vertices and " + std::to_string(nf) + " faces, found " +
-      std::to_string(lines.size() - next) + " lines of data)");
+                     " vertices and " + std::to_string(nf) + " faces, found " +
+                     std::to_string(lines.size() - next) + " lines of data)");
   }
 
   vtkNew<vtkPoints> points;
@@ -227,7 +229,7 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
     const OffLine& line = lines[next];
     double xyz[3];
     if (line.Tokens.size() < 3 || !ParseReal(line.Tokens[0], xyz[0]) ||
-      !ParseReal(line.Tokens[1], xyz[1]) || !ParseReal(line.Tokens[2], xyz[2]))
+        !ParseReal(line.Tokens[1], xyz[1]) || !ParseReal(line.Tokens[2], xyz[2]))
     {
       throw InputError(At(path, line.Number) + "expected a vertex (x y z)");
     }
@@ -241,7 +243,7 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
     const OffLine& line = lines[next];
     long long n = 0;
     if (!ParseInteger(line.Tokens[0], n) || n < 1 ||
-      line.Tokens.size() < static_cast<std::size_t>(n + 1))
+        line.Tokens.size() < static_cast<std::size_t>(n + 1))
     {
       throw InputError(At(path, line.Number) + "expected a face (count, then that many indices)");
     }
@@ -251,12 +253,14 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
       long long index = -1;
       if (!ParseInteger(line.Tokens[k + 1], index) || index < 0 || index >= nv)
       {
-        throw InputError(At(path, line.Number) + "face refers to vertex " +
-          line.Tokens[k + 1] + " of " + std::to_string(nv));
+        throw InputError(At(path, line.Number) + "face refers to vertex " + line.Tokens[k + 1] +
+                         " of " + std::to_string(nv));
       }
       ids[k] = static_cast<vtkIdType>(index);
     }
-    vtkCellArray* cells = n >= 3 ? polys.GetPointer() : n == 2 ? lineCells.GetPointer() : verts.GetPointer();
+    vtkCellArray* cells = n >= 3 ? polys.GetPointer()
+      : n == 2                   ? lineCells.GetPointer()
+                                 : verts.GetPointer();
     cells->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
   }
 
@@ -279,7 +283,9 @@ vtkSmartPointer<vtkPolyData> ReadOff(const std::string& path)
 std::string SpaceComment(vtkPolyData* mesh, const char* prefix)
 {
   const std::optional<MeshSpace> space = MeshSpaceOf(mesh);
-  return space ? std::string(prefix) + "PVG output. " + MeshSpaceTag + "=" + MeshSpaceName(*space) + "\n" : "";
+  return space
+    ? std::string(prefix) + "PVG output. " + MeshSpaceTag + "=" + MeshSpaceName(*space) + "\n"
+    : "";
 }
 
 // VTK's OBJ writer takes no comment: put the space's comment line first.
@@ -311,8 +317,9 @@ void WriteOff(const std::string& path, const std::string& temporary, vtkPolyData
   }
   vtkPoints* points = mesh->GetPoints();
   vtkCellArray* polys = mesh->GetPolys();
-  out << "OFF\n# written by PVG\n" << SpaceComment(mesh, "# ")
-      << points->GetNumberOfPoints() << ' ' << polys->GetNumberOfCells() << " 0\n";
+  out << "OFF\n# written by PVG\n"
+      << SpaceComment(mesh, "# ") << points->GetNumberOfPoints() << ' ' << polys->GetNumberOfCells()
+      << " 0\n";
   // Enough digits to read back the same float or double.
   out.precision(points->GetDataType() == VTK_FLOAT ? 9 : 17);
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
@@ -343,8 +350,8 @@ void WriteOff(const std::string& path, const std::string& temporary, vtkPolyData
 
 // --- VTK readers and writers ---------------------------------------------------------------
 
-vtkSmartPointer<vtkPolyData> Adopt(
-  const std::string& path, vtkPolyData* output, const ErrorCatcher& errors, MeshFormat format)
+vtkSmartPointer<vtkPolyData> Adopt(const std::string& path, vtkPolyData* output,
+                                   const ErrorCatcher& errors, MeshFormat format)
 {
   if (errors.HasError())
   {
@@ -359,7 +366,7 @@ vtkSmartPointer<vtkPolyData> Adopt(
   return mesh;
 }
 
-template <typename Reader>
+template<typename Reader>
 vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path, MeshFormat format)
 {
   vtkNew<Reader> reader;
@@ -396,12 +403,13 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
   // VTK's PLY reader keeps what it read of a truncated file, saying so only on stderr.
   const vtkIdType faces = mesh->GetNumberOfCells();
   if ((counts.first >= 0 && mesh->GetNumberOfPoints() < counts.first) ||
-    (counts.second >= 0 && faces < counts.second) ||
-    quiet.Text().find("unexpected end of file") != std::string::npos)
+      (counts.second >= 0 && faces < counts.second) ||
+      quiet.Text().find("unexpected end of file") != std::string::npos)
   {
     throw InputError(path + ": truncated PLY file (expected " + std::to_string(counts.first) +
-      " vertices and " + std::to_string(std::max<std::int64_t>(0, counts.second)) + " faces, read " +
-      std::to_string(mesh->GetNumberOfPoints()) + " and " + std::to_string(faces) + ")");
+                     " vertices and " + std::to_string(std::max<std::int64_t>(0, counts.second)) +
+                     " faces, read " + std::to_string(mesh->GetNumberOfPoints()) + " and " +
+                     std::to_string(faces) + ")");
   }
   return mesh;
 }
@@ -436,9 +444,9 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* mesh, bool polygonsToo)
   return triangles->GetOutput();
 }
 
-template <typename Writer>
-void WriteWith(
-  const std::string& path, Writer* writer, const std::string& temporary, vtkPolyData* mesh)
+template<typename Writer>
+void WriteWith(const std::string& path, Writer* writer, const std::string& temporary,
+               vtkPolyData* mesh)
 {
   ErrorCatcher errors(static_cast<vtkObject*>(writer));
   writer->SetInputData(mesh);
@@ -449,8 +457,8 @@ void WriteWith(
   }
 }
 
-void WriteWithVTK(
-  const std::string& path, const std::string& temporary, MeshFormat format, vtkPolyData* mesh)
+void WriteWithVTK(const std::string& path, const std::string& temporary, MeshFormat format,
+                  vtkPolyData* mesh)
 {
   switch (format)
   {
@@ -587,8 +595,9 @@ void WriteMesh(const std::string& path, vtkPolyData* mesh)
   }
   if (back->GetNumberOfPoints() != mesh->GetNumberOfPoints() && format != MeshFormat::Stl)
   {
-    throw Error(path + ": cannot write (the file written holds " + std::to_string(back->GetNumberOfPoints()) +
-      " of " + std::to_string(mesh->GetNumberOfPoints()) + " vertices)");
+    throw Error(path + ": cannot write (the file written holds " +
+                std::to_string(back->GetNumberOfPoints()) + " of " +
+                std::to_string(mesh->GetNumberOfPoints()) + " vertices)");
   }
   file.Commit();
 }

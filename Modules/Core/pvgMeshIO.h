@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshIO.h
  * @brief Read and write surface meshes: VTP, STL, OBJ, PLY, OFF (chosen by extension).

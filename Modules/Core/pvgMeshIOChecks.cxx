@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMeshIOChecks.h"
 
 #include "pvgError.h"
@@ -8,11 +10,11 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -28,10 +30,12 @@ namespace
 // Bytes of a PLY scalar type (the PLY 1.0 names and their sized aliases); 0 if unknown.
 int PlyTypeSize(const std::string& type)
 {
-  static const std::map<std::string, int> sizes = { { "char", 1 }, { "uchar", 1 }, { "int8", 1 },
-    { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 }, { "int", 4 },
-    { "uint", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float", 4 }, { "float32", 4 },
-    { "double", 8 }, { "float64", 8 } };
+  static const std::map<std::string, int> sizes = {
+    { "char", 1 },  { "uchar", 1 },   { "int8", 1 },   { "uint8", 1 },
+    { "short", 2 }, { "ushort", 2 },  { "int16", 2 },  { "uint16", 2 },
+    { "int", 4 },   { "uint", 4 },    { "int32", 4 },  { "uint32", 4 },
+    { "float", 4 }, { "float32", 4 }, { "double", 8 }, { "float64", 8 }
+  };
   const auto it = sizes.find(type);
   return it == sizes.end() ? 0 : it->second;
 }
@@ -108,7 +112,7 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       if (count.empty() || *end != '\0' || errno == ERANGE || value < 0 || value > MaximumElements)
       {
         throw InputError(At(path, number) + "bad PLY element count '" + count + "' (at most " +
-          std::to_string(MaximumElements) + ")");
+                         std::to_string(MaximumElements) + ")");
       }
       element.Count = value;
       elements.push_back(element);
@@ -136,10 +140,11 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
         std::string countType, itemType;
         words >> countType >> itemType;
         bytes = PlyTypeSize(countType); // an empty list holds its count only
-        if (bytes == 0 || PlyTypeSize(itemType) == 0 || countType.find("float") != std::string::npos ||
-          countType == "double")
+        if (bytes == 0 || PlyTypeSize(itemType) == 0 ||
+            countType.find("float") != std::string::npos || countType == "double")
         {
-          throw InputError(At(path, number) + "unknown PLY list types '" + countType + " " + itemType + "'");
+          throw InputError(At(path, number) + "unknown PLY list types '" + countType + " " +
+                           itemType + "'");
         }
         std::string name;
         words >> name;
@@ -149,8 +154,10 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
         property.Size = PlyTypeSize(itemType);
         property.ItemSigned = itemType[0] != 'u';
         // VTK's reader builds cells from these at once, so a bad index crashes it there.
-        property.Indices = elements.back().Name == "face" && (name == "vertex_indices" || name == "vertex_index");
-        if (property.Indices && (itemType.find("float") != std::string::npos || itemType == "double"))
+        property.Indices =
+          elements.back().Name == "face" && (name == "vertex_indices" || name == "vertex_index");
+        if (property.Indices &&
+            (itemType.find("float") != std::string::npos || itemType == "double"))
         {
           throw InputError(At(path, number) + "PLY face indices must be integers, not " + itemType);
         }
@@ -180,7 +187,7 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
   for (const Element& element : elements)
   {
     const bool hasIndices = std::any_of(element.Properties.begin(), element.Properties.end(),
-      [](const Property& p) { return p.Indices; });
+                                        [](const Property& p) { return p.Indices; });
     if (element.Name == "face" && element.Count > 0 && !hasIndices)
     {
       throw InputError(path + ": bad PLY header (element 'face' has no vertex_indices list)");
@@ -192,7 +199,8 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
   }
   if (!haveFormat || !ended)
   {
-    throw InputError(path + ": bad PLY header (" + std::string(haveFormat ? "no end_header" : "no format line") + ")");
+    throw InputError(path + ": bad PLY header (" +
+                     std::string(haveFormat ? "no end_header" : "no format line") + ")");
   }
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
@@ -205,9 +213,11 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
   // ASCII: the last value of the file needs no separator.
   if (needed > static_cast<double>(available) + (ascii ? 1.0 : 0.0))
   {
-    throw InputError(path + ": truncated PLY file (its header declares " + std::to_string(vertices) +
-      " vertices and " + std::to_string(std::max<std::int64_t>(faces, 0)) + " faces, which need at least " +
-      std::to_string(static_cast<std::uint64_t>(needed)) + " bytes; " + std::to_string(available) + " follow the header)");
+    throw InputError(
+      path + ": truncated PLY file (its header declares " + std::to_string(vertices) +
+      " vertices and " + std::to_string(std::max<std::int64_t>(faces, 0)) +
+      " faces, which need at least " + std::to_string(static_cast<std::uint64_t>(needed)) +
+      " bytes; " + std::to_string(available) + " follow the header)");
   }
   // Walk every element as VTK's reader will, which checks none of its reads: a list count
   // that runs past the file, or an ASCII line short of its values, ends here instead.
@@ -224,8 +234,9 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       {
         if (!std::getline(in, text))
         {
-          throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " + std::to_string(n) +
-            " of " + std::to_string(element.Count) + " is missing)");
+          throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " +
+                           std::to_string(n) + " of " + std::to_string(element.Count) +
+                           " is missing)");
         }
         std::istringstream words(text);
         for (const Property& property : element.Properties)
@@ -233,21 +244,23 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
           double x = 0;
           if (!(words >> x) || !std::isfinite(x))
           {
-            throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
-              " has too few values or one that is not a number)");
+            throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                             std::to_string(n) +
+                             " has too few values or one that is not a number)");
           }
           for (long long k = 0; property.List && k < static_cast<long long>(x); ++k)
           {
             double item = 0;
             if (x < 0 || x > 1e6 || !(words >> item))
             {
-              throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
-                " has a list shorter than its count)");
+              throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                               std::to_string(n) + " has a list shorter than its count)");
             }
             if (property.Indices && !(item >= 0 && item < static_cast<double>(vertices)))
             {
-              throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " + std::to_string(item) +
-                ", but the file has " + std::to_string(vertices) + " vertices");
+              throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " +
+                               std::to_string(item) + ", but the file has " +
+                               std::to_string(vertices) + " vertices");
             }
           }
         }
@@ -272,7 +285,8 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
         switch (property.CountSize)
         {
           case 1:
-            count = property.CountSigned ? static_cast<signed char>(value[0]) : static_cast<unsigned char>(value[0]);
+            count = property.CountSigned ? static_cast<signed char>(value[0])
+                                         : static_cast<unsigned char>(value[0]);
             break;
           case 2:
           {
@@ -291,8 +305,9 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
         }
         if (count < 0)
         {
-          throw InputError(path + ": bad PLY data (element '" + element.Name + "' " + std::to_string(n) +
-            " has a list of " + std::to_string(count) + " items)");
+          throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                           std::to_string(n) + " has a list of " + std::to_string(count) +
+                           " items)");
         }
         if (!property.Indices)
         {
@@ -312,7 +327,8 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
           long long index = 0;
           if (property.Size == 1)
           {
-            index = property.ItemSigned ? static_cast<signed char>(value[0]) : static_cast<unsigned char>(value[0]);
+            index = property.ItemSigned ? static_cast<signed char>(value[0])
+                                        : static_cast<unsigned char>(value[0]);
           }
           else if (property.Size == 2)
           {
@@ -328,15 +344,17 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
           }
           if (index < 0 || index >= vertices)
           {
-            throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " + std::to_string(index) +
-              ", but the file has " + std::to_string(std::max<std::int64_t>(vertices, 0)) + " vertices");
+            throw InputError(path + ": face " + std::to_string(n) + " refers to vertex " +
+                             std::to_string(index) + ", but the file has " +
+                             std::to_string(std::max<std::int64_t>(vertices, 0)) + " vertices");
           }
         }
       }
       if (!in || static_cast<std::uint64_t>(in.tellg()) > size)
       {
-        throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " + std::to_string(n) +
-          " of " + std::to_string(element.Count) + " runs past the end of the file)");
+        throw InputError(path + ": truncated PLY file (element '" + element.Name + "' " +
+                         std::to_string(n) + " of " + std::to_string(element.Count) +
+                         " runs past the end of the file)");
       }
     }
   }
@@ -394,23 +412,27 @@ void CheckObjIndices(const std::string& path)
         for (int part = 0; part < 3 && start <= token.size(); ++part)
         {
           const std::size_t slash = token.find('/', start);
-          const std::string piece = token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+          const std::string piece =
+            token.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
           if (!piece.empty())
           {
             char* end = nullptr;
             errno = 0;
             const long long index = std::strtoll(piece.c_str(), &end, 10);
             const std::int64_t defined = index < 0 ? counts[part] : totals[part];
-            if (*end != '\0' || errno == ERANGE || index == 0 || index > defined || index < -defined)
+            if (*end != '\0' || errno == ERANGE || index == 0 || index > defined ||
+                index < -defined)
             {
               static const char* kinds[] = { "vertex", "texture coordinate", "normal" };
-              throw InputError(At(path, number) + "'" + keyword + "' refers to " + kinds[part] + " " +
-                piece + ", but the file defines " + std::to_string(defined) + (index < 0 ? " before it" : ""));
+              throw InputError(At(path, number) + "'" + keyword + "' refers to " + kinds[part] +
+                               " " + piece + ", but the file defines " + std::to_string(defined) +
+                               (index < 0 ? " before it" : ""));
             }
           }
           else if (part == 0)
           {
-            throw InputError(At(path, number) + "'" + keyword + "' has a corner without a vertex index");
+            throw InputError(At(path, number) + "'" + keyword +
+                             "' has a corner without a vertex index");
           }
           if (slash == std::string::npos)
           {
@@ -448,9 +470,10 @@ void CheckStlFile(const std::string& path)
   std::memcpy(&triangles, head.data() + 80, 4); // little-endian, as binary STL is
   if (84 + 50 * static_cast<std::uint64_t>(triangles) > size)
   {
-    throw InputError(path + ": truncated STL file (its header declares " + std::to_string(triangles) +
-      " triangles, which need " + std::to_string(84 + 50 * static_cast<std::uint64_t>(triangles)) +
-      " bytes; the file has " + std::to_string(size) + ")");
+    throw InputError(path + ": truncated STL file (its header declares " +
+                     std::to_string(triangles) + " triangles, which need " +
+                     std::to_string(84 + 50 * static_cast<std::uint64_t>(triangles)) +
+                     " bytes; the file has " + std::to_string(size) + ")");
   }
 }
 
@@ -464,10 +487,12 @@ void CheckMesh(const std::string& path, vtkPolyData* mesh)
     points->GetPoint(i, p);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
-      throw InputError(path + ": vertex " + std::to_string(i) + " has a coordinate that is not finite");
+      throw InputError(path + ": vertex " + std::to_string(i) +
+                       " has a coordinate that is not finite");
     }
   }
-  for (vtkCellArray* cells : { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  for (vtkCellArray* cells :
+       { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
     if (!cells)
     {
@@ -483,8 +508,9 @@ void CheckMesh(const std::string& path, vtkPolyData* mesh)
       {
         if (ids[k] < 0 || ids[k] >= n)
         {
-          throw InputError(path + ": cell " + std::to_string(it->GetCurrentCellId()) + " refers to vertex " +
-            std::to_string(ids[k]) + ", but the file has " + std::to_string(n) + " vertices");
+          throw InputError(path + ": cell " + std::to_string(it->GetCurrentCellId()) +
+                           " refers to vertex " + std::to_string(ids[k]) + ", but the file has " +
+                           std::to_string(n) + " vertices");
         }
       }
     }

@@ -1,6 +1,9 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshIOChecks.h
- * @brief Internal to PVG::Core: checks of mesh files before and after VTK's readers (not installed).
+ * @brief Internal to PVG::Core: checks of mesh files before and after VTK's readers (not
+ * installed).
  *
  * VTK's PLY and OBJ readers trust their input: a header claiming more elements than the file
  * holds allocates them, a face naming a vertex that does not exist is kept and crashes

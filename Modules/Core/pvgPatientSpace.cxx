@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgPatientSpace.h"
 
 #include "pvgError.h"
@@ -27,7 +29,7 @@ namespace
 std::string Lower(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -51,7 +53,8 @@ double Determinant3(const std::array<double, 9>& d)
     d[2] * (d[3] * d[7] - d[4] * d[6]);
 }
 
-vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* mesh, const std::array<double, 16>& m, MeshSpace tag)
+vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* mesh, const std::array<double, 16>& m,
+                                         MeshSpace tag)
 {
   if (!mesh)
   {
@@ -171,7 +174,9 @@ vtkSmartPointer<vtkPolyData> MeshFromSpace(vtkPolyData* mesh, vtkImageData* volu
 
 std::optional<MeshSpace> MeshSpaceOf(vtkPolyData* mesh)
 {
-  auto* tag = mesh ? vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray(MeshSpaceTag)) : nullptr;
+  auto* tag = mesh
+    ? vtkStringArray::SafeDownCast(mesh->GetFieldData()->GetAbstractArray(MeshSpaceTag))
+    : nullptr;
   if (!tag || tag->GetNumberOfValues() < 1)
   {
     return std::nullopt;

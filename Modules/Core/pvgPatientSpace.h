@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgPatientSpace.h
  * @brief Meshes in a volume's patient frame: data coordinates to LPS or RAS and back.
@@ -60,11 +62,12 @@ PVGCORE_EXPORT std::array<double, 16> DataToSpaceMatrix(vtkImageData* volume, Me
  * MeshSpace::Data). Throws pvg::InputError if the volume is missing or its direction is
  * singular.
  */
-PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> MeshToSpace(vtkPolyData* mesh, vtkImageData* volume, MeshSpace space);
+PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> MeshToSpace(vtkPolyData* mesh, vtkImageData* volume,
+                                                        MeshSpace space);
 
 /// The inverse of MeshToSpace: a mesh in `space` back in the volume's data coordinates.
-PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> MeshFromSpace(
-  vtkPolyData* mesh, vtkImageData* volume, MeshSpace space);
+PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> MeshFromSpace(vtkPolyData* mesh, vtkImageData* volume,
+                                                          MeshSpace space);
 
 /// The space a mesh's field data "SPACE" names; none when it has no tag.
 PVGCORE_EXPORT std::optional<MeshSpace> MeshSpaceOf(vtkPolyData* mesh);
@@ -78,13 +81,15 @@ PVGCORE_EXPORT void SetMeshSpace(vtkPolyData* mesh, MeshSpace space);
  * no tag (PVG before patient space, and most other programs, wrote data coordinates). For a
  * VTP, pass the mesh already read from it (`read`) to spare reading it again.
  */
-PVGCORE_EXPORT std::optional<MeshSpace> MeshFileSpace(const std::string& path, vtkPolyData* read = nullptr);
+PVGCORE_EXPORT std::optional<MeshSpace> MeshFileSpace(const std::string& path,
+                                                      vtkPolyData* read = nullptr);
 
 /**
  * Reads a mesh (pvg::ReadMesh) and brings it into `volume`'s data coordinates for display
  * over it, by the space its header names (untagged files are taken as data coordinates).
  */
-PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> ReadMeshForVolume(const std::string& path, vtkImageData* volume);
+PVGCORE_EXPORT vtkSmartPointer<vtkPolyData> ReadMeshForVolume(const std::string& path,
+                                                              vtkImageData* volume);
 }
 
 #endif

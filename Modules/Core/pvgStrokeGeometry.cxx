@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStrokeGeometry.h"
 
 #include <algorithm>
@@ -60,7 +62,7 @@ Point2 PointAtLength(const Polyline2& points, const std::vector<double>& cumulat
   const double segment = cumulative[i] - cumulative[i - 1];
   const double t = segment > 0.0 ? (s - cumulative[i - 1]) / segment : 0.0;
   return { points[i - 1][0] + t * (points[i][0] - points[i - 1][0]),
-    points[i - 1][1] + t * (points[i][1] - points[i - 1][1]) };
+           points[i - 1][1] + t * (points[i][1] - points[i - 1][1]) };
 }
 
 std::vector<double> CumulativeLengths(const Polyline2& points)
@@ -123,7 +125,8 @@ Polyline2 ResampleEvenly(const Polyline2& input, double spacing, bool closed)
   if (closed)
   {
     // Whole number of equal intervals around the loop, as close to `spacing` as possible.
-    const auto count = std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(total / spacing)));
+    const auto count =
+      std::max<std::size_t>(3, static_cast<std::size_t>(std::lround(total / spacing)));
     const double step = total / static_cast<double>(count);
     for (std::size_t k = 0; k < count; ++k)
     {
@@ -195,8 +198,8 @@ bool SelfIntersects(const Polyline2& points, bool closed)
         const Point2& other1 = (j == i + 1) ? a : b;
         const Point2& other2 = (j == i + 1) ? c : p[j];
         if (Sign(Cross2(shared, other1, other2)) == 0 &&
-          ((other1[0] - shared[0]) * (other2[0] - shared[0]) +
-              (other1[1] - shared[1]) * (other2[1] - shared[1])) > 0.0)
+            ((other1[0] - shared[0]) * (other2[0] - shared[0]) +
+             (other1[1] - shared[1]) * (other2[1] - shared[1])) > 0.0)
         {
           return true;
         }
@@ -221,7 +224,8 @@ EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& optio
   const std::vector<double> cumulative = CumulativeLengths(points);
   const double total = cumulative.back();
   const double local = options.LocalWindow, confirm = options.ConfirmWindow;
-  const double first = std::max({ total - options.MaxTailPixels, total * (1.0 - options.MaxTailFraction), confirm });
+  const double first =
+    std::max({ total - options.MaxTailPixels, total * (1.0 - options.MaxTailFraction), confirm });
   const double last = total - std::max(options.MinTailPixels, local);
   if (!(first <= last))
   {
@@ -275,7 +279,8 @@ EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& optio
     }
     // Local: somewhere within LocalSlack pixels the stroke turns by more than a wobble can.
     bool sharp = false;
-    for (std::size_t d = c; d < candidates.size() && candidates[d] <= s + options.LocalSlack && !sharp; ++d)
+    for (std::size_t d = c;
+         d < candidates.size() && candidates[d] <= s + options.LocalSlack && !sharp; ++d)
     {
       sharp = localTurn[d] > options.WobbleDegrees;
     }
@@ -295,8 +300,9 @@ EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& optio
   {
     return best;
   }
-  const auto nearest = std::min_element(cumulative.begin(), cumulative.end(),
-    [&](double a, double b) { return std::abs(a - bestS) < std::abs(b - bestS); });
+  const auto nearest =
+    std::min_element(cumulative.begin(), cumulative.end(),
+                     [&](double a, double b) { return std::abs(a - bestS) < std::abs(b - bestS); });
   best.Index = static_cast<std::size_t>(std::distance(cumulative.begin(), nearest));
   best.TailPixels = total - bestS;
   const Point2 at = PointAtLength(points, cumulative, bestS);

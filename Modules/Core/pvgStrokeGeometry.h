@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStrokeGeometry.h
  * @brief A freeform stroke in display pixels and the 2D geometry PVG asks of it.
@@ -66,9 +68,9 @@ PVGCORE_EXPORT bool SelfIntersects(const Polyline2& points, bool closed);
 struct EndCorner
 {
   bool Found = false;
-  std::size_t Index = 0;      ///< index of the input vertex nearest to the corner
-  double TurnDegrees = 0.0;   ///< how far the direction turns there, 0 = straight on
-  double TailPixels = 0.0;    ///< length of the stroke after the corner
+  std::size_t Index = 0;        ///< index of the input vertex nearest to the corner
+  double TurnDegrees = 0.0;     ///< how far the direction turns there, 0 = straight on
+  double TailPixels = 0.0;      ///< length of the stroke after the corner
   Point2 TailDirection{ 0, 0 }; ///< unit direction from the corner to the stroke's end
 };
 
@@ -109,7 +111,8 @@ struct EndCornerOptions
  * length or how its bends add up. A chord's direction lies between the directions of the pieces
  * it spans, so the measured turn never exceeds the stroke's own turn within the window.
  */
-PVGCORE_EXPORT EndCorner DetectEndCorner(const Polyline2& points, const EndCornerOptions& options = EndCornerOptions());
+PVGCORE_EXPORT EndCorner DetectEndCorner(const Polyline2& points,
+                                         const EndCornerOptions& options = EndCornerOptions());
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSweepLattice.h"
 
 #include "pvgError.h"
@@ -49,16 +51,17 @@ bool RayHitsBox(const Ray& ray, const double b[6])
 }
 }
 
-SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6], const SweepOptions& options)
+SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6],
+                               const SweepOptions& options)
 {
   if (stroke.Points.size() < 2)
   {
     throw InputError("the stroke has " + std::to_string(stroke.Points.size()) +
-      " point(s); at least 2 are needed");
+                     " point(s); at least 2 are needed");
   }
   // VTK marks empty bounds as min > max; a single slice (min == max on one axis) is fine.
   if (!(bounds[1] >= bounds[0] && bounds[3] >= bounds[2] && bounds[5] >= bounds[4]) ||
-    (bounds[1] == bounds[0] && bounds[3] == bounds[2] && bounds[5] == bounds[4]))
+      (bounds[1] == bounds[0] && bounds[3] == bounds[2] && bounds[5] == bounds[4]))
   {
     throw InputError("the volume is empty (no bounds to sweep through)");
   }
@@ -77,10 +80,10 @@ SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6], con
 
   // Bounding sphere, and the depth range the volume's corners occupy in front of the camera.
   const Vec3 center{ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+                     0.5 * (bounds[4] + bounds[5]) };
   const double diameter =
     std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-      std::pow(bounds[5] - bounds[4], 2));
+              std::pow(bounds[5] - bounds[4], 2));
   lattice.Step = options.StepFraction * diameter;
   double nearDepth = std::numeric_limits<double>::infinity();
   double farDepth = -nearDepth;
@@ -110,28 +113,28 @@ SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6], con
   for (std::size_t k = 1; k < stroke.Points.size(); ++k)
   {
     strokeLength += std::hypot(stroke.Points[k][0] - stroke.Points[k - 1][0],
-      stroke.Points[k][1] - stroke.Points[k - 1][1]);
+                               stroke.Points[k][1] - stroke.Points[k - 1][1]);
   }
   if (lattice.Closed && stroke.Points.size() > 1)
   {
     strokeLength += std::hypot(stroke.Points.back()[0] - stroke.Points.front()[0],
-      stroke.Points.back()[1] - stroke.Points.front()[1]);
+                               stroke.Points.back()[1] - stroke.Points.front()[1]);
   }
   const double estimate = (strokeLength / lattice.PixelsPerStep + 2.0) * lattice.DepthSamples;
   if (!(lattice.PixelsPerStep > 0.0) || !std::isfinite(estimate) ||
-    estimate > static_cast<double>(options.MaximumPoints))
+      estimate > static_cast<double>(options.MaximumPoints))
   {
     char about[32];
     std::snprintf(about, sizeof(about), "%.3g", estimate);
     throw InputError(std::string("the sweep lattice would need about ") + about +
-      " points, more than the limit of " + std::to_string(options.MaximumPoints) +
-      " (the stroke is too long for this camera and volume)");
+                     " points, more than the limit of " + std::to_string(options.MaximumPoints) +
+                     " (the stroke is too long for this camera and volume)");
   }
   lattice.DisplayPoints = ResampleEvenly(stroke.Points, lattice.PixelsPerStep, lattice.Closed);
   if (lattice.DisplayPoints.size() < 2)
   {
     throw InputError("the stroke is shorter than one lattice step (" +
-      std::to_string(lattice.PixelsPerStep) + " pixels)");
+                     std::to_string(lattice.PixelsPerStep) + " pixels)");
   }
   lattice.StrokeSamples = static_cast<int>(lattice.DisplayPoints.size());
 
@@ -145,12 +148,12 @@ SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6], con
     throw InputError("the stroke misses the volume: none of its points lies over the volume");
   }
 
-  const std::size_t count =
-    static_cast<std::size_t>(lattice.DepthSamples) * static_cast<std::size_t>(lattice.StrokeSamples);
+  const std::size_t count = static_cast<std::size_t>(lattice.DepthSamples) *
+    static_cast<std::size_t>(lattice.StrokeSamples);
   if (count > options.MaximumPoints)
   {
     throw InputError("the sweep lattice would need " + std::to_string(count) +
-      " points, more than the limit of " + std::to_string(options.MaximumPoints));
+                     " points, more than the limit of " + std::to_string(options.MaximumPoints));
   }
   lattice.Points.resize(count);
   lattice.Normals.resize(count);

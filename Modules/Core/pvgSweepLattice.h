@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSweepLattice.h
  * @brief The sweep surface of a stroke: the stroke pushed along the view through a volume.
@@ -30,14 +32,14 @@ struct SweepOptions
 
 struct PVGCORE_EXPORT SweepLattice
 {
-  int DepthSamples = 0;  ///< X_max: lattice points along depth (index i)
-  int StrokeSamples = 0; ///< Y_max: lattice points along the stroke (index j)
-  double Step = 0.0;     ///< lattice interval in world units
-  double NearDepth = 0.0; ///< depth of row i = 0 along the view direction
+  int DepthSamples = 0;       ///< X_max: lattice points along depth (index i)
+  int StrokeSamples = 0;      ///< Y_max: lattice points along the stroke (index j)
+  double Step = 0.0;          ///< lattice interval in world units
+  double NearDepth = 0.0;     ///< depth of row i = 0 along the view direction
   double PixelsPerStep = 0.0; ///< lattice interval along the stroke, in display pixels
   bool Closed = false;
-  Polyline2 DisplayPoints; ///< the resampled stroke, one display point per column j
-  std::vector<Vec3> Points;  ///< L_ij at index i + DepthSamples * j
+  Polyline2 DisplayPoints;  ///< the resampled stroke, one display point per column j
+  std::vector<Vec3> Points; ///< L_ij at index i + DepthSamples * j
   /// Unit normals of the sweep surface, pointing to the right-hand side of the drawing
   /// direction as seen on screen (the inside of a clockwise stroke).
   std::vector<Vec3> Normals;
@@ -58,8 +60,8 @@ struct PVGCORE_EXPORT SweepLattice
  * 2 points, its camera is invalid or inside the box, the box is empty, or no ray of the stroke
  * passes through the box ("the stroke misses the volume").
  */
-PVGCORE_EXPORT SweepLattice BuildSweepLattice(
-  const Stroke& stroke, const double bounds[6], const SweepOptions& options = SweepOptions());
+PVGCORE_EXPORT SweepLattice BuildSweepLattice(const Stroke& stroke, const double bounds[6],
+                                              const SweepOptions& options = SweepOptions());
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgVTKErrorCatcher.h"
 
 #include "pvgError.h"
@@ -25,7 +27,7 @@ void ErrorCollector::Execute(vtkObject*, unsigned long event, void* callData)
     // Warnings are absorbed, but some readers warn where they fail.
     const std::string text = CleanVTKMessage(callData ? static_cast<const char*>(callData) : "");
     if (this->FirstErrorWarning.empty() &&
-      (text.find("Error") != std::string::npos || text.find("error") != std::string::npos))
+        (text.find("Error") != std::string::npos || text.find("error") != std::string::npos))
     {
       this->FirstErrorWarning = text;
     }
@@ -49,7 +51,7 @@ std::string CleanVTKMessage(const std::string& message)
   std::string text = message;
   const auto object = text.find("): ");
   if ((text.compare(0, 6, "ERROR:") == 0 || text.compare(0, 8, "Warning:") == 0) &&
-    object != std::string::npos)
+      object != std::string::npos)
   {
     text = text.substr(object + 3);
   }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgVTKErrorCatcher.h
  * @brief Internal to PVG::Core's IO: turns what VTK readers and writers report into a message.

@@ -1,9 +1,11 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgVolumeIO.h"
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
-#include "pvgVolumeIOInternal.h"
 #include "pvgVTKErrorCatcher.h"
+#include "pvgVolumeIOInternal.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -41,10 +43,11 @@ struct FormatEntry
 };
 
 // Longest extensions first, so ".nii.gz" wins over ".gz".
-constexpr FormatEntry Extensions[] = { { ".nii.gz", Format::Nifti }, { ".nii", Format::Nifti },
-  { ".nrrd", Format::Nrrd }, { ".nhdr", Format::Nrrd }, { ".mha", Format::MetaImage },
-  { ".mhd", Format::MetaImage }, { ".vti", Format::Vti }, { ".vtk", Format::LegacyVtk },
-  { ".slc", Format::Slc } };
+constexpr FormatEntry Extensions[] = { { ".nii.gz", Format::Nifti },  { ".nii", Format::Nifti },
+                                       { ".nrrd", Format::Nrrd },     { ".nhdr", Format::Nrrd },
+                                       { ".mha", Format::MetaImage }, { ".mhd", Format::MetaImage },
+                                       { ".vti", Format::Vti },       { ".vtk", Format::LegacyVtk },
+                                       { ".slc", Format::Slc } };
 }
 
 const char* FormatName(Format format)
@@ -96,7 +99,7 @@ const char* FormatTitle(Format format)
 std::string Lower(std::string text)
 {
   std::transform(text.begin(), text.end(), text.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return text;
 }
 
@@ -128,25 +131,25 @@ void TakeImageDirection(vtkImageData* image)
   matrix->Identity();
 }
 
-
 // --- limits --------------------------------------------------------------------------------
 
-std::uint64_t CheckVolumeSize(const std::string& path, const std::array<std::int64_t, 3>& dimensions,
-  std::int64_t components, std::int64_t componentBytes)
+std::uint64_t CheckVolumeSize(const std::string& path,
+                              const std::array<std::int64_t, 3>& dimensions,
+                              std::int64_t components, std::int64_t componentBytes)
 {
   for (int i = 0; i < 3; ++i)
   {
     if (dimensions[i] < 1 || dimensions[i] > MaximumDimension)
     {
       throw InputError(path + ": bad dimensions " + std::to_string(dimensions[0]) + " x " +
-        std::to_string(dimensions[1]) + " x " + std::to_string(dimensions[2]) +
-        " (each must lie in [1, " + std::to_string(MaximumDimension) + "])");
+                       std::to_string(dimensions[1]) + " x " + std::to_string(dimensions[2]) +
+                       " (each must lie in [1, " + std::to_string(MaximumDimension) + "])");
     }
   }
   if (components < 1 || components > 4 || componentBytes < 1 || componentBytes > 8)
   {
     throw InputError(path + ": unsupported voxel layout (" + std::to_string(components) +
-      " components of " + std::to_string(componentBytes) + " bytes)");
+                     " components of " + std::to_string(componentBytes) + " bytes)");
   }
   const std::uint64_t voxels = static_cast<std::uint64_t>(dimensions[0]) *
     static_cast<std::uint64_t>(dimensions[1]) * static_cast<std::uint64_t>(dimensions[2]);
@@ -154,8 +157,9 @@ std::uint64_t CheckVolumeSize(const std::string& path, const std::array<std::int
   if (voxels > MaximumVoxels || bytes > MaximumVoxelBytes)
   {
     throw InputError(path + ": too large (" + std::to_string(dimensions[0]) + " x " +
-      std::to_string(dimensions[1]) + " x " + std::to_string(dimensions[2]) + " voxels, " +
-      std::to_string(bytes) + " bytes; PVG loads at most 2^30 voxels and 4 GiB)");
+                     std::to_string(dimensions[1]) + " x " + std::to_string(dimensions[2]) +
+                     " voxels, " + std::to_string(bytes) +
+                     " bytes; PVG loads at most 2^30 voxels and 4 GiB)");
   }
   return bytes;
 }
@@ -167,14 +171,15 @@ std::uint64_t FileSize(const std::string& path)
   return ec ? 0 : static_cast<std::uint64_t>(size);
 }
 
-void CheckPayloadFits(const std::string& path, std::uint64_t bytes, std::uint64_t available, double ratio,
-  const std::string& what)
+void CheckPayloadFits(const std::string& path, std::uint64_t bytes, std::uint64_t available,
+                      double ratio, const std::string& what)
 {
   if (static_cast<double>(bytes) > static_cast<double>(available) * ratio)
   {
     throw InputError(path + ": truncated file (the header claims " + std::to_string(bytes) +
-      " bytes of voxel data; " + what + " holds " + std::to_string(available) + " bytes" +
-      (ratio > 1.0 ? " of compressed data, which cannot expand that far)" : ")"));
+                     " bytes of voxel data; " + what + " holds " + std::to_string(available) +
+                     " bytes" +
+                     (ratio > 1.0 ? " of compressed data, which cannot expand that far)" : ")"));
   }
 }
 }
@@ -208,8 +213,8 @@ void CheckGeometry(const std::string& path, vtkImageData* image)
     if (!std::isfinite(spacing[i]) || !(spacing[i] > 0.0) || spacing[i] > 1e12)
     {
       throw InputError(path + ": bad voxel spacing " + std::to_string(spacing[0]) + " x " +
-        std::to_string(spacing[1]) + " x " + std::to_string(spacing[2]) +
-        " (each must be positive and finite)");
+                       std::to_string(spacing[1]) + " x " + std::to_string(spacing[2]) +
+                       " (each must be positive and finite)");
     }
     if (!std::isfinite(origin[i]) || std::fabs(origin[i]) > 1e15)
     {
@@ -243,7 +248,7 @@ void VerifyWritten(const std::string& path, const std::string& temporary, vtkIma
   back->GetDimensions(written);
   image->GetDimensions(expected);
   if (!std::equal(written, written + 3, expected) ||
-    back->GetNumberOfScalarComponents() != image->GetNumberOfScalarComponents())
+      back->GetNumberOfScalarComponents() != image->GetNumberOfScalarComponents())
   {
     throw Error(path + ": cannot write (the file written does not hold the volume)");
   }
@@ -337,7 +342,8 @@ void WriteVolume(const std::string& path, vtkImageData* image, vtkImageData* hea
   if (EndsWith(name, ".mhd") || EndsWith(name, ".nhdr"))
   {
     // A detached header names its data file, which the temporary name would change.
-    throw Error(path + ": writing detached headers (.mhd, .nhdr) is not supported; use .mha or .nrrd");
+    throw Error(path +
+                ": writing detached headers (.mhd, .nhdr) is not supported; use .mha or .nrrd");
   }
   if (format == Format::Unknown || format == Format::Slc)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Checks a volume file's header makes sense before any reader allocates or decodes: the sizes
 // it claims against the bytes the file holds, the NIfTI transforms ITK would assert on, and
 // gzip streams read to their end so that a bad CRC is an error rather than voxels.
@@ -9,12 +11,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstdlib>
-#include <sstream>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -94,8 +96,8 @@ std::uint64_t CheckNiftiHeader(const std::string& path, const NiftiHeader& h)
   {
     if (h.Dim[i] < 0)
     {
-      throw InputError(path + ": bad NIfTI header (dim[" + std::to_string(i) + "] = " +
-        std::to_string(h.Dim[i]) + ")");
+      throw InputError(path + ": bad NIfTI header (dim[" + std::to_string(i) +
+                       "] = " + std::to_string(h.Dim[i]) + ")");
     }
     const std::int64_t d = std::max<std::int64_t>(h.Dim[i], 1);
     if (i <= 3)
@@ -111,7 +113,8 @@ std::uint64_t CheckNiftiHeader(const std::string& path, const NiftiHeader& h)
   {
     throw InputError(path + ": bad NIfTI header (bitpix = " + std::to_string(h.Bitpix) + ")");
   }
-  const std::uint64_t bytes = CheckVolumeSize(path, dims, 1, 1) * static_cast<std::uint64_t>(h.Bitpix / 8);
+  const std::uint64_t bytes =
+    CheckVolumeSize(path, dims, 1, 1) * static_cast<std::uint64_t>(h.Bitpix / 8);
   if (extra > 1 && (extra > MaximumVoxels || bytes * extra > MaximumVoxelBytes))
   {
     throw InputError(path + ": too large (more than 4 GiB of voxel data over its time points)");
@@ -120,7 +123,8 @@ std::uint64_t CheckNiftiHeader(const std::string& path, const NiftiHeader& h)
   {
     if (!std::isfinite(h.Pixdim[i]))
     {
-      throw InputError(path + ": bad NIfTI header (pixdim[" + std::to_string(i) + "] is not finite)");
+      throw InputError(path + ": bad NIfTI header (pixdim[" + std::to_string(i) +
+                       "] is not finite)");
     }
   }
   if (!std::isfinite(h.VoxOffset) || h.VoxOffset < 0.0f || h.VoxOffset > 1e9f)
@@ -133,11 +137,12 @@ std::uint64_t CheckNiftiHeader(const std::string& path, const NiftiHeader& h)
   }
   // ITK's vnl matrix code asserts (aborting the process) on a NaN or Inf in a transform.
   if (h.QformCode > 0 &&
-    !std::all_of(h.Quatern, h.Quatern + 6, [](float v) { return std::isfinite(v); }))
+      !std::all_of(h.Quatern, h.Quatern + 6, [](float v) { return std::isfinite(v); }))
   {
     throw InputError(path + ": bad NIfTI header (the qform holds a value that is not finite)");
   }
-  if (h.SformCode > 0 && !std::all_of(h.Srow, h.Srow + 12, [](float v) { return std::isfinite(v); }))
+  if (h.SformCode > 0 &&
+      !std::all_of(h.Srow, h.Srow + 12, [](float v) { return std::isfinite(v); }))
   {
     throw InputError(path + ": bad NIfTI header (the sform holds a value that is not finite)");
   }
@@ -159,11 +164,13 @@ int NrrdTypeSize(const std::string& type)
   {
     return 2;
   }
-  if (type.find("long") != std::string::npos || type.find("64") != std::string::npos || type == "double")
+  if (type.find("long") != std::string::npos || type.find("64") != std::string::npos ||
+      type == "double")
   {
     return 8;
   }
-  if (type.find("int") != std::string::npos || type.find("32") != std::string::npos || type == "float")
+  if (type.find("int") != std::string::npos || type.find("32") != std::string::npos ||
+      type == "float")
   {
     return 4;
   }
@@ -172,7 +179,8 @@ int NrrdTypeSize(const std::string& type)
 
 // Inflates a zlib or gzip stream starting at `offset` of a file without keeping its output:
 // the bytes it yields, up to `enough`. Sets `reason` when the stream is corrupt.
-std::uint64_t InflatedBytes(const std::string& path, std::uint64_t offset, std::uint64_t enough, std::string& reason)
+std::uint64_t InflatedBytes(const std::string& path, std::uint64_t offset, std::uint64_t enough,
+                            std::string& reason)
 {
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(offset));
@@ -284,7 +292,8 @@ void CheckNiftiFile(const std::string& path)
     if (size < start + bytes)
     {
       throw InputError(path + ": truncated file (expected " + std::to_string(bytes) +
-        " bytes of voxel data, found " + std::to_string(size > start ? size - start : 0) + ")");
+                       " bytes of voxel data, found " +
+                       std::to_string(size > start ? size - start : 0) + ")");
     }
     return;
   }
@@ -310,7 +319,8 @@ void CheckNiftiFile(const std::string& path)
   if (total < start + bytes)
   {
     throw InputError(path + ": truncated file (expected " + std::to_string(bytes) +
-      " bytes of voxel data, found " + std::to_string(total > start ? total - start : 0) + ")");
+                     " bytes of voxel data, found " +
+                     std::to_string(total > start ? total - start : 0) + ")");
   }
   if (n < 0 || (code != Z_OK && code != Z_STREAM_END))
   {
@@ -389,12 +399,15 @@ void CheckNrrdFile(const std::string& path)
   {
     if (size < 1 || size > MaximumDimension)
     {
-      throw InputError(path + ": bad NRRD sizes (each must lie in [1, " + std::to_string(MaximumDimension) + "])");
+      throw InputError(path + ": bad NRRD sizes (each must lie in [1, " +
+                       std::to_string(MaximumDimension) + "])");
     }
     bytes *= static_cast<std::uint64_t>(size);
     if (bytes > MaximumVoxelBytes)
     {
-      throw InputError(path + ": too large (its sizes claim more than 4 GiB of voxel data; PVG loads at most 2^30 voxels and 4 GiB)");
+      throw InputError(path +
+                       ": too large (its sizes claim more than 4 GiB of voxel data; PVG loads at "
+                       "most 2^30 voxels and 4 GiB)");
     }
   }
   double ratio = 1.0;
@@ -423,11 +436,14 @@ void CheckNrrdFile(const std::string& path)
   }
   else
   {
-    if (dataFile == "LIST" || dataFile.find('%') != std::string::npos || dataFile.find(' ') != std::string::npos)
+    if (dataFile == "LIST" || dataFile.find('%') != std::string::npos ||
+        dataFile.find(' ') != std::string::npos)
     {
       return; // several data files: the reader checks each
     }
-    const fs::path file = fs::path(dataFile).is_absolute() ? fs::path(dataFile) : fs::path(path).parent_path() / dataFile;
+    const fs::path file = fs::path(dataFile).is_absolute()
+      ? fs::path(dataFile)
+      : fs::path(path).parent_path() / dataFile;
     std::error_code ec;
     if (!fs::is_regular_file(file, ec))
     {
@@ -442,13 +458,18 @@ void CheckNrrdFile(const std::string& path)
     // Within deflate's bound, the stream itself says how much it holds: inflate it once,
     // keeping nothing, before ITK allocates what the header claims.
     std::string reason;
-    const std::string file = dataFile.empty() ? path : (fs::path(dataFile).is_absolute() ? fs::path(dataFile) : fs::path(path).parent_path() / dataFile).string();
-    const std::uint64_t inflated = InflatedBytes(file, dataFile.empty() ? headerEnd : 0, bytes, reason);
+    const std::string file = dataFile.empty()
+      ? path
+      : (fs::path(dataFile).is_absolute() ? fs::path(dataFile)
+                                          : fs::path(path).parent_path() / dataFile)
+          .string();
+    const std::uint64_t inflated =
+      InflatedBytes(file, dataFile.empty() ? headerEnd : 0, bytes, reason);
     if (inflated < bytes)
     {
-      throw InputError(path + ": truncated or corrupt file (the header claims " + std::to_string(bytes) +
-        " bytes of voxel data; its gzip data holds " + std::to_string(inflated) +
-        (reason.empty() ? "" : ": " + reason) + ")");
+      throw InputError(path + ": truncated or corrupt file (the header claims " +
+                       std::to_string(bytes) + " bytes of voxel data; its gzip data holds " +
+                       std::to_string(inflated) + (reason.empty() ? "" : ": " + reason) + ")");
     }
   }
 }

@@ -1,9 +1,11 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // NIfTI, NRRD, MetaImage and DICOM through ITK: the only file with ITK's image IO, which is
 // slow to compile. Headers are checked (pvgVolumeIOChecks.cxx) before ITK reads voxels.
 #include "pvgError.h"
+#include "pvgVTKErrorCatcher.h"
 #include "pvgVolumeIO.h"
 #include "pvgVolumeIOInternal.h"
-#include "pvgVTKErrorCatcher.h"
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
@@ -177,8 +179,8 @@ Geometry ReadGeometry(const std::string& path, itk::ImageIOBase* io)
     if (io->GetDimensions(i) > 1)
     {
       throw InputError(path + ": has " + std::to_string(n) + " dimensions (axis " +
-        std::to_string(i + 1) + " has " + std::to_string(io->GetDimensions(i)) +
-        " samples); PVG reads 3D volumes");
+                       std::to_string(i + 1) + " has " + std::to_string(io->GetDimensions(i)) +
+                       " samples); PVG reads 3D volumes");
     }
   }
   for (unsigned int i = 0; i < std::min(n, 3u); ++i)
@@ -212,12 +214,12 @@ void CheckMetaImageDataFile(const std::string& path, itk::ImageIOBase* io, std::
     return;
   }
   if (name.find(' ') != std::string::npos || name.find('%') != std::string::npos ||
-    name.compare(0, 4, "LIST") == 0)
+      name.compare(0, 4, "LIST") == 0)
   {
     return;
   }
-  const fs::path file = fs::path(name).is_absolute() ? fs::path(name)
-                                                      : fs::path(path).parent_path() / name;
+  const fs::path file =
+    fs::path(name).is_absolute() ? fs::path(name) : fs::path(path).parent_path() / name;
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
   {
@@ -275,7 +277,6 @@ Geometry WriteGeometry(vtkImageData* image, vtkImageData* header)
   return g;
 }
 
-
 // A DICOM UID under the UUID-derived root 2.25 (ISO/IEC 9834-8): random, so series never clash.
 std::string NewUID(std::mt19937_64& random)
 {
@@ -283,7 +284,7 @@ std::string NewUID(std::mt19937_64& random)
 }
 
 void WriteDicomSlice(const std::string& file, vtkImageData* image, const Geometry& g, int k,
-  itk::IOComponentEnum type, const std::map<std::string, std::string>& tags)
+                     itk::IOComponentEnum type, const std::map<std::string, std::string>& tags)
 {
   auto io = itk::GDCMImageIO::New();
   io->KeepOriginalUIDOn();
@@ -301,7 +302,8 @@ void WriteDicomSlice(const std::string& file, vtkImageData* image, const Geometr
     io->SetDimensions(i, i == 2 ? 1 : g.Dimensions[i]);
     io->SetSpacing(i, g.Spacing[i]);
     io->SetOrigin(i, origin);
-    io->SetDirection(i, std::vector<double>{ g.Direction[i], g.Direction[3 + i], g.Direction[6 + i] });
+    io->SetDirection(i,
+                     std::vector<double>{ g.Direction[i], g.Direction[3 + i], g.Direction[6 + i] });
     region.SetIndex(i, 0);
     region.SetSize(i, i == 2 ? 1 : g.Dimensions[i]);
   }
@@ -310,16 +312,16 @@ void WriteDicomSlice(const std::string& file, vtkImageData* image, const Geometr
   io->SetPixelType(itk::IOPixelEnum::SCALAR);
   io->SetFileName(file);
   io->SetIORegion(region);
-  const std::size_t sliceBytes = static_cast<std::size_t>(g.Dimensions[0]) * g.Dimensions[1] *
-    image->GetScalarSize();
+  const std::size_t sliceBytes =
+    static_cast<std::size_t>(g.Dimensions[0]) * g.Dimensions[1] * image->GetScalarSize();
   io->Write(static_cast<const char*>(image->GetScalarPointer()) + k * sliceBytes);
 }
 
 // --- DICOM ---------------------------------------------------------------------------------
 
-template <typename TPixel, int VTKScalar, int Components>
-vtkSmartPointer<vtkImageData> ReadSeriesAs(
-  const std::vector<std::string>& files, itk::GDCMImageIO* io)
+template<typename TPixel, int VTKScalar, int Components>
+vtkSmartPointer<vtkImageData> ReadSeriesAs(const std::vector<std::string>& files,
+                                           itk::GDCMImageIO* io)
 {
   using ImageType = itk::Image<TPixel, 3>;
   auto reader = itk::ImageSeriesReader<ImageType>::New();
@@ -330,7 +332,7 @@ vtkSmartPointer<vtkImageData> ReadSeriesAs(
   const auto size = itkImage->GetLargestPossibleRegion().GetSize();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(static_cast<int>(size[0]), static_cast<int>(size[1]),
-    static_cast<int>(size[2]));
+                       static_cast<int>(size[2]));
   std::array<double, 9> direction;
   for (int i = 0; i < 3; ++i)
   {
@@ -340,11 +342,11 @@ vtkSmartPointer<vtkImageData> ReadSeriesAs(
     }
   }
   image->SetOrigin(itkImage->GetOrigin()[0], itkImage->GetOrigin()[1], itkImage->GetOrigin()[2]);
-  image->SetSpacing(
-    itkImage->GetSpacing()[0], itkImage->GetSpacing()[1], itkImage->GetSpacing()[2]);
+  image->SetSpacing(itkImage->GetSpacing()[0], itkImage->GetSpacing()[1],
+                    itkImage->GetSpacing()[2]);
   image->AllocateScalars(VTKScalar, Components);
   std::memcpy(image->GetScalarPointer(), itkImage->GetBufferPointer(),
-    itkImage->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(TPixel));
+              itkImage->GetLargestPossibleRegion().GetNumberOfPixels() * sizeof(TPixel));
   image->GetPointData()->GetScalars()->SetName("Scalars");
   SetPatientDirection(image, direction);
   return image;
@@ -385,7 +387,7 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
   if (type == VTK_VOID || components < 1)
   {
     throw InputError(path + ": unsupported voxel type " +
-      itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()));
+                     itk::ImageIOBase::GetComponentTypeAsString(io->GetComponentType()));
   }
   // Sizes first, as the header claims them (ITK holds them unsigned: -5 is huge), then
   // against what the file holds, all before anything is allocated.
@@ -394,10 +396,10 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
   {
     const auto d = io->GetDimensions(i);
     dims[i] = d > static_cast<itk::SizeValueType>(MaximumDimension) ? MaximumDimension + 1
-                                                                  : static_cast<std::int64_t>(d);
+                                                                    : static_cast<std::int64_t>(d);
   }
-  const std::uint64_t bytes = CheckVolumeSize(path, dims, components,
-    static_cast<std::int64_t>(io->GetComponentSize()));
+  const std::uint64_t bytes =
+    CheckVolumeSize(path, dims, components, static_cast<std::int64_t>(io->GetComponentSize()));
   const Geometry g = ReadGeometry(path, io);
   if (format == Format::MetaImage)
   {
@@ -418,8 +420,8 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
     throw InputError(path + ": too large to load (" + std::to_string(bytes) + " bytes)");
   }
   if (!image->GetPointData()->GetScalars() ||
-    image->GetPointData()->GetScalars()->GetNumberOfValues() !=
-      static_cast<vtkIdType>(voxels * components))
+      image->GetPointData()->GetScalars()->GetNumberOfValues() !=
+        static_cast<vtkIdType>(voxels * components))
   {
     throw InputError(path + ": too large to load (" + std::to_string(bytes) + " bytes)");
   }
@@ -439,13 +441,13 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
   catch (const itk::ExceptionObject&)
   {
     throw InputError(path + ": truncated or corrupt file (expected " + std::to_string(bytes) +
-      " bytes of voxel data)");
+                     " bytes of voxel data)");
   }
   // MetaIO says so only on stderr when it reads less than the header promised.
   if (format == Format::MetaImage && quiet.Text().find("not read completely") != std::string::npos)
   {
     throw InputError(path + ": truncated file (expected " + std::to_string(bytes) +
-      " bytes of voxel data)");
+                     " bytes of voxel data)");
   }
   image->GetPointData()->GetScalars()->SetName("Scalars");
   SetPatientDirection(image, g.Direction);
@@ -495,7 +497,7 @@ vtkSmartPointer<vtkImageData> ReadDicomSeries(const std::string& path)
     else if (components != 1)
     {
       throw InputError(path + ": DICOM series with " + std::to_string(components) +
-        " components per pixel are not supported");
+                       " components per pixel are not supported");
     }
     else
     {
@@ -541,7 +543,7 @@ vtkSmartPointer<vtkImageData> ReadDicomSeries(const std::string& path)
 }
 
 void WriteWithITK(const std::string& path, const std::string& temporary, Format format,
-  vtkImageData* image, vtkImageData* header)
+                  vtkImageData* image, vtkImageData* header)
 {
   InitializeITK();
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -561,17 +563,18 @@ void WriteWithITK(const std::string& path, const std::string& temporary, Format 
     io->SetDimensions(i, g.Dimensions[i]);
     io->SetSpacing(i, g.Spacing[i]);
     io->SetOrigin(i, g.Origin[i]);
-    io->SetDirection(i, std::vector<double>{ g.Direction[i], g.Direction[3 + i], g.Direction[6 + i] });
+    io->SetDirection(i,
+                     std::vector<double>{ g.Direction[i], g.Direction[3 + i], g.Direction[6 + i] });
     region.SetIndex(i, 0);
     region.SetSize(i, g.Dimensions[i]);
   }
   io->SetComponentType(type);
   io->SetNumberOfComponents(components);
   const bool bytes = type == itk::IOComponentEnum::UCHAR;
-  io->SetPixelType(components == 1 ? itk::IOPixelEnum::SCALAR
-      : bytes && components == 3   ? itk::IOPixelEnum::RGB
-      : bytes && components == 4   ? itk::IOPixelEnum::RGBA
-                                   : itk::IOPixelEnum::VECTOR);
+  io->SetPixelType(components == 1              ? itk::IOPixelEnum::SCALAR
+                     : bytes && components == 3 ? itk::IOPixelEnum::RGB
+                     : bytes && components == 4 ? itk::IOPixelEnum::RGBA
+                                                : itk::IOPixelEnum::VECTOR);
   io->SetUseCompression(true); // NIfTI compresses by ".gz" in the name alone
   io->SetFileName(temporary);
   io->SetIORegion(region);
@@ -596,14 +599,15 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   }
   const int vtkType = image->GetScalarType();
   const itk::IOComponentEnum type = ITKType(vtkType);
-  if (image->GetNumberOfScalarComponents() != 1 || vtkType == VTK_FLOAT ||
-    vtkType == VTK_DOUBLE || image->GetScalarSize() > 4)
+  if (image->GetNumberOfScalarComponents() != 1 || vtkType == VTK_FLOAT || vtkType == VTK_DOUBLE ||
+      image->GetScalarSize() > 4)
   {
     throw Error(folder + ": a DICOM series needs one integer component of at most 32 bits");
   }
   std::error_code ec;
   const fs::path target = fs::path(folder).lexically_normal();
-  const fs::path name = target.filename().empty() ? target.parent_path().filename() : target.filename();
+  const fs::path name =
+    target.filename().empty() ? target.parent_path().filename() : target.filename();
   const fs::path parent = fs::absolute(target, ec).parent_path();
   if (fs::exists(target, ec))
   {
@@ -616,7 +620,8 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   InitializeITK();
   std::random_device seed;
   std::mt19937_64 random(seed());
-  const fs::path temporary = parent / ("." + name.string() + ".pvg-tmp-" + NewUID(random).substr(5, 12));
+  const fs::path temporary =
+    parent / ("." + name.string() + ".pvg-tmp-" + NewUID(random).substr(5, 12));
   fs::create_directory(temporary, ec);
   if (ec)
   {
@@ -624,11 +629,15 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   }
   const Geometry g = WriteGeometry(image, header);
   QuietStderr quiet;
-  std::map<std::string, std::string> tags = { { "0008|0060", "MR" },
+  std::map<std::string, std::string> tags = {
+    { "0008|0060", "MR" },
     { "0008|0016", "1.2.840.10008.5.1.4.1.1.4" }, // MR Image Storage: it has a patient position
     { "0028|0004", "MONOCHROME2" },
-    { "0020|000d", NewUID(random) }, { "0020|000e", NewUID(random) },
-    { "0020|0052", NewUID(random) }, { "0008|103e", "PVG export" } };
+    { "0020|000d", NewUID(random) },
+    { "0020|000e", NewUID(random) },
+    { "0020|0052", NewUID(random) },
+    { "0008|103e", "PVG export" }
+  };
   try
   {
     for (int k = 0; k < g.Dimensions[2]; ++k)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgVolumeIOInternal.h
  * @brief Internal to PVG::Core: what the volume IO backends share (not installed).
@@ -57,27 +59,28 @@ constexpr double DeflateMaximumRatio = 1032.0;
 
 /// Throws pvg::InputError unless each dimension lies in [1, MaximumDimension] and the volume
 /// fits the limits. `components` and `componentBytes` describe one voxel. Returns the bytes.
-std::uint64_t CheckVolumeSize(const std::string& path, const std::array<std::int64_t, 3>& dimensions,
-  std::int64_t components, std::int64_t componentBytes);
+std::uint64_t CheckVolumeSize(const std::string& path,
+                              const std::array<std::int64_t, 3>& dimensions,
+                              std::int64_t components, std::int64_t componentBytes);
 
 /// The size of a file in bytes (0 when it cannot be read).
 std::uint64_t FileSize(const std::string& path);
 
 /// Throws pvg::InputError when `bytes` of voxel data cannot come from `available` bytes of a
 /// file, `ratio` being the largest expansion its encoding allows (1 for raw data).
-void CheckPayloadFits(const std::string& path, std::uint64_t bytes, std::uint64_t available, double ratio,
-  const std::string& what);
+void CheckPayloadFits(const std::string& path, std::uint64_t bytes, std::uint64_t available,
+                      double ratio, const std::string& what);
 
 // --- backends ------------------------------------------------------------------------------
 vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format);
 vtkSmartPointer<vtkImageData> ReadDicomSeries(const std::string& path);
 void WriteWithITK(const std::string& path, const std::string& temporary, Format format,
-  vtkImageData* image, vtkImageData* header);
+                  vtkImageData* image, vtkImageData* header);
 
 vtkSmartPointer<vtkImageData> ReadVti(const std::string& path);
 vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path);
 void WriteWithVTK(const std::string& path, const std::string& temporary, Format format,
-  vtkImageData* image, vtkImageData* header);
+                  vtkImageData* image, vtkImageData* header);
 
 vtkSmartPointer<vtkImageData> ReadSlc(const std::string& path);
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // SLC volumes (the format of VTK's classic examples), read by PVG itself: VTK's vtkSLCReader
 // neither checks the header's sizes against the file nor bounds its run-length decoder, so a
 // truncated file came back as zeros and a header claiming 1000^3 as a 1 GB volume.
@@ -11,9 +13,9 @@
 #include "pvgError.h"
 #include "pvgVolumeIOInternal.h"
 
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
-#include <vtkDataArray.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cctype>
@@ -48,7 +50,8 @@ public:
       ++this->Position;
     }
     std::string token;
-    while (this->Position < this->Bytes.size() && !std::isspace(this->Bytes[this->Position]) && token.size() < 64)
+    while (this->Position < this->Bytes.size() && !std::isspace(this->Bytes[this->Position]) &&
+           token.size() < 64)
     {
       token += static_cast<char>(this->Bytes[this->Position++]);
     }
@@ -67,7 +70,8 @@ public:
     const long long value = std::strtoll(token.c_str(), &end, 10);
     if (*end != '\0' || errno == ERANGE)
     {
-      throw InputError(this->Path + ": bad SLC header (" + what + " '" + token + "' is not an integer)");
+      throw InputError(this->Path + ": bad SLC header (" + what + " '" + token +
+                       "' is not an integer)");
     }
     return value;
   }
@@ -79,7 +83,8 @@ public:
     const double value = std::strtod(token.c_str(), &end);
     if (*end != '\0' || !std::isfinite(value))
     {
-      throw InputError(this->Path + ": bad SLC header (" + what + " '" + token + "' is not a finite number)");
+      throw InputError(this->Path + ": bad SLC header (" + what + " '" + token +
+                       "' is not a finite number)");
     }
     return value;
   }
@@ -112,7 +117,7 @@ private:
 // Decodes one run-length slice into `out` (exactly `size` bytes); throws if the runs overflow
 // the slice, run past their data, or end short of it.
 void DecodeSlice(const std::string& path, int z, const unsigned char* in, std::size_t length,
-  unsigned char* out, std::size_t size)
+                 unsigned char* out, std::size_t size)
 {
   std::size_t read = 0, written = 0;
   while (true)
@@ -129,13 +134,15 @@ void DecodeSlice(const std::string& path, int z, const unsigned char* in, std::s
     }
     if (written + count > size)
     {
-      throw InputError(path + ": corrupt SLC slice " + std::to_string(z) + " (its runs overflow the slice)");
+      throw InputError(path + ": corrupt SLC slice " + std::to_string(z) +
+                       " (its runs overflow the slice)");
     }
     if (control & 0x80)
     {
       if (read + count > length)
       {
-        throw InputError(path + ": corrupt SLC slice " + std::to_string(z) + " (a run passes its data)");
+        throw InputError(path + ": corrupt SLC slice " + std::to_string(z) +
+                         " (a run passes its data)");
       }
       std::memcpy(out + written, in + read, count);
       read += count;
@@ -144,7 +151,8 @@ void DecodeSlice(const std::string& path, int z, const unsigned char* in, std::s
     {
       if (read >= length)
       {
-        throw InputError(path + ": corrupt SLC slice " + std::to_string(z) + " (a run passes its data)");
+        throw InputError(path + ": corrupt SLC slice " + std::to_string(z) +
+                         " (a run passes its data)");
       }
       std::memset(out + written, in[read++], count);
     }
@@ -152,8 +160,8 @@ void DecodeSlice(const std::string& path, int z, const unsigned char* in, std::s
   }
   if (written != size)
   {
-    throw InputError(path + ": truncated SLC slice " + std::to_string(z) + " (" + std::to_string(written) +
-      " of " + std::to_string(size) + " voxels)");
+    throw InputError(path + ": truncated SLC slice " + std::to_string(z) + " (" +
+                     std::to_string(written) + " of " + std::to_string(size) + " voxels)");
   }
 }
 }
@@ -200,7 +208,8 @@ vtkSmartPointer<vtkImageData> ReadSlc(const std::string& path)
   const long long compression = cursor.Integer("compression");
   if (bits != 8)
   {
-    throw InputError(path + ": SLC files of " + std::to_string(bits) + " bits per voxel are not supported (8 are)");
+    throw InputError(path + ": SLC files of " + std::to_string(bits) +
+                     " bits per voxel are not supported (8 are)");
   }
   if (compression != 0 && compression != 1)
   {
@@ -213,18 +222,20 @@ vtkSmartPointer<vtkImageData> ReadSlc(const std::string& path)
   {
     throw InputError(path + ": bad SLC header (no 'X' after the icon size)");
   }
-  if (iconWidth < 0 || iconHeight < 0 || iconWidth > MaximumDimension || iconHeight > MaximumDimension ||
-    static_cast<std::uint64_t>(iconWidth * iconHeight) * 3 > cursor.Remaining())
+  if (iconWidth < 0 || iconHeight < 0 || iconWidth > MaximumDimension ||
+      iconHeight > MaximumDimension ||
+      static_cast<std::uint64_t>(iconWidth * iconHeight) * 3 > cursor.Remaining())
   {
-    throw InputError(path + ": truncated SLC file (its icon of " + std::to_string(iconWidth) + " x " +
-      std::to_string(iconHeight) + " does not fit the file)");
+    throw InputError(path + ": truncated SLC file (its icon of " + std::to_string(iconWidth) +
+                     " x " + std::to_string(iconHeight) + " does not fit the file)");
   }
   cursor.Skip(static_cast<std::size_t>(iconWidth * iconHeight) * 3);
   const double ratio = compression == 1 ? 63.5 : 1.0;
   CheckPayloadFits(path, voxels, cursor.Remaining(), ratio, "the file after its header");
 
   auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(static_cast<int>(dims[0]), static_cast<int>(dims[1]), static_cast<int>(dims[2]));
+  image->SetDimensions(static_cast<int>(dims[0]), static_cast<int>(dims[1]),
+                       static_cast<int>(dims[2]));
   image->SetSpacing(spacing);
   image->SetOrigin(0.0, 0.0, 0.0);
   image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
@@ -238,7 +249,7 @@ vtkSmartPointer<vtkImageData> ReadSlc(const std::string& path)
       if (cursor.Remaining() < plane)
       {
         throw InputError(path + ": truncated SLC file (slice " + std::to_string(z) + " of " +
-          std::to_string(dims[2]) + " is incomplete)");
+                         std::to_string(dims[2]) + " is incomplete)");
       }
       std::memcpy(voxel + z * plane, cursor.Here(), plane);
       cursor.Skip(plane);
@@ -247,12 +258,14 @@ vtkSmartPointer<vtkImageData> ReadSlc(const std::string& path)
     const long long length = cursor.Integer("compressed slice size");
     if (!cursor.Marker('X'))
     {
-      throw InputError(path + ": corrupt SLC file (no 'X' after the size of slice " + std::to_string(z) + ")");
+      throw InputError(path + ": corrupt SLC file (no 'X' after the size of slice " +
+                       std::to_string(z) + ")");
     }
     if (length < 0 || static_cast<std::uint64_t>(length) > cursor.Remaining())
     {
       throw InputError(path + ": truncated SLC file (slice " + std::to_string(z) + " claims " +
-        std::to_string(length) + " bytes, " + std::to_string(cursor.Remaining()) + " remain)");
+                       std::to_string(length) + " bytes, " + std::to_string(cursor.Remaining()) +
+                       " remain)");
     }
     DecodeSlice(path, z, cursor.Here(), static_cast<std::size_t>(length), voxel + z * plane, plane);
     cursor.Skip(static_cast<std::size_t>(length));

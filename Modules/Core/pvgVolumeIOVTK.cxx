@@ -1,10 +1,12 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK XML image (.vti) and legacy VTK structured points (.vtk) through VTK's readers and
 // writers, with the checks those readers leave out: extents and sizes before allocation, and
 // arrays as long as the grid after reading.
 #include "pvgError.h"
+#include "pvgVTKErrorCatcher.h"
 #include "pvgVolumeIO.h"
 #include "pvgVolumeIOInternal.h"
-#include "pvgVTKErrorCatcher.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataSetReader.h>
@@ -35,8 +37,8 @@ namespace volumeio
 namespace
 {
 // Checks a VTK reader's output and makes it PVG's volume: a fresh image with the header.
-vtkSmartPointer<vtkImageData> AdoptVTKOutput(
-  const std::string& path, vtkImageData* output, const ErrorCatcher& errors, Format format)
+vtkSmartPointer<vtkImageData> AdoptVTKOutput(const std::string& path, vtkImageData* output,
+                                             const ErrorCatcher& errors, Format format)
 {
   if (errors.HasError())
   {
@@ -55,9 +57,9 @@ vtkSmartPointer<vtkImageData> AdoptVTKOutput(
     if (array && array->GetNumberOfTuples() != output->GetNumberOfPoints())
     {
       throw InputError(path + ": truncated or inconsistent file (array '" +
-        std::string(array->GetName() ? array->GetName() : "") + "' holds " +
-        std::to_string(array->GetNumberOfTuples()) + " values for " +
-        std::to_string(output->GetNumberOfPoints()) + " voxels)");
+                       std::string(array->GetName() ? array->GetName() : "") + "' holds " +
+                       std::to_string(array->GetNumberOfTuples()) + " values for " +
+                       std::to_string(output->GetNumberOfPoints()) + " voxels)");
     }
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -80,13 +82,13 @@ void CheckExtent(const std::string& path, const int extent[6], double ratio)
     if (extent[2 * i + 1] < extent[2 * i])
     {
       throw InputError(path + ": bad extent (" + std::to_string(extent[2 * i]) + " to " +
-        std::to_string(extent[2 * i + 1]) + " along axis " + std::to_string(i) + ")");
+                       std::to_string(extent[2 * i + 1]) + " along axis " + std::to_string(i) +
+                       ")");
     }
   }
-  const std::array<std::int64_t, 3> dims{
-    static_cast<std::int64_t>(extent[1]) - extent[0] + 1,
-    static_cast<std::int64_t>(extent[3]) - extent[2] + 1,
-    static_cast<std::int64_t>(extent[5]) - extent[4] + 1 };
+  const std::array<std::int64_t, 3> dims{ static_cast<std::int64_t>(extent[1]) - extent[0] + 1,
+                                          static_cast<std::int64_t>(extent[3]) - extent[2] + 1,
+                                          static_cast<std::int64_t>(extent[5]) - extent[4] + 1 };
   const std::uint64_t voxels = CheckVolumeSize(path, dims, 1, 1);
   CheckPayloadFits(path, voxels, FileSize(path), ratio, "the file");
 }
@@ -107,7 +109,8 @@ std::uintmax_t AsciiDataValues(const std::string& path)
       continue;
     }
     const char c = line[first];
-    const bool numeric = std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.';
+    const bool numeric =
+      std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.';
     if (!numeric)
     {
       data = data || line.compare(first, 10, "POINT_DATA") == 0;
@@ -182,17 +185,20 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
     if (type != VTK_STRUCTURED_POINTS && type != VTK_IMAGE_DATA)
     {
       throw InputError(path + ": this legacy VTK file holds a " +
-        (type == VTK_POLY_DATA ? std::string("mesh (polydata)") : std::string("non-image data set")) +
-        ", not a volume (structured points)");
+                       (type == VTK_POLY_DATA ? std::string("mesh (polydata)")
+                                              : std::string("non-image data set")) +
+                       ", not a volume (structured points)");
     }
   }
   const std::array<std::int64_t, 3> dims = LegacyDimensions(path);
   if (dims[0] != -1)
   {
     // ASCII or binary, every voxel takes at least one byte of the file.
-    const int extent[6] = { 0, static_cast<int>(std::clamp<std::int64_t>(dims[0], -1, 1 << 30)) - 1, 0,
-      static_cast<int>(std::clamp<std::int64_t>(dims[1], -1, 1 << 30)) - 1, 0,
-      static_cast<int>(std::clamp<std::int64_t>(dims[2], -1, 1 << 30)) - 1 };
+    const int extent[6] = {
+      0, static_cast<int>(std::clamp<std::int64_t>(dims[0], -1, 1 << 30)) - 1,
+      0, static_cast<int>(std::clamp<std::int64_t>(dims[1], -1, 1 << 30)) - 1,
+      0, static_cast<int>(std::clamp<std::int64_t>(dims[2], -1, 1 << 30)) - 1
+    };
     CheckExtent(path, extent, 1.0);
   }
   vtkNew<vtkStructuredPointsReader> reader;
@@ -218,7 +224,7 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
     if (values < needed)
     {
       throw InputError(path + ": truncated file (its arrays need " + std::to_string(needed) +
-        " values, the file holds " + std::to_string(values) + ")");
+                       " values, the file holds " + std::to_string(values) + ")");
     }
   }
   if (reader->GetFileType() == VTK_BINARY)
@@ -229,7 +235,8 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
     {
       if (vtkDataArray* array = arrays->GetArray(i))
       {
-        needed += static_cast<std::uintmax_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
+        needed +=
+          static_cast<std::uintmax_t>(array->GetNumberOfValues()) * array->GetDataTypeSize();
       }
     }
     std::error_code ec;
@@ -237,14 +244,14 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
     if (!ec && size < needed)
     {
       throw InputError(path + ": truncated file (expected at least " + std::to_string(needed) +
-        " bytes of voxel data, the file has " + std::to_string(size) + ")");
+                       " bytes of voxel data, the file has " + std::to_string(size) + ")");
     }
   }
   return image;
 }
 
 void WriteWithVTK(const std::string& path, const std::string& temporary, Format format,
-  vtkImageData* image, vtkImageData* header)
+                  vtkImageData* image, vtkImageData* header)
 {
   // A copy carries the header without touching the caller's image.
   vtkNew<vtkImageData> copy;

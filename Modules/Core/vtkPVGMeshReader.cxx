@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGMeshReader.h"
 
 #include "pvgError.h"
@@ -21,8 +23,8 @@ vtkPVGMeshReader::~vtkPVGMeshReader()
   this->SetFileName(nullptr);
 }
 
-int vtkPVGMeshReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGMeshReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!output)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGMeshReader
  * @brief   reads a surface mesh: VTP, STL, OBJ, PLY or OFF, chosen by extension

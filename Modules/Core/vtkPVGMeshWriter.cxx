@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGMeshWriter.h"
 
 #include "pvgError.h"
@@ -27,7 +29,8 @@ bool vtkPVGMeshWriter::Write()
   this->Written = false;
   if (this->GetNumberOfInputConnections(0) < 1)
   {
-    this->ErrorMessage = std::string(this->FileName ? this->FileName : "mesh") + ": no input to write";
+    this->ErrorMessage =
+      std::string(this->FileName ? this->FileName : "mesh") + ": no input to write";
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
@@ -43,8 +46,8 @@ bool vtkPVGMeshWriter::Write()
   return this->Written;
 }
 
-int vtkPVGMeshWriter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGMeshWriter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                  vtkInformationVector*)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   const std::string path = this->FileName ? this->FileName : "";

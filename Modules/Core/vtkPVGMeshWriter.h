@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGMeshWriter
  * @brief   writes its input surface mesh as VTP, STL, OBJ, PLY or OFF, chosen by extension

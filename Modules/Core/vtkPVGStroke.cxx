@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStroke.h"
 
 #include "pvgError.h"
@@ -14,7 +16,8 @@ vtkPVGStroke::~vtkPVGStroke() = default;
 bool vtkPVGStroke::Load(const char* fileName)
 {
   pvg::Stroke loaded;
-  if (!pvg::CaptureError([&] { loaded = pvg::ReadStrokeFile(fileName ? fileName : ""); }, this->ErrorMessage))
+  if (!pvg::CaptureError([&] { loaded = pvg::ReadStrokeFile(fileName ? fileName : ""); },
+                         this->ErrorMessage))
   {
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
@@ -25,7 +28,8 @@ bool vtkPVGStroke::Load(const char* fileName)
 
 bool vtkPVGStroke::Save(const char* fileName)
 {
-  if (!pvg::CaptureError([&] { pvg::WriteStrokeFile(fileName ? fileName : "", this->Data); }, this->ErrorMessage))
+  if (!pvg::CaptureError([&] { pvg::WriteStrokeFile(fileName ? fileName : "", this->Data); },
+                         this->ErrorMessage))
   {
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
@@ -36,7 +40,8 @@ bool vtkPVGStroke::Save(const char* fileName)
 bool vtkPVGStroke::SetFromJSON(const char* text)
 {
   pvg::Stroke parsed;
-  if (!pvg::CaptureError([&] { parsed = pvg::ParseStroke(text ? text : "", "stroke"); }, this->ErrorMessage))
+  if (!pvg::CaptureError([&] { parsed = pvg::ParseStroke(text ? text : "", "stroke"); },
+                         this->ErrorMessage))
   {
     vtkErrorMacro(<< this->ErrorMessage);
     return false;

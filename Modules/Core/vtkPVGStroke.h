@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStroke
  * @brief   a freeform 2D stroke with the camera and window it was drawn over
@@ -69,7 +71,10 @@ public:
   double GetLength();
 
 #ifndef __VTK_WRAP__
-  const pvg::Stroke& GetStroke() const { return this->Data; }
+  const pvg::Stroke& GetStroke() const
+  {
+    return this->Data;
+  }
   void SetStroke(const pvg::Stroke& stroke);
 #endif
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStrokeSweep.h"
 
 #include "pvgError.h"
@@ -70,8 +72,8 @@ bool vtkPVGStrokeSweep::BoundsFromInformation(vtkInformation* inInfo, double bou
   return extent[1] >= extent[0] && extent[3] >= extent[2] && extent[5] >= extent[4];
 }
 
-int vtkPVGStrokeSweep::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStrokeSweep::RequestInformation(vtkInformation*, vtkInformationVector** inputVector,
+                                          vtkInformationVector* outputVector)
 {
   // The lattice's size depends only on the stroke and the volume's bounds, both known now:
   // build it here so that the output announces its true whole extent downstream.
@@ -104,19 +106,20 @@ int vtkPVGStrokeSweep::RequestInformation(
       this->ErrorMessage = pvg::OneLine(e.what());
     }
   }
-  outputVector->GetInformationObject(0)->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outputVector->GetInformationObject(0)->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(),
+                                             extent, 6);
   return 1;
 }
 
-int vtkPVGStrokeSweep::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGStrokeSweep::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                           vtkInformationVector*)
 {
   // Only the input's bounds are used; ask for all of it.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   return 1;
 }
@@ -140,14 +143,15 @@ struct CopyLattice
       const pvg::Vec3& n = this->Lattice.Normals[id];
       this->Points->SetPoint(id, p.data());
       this->Normals->SetTuple3(id, n[0], n[1], n[2]);
-      this->Depth->SetValue(id, static_cast<float>(this->Lattice.DepthOf(static_cast<int>(id % nx))));
+      this->Depth->SetValue(id,
+                            static_cast<float>(this->Lattice.DepthOf(static_cast<int>(id % nx))));
     }
   }
 };
 }
 
-int vtkPVGStrokeSweep::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStrokeSweep::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                   vtkInformationVector* outputVector)
 {
   vtkStructuredGrid* output = vtkStructuredGrid::GetData(outputVector, 0);
   output->Initialize();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStrokeSweep
  * @brief   sweep surface of a stroke through a volume's bounds, as a lattice

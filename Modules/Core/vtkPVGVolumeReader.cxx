@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGVolumeReader.h"
 
 #include "pvgError.h"
@@ -25,8 +27,8 @@ vtkPVGVolumeReader::~vtkPVGVolumeReader()
   this->SetFileName(nullptr);
 }
 
-int vtkPVGVolumeReader::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGVolumeReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                           vtkInformationVector* outputVector)
 {
   // The whole file is read here: its extent and type are only known once it is parsed, and
   // the formats PVG reads do not stream.
@@ -54,13 +56,13 @@ int vtkPVGVolumeReader::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), this->Volume->GetExtent(), 6);
   outInfo->Set(vtkDataObject::SPACING(), this->Volume->GetSpacing(), 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Volume->GetOrigin(), 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outInfo, this->Volume->GetScalarType(), this->Volume->GetNumberOfScalarComponents());
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, this->Volume->GetScalarType(),
+                                              this->Volume->GetNumberOfScalarComponents());
   return 1;
 }
 
-int vtkPVGVolumeReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGVolumeReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                    vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   if (!output)

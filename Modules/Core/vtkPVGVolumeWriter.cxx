@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGVolumeWriter.h"
 
 #include "pvgError.h"
@@ -30,7 +32,8 @@ bool vtkPVGVolumeWriter::Write()
   this->Written = false;
   if (this->GetNumberOfInputConnections(0) < 1)
   {
-    this->ErrorMessage = std::string(this->FileName ? this->FileName : "volume") + ": no input to write";
+    this->ErrorMessage =
+      std::string(this->FileName ? this->FileName : "volume") + ": no input to write";
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
   }
@@ -46,27 +49,27 @@ bool vtkPVGVolumeWriter::Write()
   return this->Written;
 }
 
-int vtkPVGVolumeWriter::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+int vtkPVGVolumeWriter::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                           vtkInformationVector*)
 {
   return 1; // a sink: no output information
 }
 
-int vtkPVGVolumeWriter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGVolumeWriter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                            vtkInformationVector*)
 {
   // The whole volume is written.
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   if (inInfo && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   return 1;
 }
 
-int vtkPVGVolumeWriter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGVolumeWriter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                    vtkInformationVector*)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   const std::string path = this->FileName ? this->FileName : "";

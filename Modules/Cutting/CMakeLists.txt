@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Cutting: closed meshes split by cutting surfaces (dissertation, chapters 4 and 7).
 # CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx, pvgMeshCut.cxx and
 # pvgMeshBand.cxx (through the private pvgCGALTypes.h).

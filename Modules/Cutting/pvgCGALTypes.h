@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCGALTypes.h
  * @brief Private to PVG::Cutting: the CGAL kernel and mesh type the cutting cores share.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The band of a solid near a cutting surface (see pvgMeshBand.h).
 #include "pvgMeshBand.h"
 
@@ -44,10 +46,9 @@ std::vector<char> BandFaces(const Mesh& solid, const Mesh& surface)
     }
   }
   std::vector<char> band(offset, 0);
-  CGAL::box_intersection_d(solidBoxes.begin(), solidBoxes.end(), surfaceBoxes.begin(),
-    surfaceBoxes.end(), [&](const Box& a, const Box& b) {
-      band[a.info() < offset ? a.info() : b.info()] = 1;
-    });
+  CGAL::box_intersection_d(
+    solidBoxes.begin(), solidBoxes.end(), surfaceBoxes.begin(), surfaceBoxes.end(),
+    [&](const Box& a, const Box& b) { band[a.info() < offset ? a.info() : b.info()] = 1; });
   return band;
 }
 
@@ -57,7 +58,7 @@ std::vector<char> BandFaces(const Mesh& solid, const Mesh& surface)
  * a single fan (the band then cannot be corefined alone).
  */
 bool ExtractBand(const Mesh& full, const std::vector<char>& inBand, Mesh& band,
-  std::vector<std::uint32_t>& bandToFull)
+                 std::vector<std::uint32_t>& bandToFull)
 {
   std::vector<Vertex> fullToBand(full.num_vertices(), Mesh::null_vertex());
   const auto fullPatches = full.property_map<Face, int>(cgal::PatchProperty);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshBand.h
  * @brief Private to PVG::Cutting: the band of a solid that a cutting surface can split.
@@ -26,7 +28,7 @@ std::vector<char> BandFaces(const Mesh& solid, const Mesh& surface);
  * a single fan (the band then cannot be corefined alone).
  */
 bool ExtractBand(const Mesh& full, const std::vector<char>& inBand, Mesh& band,
-  std::vector<std::uint32_t>& bandToFull);
+                 std::vector<std::uint32_t>& bandToFull);
 
 /// Parts of the solid outside the band, connected across edges; returns their number.
 std::size_t LabelRest(const Mesh& full, const std::vector<char>& inBand, std::vector<int>& label);

@@ -1,10 +1,12 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Cutting solids by a surface: CGAL corefinement (exact kernel), then exact side tests at the
 // intersection edges and assembly of closed pieces with caps (see pvgMeshCut.h).
 #include "pvgMeshCut.h"
 
 #include "pvgCGALTypes.h"
-#include "pvgMeshBand.h"
 #include "pvgError.h"
+#include "pvgMeshBand.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 
@@ -80,7 +82,7 @@ struct UnionFind
 
 /// Faces connected across edges that are not intersection edges; returns the number of parts.
 std::size_t LabelPatches(const Mesh& mesh, const Mesh::Property_map<cgal::Edge, bool>& cut,
-  std::vector<int>& label)
+                         std::vector<int>& label)
 {
   label.assign(mesh.num_faces(), -1);
   std::vector<Face> stack;
@@ -201,7 +203,6 @@ struct SolidCut
   std::size_t SectionEdges = 0;
 };
 
-
 SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& options)
 {
   const Mesh& full = solid.Internal().Mesh;
@@ -229,7 +230,8 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   visitor.Patches = cgal::PatchMap(m);
   try
   {
-    PMP::corefine(m, s,
+    PMP::corefine(
+      m, s,
       CGAL::parameters::edge_is_constrained_map(mCut).visitor(visitor).throw_on_self_intersection(
         options.CheckSelfIntersectionNearCut),
       CGAL::parameters::edge_is_constrained_map(sCut));
@@ -263,7 +265,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     if (s.is_border(s.source(h)) || s.is_border(s.target(h)))
     {
       throw InputError("the cutting surface ends inside " + solid.Name() +
-        ": extend it past the model");
+                       ": extend it past the model");
     }
   }
 
@@ -289,7 +291,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     if (found == onCurve.end())
     {
       throw Error("cut: an intersection vertex of the cutting surface has no match on " +
-        solid.Name());
+                  solid.Name());
     }
     surfaceToSolid.emplace(v, found->second);
     return found->second;
@@ -339,7 +341,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     if (slot != unset && slot != value)
     {
       throw InputError("the cutting surface touches " + solid.Name() +
-        " without crossing it cleanly (tangent contact); move it slightly");
+                       " without crossing it cleanly (tangent contact); move it slightly");
     }
     slot = value;
   };
@@ -359,7 +361,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     if (x1 == Mesh::null_face() || x2 == Mesh::null_face())
     {
       throw InputError("the cutting surface ends on or inside " + solid.Name() +
-        ": extend it past the model");
+                       ": extend it past the model");
     }
     const Point& pa = m.point(a);
     const Point& pb = m.point(b);
@@ -414,7 +416,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     if (s.is_border(h) && sInside[sPatch[s.face(s.opposite(h))]] == 1)
     {
       throw InputError("the cutting surface ends inside " + solid.Name() +
-        ": extend it past the model");
+                       ": extend it past the model");
     }
   }
 
@@ -541,7 +543,7 @@ double MeshVolume(const IndexedMesh& mesh)
 }
 
 CutResult CutSolids(const std::vector<const SolidMesh*>& solids, const IndexedMesh& surface,
-  const std::string& surfaceName, const CutOptions& options)
+                    const std::string& surfaceName, const CutOptions& options)
 {
   if (solids.empty())
   {
@@ -584,7 +586,7 @@ CutResult CutSolids(const std::vector<const SolidMesh*>& solids, const IndexedMe
       pieces.push_back(std::move(piece));
     }
     std::stable_sort(pieces.begin(), pieces.end(),
-      [](const CutPiece& a, const CutPiece& b) { return a.Side < b.Side; });
+                     [](const CutPiece& a, const CutPiece& b) { return a.Side < b.Side; });
     for (CutPiece& piece : pieces)
     {
       result.Pieces.push_back(std::move(piece));

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshCut.h
  * @brief Splits closed triangle meshes by a cutting surface into closed pieces with caps.
@@ -43,9 +45,9 @@ enum CutSide : int
 
 struct PVGCUTTING_EXPORT CutPiece
 {
-  SolidMesh Solid;         ///< closed and manifold; caps labelled pvg::CapPatch
-  std::size_t Source = 0;  ///< index of the solid it came from
-  int Side = Uncut;        ///< pvg::CutSide
+  SolidMesh Solid;        ///< closed and manifold; caps labelled pvg::CapPatch
+  std::size_t Source = 0; ///< index of the solid it came from
+  int Side = Uncut;       ///< pvg::CutSide
   double Volume = 0.0;
 };
 
@@ -71,8 +73,9 @@ struct CutOptions
  * corefinement finds a self-intersection near the cut.
  */
 PVGCUTTING_EXPORT CutResult CutSolids(const std::vector<const SolidMesh*>& solids,
-  const IndexedMesh& surface, const std::string& surfaceName = "cutting surface",
-  const CutOptions& options = CutOptions());
+                                      const IndexedMesh& surface,
+                                      const std::string& surfaceName = "cutting surface",
+                                      const CutOptions& options = CutOptions());
 
 /// Volume of a closed triangle mesh by the divergence theorem, in doubles, about its centroid.
 PVGCUTTING_EXPORT double MeshVolume(const IndexedMesh& mesh);

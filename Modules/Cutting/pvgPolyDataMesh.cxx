@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPolyData <-> the cutting cores' meshes (see pvgPolyDataMesh.h).
 #include "pvgPolyDataMesh.h"
 
@@ -26,8 +28,9 @@ IndexedMesh IndexedMeshFromPolyData(vtkPolyData* data, const std::string& name)
   }
   if (data->GetNumberOfVerts() || data->GetNumberOfLines() || data->GetNumberOfStrips())
   {
-    throw InputError(name + ": the mesh has vertices, lines or strips; a solid is made of "
-                            "triangles only");
+    throw InputError(name +
+                     ": the mesh has vertices, lines or strips; a solid is made of "
+                     "triangles only");
   }
   IndexedMesh mesh;
   const vtkIdType numberOfPoints = data->GetNumberOfPoints();
@@ -46,11 +49,11 @@ IndexedMesh IndexedMeshFromPolyData(vtkPolyData* data, const std::string& name)
     if (ids->GetNumberOfIds() != 3)
     {
       throw InputError(name + ": cell " + std::to_string(cell) + " has " +
-        std::to_string(ids->GetNumberOfIds()) +
-        " points; a solid is made of triangles (run vtkTriangleFilter first)");
+                       std::to_string(ids->GetNumberOfIds()) +
+                       " points; a solid is made of triangles (run vtkTriangleFilter first)");
     }
     mesh.Triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(1)),
-      static_cast<int>(ids->GetId(2)) });
+                               static_cast<int>(ids->GetId(2)) });
     if (caps)
     {
       mesh.Patches.push_back(caps->GetComponent(cell, 0) != 0 ? CapPatch : SurfacePatch);
@@ -70,7 +73,7 @@ void IndexedMeshToPolyData(const IndexedMesh& mesh, vtkPolyData* output)
   }
   vtkNew<vtkCellArray> polys;
   polys->AllocateExact(static_cast<vtkIdType>(mesh.Triangles.size()),
-    static_cast<vtkIdType>(3 * mesh.Triangles.size()));
+                       static_cast<vtkIdType>(3 * mesh.Triangles.size()));
   vtkNew<vtkUnsignedCharArray> caps;
   caps->SetName(arrays::Cap);
   caps->SetNumberOfValues(static_cast<vtkIdType>(mesh.Triangles.size()));
@@ -79,7 +82,7 @@ void IndexedMeshToPolyData(const IndexedMesh& mesh, vtkPolyData* output)
     const vtkIdType ids[3] = { mesh.Triangles[t][0], mesh.Triangles[t][1], mesh.Triangles[t][2] };
     polys->InsertNextCell(3, ids);
     caps->SetValue(static_cast<vtkIdType>(t),
-      !mesh.Patches.empty() && mesh.Patches[t] == CapPatch ? 1 : 0);
+                   !mesh.Patches.empty() && mesh.Patches[t] == CapPatch ? 1 : 0);
   }
   output->Initialize();
   output->SetPoints(points);
@@ -117,7 +120,7 @@ void CutResultToPolyData(const CutResult& result, vtkPolyData* output)
     for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
     {
       const vtkIdType ids[3] = { offset + mesh.Triangles[t][0], offset + mesh.Triangles[t][1],
-        offset + mesh.Triangles[t][2] };
+                                 offset + mesh.Triangles[t][2] };
       polys->InsertNextCell(3, ids);
       pieceIds->InsertNextValue(static_cast<int>(p));
       caps->InsertNextValue(mesh.Patches[t] == CapPatch ? 1 : 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgPolyDataMesh.h
  * @brief Meshes of the cutting cores to and from vtkPolyData, with the pieces' arrays.

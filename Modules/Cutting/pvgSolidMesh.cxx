@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Validation and conversion of solids for the cutting cores (CGAL, exact kernel).
 #include "pvgSolidMesh.h"
 
@@ -43,7 +45,7 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
   if (!input.Patches.empty() && input.Patches.size() != input.Triangles.size())
   {
     throw InputError(name + ": " + std::to_string(input.Patches.size()) + " patch labels for " +
-      std::to_string(input.Triangles.size()) + " triangles");
+                     std::to_string(input.Triangles.size()) + " triangles");
   }
   std::vector<char> used(numberOfPoints, 0);
   for (std::size_t t = 0; t < input.Triangles.size(); ++t)
@@ -53,7 +55,7 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
       if (index < 0 || static_cast<std::size_t>(index) >= numberOfPoints)
       {
         throw InputError(name + ": triangle " + std::to_string(t) + " refers to point " +
-          std::to_string(index) + " of " + std::to_string(numberOfPoints));
+                         std::to_string(index) + " of " + std::to_string(numberOfPoints));
       }
       used[index] = 1;
     }
@@ -92,8 +94,9 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
   {
     std::vector<std::uint32_t> byInput(representative.size());
     std::iota(byInput.begin(), byInput.end(), 0u);
-    std::sort(byInput.begin(), byInput.end(),
-      [&](std::uint32_t a, std::uint32_t b) { return representative[a] < representative[b]; });
+    std::sort(byInput.begin(), byInput.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return representative[a] < representative[b];
+    });
     for (std::uint32_t r = 0; r < byInput.size(); ++r)
     {
       rank[byInput[r]] = r;
@@ -102,8 +105,8 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
 
   Mesh mesh;
   mesh.reserve(static_cast<Mesh::size_type>(representative.size()),
-    static_cast<Mesh::size_type>(3 * input.Triangles.size() / 2 + 3),
-    static_cast<Mesh::size_type>(input.Triangles.size()));
+               static_cast<Mesh::size_type>(3 * input.Triangles.size() / 2 + 3),
+               static_cast<Mesh::size_type>(input.Triangles.size()));
   std::vector<Vertex> vertices(representative.size());
   {
     std::vector<std::uint32_t> inputOrder(representative.size());
@@ -130,8 +133,8 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
     const auto& m = triangles[t];
     const bool repeated = m[0] == m[1] || m[1] == m[2] || m[2] == m[0];
     if (repeated ||
-      CGAL::collinear(mesh.point(vertices[m[0]]), mesh.point(vertices[m[1]]),
-        mesh.point(vertices[m[2]])))
+        CGAL::collinear(mesh.point(vertices[m[0]]), mesh.point(vertices[m[1]]),
+                        mesh.point(vertices[m[2]])))
     {
       if (degenerate++ == 0)
       {
@@ -145,9 +148,10 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
       if (!directed.emplace(key, static_cast<std::uint32_t>(t)).second)
       {
         const bool third = directed.count(EdgeKey(m[(k + 1) % 3], m[k])) != 0;
-        throw InputError(name + (third
-            ? ": not manifold: an edge is shared by more than two triangles (triangle "
-            : ": triangles are not consistently oriented (triangle ") +
+        throw InputError(
+          name +
+          (third ? ": not manifold: an edge is shared by more than two triangles (triangle "
+                 : ": triangles are not consistently oriented (triangle ") +
           std::to_string(t) + " and triangle " + std::to_string(directed[key]) + ")");
       }
     }
@@ -155,8 +159,8 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
   if (degenerate != 0)
   {
     throw InputError(name + ": " + std::to_string(degenerate) +
-      " degenerate (zero-area) triangle(s), the first is triangle " +
-      std::to_string(firstDegenerate));
+                     " degenerate (zero-area) triangle(s), the first is triangle " +
+                     std::to_string(firstDegenerate));
   }
   if (closed)
   {
@@ -170,7 +174,7 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
     if (open != 0)
     {
       throw InputError(name + ": the mesh is not closed: " + std::to_string(open) +
-        " boundary edge(s) around holes (close them first, e.g. vtkPVGCloseHoles)");
+                       " boundary edge(s) around holes (close them first, e.g. vtkPVGCloseHoles)");
     }
   }
 
@@ -182,7 +186,7 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
     if (f == Mesh::null_face())
     {
       throw InputError(name + ": not manifold: two fans of triangles meet at a vertex (triangle " +
-        std::to_string(t) + ")");
+                       std::to_string(t) + ")");
     }
     patches[f] = input.Patches.empty() ? SurfacePatch : input.Patches[t];
   }
@@ -204,7 +208,7 @@ Mesh BuildMesh(const IndexedMesh& input, const std::string& name, bool closed)
     if (fan != incident[m])
     {
       throw InputError(name + ": not manifold: two fans of triangles meet at point " +
-        std::to_string(representative[m]));
+                       std::to_string(representative[m]));
     }
   }
   return mesh;
@@ -249,8 +253,8 @@ const SolidMesh::Impl& SolidMesh::Internal() const
   return *this->Data;
 }
 
-SolidMesh SolidMesh::FromIndexedMesh(
-  const IndexedMesh& mesh, const std::string& name, const SolidOptions& options)
+SolidMesh SolidMesh::FromIndexedMesh(const IndexedMesh& mesh, const std::string& name,
+                                     const SolidOptions& options)
 {
   std::unique_ptr<Impl> impl(new Impl);
   impl->Name = name;
@@ -284,7 +288,8 @@ IndexedMesh SolidMesh::ToIndexedMesh() const
   {
     const cgal::Point& p = mesh.point(v);
     index[v] = static_cast<int>(out.Points.size());
-    out.Points.push_back({ CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) });
+    out.Points.push_back(
+      { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) });
   }
   auto patches = mesh.property_map<cgal::Face, int>(cgal::PatchProperty);
   out.Triangles.reserve(mesh.number_of_faces());
@@ -444,7 +449,7 @@ IndexedMesh CloseHoles(const IndexedMesh& input, const std::string& name, std::s
   if (closed != borders.size())
   {
     throw InputError(name + ": " + std::to_string(borders.size() - closed) + " of " +
-      std::to_string(borders.size()) + " holes could not be filled");
+                     std::to_string(borders.size()) + " holes could not be filled");
   }
   if (holesClosed)
   {

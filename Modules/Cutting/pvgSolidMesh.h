@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSolidMesh.h
  * @brief A closed, manifold, self-intersection-free triangle mesh held with exact coordinates.
@@ -67,8 +69,8 @@ public:
    * or a vertex where two fans meet (not manifold), triangles oriented inconsistently, holes
    * (not closed), self-intersections, or no volume. A mesh oriented inwards is turned outwards.
    */
-  static SolidMesh FromIndexedMesh(
-    const IndexedMesh& mesh, const std::string& name, const SolidOptions& options = SolidOptions());
+  static SolidMesh FromIndexedMesh(const IndexedMesh& mesh, const std::string& name,
+                                   const SolidOptions& options = SolidOptions());
 
   /// The mesh with coordinates rounded to doubles, patch labels included.
   IndexedMesh ToIndexedMesh() const;
@@ -107,8 +109,8 @@ private:
  * pvg::InputError (naming `name`) for meshes that are not manifold triangle surfaces. The
  * result still has to pass SolidMesh::FromIndexedMesh (a filled hole may self-intersect).
  */
-PVGCUTTING_EXPORT IndexedMesh CloseHoles(
-  const IndexedMesh& mesh, const std::string& name, std::size_t* holesClosed = nullptr);
+PVGCUTTING_EXPORT IndexedMesh CloseHoles(const IndexedMesh& mesh, const std::string& name,
+                                         std::size_t* holesClosed = nullptr);
 }
 
 #endif

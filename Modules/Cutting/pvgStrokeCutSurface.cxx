@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The swept surface of a cutting stroke (see pvgStrokeCutSurface.h).
 #include "pvgStrokeCutSurface.h"
 
@@ -34,8 +36,8 @@ Point2 EndDirection(const Polyline2& points, bool atStart, double reach)
 }
 }
 
-IndexedMesh SweptStrokeSurface(
-  const Stroke& stroke, const double bounds[6], const StrokeSurfaceOptions& options)
+IndexedMesh SweptStrokeSurface(const Stroke& stroke, const double bounds[6],
+                               const StrokeSurfaceOptions& options)
 {
   if (!(bounds[1] >= bounds[0] && bounds[3] >= bounds[2] && bounds[5] >= bounds[4]))
   {
@@ -63,7 +65,7 @@ IndexedMesh SweptStrokeSurface(
   if (points.size() < (closed ? 3u : 2u))
   {
     throw InputError("stroke: a cut needs at least " + std::to_string(closed ? 3 : 2) +
-      " distinct points");
+                     " distinct points");
   }
   if (options.Spacing > 0)
   {
@@ -90,8 +92,8 @@ IndexedMesh SweptStrokeSurface(
     }
   }
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   for (int c = 0; c < 8; ++c)
   {
     const Vec3 corner{ bounds[c & 1], bounds[2 + ((c >> 1) & 1)], bounds[4 + ((c >> 2) & 1)] };
@@ -127,8 +129,9 @@ IndexedMesh SweptStrokeSurface(
     const double reach = std::max(options.Spacing, 1.0) * 3.0;
     const Point2 startDirection = EndDirection(points, true, reach);
     const Point2 endDirection = EndDirection(points, false, reach);
-    points.insert(points.begin(), { points.front()[0] + extent * startDirection[0],
-                                    points.front()[1] + extent * startDirection[1] });
+    points.insert(points.begin(),
+                  { points.front()[0] + extent * startDirection[0],
+                    points.front()[1] + extent * startDirection[1] });
     points.push_back(
       { points.back()[0] + extent * endDirection[0], points.back()[1] + extent * endDirection[1] });
     if (SelfIntersects(points, false))

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStrokeCutSurface.h
  * @brief The cutting surface of a freeform stroke: the stroke swept along the view.
@@ -37,8 +39,9 @@ struct StrokeSurfaceOptions
  * Throws pvg::InputError when the stroke has fewer than 2 distinct points, its camera is
  * invalid, it crosses itself (also once its ends are extended), or the box is empty.
  */
-PVGCUTTING_EXPORT IndexedMesh SweptStrokeSurface(const Stroke& stroke, const double bounds[6],
-  const StrokeSurfaceOptions& options = StrokeSurfaceOptions());
+PVGCUTTING_EXPORT IndexedMesh
+SweptStrokeSurface(const Stroke& stroke, const double bounds[6],
+                   const StrokeSurfaceOptions& options = StrokeSurfaceOptions());
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGCloseHoles.h"
 
 #include "pvgError.h"
@@ -11,8 +13,8 @@
 
 vtkStandardNewMacro(vtkPVGCloseHoles);
 
-int vtkPVGCloseHoles::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGCloseHoles::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGCloseHoles
  * @brief   fills the holes of a scanned triangle mesh so that it can be cut

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGMeshCut.h"
 
 #include "pvgError.h"
@@ -66,8 +68,8 @@ vtkMTimeType vtkPVGMeshCut::GetMTime()
   return time;
 }
 
-int vtkPVGMeshCut::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGMeshCut::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                               vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorMessage.clear();
@@ -92,8 +94,8 @@ int vtkPVGMeshCut::RequestData(
         entry.Checked = false;
         pvg::SolidOptions options;
         options.CheckSelfIntersection = this->CheckSelfIntersection;
-        entry.Solid = pvg::SolidMesh::FromIndexedMesh(
-          pvg::IndexedMeshFromPolyData(input, name), name, options);
+        entry.Solid =
+          pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(input, name), name, options);
         entry.Data = input;
         entry.Time = input->GetMTime();
         entry.Checked = true;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGMeshCut
  * @brief   splits closed triangle meshes by a stroke swept along the view, or by a surface

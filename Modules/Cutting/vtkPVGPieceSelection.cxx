@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGPieceSelection.h"
 
 #include "pvgPolyDataMesh.h"
@@ -19,8 +21,8 @@
 
 vtkStandardNewMacro(vtkPVGPieceSelection);
 
-int vtkPVGPieceSelection::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGPieceSelection::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                      vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);

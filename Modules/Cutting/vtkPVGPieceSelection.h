@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGPieceSelection
  * @brief   keeps some pieces of a cut: by side of the stroke, by id, or the largest

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::GUISupportQt6: hosts a VTK render window in a Qt6 QOpenGLWidget.
 # Debian's VTK::GUISupportQt is built against Qt5 and must never be linked next to Qt6
 # (Documentation/platform-notes.md, "Qt 6 next to VTK"), so PVG carries its own small adapter. Its classes are Qt

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgQVTKOpenGLWidget.h"
 
 #include <QCursor>
@@ -27,41 +29,76 @@ const char* KeySymFor(int key)
 {
   switch (key)
   {
-    case Qt::Key_Backspace: return "BackSpace";
-    case Qt::Key_Tab: return "Tab";
-    case Qt::Key_Return: return "Return";
-    case Qt::Key_Enter: return "KP_Enter";
-    case Qt::Key_Escape: return "Escape";
-    case Qt::Key_Space: return "space";
-    case Qt::Key_Delete: return "Delete";
-    case Qt::Key_Insert: return "Insert";
-    case Qt::Key_Home: return "Home";
-    case Qt::Key_End: return "End";
-    case Qt::Key_PageUp: return "Prior";
-    case Qt::Key_PageDown: return "Next";
-    case Qt::Key_Left: return "Left";
-    case Qt::Key_Right: return "Right";
-    case Qt::Key_Up: return "Up";
-    case Qt::Key_Down: return "Down";
-    case Qt::Key_Shift: return "Shift_L";
-    case Qt::Key_Control: return "Control_L";
-    case Qt::Key_Alt: return "Alt_L";
-    case Qt::Key_Meta: return "Super_L";
-    case Qt::Key_Plus: return "plus";
-    case Qt::Key_Minus: return "minus";
-    case Qt::Key_F1: return "F1";
-    case Qt::Key_F2: return "F2";
-    case Qt::Key_F3: return "F3";
-    case Qt::Key_F4: return "F4";
-    case Qt::Key_F5: return "F5";
-    case Qt::Key_F6: return "F6";
-    case Qt::Key_F7: return "F7";
-    case Qt::Key_F8: return "F8";
-    case Qt::Key_F9: return "F9";
-    case Qt::Key_F10: return "F10";
-    case Qt::Key_F11: return "F11";
-    case Qt::Key_F12: return "F12";
-    default: return nullptr;
+    case Qt::Key_Backspace:
+      return "BackSpace";
+    case Qt::Key_Tab:
+      return "Tab";
+    case Qt::Key_Return:
+      return "Return";
+    case Qt::Key_Enter:
+      return "KP_Enter";
+    case Qt::Key_Escape:
+      return "Escape";
+    case Qt::Key_Space:
+      return "space";
+    case Qt::Key_Delete:
+      return "Delete";
+    case Qt::Key_Insert:
+      return "Insert";
+    case Qt::Key_Home:
+      return "Home";
+    case Qt::Key_End:
+      return "End";
+    case Qt::Key_PageUp:
+      return "Prior";
+    case Qt::Key_PageDown:
+      return "Next";
+    case Qt::Key_Left:
+      return "Left";
+    case Qt::Key_Right:
+      return "Right";
+    case Qt::Key_Up:
+      return "Up";
+    case Qt::Key_Down:
+      return "Down";
+    case Qt::Key_Shift:
+      return "Shift_L";
+    case Qt::Key_Control:
+      return "Control_L";
+    case Qt::Key_Alt:
+      return "Alt_L";
+    case Qt::Key_Meta:
+      return "Super_L";
+    case Qt::Key_Plus:
+      return "plus";
+    case Qt::Key_Minus:
+      return "minus";
+    case Qt::Key_F1:
+      return "F1";
+    case Qt::Key_F2:
+      return "F2";
+    case Qt::Key_F3:
+      return "F3";
+    case Qt::Key_F4:
+      return "F4";
+    case Qt::Key_F5:
+      return "F5";
+    case Qt::Key_F6:
+      return "F6";
+    case Qt::Key_F7:
+      return "F7";
+    case Qt::Key_F8:
+      return "F8";
+    case Qt::Key_F9:
+      return "F9";
+    case Qt::Key_F10:
+      return "F10";
+    case Qt::Key_F11:
+      return "F11";
+    case Qt::Key_F12:
+      return "F12";
+    default:
+      return nullptr;
   }
 }
 
@@ -70,19 +107,26 @@ Qt::CursorShape CursorFor(int vtkCursor)
   switch (vtkCursor)
   {
     case VTK_CURSOR_SIZENE:
-    case VTK_CURSOR_SIZESW: return Qt::SizeBDiagCursor;
+    case VTK_CURSOR_SIZESW:
+      return Qt::SizeBDiagCursor;
     case VTK_CURSOR_SIZENW:
-    case VTK_CURSOR_SIZESE: return Qt::SizeFDiagCursor;
-    case VTK_CURSOR_SIZENS: return Qt::SizeVerCursor;
-    case VTK_CURSOR_SIZEWE: return Qt::SizeHorCursor;
-    case VTK_CURSOR_SIZEALL: return Qt::SizeAllCursor;
-    case VTK_CURSOR_HAND: return Qt::PointingHandCursor;
-    case VTK_CURSOR_CROSSHAIR: return Qt::CrossCursor;
-    default: return Qt::ArrowCursor;
+    case VTK_CURSOR_SIZESE:
+      return Qt::SizeFDiagCursor;
+    case VTK_CURSOR_SIZENS:
+      return Qt::SizeVerCursor;
+    case VTK_CURSOR_SIZEWE:
+      return Qt::SizeHorCursor;
+    case VTK_CURSOR_SIZEALL:
+      return Qt::SizeAllCursor;
+    case VTK_CURSOR_HAND:
+      return Qt::PointingHandCursor;
+    case VTK_CURSOR_CROSSHAIR:
+      return Qt::CrossCursor;
+    default:
+      return Qt::ArrowCursor;
   }
 }
 }
-
 
 namespace pvg
 {
@@ -96,7 +140,8 @@ QVTKOpenGLWidget::QVTKOpenGLWidget(QWidget* parent, Qt::WindowFlags flags)
   this->setMinimumSize(32, 32);
 
   // VTK 9.1 cannot draw into Qt's framebuffer object: it draws into its own and copies the
-  // result into a display framebuffer, which paintGL copies into Qt's (Documentation/platform-notes.md).
+  // result into a display framebuffer, which paintGL copies into Qt's
+  // (Documentation/platform-notes.md).
   this->RenderWindow->SetFrameBlitModeToNoBlit();
   // There is no context before initializeGL: every Render() until then must be a no-op.
   this->RenderWindow->SetReadyForRendering(false);
@@ -104,17 +149,18 @@ QVTKOpenGLWidget::QVTKOpenGLWidget(QWidget* parent, Qt::WindowFlags flags)
   this->Interactor->SetRenderWindow(this->RenderWindow);
 
   auto& rw = this->RenderWindowObservers;
-  rw[0] = this->RenderWindow->AddObserver(
-    vtkCommand::WindowMakeCurrentEvent, this, &QVTKOpenGLWidget::onRenderWindowEvent);
-  rw[1] = this->RenderWindow->AddObserver(
-    vtkCommand::WindowIsCurrentEvent, this, &QVTKOpenGLWidget::onRenderWindowEvent);
-  rw[2] = this->RenderWindow->AddObserver(
-    vtkCommand::WindowFrameEvent, this, &QVTKOpenGLWidget::onRenderWindowEvent);
-  rw[3] = this->RenderWindow->AddObserver(
-    vtkCommand::CursorChangedEvent, this, &QVTKOpenGLWidget::onRenderWindowEvent);
+  rw[0] = this->RenderWindow->AddObserver(vtkCommand::WindowMakeCurrentEvent, this,
+                                          &QVTKOpenGLWidget::onRenderWindowEvent);
+  rw[1] = this->RenderWindow->AddObserver(vtkCommand::WindowIsCurrentEvent, this,
+                                          &QVTKOpenGLWidget::onRenderWindowEvent);
+  rw[2] = this->RenderWindow->AddObserver(vtkCommand::WindowFrameEvent, this,
+                                          &QVTKOpenGLWidget::onRenderWindowEvent);
+  rw[3] = this->RenderWindow->AddObserver(vtkCommand::CursorChangedEvent, this,
+                                          &QVTKOpenGLWidget::onRenderWindowEvent);
 
-  // The generic interactor makes timers only when these events are observed (Documentation/platform-notes.md).
-  // QTimers repeat natively, so VTK need not re-create repeating timers after every shot.
+  // The generic interactor makes timers only when these events are observed
+  // (Documentation/platform-notes.md). QTimers repeat natively, so VTK need not re-create repeating
+  // timers after every shot.
   this->Interactor->TimerEventResetsTimerOff();
   this->InteractorObservers[0] = this->Interactor->AddObserver(
     vtkCommand::CreateTimerEvent, this, &QVTKOpenGLWidget::onInteractorEvent);
@@ -190,8 +236,9 @@ void QVTKOpenGLWidget::initializeGL()
   // Qt destroys and re-creates the context when the widget moves to another top-level window:
   // release VTK's GL objects while the old context still exists.
   QObject::disconnect(this->ContextDestroyed);
-  this->ContextDestroyed = QObject::connect(this->context(), &QOpenGLContext::aboutToBeDestroyed,
-    this, [this]() { this->releaseGraphics(); }, Qt::DirectConnection);
+  this->ContextDestroyed = QObject::connect(
+    this->context(), &QOpenGLContext::aboutToBeDestroyed, this,
+    [this]() { this->releaseGraphics(); }, Qt::DirectConnection);
 
   this->RenderWindow->SetOwnContext(false);
   this->RenderWindow->SetReadyForRendering(true);
@@ -199,7 +246,7 @@ void QVTKOpenGLWidget::initializeGL()
   const qreal ratio = this->devicePixelRatioF();
   this->RenderWindow->SetDPI(static_cast<int>(std::lround(72.0 * ratio)));
   this->Interactor->UpdateSize(static_cast<int>(std::lround(this->width() * ratio)),
-    static_cast<int>(std::lround(this->height() * ratio)));
+                               static_cast<int>(std::lround(this->height() * ratio)));
   this->NeedsRender = true;
 }
 
@@ -209,7 +256,7 @@ void QVTKOpenGLWidget::resizeGL(int width, int height)
   const qreal ratio = this->devicePixelRatioF();
   this->RenderWindow->SetDPI(static_cast<int>(std::lround(72.0 * ratio)));
   this->Interactor->UpdateSize(static_cast<int>(std::lround(width * ratio)),
-    static_cast<int>(std::lround(height * ratio)));
+                               static_cast<int>(std::lround(height * ratio)));
   this->NeedsRender = true;
 }
 
@@ -226,7 +273,8 @@ void QVTKOpenGLWidget::paintGL()
   if (this->NeedsRender)
   {
     // Qt changed GL state behind VTK's cache since the last frame: re-read it, and restore
-    // Qt's after. Qt leaves GL_LESS; VTK's passes assume GL_LEQUAL (Documentation/platform-notes.md).
+    // Qt's after. Qt leaves GL_LESS; VTK's passes assume GL_LEQUAL
+    // (Documentation/platform-notes.md).
     state->Reset();
     state->Push();
     gl->glDepthFunc(GL_LEQUAL);
@@ -255,8 +303,8 @@ void QVTKOpenGLWidget::paintGL()
     state->vtkglViewport(0, 0, width, height);
     if (source[0] > 0 && source[1] > 0)
     {
-      this->RenderWindow->BlitDisplayFramebuffer(0, 0, 0, source[0], source[1], 0, 0, width,
-        height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      this->RenderWindow->BlitDisplayFramebuffer(0, 0, 0, source[0], source[1], 0, 0, width, height,
+                                                 GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     // VTK's background alpha is 0: without this, grabbed frames are transparent (black).
     state->vtkglColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
@@ -312,7 +360,8 @@ void QVTKOpenGLWidget::onRenderWindowEvent(vtkObject*, unsigned long eventId, vo
       break;
     case vtkCommand::WindowIsCurrentEvent:
     {
-      // Unanswered, VTK takes "not current" and silently skips every frame (Documentation/platform-notes.md).
+      // Unanswered, VTK takes "not current" and silently skips every frame
+      // (Documentation/platform-notes.md).
       bool* current = static_cast<bool*>(callData);
       *current = this->context() && QOpenGLContext::currentContext() == this->context();
       break;
@@ -341,11 +390,11 @@ void QVTKOpenGLWidget::onInteractorEvent(vtkObject*, unsigned long eventId, void
   {
     const int platformId = this->NextTimerId++;
     auto* timer = new QTimer(this);
-    timer->setSingleShot(
-      this->Interactor->GetTimerEventType() == vtkRenderWindowInteractor::OneShotTimer);
+    timer->setSingleShot(this->Interactor->GetTimerEventType() ==
+                         vtkRenderWindowInteractor::OneShotTimer);
     timer->setInterval(std::max(1, this->Interactor->GetTimerEventDuration()));
-    QObject::connect(
-      timer, &QTimer::timeout, this, [this, platformId]() { this->onTimerFired(platformId); });
+    QObject::connect(timer, &QTimer::timeout, this,
+                     [this, platformId]() { this->onTimerFired(platformId); });
     this->Timers[platformId] = timer;
     timer->start();
     // A platform id of 0 tells VTK the timer could not be made.
@@ -379,15 +428,15 @@ void QVTKOpenGLWidget::onTimerFired(int platformId)
   }
 }
 
-void QVTKOpenGLWidget::setEventInformation(const QPointF& position,
-  Qt::KeyboardModifiers modifiers, int repeat, char keyCode, const char* keySym)
+void QVTKOpenGLWidget::setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers,
+                                           int repeat, char keyCode, const char* keySym)
 {
   // Qt's positions are logical pixels from the top; VTK's are device pixels from the bottom.
   const qreal ratio = this->devicePixelRatioF();
-  this->Interactor->SetEventInformationFlipY(static_cast<int>(std::lround(position.x() * ratio)),
-    static_cast<int>(std::lround(position.y() * ratio)),
-    (modifiers & Qt::ControlModifier) ? 1 : 0, (modifiers & Qt::ShiftModifier) ? 1 : 0, keyCode,
-    repeat, keySym);
+  this->Interactor->SetEventInformationFlipY(
+    static_cast<int>(std::lround(position.x() * ratio)),
+    static_cast<int>(std::lround(position.y() * ratio)), (modifiers & Qt::ControlModifier) ? 1 : 0,
+    (modifiers & Qt::ShiftModifier) ? 1 : 0, keyCode, repeat, keySym);
   this->Interactor->SetAltKey((modifiers & Qt::AltModifier) ? 1 : 0);
 }
 
@@ -397,10 +446,14 @@ unsigned long PressEventFor(Qt::MouseButton button)
 {
   switch (button)
   {
-    case Qt::LeftButton: return vtkCommand::LeftButtonPressEvent;
-    case Qt::MiddleButton: return vtkCommand::MiddleButtonPressEvent;
-    case Qt::RightButton: return vtkCommand::RightButtonPressEvent;
-    default: return vtkCommand::NoEvent;
+    case Qt::LeftButton:
+      return vtkCommand::LeftButtonPressEvent;
+    case Qt::MiddleButton:
+      return vtkCommand::MiddleButtonPressEvent;
+    case Qt::RightButton:
+      return vtkCommand::RightButtonPressEvent;
+    default:
+      return vtkCommand::NoEvent;
   }
 }
 
@@ -408,10 +461,14 @@ unsigned long ReleaseEventFor(Qt::MouseButton button)
 {
   switch (button)
   {
-    case Qt::LeftButton: return vtkCommand::LeftButtonReleaseEvent;
-    case Qt::MiddleButton: return vtkCommand::MiddleButtonReleaseEvent;
-    case Qt::RightButton: return vtkCommand::RightButtonReleaseEvent;
-    default: return vtkCommand::NoEvent;
+    case Qt::LeftButton:
+      return vtkCommand::LeftButtonReleaseEvent;
+    case Qt::MiddleButton:
+      return vtkCommand::MiddleButtonReleaseEvent;
+    case Qt::RightButton:
+      return vtkCommand::RightButtonReleaseEvent;
+    default:
+      return vtkCommand::NoEvent;
   }
 }
 }
@@ -466,7 +523,8 @@ void QVTKOpenGLWidget::mouseMoveEvent(QMouseEvent* event)
 void QVTKOpenGLWidget::wheelEvent(QWheelEvent* event)
 {
   // A mouse wheel notch is 120 eighths of a degree; touchpads send many small deltas. VTK
-  // zooms a fixed step per event, so report one event per accumulated 120 (Documentation/platform-notes.md).
+  // zooms a fixed step per event, so report one event per accumulated 120
+  // (Documentation/platform-notes.md).
   const QPoint delta = event->angleDelta();
   this->WheelAccumulator += delta.y() != 0 ? delta.y() : delta.x();
   this->setEventInformation(event->position(), event->modifiers());
@@ -486,9 +544,8 @@ void QVTKOpenGLWidget::wheelEvent(QWheelEvent* event)
 char QVTKOpenGLWidget::setKeyEventInformation(QKeyEvent* event, int repeat)
 {
   const QString text = event->text();
-  const char keyCode = text.size() == 1 && text.at(0).unicode() < 128
-    ? static_cast<char>(text.at(0).unicode())
-    : 0;
+  const char keyCode =
+    text.size() == 1 && text.at(0).unicode() < 128 ? static_cast<char>(text.at(0).unicode()) : 0;
   const char* keySym = KeySymFor(event->key());
   const QByteArray printable = text.toLatin1(); // keySym may point into it: VTK copies it
   if (!keySym && keyCode > 32)

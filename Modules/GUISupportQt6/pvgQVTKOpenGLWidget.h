@@ -1,10 +1,12 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgQVTKOpenGLWidget.h
  * @brief A Qt6 QOpenGLWidget that hosts a VTK render window.
  *
  * Debian's VTK::GUISupportQt is built against Qt5, and Qt5 and Qt6 must never share a process
- * (Documentation/platform-notes.md, "Qt 6 next to VTK"). pvg::QVTKOpenGLWidget is PVG's own small adapter: it owns a
- * vtkGenericOpenGLRenderWindow that draws with Qt's OpenGL context, and a
+ * (Documentation/platform-notes.md, "Qt 6 next to VTK"). pvg::QVTKOpenGLWidget is PVG's own small
+ * adapter: it owns a vtkGenericOpenGLRenderWindow that draws with Qt's OpenGL context, and a
  * vtkGenericRenderWindowInteractor that receives Qt's mouse, wheel, key, enter/leave and
  * resize events, so VTK interactor styles and widgets work as in a native VTK window.
  *
@@ -97,8 +99,8 @@ private:
   void onInteractorEvent(vtkObject* caller, unsigned long eventId, void* callData);
   void onTimerFired(int platformId);
   void releaseGraphics(); // the context is going away (destroyed, reparented, or exit)
-  void setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers,
-    int repeat = 0, char keyCode = 0, const char* keySym = nullptr);
+  void setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0,
+                           char keyCode = 0, const char* keySym = nullptr);
   /// Key code and symbol of a Qt key event into the interactor (with the cursor's position);
   /// returns the key code (0 for keys without a character).
   char setKeyEventInformation(QKeyEvent* event, int repeat);
@@ -109,8 +111,8 @@ private:
   unsigned long InteractorObservers[2] = { 0, 0 };
   QMetaObject::Connection ContextDestroyed;
 
-  bool NeedsRender = true; // render in the next paintGL rather than re-blit the last frame
-  bool InPaint = false;    // inside paintGL: frame events must not ask for another update
+  bool NeedsRender = true;   // render in the next paintGL rather than re-blit the last frame
+  bool InPaint = false;      // inside paintGL: frame events must not ask for another update
   bool FramePending = false; // VTK rendered outside paintGL; paintGL only copies the frame
   int FramesRendered = 0;
   int WheelAccumulator = 0; // angle delta in eighths of a degree, reported per +-120

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Interaction: interactor styles for strokes (and later the knife), stroke overlays.
 set(classes
   vtkPVGInteractorStyleStroke

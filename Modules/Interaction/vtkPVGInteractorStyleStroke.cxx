@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGInteractorStyleStroke.h"
 
 #include "vtkPVGStroke.h"
@@ -71,8 +73,8 @@ void vtkPVGInteractorStyleStroke::ClearStroke()
   this->Stroke->Initialize();
 }
 
-void vtkPVGInteractorStyleStroke::ShowStroke(
-  vtkPVGStroke* stroke, vtkRenderer* renderer, bool subtract)
+void vtkPVGInteractorStyleStroke::ShowStroke(vtkPVGStroke* stroke, vtkRenderer* renderer,
+                                             bool subtract)
 {
   this->ClearStroke();
   if (!stroke || !renderer)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGInteractorStyleStroke
  * @brief   draw freeform strokes over a rendered view; the other buttons move the camera

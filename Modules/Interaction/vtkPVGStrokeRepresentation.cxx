@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStrokeRepresentation.h"
 
 #include "pvgStrokeGeometry.h"
@@ -83,8 +85,8 @@ bool vtkPVGStrokeRepresentation::IsHatched()
   return stroke.Points.size() >= 2 && (this->Completed || stroke.IsClosed());
 }
 
-void vtkPVGStrokeRepresentation::BuildGeometry(
-  int windowWidth, int windowHeight, vtkPolyData* line, vtkPolyData* hatch)
+void vtkPVGStrokeRepresentation::BuildGeometry(int windowWidth, int windowHeight, vtkPolyData* line,
+                                               vtkPolyData* hatch)
 {
   const pvg::Stroke& stroke = this->Stroke->GetStroke();
   const bool closed = stroke.Points.size() >= 3 && stroke.IsClosed();
@@ -101,7 +103,7 @@ void vtkPVGStrokeRepresentation::BuildGeometry(
     if (rescale)
     {
       points.push_back({ 0.5 * windowWidth + (p[0] - 0.5 * fromW) * scale,
-        0.5 * windowHeight + (p[1] - 0.5 * fromH) * scale });
+                         0.5 * windowHeight + (p[1] - 0.5 * fromH) * scale });
     }
     else
     {
@@ -159,8 +161,8 @@ void vtkPVGStrokeRepresentation::BuildGeometry(
       const pvg::Point2& p = samples[i];
       const vtkIdType ids[2] = {
         xyz->InsertNextPoint(p[0] + gap * nx, p[1] + gap * ny, 0.0),
-        xyz->InsertNextPoint(
-          p[0] + (gap + this->HatchLength) * nx, p[1] + (gap + this->HatchLength) * ny, 0.0),
+        xyz->InsertNextPoint(p[0] + (gap + this->HatchLength) * nx,
+                             p[1] + (gap + this->HatchLength) * ny, 0.0),
       };
       cells->InsertNextCell(2, ids);
     }

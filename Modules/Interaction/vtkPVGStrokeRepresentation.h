@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStrokeRepresentation
  * @brief   draws a freeform stroke over a view, hatched on its inside

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Rendering: transfer-function presets (ParaView preset JSON) and volume views.
 set(classes
   vtkPVGTransferFunctionPreset

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgAnatomicalView.h"
 
 #include "pvgError.h"
@@ -43,8 +45,9 @@ const ViewSpec& Spec(AnatomicalView view)
 // World direction of a patient direction: D^T p.
 Vec3 ToWorld(const Direction3& d, const Vec3& p)
 {
-  return Normalized({ d[0] * p[0] + d[3] * p[1] + d[6] * p[2], d[1] * p[0] + d[4] * p[1] + d[7] * p[2],
-    d[2] * p[0] + d[5] * p[1] + d[8] * p[2] });
+  return Normalized({ d[0] * p[0] + d[3] * p[1] + d[6] * p[2],
+                      d[1] * p[0] + d[4] * p[1] + d[7] * p[2],
+                      d[2] * p[0] + d[5] * p[1] + d[8] * p[2] });
 }
 }
 
@@ -52,7 +55,7 @@ AnatomicalView ParseAnatomicalView(const std::string& name)
 {
   std::string lower = name;
   std::transform(lower.begin(), lower.end(), lower.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   for (const ViewSpec& spec : Views)
   {
     if (lower == spec.Name)
@@ -61,7 +64,7 @@ AnatomicalView ParseAnatomicalView(const std::string& name)
     }
   }
   throw InputError("unknown view '" + name +
-    "' (use left, right, anterior, posterior, superior or inferior)");
+                   "' (use left, right, anterior, posterior, superior or inferior)");
 }
 
 std::string AnatomicalViewName(AnatomicalView view)
@@ -80,16 +83,17 @@ std::vector<std::string> AnatomicalViewNames()
 }
 
 Camera AnatomicalCamera(AnatomicalView view, const double bounds[6], const Direction3& direction,
-  int width, int height, double viewAngle)
+                        int width, int height, double viewAngle)
 {
   const ViewSpec& spec = Spec(view);
   const Vec3 center{ 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
+                     0.5 * (bounds[4] + bounds[5]) };
   const double radius = 0.5 *
     std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
-      std::pow(bounds[5] - bounds[4], 2));
+              std::pow(bounds[5] - bounds[4], 2));
   const Vec3 toward = ToWorld(direction, spec.Toward);
-  const Vec3 up = Normalized(Sub(ToWorld(direction, spec.Up), Scale(toward, Dot(toward, ToWorld(direction, spec.Up)))));
+  const Vec3 up = Normalized(
+    Sub(ToWorld(direction, spec.Up), Scale(toward, Dot(toward, ToWorld(direction, spec.Up)))));
   const Vec3 right = Cross(Scale(toward, -1.0), up);
 
   // The nearest distance at which every corner of the box is inside the view, with a margin:
@@ -105,7 +109,8 @@ Camera AnatomicalCamera(AnatomicalView view, const double bounds[6], const Direc
     const Vec3 corner{ bounds[c & 1], bounds[2 + ((c >> 1) & 1)], bounds[4 + ((c >> 2) & 1)] };
     const Vec3 offset = Sub(corner, center);
     const double needed = std::max(std::abs(Dot(offset, up)) / tanHalf,
-                            std::abs(Dot(offset, right)) / (tanHalf * aspect)) * margin +
+                                   std::abs(Dot(offset, right)) / (tanHalf * aspect)) *
+        margin +
       Dot(offset, toward);
     distance = std::max(distance, needed);
   }
@@ -117,7 +122,8 @@ Camera AnatomicalCamera(AnatomicalView view, const double bounds[6], const Direc
   camera.ViewUp = up;
   camera.ViewAngle = viewAngle;
   camera.ParallelScale = radius;
-  camera.ClippingRange = { std::max(distance - 1.5 * radius, 1e-3 * distance), distance + 1.5 * radius };
+  camera.ClippingRange = { std::max(distance - 1.5 * radius, 1e-3 * distance),
+                           distance + 1.5 * radius };
   camera.WindowSize = { width, height };
   return camera;
 }

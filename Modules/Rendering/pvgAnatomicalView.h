@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgAnatomicalView.h
  * @brief Cameras that look at a volume from a patient direction (left, anterior, ...).
@@ -43,7 +45,8 @@ using Direction3 = std::array<double, 9>; ///< row-major 3x3
  * bounding sphere fills most of the window's height, with a clipping range that holds it.
  */
 PVGRENDERING_EXPORT Camera AnatomicalCamera(AnatomicalView view, const double bounds[6],
-  const Direction3& direction, int width, int height, double viewAngle = 30.0);
+                                            const Direction3& direction, int width, int height,
+                                            double viewAngle = 30.0);
 }
 
 #endif

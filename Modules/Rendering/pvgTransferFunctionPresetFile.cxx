@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTransferFunctionPresetFile.h"
 
 #include "pvgAtomicFile.h"
@@ -55,18 +57,20 @@ namespace
   throw InputError(where + ": " + what);
 }
 
-std::vector<std::array<double, 4>> Quads(
-  const json& values, std::size_t stride, const std::string& where, const char* field)
+std::vector<std::array<double, 4>> Quads(const json& values, std::size_t stride,
+                                         const std::string& where, const char* field)
 {
   if (!values.is_array() || values.size() % stride != 0 || values.empty())
   {
-    Fail(where, std::string("field '") + field + "' must hold " + std::to_string(stride) +
-        " numbers per point");
+    Fail(where,
+         std::string("field '") + field + "' must hold " + std::to_string(stride) +
+           " numbers per point");
   }
   if (values.size() / stride > MaximumPresetPoints)
   {
-    Fail(where, std::string("field '") + field + "' holds " + std::to_string(values.size() / stride) +
-        " points, more than the limit of " + std::to_string(MaximumPresetPoints));
+    Fail(where,
+         std::string("field '") + field + "' holds " + std::to_string(values.size() / stride) +
+           " points, more than the limit of " + std::to_string(MaximumPresetPoints));
   }
   std::vector<std::array<double, 4>> points;
   for (std::size_t i = 0; i < values.size(); i += stride)
@@ -75,9 +79,11 @@ std::vector<std::array<double, 4>> Quads(
     for (std::size_t k = 0; k < stride; ++k)
     {
       if (!values[i + k].is_number() || !std::isfinite(values[i + k].get<double>()) ||
-        std::fabs(values[i + k].get<double>()) > 1e15)
+          std::fabs(values[i + k].get<double>()) > 1e15)
       {
-        Fail(where, std::string("field '") + field + "' holds a value that is not a finite number (|x| <= 1e15)");
+        Fail(where,
+             std::string("field '") + field +
+               "' holds a value that is not a finite number (|x| <= 1e15)");
       }
       p[k] = values[i + k].get<double>();
     }
@@ -234,7 +240,8 @@ TransferFunctionPreset LoadPreset(const std::string& pathOrName)
       {
         names += (names.empty() ? "" : ", ") + n;
       }
-      throw InputError(pathOrName + ": no such preset file or shipped preset (shipped: " + names + ")");
+      throw InputError(pathOrName + ": no such preset file or shipped preset (shipped: " + names +
+                       ")");
     }
     path = shipped.string();
   }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTransferFunctionPresetFile.h
  * @brief Transfer functions in ParaView's colour-map preset JSON.
@@ -27,7 +29,7 @@ constexpr std::size_t MaximumPresetPoints = 4096;
 struct PVGRENDERING_EXPORT TransferFunctionPreset
 {
   std::string Name;
-  std::string ColorSpace = "RGB"; ///< RGB, HSV, Lab, Diverging (ParaView's names)
+  std::string ColorSpace = "RGB";                   ///< RGB, HSV, Lab, Diverging (ParaView's names)
   std::vector<std::array<double, 4>> RGBPoints;     ///< x, r, g, b
   std::vector<std::array<double, 4>> OpacityPoints; ///< x, alpha, midpoint, sharpness
   bool AbsoluteRange = false;
@@ -43,12 +45,12 @@ struct PVGRENDERING_EXPORT TransferFunctionPreset
 PVGRENDERING_EXPORT std::vector<TransferFunctionPreset> ReadPresetFile(const std::string& path);
 
 /// Parses preset JSON text; `source` names it in messages.
-PVGRENDERING_EXPORT std::vector<TransferFunctionPreset> ParsePresets(
-  const std::string& text, const std::string& source);
+PVGRENDERING_EXPORT std::vector<TransferFunctionPreset> ParsePresets(const std::string& text,
+                                                                     const std::string& source);
 
 /// Writes presets as a ParaView preset file (atomically).
-PVGRENDERING_EXPORT void WritePresetFile(
-  const std::string& path, const std::vector<TransferFunctionPreset>& presets);
+PVGRENDERING_EXPORT void WritePresetFile(const std::string& path,
+                                         const std::vector<TransferFunctionPreset>& presets);
 
 /// The folder of presets shipped with PVG (Data/Presets).
 PVGRENDERING_EXPORT std::string PresetDirectory();

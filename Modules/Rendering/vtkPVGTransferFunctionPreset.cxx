@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGTransferFunctionPreset.h"
 
 #include "pvgError.h"
@@ -22,7 +24,8 @@ vtkPVGTransferFunctionPreset::~vtkPVGTransferFunctionPreset() = default;
 bool vtkPVGTransferFunctionPreset::Load(const char* pathOrName)
 {
   pvg::TransferFunctionPreset loaded;
-  if (!pvg::CaptureError([&] { loaded = pvg::LoadPreset(pathOrName ? pathOrName : ""); }, this->ErrorMessage))
+  if (!pvg::CaptureError([&] { loaded = pvg::LoadPreset(pathOrName ? pathOrName : ""); },
+                         this->ErrorMessage))
   {
     vtkErrorMacro(<< this->ErrorMessage);
     return false;
@@ -37,8 +40,8 @@ void vtkPVGTransferFunctionPreset::SetPreset(const pvg::TransferFunctionPreset& 
   this->Modified();
 }
 
-void vtkPVGTransferFunctionPreset::BuildColorTransferFunction(
-  vtkColorTransferFunction* colors, double rangeMin, double rangeMax)
+void vtkPVGTransferFunctionPreset::BuildColorTransferFunction(vtkColorTransferFunction* colors,
+                                                              double rangeMin, double rangeMax)
 {
   if (!colors)
   {
@@ -69,8 +72,8 @@ void vtkPVGTransferFunctionPreset::BuildColorTransferFunction(
   }
 }
 
-void vtkPVGTransferFunctionPreset::BuildOpacityFunction(
-  vtkPiecewiseFunction* opacity, double rangeMin, double rangeMax)
+void vtkPVGTransferFunctionPreset::BuildOpacityFunction(vtkPiecewiseFunction* opacity,
+                                                        double rangeMin, double rangeMax)
 {
   if (!opacity)
   {
@@ -90,7 +93,8 @@ void vtkPVGTransferFunctionPreset::BuildOpacityFunction(
   }
 }
 
-void vtkPVGTransferFunctionPreset::ApplyTo(vtkVolumeProperty* property, double rangeMin, double rangeMax)
+void vtkPVGTransferFunctionPreset::ApplyTo(vtkVolumeProperty* property, double rangeMin,
+                                           double rangeMax)
 {
   if (!property)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGTransferFunctionPreset
  * @brief   a volume-rendering transfer function read from ParaView preset JSON
@@ -43,7 +45,8 @@ public:
   bool GetAbsoluteRange() { return this->Preset.AbsoluteRange; }
 
   /// Fills `colors` for data spanning [rangeMin, rangeMax].
-  void BuildColorTransferFunction(vtkColorTransferFunction* colors, double rangeMin, double rangeMax);
+  void BuildColorTransferFunction(vtkColorTransferFunction* colors, double rangeMin,
+                                  double rangeMax);
   /// Fills `opacity` for data spanning [rangeMin, rangeMax]; a preset without "Points" gives a
   /// linear ramp from transparent to opaque.
   void BuildOpacityFunction(vtkPiecewiseFunction* opacity, double rangeMin, double rangeMax);
@@ -51,7 +54,10 @@ public:
   void ApplyTo(vtkVolumeProperty* property, double rangeMin, double rangeMax);
 
 #ifndef __VTK_WRAP__
-  const pvg::TransferFunctionPreset& GetPreset() const { return this->Preset; }
+  const pvg::TransferFunctionPreset& GetPreset() const
+  {
+    return this->Preset;
+  }
   void SetPreset(const pvg::TransferFunctionPreset& preset);
 #endif
 

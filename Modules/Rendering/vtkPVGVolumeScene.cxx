@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGVolumeScene.h"
 
 #include "pvgAnatomicalView.h"
@@ -126,10 +128,12 @@ struct AddLuminanceAlpha
       const double r = std::clamp(c[0], 0.0, 255.0), g = std::clamp(c[1], 0.0, 255.0),
                    b = std::clamp(c[2], 0.0, 255.0);
       const double luminance = 0.299 * r + 0.587 * g + 0.114 * b;
-      this->Rgba->SetTypedTuple(i, std::array<unsigned char, 4>{ static_cast<unsigned char>(r),
-                                     static_cast<unsigned char>(g), static_cast<unsigned char>(b),
-                                     static_cast<unsigned char>(std::lround(luminance)) }
-                                     .data());
+      this->Rgba->SetTypedTuple(
+        i,
+        std::array<unsigned char, 4>{ static_cast<unsigned char>(r), static_cast<unsigned char>(g),
+                                      static_cast<unsigned char>(b),
+                                      static_cast<unsigned char>(std::lround(luminance)) }
+          .data());
     }
   }
 };
@@ -209,13 +213,14 @@ void vtkPVGVolumeScene::GetPatientDirection(vtkImageData* image, double directio
   {
     for (int i = 0; i < 9; ++i)
     {
-      direction[i] = array->GetComponent(i / array->GetNumberOfComponents(),
-        i % array->GetNumberOfComponents());
+      direction[i] =
+        array->GetComponent(i / array->GetNumberOfComponents(), i % array->GetNumberOfComponents());
     }
   }
 }
 
-bool vtkPVGVolumeScene::SetAnatomicalView(vtkCamera* camera, const char* view, int width, int height)
+bool vtkPVGVolumeScene::SetAnatomicalView(vtkCamera* camera, const char* view, int width,
+                                          int height)
 {
   if (!camera || !this->Input)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGVolumeScene
  * @brief   a volume rendered with vtkSmartVolumeMapper and a PVG transfer-function preset

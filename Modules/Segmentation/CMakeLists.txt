@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Segmentation: the volume catcher (dissertation, chapter 6).
 set(classes
   vtkPVGSilhouetteCoefficient

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCatcherImages.h
  * @brief The grey volumes the catcher works on, made from a vtkImageData.
@@ -27,8 +29,8 @@ PVGSEGMENTATION_EXPORT std::vector<float> GreyValues(vtkImageData* image);
 
 /// What a person sees through `preset` (stretched over the data's range as the view does);
 /// GreyValues when preset is null.
-PVGSEGMENTATION_EXPORT std::vector<float> PerceivedValues(
-  vtkImageData* image, const TransferFunctionPreset* preset);
+PVGSEGMENTATION_EXPORT std::vector<float> PerceivedValues(vtkImageData* image,
+                                                          const TransferFunctionPreset* preset);
 
 /// The image's geometry (dimensions, spacing, the first voxel's position) as a ScalarGrid
 /// without values.

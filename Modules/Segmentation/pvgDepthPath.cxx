@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgDepthPath.h"
 
 #include <algorithm>
@@ -13,7 +15,7 @@ constexpr double Unreachable = -std::numeric_limits<double>::infinity();
 // Forward pass from a given set of start scores; fills back pointers and returns the last
 // column's scores. `start` holds column 0's scores (Unreachable where a path may not start).
 std::vector<double> ForwardPass(const std::vector<float>& scores, int rows, int columns, int c,
-  std::vector<double> start, std::vector<int>& back)
+                                std::vector<double> start, std::vector<int>& back)
 {
   back.assign(static_cast<std::size_t>(rows) * columns, -1);
   std::vector<double> previous = std::move(start), current(rows);
@@ -68,7 +70,8 @@ DepthPath OpenPath(const std::vector<float>& scores, int rows, int columns, int 
 }
 
 // For every start row s: the best open path that starts at s (one backward pass).
-std::vector<double> BestFromEachStart(const std::vector<float>& scores, int rows, int columns, int c)
+std::vector<double> BestFromEachStart(const std::vector<float>& scores, int rows, int columns,
+                                      int c)
 {
   std::vector<double> next(scores.end() - rows, scores.end()), current(rows);
   for (int y = columns - 2; y >= 0; --y)
@@ -130,7 +133,7 @@ DepthPath ClosedPath(const std::vector<float>& scores, int rows, int columns, in
 }
 
 void Enumerate(const std::vector<float>& scores, int rows, int columns, int c, bool closed,
-  std::vector<int>& current, double sum, DepthPath& best)
+               std::vector<int>& current, double sum, DepthPath& best)
 {
   const int y = static_cast<int>(current.size());
   if (y == columns)
@@ -152,17 +155,17 @@ void Enumerate(const std::vector<float>& scores, int rows, int columns, int c, b
   {
     current.push_back(x);
     Enumerate(scores, rows, columns, c, closed, current,
-      sum + scores[static_cast<std::size_t>(rows) * y + x], best);
+              sum + scores[static_cast<std::size_t>(rows) * y + x], best);
     current.pop_back();
   }
 }
 }
 
-DepthPath OptimalDepthPath(
-  const std::vector<float>& scores, int rows, int columns, int continuity, bool closed)
+DepthPath OptimalDepthPath(const std::vector<float>& scores, int rows, int columns, int continuity,
+                           bool closed)
 {
   if (rows <= 0 || columns <= 0 ||
-    scores.size() < static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns))
+      scores.size() < static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns))
   {
     return {};
   }
@@ -170,8 +173,8 @@ DepthPath OptimalDepthPath(
   return closed ? ClosedPath(scores, rows, columns, c) : OpenPath(scores, rows, columns, c);
 }
 
-DepthPath BruteForceDepthPath(
-  const std::vector<float>& scores, int rows, int columns, int continuity, bool closed)
+DepthPath BruteForceDepthPath(const std::vector<float>& scores, int rows, int columns,
+                              int continuity, bool closed)
 {
   DepthPath best;
   best.Score = Unreachable;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgDepthPath.h
  * @brief The depth of a stroke as the optimal path through the silhouette matrix.
@@ -30,11 +32,11 @@ struct DepthPath
  * `continuity` is c (>= 0). Returns an empty path when rows or columns is 0.
  */
 PVGSEGMENTATION_EXPORT DepthPath OptimalDepthPath(const std::vector<float>& scores, int rows,
-  int columns, int continuity, bool closed);
+                                                  int columns, int continuity, bool closed);
 
 /// Exhaustive search over every admissible path (tests only: exponential in columns).
 PVGSEGMENTATION_EXPORT DepthPath BruteForceDepthPath(const std::vector<float>& scores, int rows,
-  int columns, int continuity, bool closed);
+                                                     int columns, int continuity, bool closed);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgLabelSurface.h"
 
 #include <algorithm>
@@ -26,7 +28,8 @@ vtkSmartPointer<vtkPolyData> LabelSurface(vtkImageData* mask, double label, int 
   // usually fills a fraction of the volume.
   int extent[6];
   mask->GetExtent(extent);
-  int box[6] = { extent[1] + 1, extent[0] - 1, extent[3] + 1, extent[2] - 1, extent[5] + 1, extent[4] - 1 };
+  int box[6] = { extent[1] + 1, extent[0] - 1, extent[3] + 1,
+                 extent[2] - 1, extent[5] + 1, extent[4] - 1 };
   vtkDataArray* labels = mask->GetPointData()->GetScalars();
   if (!labels)
   {
@@ -38,7 +41,8 @@ vtkSmartPointer<vtkPolyData> LabelSurface(vtkImageData* mask, double label, int 
   {
     if (bytes ? bytes->GetValue(id) == label : labels->GetComponent(id, 0) == label)
     {
-      const int ijk[3] = { extent[0] + int(id % nx), extent[2] + int((id / nx) % ny), extent[4] + int(id / (vtkIdType(nx) * ny)) };
+      const int ijk[3] = { extent[0] + int(id % nx), extent[2] + int((id / nx) % ny),
+                           extent[4] + int(id / (vtkIdType(nx) * ny)) };
       for (int a = 0; a < 3; ++a)
       {
         box[2 * a] = std::min(box[2 * a], ijk[a]);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgLatticeGrid.h
  * @brief Between the sweep lattice as vtkStructuredGrid (vtkPVGStrokeSweep's output) and the

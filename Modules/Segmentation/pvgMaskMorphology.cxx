@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMaskMorphology.h"
 
 #include "pvgError.h"
@@ -115,7 +117,7 @@ namespace
 // d(p) = min_q (h (p - q))^2 + f(q), the lower envelope of parabolas rooted at the finite f(q).
 // `v`, `z` and `line` are scratch space of the line's length (+1 for z).
 void DistancePass(float* data, std::size_t n, std::size_t stride, double h, std::vector<int>& v,
-  std::vector<double>& z, std::vector<double>& line)
+                  std::vector<double>& z, std::vector<double>& line)
 {
   const double infinity = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < n; ++p)
@@ -185,7 +187,8 @@ void PassAlong(std::vector<float>& data, const std::array<int, 3>& dims, int axi
 }
 
 std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
-  const std::array<int, 3>& dims, const std::array<double, 3>& spacing)
+                                         const std::array<int, 3>& dims,
+                                         const std::array<double, 3>& spacing)
 {
   const std::size_t count = std::size_t(dims[0]) * dims[1] * dims[2];
   if (mask.size() != count)
@@ -208,7 +211,7 @@ std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
 }
 
 std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
-  const std::array<double, 3>& spacing, double radius)
+                        const std::array<double, 3>& spacing, double radius)
 {
   const std::size_t count = std::size_t(dims[0]) * dims[1] * dims[2];
   if (mask.size() != count)
@@ -228,13 +231,17 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
     for (int j = 0; j < dims[1]; ++j)
     {
       const std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
-      const std::uint8_t* first = std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
+      const std::uint8_t* first =
+        std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
       if (first == row + dims[0])
       {
         continue;
       }
-      const std::uint8_t* last = std::find_if(std::make_reverse_iterator(row + dims[0]),
-        std::make_reverse_iterator(row), [](std::uint8_t v) { return v != 0; }).base() - 1;
+      const std::uint8_t* last =
+        std::find_if(std::make_reverse_iterator(row + dims[0]), std::make_reverse_iterator(row),
+                     [](std::uint8_t v) { return v != 0; })
+          .base() -
+        1;
       lo = { std::min(lo[0], int(first - row)), std::min(lo[1], j), std::min(lo[2], k) };
       hi = { std::max(hi[0], int(last - row)), std::max(hi[1], j), std::max(hi[2], k) };
     }
@@ -264,7 +271,9 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
       }
       const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
       const std::uint8_t* src = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
-      std::copy(src + x0, src + x1, work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) + (x0 - start[0]));
+      std::copy(src + x0, src + x1,
+                work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) +
+                  (x0 - start[0]));
     }
   }
 
@@ -296,7 +305,8 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
       }
       const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
       std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
-      const float* d = distance.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
+      const float* d =
+        distance.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
       for (int x = x0; x < x1; ++x)
       {
         if (!row[x] && d[x] > r2)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMaskMorphology.h
  * @brief Binary masks made solid: enclosed holes filled, thin gaps closed by a ball.
@@ -27,16 +29,17 @@ namespace pvg
 {
 /// Fills the background components that do not touch the grid's border (6-connectivity).
 /// Returns how many voxels were filled.
-PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(
-  std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims);
+PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask,
+                                                     const std::array<int, 3>& dims);
 
 /**
  * Squared Euclidean distance (world units) from each voxel to the nearest voxel where `mask`
  * is non-zero (0 on them); voxels beyond the grid are not part of the mask. A grid without
  * foreground gives +infinity everywhere.
  */
-PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
-  const std::array<int, 3>& dims, const std::array<double, 3>& spacing);
+PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(
+  const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+  const std::array<double, 3>& spacing);
 
 /**
  * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid
@@ -44,7 +47,8 @@ PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(const std::vecto
  * how many voxels were added. A radius below the smallest spacing changes nothing.
  */
 PVGSEGMENTATION_EXPORT std::size_t CloseByBall(std::vector<std::uint8_t>& mask,
-  const std::array<int, 3>& dims, const std::array<double, 3>& spacing, double radius);
+                                               const std::array<int, 3>& dims,
+                                               const std::array<double, 3>& spacing, double radius);
 }
 
 #endif

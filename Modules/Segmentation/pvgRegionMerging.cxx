@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgRegionMerging.h"
 
 #include "pvgError.h"
@@ -12,7 +14,8 @@
 namespace pvg
 {
 RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
-  const std::array<int, 3>& dims, const std::vector<std::uint8_t>* domain)
+                                       const std::array<int, 3>& dims,
+                                       const std::vector<std::uint8_t>* domain)
   : Levels(std::move(levels))
   , Dims(dims)
 {
@@ -24,7 +27,8 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
   }
   if (count * 3 > std::numeric_limits<std::uint32_t>::max())
   {
-    throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) + ")");
+    throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
+                     ")");
   }
   if (domain)
   {
@@ -74,8 +78,10 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
       }
     }
   };
-  const std::size_t slabs = std::max<std::size_t>(1,
-    std::min<std::size_t>(nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
+  const std::size_t slabs = std::max<std::size_t>(
+    1,
+    std::min<std::size_t>(
+      nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
   auto slabStart = [&](std::size_t s) { return nz * s / slabs; };
   std::vector<std::array<std::size_t, 256>> counts(slabs);
   std::vector<std::size_t> inDomain(slabs, 0);
@@ -170,7 +176,8 @@ private:
   double Compute(std::size_t n) const
   {
     const double size = double(n);
-    return this->Factor / size * (std::min<double>(this->G, size) * std::log1p(size) + this->LogDelta);
+    return this->Factor / size *
+      (std::min<double>(this->G, size) * std::log1p(size) + this->LogDelta);
   }
   double Factor;
   int G;
@@ -212,16 +219,20 @@ void Union(std::vector<Node>& nodes, std::uint32_t a, std::uint32_t b)
   Node& big = aBigger ? na : nb;
   Node& small = aBigger ? nb : na;
   const double total = double(big.Size()) + small.Size();
-  big.Mean = static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
-  big.SizeAndLabel = (big.Size() + small.Size()) | (std::uint32_t(std::max(na.Label(), nb.Label())) << 30);
+  big.Mean =
+    static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
+  big.SizeAndLabel =
+    (big.Size() + small.Size()) | (std::uint32_t(std::max(na.Label(), nb.Label())) << 30);
   small.Parent = aBigger ? a : b;
 }
 
 // Visits the in-domain neighbour pairs (v, axis) whose first voxel lies in slices [z0, z1).
-template <typename Visit>
-void ForEachDomainPair(const RegionMergingGraph& graph, std::size_t z0, std::size_t z1, Visit&& visit)
+template<typename Visit>
+void ForEachDomainPair(const RegionMergingGraph& graph, std::size_t z0, std::size_t z1,
+                       Visit&& visit)
 {
-  const std::size_t nx = graph.Dimensions()[0], ny = graph.Dimensions()[1], nz = graph.Dimensions()[2];
+  const std::size_t nx = graph.Dimensions()[0], ny = graph.Dimensions()[1],
+                    nz = graph.Dimensions()[2];
   const std::size_t strides[3] = { 1, nx, nx * ny };
   for (std::size_t z = z0; z < z1; ++z)
   {
@@ -255,8 +266,10 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& 
 {
   constexpr int buckets = 1024;
   const std::size_t nz = graph.Dimensions()[2];
-  const std::size_t slabs = std::max<std::size_t>(1,
-    std::min<std::size_t>(nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
+  const std::size_t slabs = std::max<std::size_t>(
+    1,
+    std::min<std::size_t>(
+      nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
   auto slabStart = [&](std::size_t s) { return nz * s / slabs; };
   auto bucketOf = [&](std::uint32_t ra, std::uint32_t rb) {
     const double d = std::abs(double(nodes[ra].Mean) - double(nodes[rb].Mean));
@@ -271,13 +284,14 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& 
   vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
     for (vtkIdType s = s0; s < s1; ++s)
     {
-      ForEachDomainPair(graph, slabStart(s), slabStart(s + 1), [&](std::size_t v, int, std::size_t n) {
-        std::uint32_t ra, rb;
-        if (wanted(v, n, ra, rb))
-        {
-          ++counts[s][bucketOf(ra, rb)];
-        }
-      });
+      ForEachDomainPair(graph, slabStart(s), slabStart(s + 1),
+                        [&](std::size_t v, int, std::size_t n) {
+                          std::uint32_t ra, rb;
+                          if (wanted(v, n, ra, rb))
+                          {
+                            ++counts[s][bucketOf(ra, rb)];
+                          }
+                        });
     }
   });
   std::size_t total = 0;
@@ -294,13 +308,14 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& 
   vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
     for (vtkIdType s = s0; s < s1; ++s)
     {
-      ForEachDomainPair(graph, slabStart(s), slabStart(s + 1), [&](std::size_t v, int axis, std::size_t n) {
-        std::uint32_t ra, rb;
-        if (wanted(v, n, ra, rb))
-        {
-          edges[counts[s][bucketOf(ra, rb)]++] = static_cast<std::uint32_t>(v * 3 + axis);
-        }
-      });
+      ForEachDomainPair(
+        graph, slabStart(s), slabStart(s + 1), [&](std::size_t v, int axis, std::size_t n) {
+          std::uint32_t ra, rb;
+          if (wanted(v, n, ra, rb))
+          {
+            edges[counts[s][bucketOf(ra, rb)]++] = static_cast<std::uint32_t>(v * 3 + axis);
+          }
+        });
     }
   });
   std::size_t assigned = 0;
@@ -325,7 +340,8 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& 
 }
 
 RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
-  const std::vector<std::uint8_t>& seeds, const RegionMergingOptions& options)
+                                 const std::vector<std::uint8_t>& seeds,
+                                 const RegionMergingOptions& options)
 {
   const std::size_t count = graph.VoxelCount();
   if (seeds.size() != count)
@@ -338,7 +354,8 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   }
   if (count > Node::SizeMask)
   {
-    throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) + ")");
+    throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
+                     ")");
   }
   std::vector<Node> nodes(count);
   const std::uint8_t* I = graph.Intensities().data();
@@ -415,8 +432,8 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   return result;
 }
 
-std::vector<std::uint8_t> QuantiseLevels(
-  const float* values, std::size_t count, float low, float high, int levels)
+std::vector<std::uint8_t> QuantiseLevels(const float* values, std::size_t count, float low,
+                                         float high, int levels)
 {
   std::vector<std::uint8_t> out(count);
   const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;

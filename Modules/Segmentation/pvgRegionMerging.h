@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgRegionMerging.h
  * @brief Statistical Region Merging of a volume, constrained by foreground/background seeds.
@@ -60,7 +62,7 @@ public:
    * `domain` (optional, one byte per voxel) excludes voxels where it is 0.
    */
   RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
-    const std::vector<std::uint8_t>* domain = nullptr);
+                     const std::vector<std::uint8_t>* domain = nullptr);
 
   const std::array<int, 3>& Dimensions() const { return this->Dims; }
   std::size_t VoxelCount() const { return this->Levels.size(); }
@@ -94,11 +96,13 @@ struct RegionMergingResult
  * Background); seeds outside the domain are ignored.
  */
 PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
-  const std::vector<std::uint8_t>& seeds, const RegionMergingOptions& options);
+                                                        const std::vector<std::uint8_t>& seeds,
+                                                        const RegionMergingOptions& options);
 
 /// Quantises values linearly from [low, high] to [0, levels), clamping outside.
-PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> QuantiseLevels(
-  const float* values, std::size_t count, float low, float high, int levels = 256);
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> QuantiseLevels(const float* values,
+                                                                std::size_t count, float low,
+                                                                float high, int levels = 256);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSilhouette.h"
 
 #include <vtkSMPTools.h>
@@ -44,7 +46,7 @@ std::vector<float> GaussianKernel(double sigmaVoxels)
 // contiguous; along y and z the pass accumulates whole x rows (out row += w * in row), so every
 // access is contiguous and the inner loop vectorises.
 void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::array<int, 3>& dims,
-  int axis, const std::vector<float>& kernel)
+              int axis, const std::vector<float>& kernel)
 {
   const int radius = static_cast<int>(kernel.size() / 2);
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
@@ -71,7 +73,7 @@ void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::
   }
   const std::size_t n = dims[axis];
   const std::size_t stride = axis == 1 ? nx : nx * ny; // between rows along the axis
-  const std::size_t others = axis == 1 ? nz : ny;     // rows not along the axis
+  const std::size_t others = axis == 1 ? nz : ny;      // rows not along the axis
   const std::size_t otherStride = axis == 1 ? nx * ny : nx;
   vtkSMPTools::For(0, static_cast<vtkIdType>(others * n), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType job = begin; job < end; ++job)
@@ -139,10 +141,13 @@ BlurredVolume::BlurredVolume(const ScalarGrid& grid, double sigma, const std::ar
             for (int dj = 0; dj < f; ++dj)
               for (int di = 0; di < f; ++di)
               {
-                const std::size_t x = lo[0] + f * i + di, y = lo[1] + f * j + dj, z = lo[2] + f * k + dk;
+                const std::size_t x = lo[0] + f * i + di, y = lo[1] + f * j + dj,
+                                  z = lo[2] + f * k + dk;
                 if (x <= std::size_t(hi[0]) && y <= std::size_t(hi[1]) && z <= std::size_t(hi[2]))
                 {
-                  sum += grid.Values[x + std::size_t(grid.Dims[0]) * (y + std::size_t(grid.Dims[1]) * z)];
+                  sum +=
+                    grid
+                      .Values[x + std::size_t(grid.Dims[0]) * (y + std::size_t(grid.Dims[1]) * z)];
                   ++n;
                 }
               }
@@ -189,8 +194,8 @@ double BlurredVolume::Sample(double i, double j, double k) const
 double BlurredVolume::Value(const Vec3& world) const
 {
   return this->Sample((world[0] - this->Origin[0]) / this->Spacing[0] - this->Offset[0],
-    (world[1] - this->Origin[1]) / this->Spacing[1] - this->Offset[1],
-    (world[2] - this->Origin[2]) / this->Spacing[2] - this->Offset[2]);
+                      (world[1] - this->Origin[1]) / this->Spacing[1] - this->Offset[1],
+                      (world[2] - this->Origin[2]) / this->Spacing[2] - this->Offset[2]);
 }
 
 Vec3 BlurredVolume::Gradient(const Vec3& world) const
@@ -214,13 +219,15 @@ Vec3 BlurredVolume::Gradient(const Vec3& world) const
     double lo[3] = { c[0], c[1], c[2] }, hi[3] = { c[0], c[1], c[2] };
     lo[a] -= 1.0;
     hi[a] += 1.0;
-    const double h = (std::min(hi[a], double(this->Dims[a] - 1)) - std::max(lo[a], 0.0)) * this->Spacing[a];
+    const double h =
+      (std::min(hi[a], double(this->Dims[a] - 1)) - std::max(lo[a], 0.0)) * this->Spacing[a];
     g[a] = (this->Sample(hi[0], hi[1], hi[2]) - this->Sample(lo[0], lo[1], lo[2])) / h;
   }
   return g;
 }
 
-std::array<int, 6> LatticeRegionOfInterest(const SweepLattice& lattice, const ScalarGrid& grid, double margin)
+std::array<int, 6> LatticeRegionOfInterest(const SweepLattice& lattice, const ScalarGrid& grid,
+                                           double margin)
 {
   double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
   for (const Vec3& p : lattice.Points)
@@ -234,14 +241,18 @@ std::array<int, 6> LatticeRegionOfInterest(const SweepLattice& lattice, const Sc
   std::array<int, 6> roi{};
   for (int a = 0; a < 3; ++a)
   {
-    roi[2 * a] = std::clamp(static_cast<int>(std::floor((lo[a] - margin - grid.Origin[a]) / grid.Spacing[a])), 0, grid.Dims[a] - 1);
-    roi[2 * a + 1] = std::clamp(static_cast<int>(std::ceil((hi[a] + margin - grid.Origin[a]) / grid.Spacing[a])), 0, grid.Dims[a] - 1);
+    roi[2 * a] =
+      std::clamp(static_cast<int>(std::floor((lo[a] - margin - grid.Origin[a]) / grid.Spacing[a])),
+                 0, grid.Dims[a] - 1);
+    roi[2 * a + 1] =
+      std::clamp(static_cast<int>(std::ceil((hi[a] + margin - grid.Origin[a]) / grid.Spacing[a])),
+                 0, grid.Dims[a] - 1);
   }
   return roi;
 }
 
-std::vector<float> SilhouetteCoefficients(
-  const SweepLattice& lattice, const BlurredVolume& blurred, const SilhouetteOptions& options)
+std::vector<float> SilhouetteCoefficients(const SweepLattice& lattice, const BlurredVolume& blurred,
+                                          const SilhouetteOptions& options)
 {
   const std::size_t count = lattice.Points.size();
   std::vector<float> magnitude(count), dot(count);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSilhouette.h
  * @brief Silhouette coefficients on a sweep lattice: S_ij = |N_ij . G_ij|.
@@ -60,8 +62,9 @@ private:
 };
 
 /// Voxel index ranges that hold the lattice's points plus `margin` world units.
-PVGSEGMENTATION_EXPORT std::array<int, 6> LatticeRegionOfInterest(
-  const SweepLattice& lattice, const ScalarGrid& grid, double margin);
+PVGSEGMENTATION_EXPORT std::array<int, 6> LatticeRegionOfInterest(const SweepLattice& lattice,
+                                                                  const ScalarGrid& grid,
+                                                                  double margin);
 
 struct SilhouetteOptions
 {
@@ -72,8 +75,9 @@ struct SilhouetteOptions
 };
 
 /// S_ij for every lattice point, stored like the lattice (i + X_max * j).
-PVGSEGMENTATION_EXPORT std::vector<float> SilhouetteCoefficients(const SweepLattice& lattice,
-  const BlurredVolume& blurred, const SilhouetteOptions& options = SilhouetteOptions());
+PVGSEGMENTATION_EXPORT std::vector<float> SilhouetteCoefficients(
+  const SweepLattice& lattice, const BlurredVolume& blurred,
+  const SilhouetteOptions& options = SilhouetteOptions());
 
 /// The blur radius R (world units) for an error margin in pixels: margin x world size of a
 /// pixel at the depth of the lattice's centre (the dissertation's footnote 2).

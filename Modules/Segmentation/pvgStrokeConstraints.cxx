@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStrokeConstraints.h"
 
 #include <vtkSMPTools.h>
@@ -8,7 +10,7 @@
 namespace pvg
 {
 StrokeConstraints OffsetPath(const std::vector<Vec3>& path, bool closed, bool insideOnRight,
-  const Camera& camera, double offset)
+                             const Camera& camera, double offset)
 {
   StrokeConstraints out;
   out.Path = path;
@@ -28,7 +30,8 @@ StrokeConstraints OffsetPath(const std::vector<Vec3>& path, bool closed, bool in
       next = (j + 1) % n;
     }
     const Vec3 tangent = Sub(path[next], path[previous]);
-    const Vec3 view = frame.IsParallel() ? frame.ViewDirection() : Normalized(Sub(path[j], frame.Eye()));
+    const Vec3 view =
+      frame.IsParallel() ? frame.ViewDirection() : Normalized(Sub(path[j], frame.Eye()));
     Vec3 d = Cross(view, tangent); // right of the drawing direction on screen
     if (Norm(d) == 0.0)
     {
@@ -42,8 +45,8 @@ StrokeConstraints OffsetPath(const std::vector<Vec3>& path, bool closed, bool in
   return out;
 }
 
-StrokeConstraints MakeStrokeConstraints(
-  const SweepLattice& lattice, const DepthPath& path, const Stroke& stroke, double offset)
+StrokeConstraints MakeStrokeConstraints(const SweepLattice& lattice, const DepthPath& path,
+                                        const Stroke& stroke, double offset)
 {
   std::vector<Vec3> points;
   points.reserve(path.Rows.size());
@@ -163,7 +166,7 @@ namespace
 {
 // The zone of each voxel: its centre projected through the camera onto a w x h zone bitmap.
 std::vector<std::uint8_t> ProjectZones(const ScalarGrid& grid, const CameraFrame& frame,
-  const std::vector<std::uint8_t>& zone, int w, int h)
+                                       const std::vector<std::uint8_t>& zone, int w, int h)
 {
   std::vector<std::uint8_t> mask(grid.Count(), OutsideZone);
   const std::size_t nx = grid.Dims[0], ny = grid.Dims[1];
@@ -180,7 +183,7 @@ std::vector<std::uint8_t> ProjectZones(const ScalarGrid& grid, const CameraFrame
       {
         const Vec3 start = Sub({ grid.Origin[0], grid.Origin[1] + grid.Spacing[1] * j,
                                  grid.Origin[2] + grid.Spacing[2] * k },
-          frame.Eye());
+                               frame.Eye());
         double r = Dot(start, right), u = Dot(start, up), z = Dot(start, forward);
         std::uint8_t* row = mask.data() + nx * (j + ny * k);
         for (std::size_t i = 0; i < nx; ++i, r += stepRight, u += stepUp, z += stepDepth)
@@ -212,8 +215,8 @@ void FillQuad(std::vector<std::uint8_t>& bitmap, int w, int h, const Polyline2& 
 }
 }
 
-std::vector<std::uint8_t> InsideStrokeMask(
-  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double ringPixels)
+std::vector<std::uint8_t> InsideStrokeMask(const ScalarGrid& grid, const Stroke& stroke,
+                                           double marginPixels, double ringPixels)
 {
   const CameraFrame frame(stroke.Camera);
   const int w = stroke.Camera.WindowSize[0], h = stroke.Camera.WindowSize[1];
@@ -229,8 +232,8 @@ std::vector<std::uint8_t> InsideStrokeMask(
   return ProjectZones(grid, frame, zone, w, h);
 }
 
-std::vector<std::uint8_t> OutsideBandMask(
-  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double widthPixels)
+std::vector<std::uint8_t> OutsideBandMask(const ScalarGrid& grid, const Stroke& stroke,
+                                          double marginPixels, double widthPixels)
 {
   const CameraFrame frame(stroke.Camera);
   const int w = stroke.Camera.WindowSize[0], h = stroke.Camera.WindowSize[1];
@@ -249,10 +252,15 @@ std::vector<std::uint8_t> OutsideBandMask(
     const double nx = -ty / length, ny = tx / length;
     const double m = marginPixels, f = marginPixels + widthPixels;
     FillQuad(band, w, h,
-      { { a[0] + nx * m, a[1] + ny * m }, { b[0] + nx * m, b[1] + ny * m },
-        { b[0] + nx * f, b[1] + ny * f }, { a[0] + nx * f, a[1] + ny * f } });
-    FillQuad(right, w, h, { { a[0], a[1] }, { b[0], b[1] }, { b[0] - nx * f, b[1] - ny * f },
-                            { a[0] - nx * f, a[1] - ny * f } });
+             { { a[0] + nx * m, a[1] + ny * m },
+               { b[0] + nx * m, b[1] + ny * m },
+               { b[0] + nx * f, b[1] + ny * f },
+               { a[0] + nx * f, a[1] + ny * f } });
+    FillQuad(right, w, h,
+             { { a[0], a[1] },
+               { b[0], b[1] },
+               { b[0] - nx * f, b[1] - ny * f },
+               { a[0] - nx * f, a[1] - ny * f } });
   }
   // Where a bent stroke's left band reaches the right-hand side of another of its parts, the
   // inside wins: only pixels left of the stroke and right of none of it are background.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStrokeConstraints.h
  * @brief Foreground and background constraints around a stroke's 3D path, and its inside.
@@ -37,19 +39,21 @@ struct StrokeConstraints
  * the view vector taken from the camera's eye (or its direction, for parallel projection).
  */
 PVGSEGMENTATION_EXPORT StrokeConstraints OffsetPath(const std::vector<Vec3>& path, bool closed,
-  bool insideOnRight, const Camera& camera, double offset);
+                                                    bool insideOnRight, const Camera& camera,
+                                                    double offset);
 
 /// The 3D path of a depth path on its lattice, and its constraints offset by `offset` (e);
 /// the inside is on the right unless the closed stroke runs counter-clockwise.
-PVGSEGMENTATION_EXPORT StrokeConstraints MakeStrokeConstraints(
-  const SweepLattice& lattice, const DepthPath& path, const Stroke& stroke, double offset);
+PVGSEGMENTATION_EXPORT StrokeConstraints MakeStrokeConstraints(const SweepLattice& lattice,
+                                                               const DepthPath& path,
+                                                               const Stroke& stroke, double offset);
 
 /**
  * One SeedLabel per voxel: the voxel nearest each constraint point gets its label; a voxel
  * claimed by both sides gets none. Points outside the grid are ignored.
  */
-PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> SeedVolume(
-  const ScalarGrid& grid, const StrokeConstraints& constraints);
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> SeedVolume(const ScalarGrid& grid,
+                                                            const StrokeConstraints& constraints);
 
 /// Where a voxel's centre projects, relative to a closed stroke (InsideStrokeMask).
 enum StrokeZone : std::uint8_t
@@ -66,16 +70,20 @@ enum StrokeZone : std::uint8_t
  * inside of the sweep surface are returned"); a voxel up to `marginPixels` outside may still
  * belong to the object (the hand strays), one further out, up to `ringPixels`, does not.
  */
-PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> InsideStrokeMask(
-  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double ringPixels);
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> InsideStrokeMask(const ScalarGrid& grid,
+                                                                  const Stroke& stroke,
+                                                                  double marginPixels,
+                                                                  double ringPixels);
 
 /**
  * For an open stroke: RingZone for each voxel whose centre projects into the band from
  * `marginPixels` to `marginPixels + widthPixels` on the left of the drawing direction (the
  * outside: the right-hand side is inside), OutsideZone elsewhere.
  */
-PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> OutsideBandMask(
-  const ScalarGrid& grid, const Stroke& stroke, double marginPixels, double widthPixels);
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> OutsideBandMask(const ScalarGrid& grid,
+                                                                 const Stroke& stroke,
+                                                                 double marginPixels,
+                                                                 double widthPixels);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgVolumeCatcher.h"
 
 #include "pvgError.h"
@@ -24,7 +26,8 @@ public:
   void Lap(const char* stage)
   {
     const auto now = std::chrono::steady_clock::now();
-    this->Timings.push_back({ stage, std::chrono::duration<double, std::milli>(now - this->Start).count() });
+    this->Timings.push_back(
+      { stage, std::chrono::duration<double, std::milli>(now - this->Start).count() });
     this->Start = now;
   }
 
@@ -67,11 +70,12 @@ struct Box
   bool Empty() const { return this->Hi[0] < this->Lo[0]; }
   std::array<int, 3> Size() const
   {
-    return { this->Hi[0] - this->Lo[0] + 1, this->Hi[1] - this->Lo[1] + 1, this->Hi[2] - this->Lo[2] + 1 };
+    return { this->Hi[0] - this->Lo[0] + 1, this->Hi[1] - this->Lo[1] + 1,
+             this->Hi[2] - this->Lo[2] + 1 };
   }
 };
 
-template <typename T>
+template<typename T>
 std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, const Box& box)
 {
   const auto size = box.Size();
@@ -79,26 +83,30 @@ std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, 
   for (int k = 0; k < size[2]; ++k)
     for (int j = 0; j < size[1]; ++j)
     {
-      const auto* src = full.data() + box.Lo[0] + std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
-      std::copy(src, src + size[0], out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+      const auto* src = full.data() + box.Lo[0] +
+        std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+      std::copy(src, src + size[0],
+                out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
     }
   return out;
 }
 
 void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::array<int, 3>& dims,
-  std::vector<std::uint8_t>& full)
+           std::vector<std::uint8_t>& full)
 {
   const auto size = box.Size();
   for (int k = 0; k < size[2]; ++k)
     for (int j = 0; j < size[1]; ++j)
     {
       const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
-      std::copy(src, src + size[0], full.data() + box.Lo[0] + std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
+      std::copy(src, src + size[0],
+                full.data() + box.Lo[0] +
+                  std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
     }
 }
 
 // Frees a vector's memory (`v = {}` would keep its capacity: it assigns an empty list).
-template <typename T>
+template<typename T>
 void Release(std::vector<T>& v)
 {
   std::vector<T>().swap(v);
@@ -143,7 +151,8 @@ std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks)
   double bestScore = -1.0;
   for (std::size_t k = 0; k < n; ++k)
   {
-    const bool empty = std::none_of(masks[k].begin(), masks[k].end(), [](std::uint8_t v) { return v != 0; });
+    const bool empty =
+      std::none_of(masks[k].begin(), masks[k].end(), [](std::uint8_t v) { return v != 0; });
     if (empty)
     {
       continue;
@@ -165,7 +174,7 @@ std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
   const std::size_t n = grid.Count();
   const auto [lo, hi] = std::minmax_element(grid.Values, grid.Values + n);
   const bool integral = std::all_of(grid.Values, grid.Values + std::min<std::size_t>(n, 100000),
-    [](float v) { return v == std::floor(v); });
+                                    [](float v) { return v == std::floor(v); });
   if (integral && *hi - *lo <= 255.0f)
   {
     return { *lo, *hi };
@@ -185,8 +194,8 @@ std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
   return { at(0.001), at(0.999) };
 }
 
-CatcherResult CatchVolume(
-  CatcherInput input, const CatcherOptions& options, const CatcherProgress& progress)
+CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
+                          const CatcherProgress& progress)
 {
   auto report = [&](double f, const char* stage) {
     if (progress)
@@ -206,7 +215,7 @@ CatcherResult CatchVolume(
   }
   const ScalarGrid grid = View(input, input.Grey); // geometry; its values live until quantised
   if ((input.Mode != CatchMode::Replace) &&
-    (!input.CurrentMask || input.CurrentMask->size() != count))
+      (!input.CurrentMask || input.CurrentMask->size() != count))
   {
     throw InputError("a correction stroke needs a current result of the volume's size");
   }
@@ -234,7 +243,8 @@ CatcherResult CatchVolume(
   const double sigma = 0.5 * result.BlurRadius; // the kernel's radius R spans two sigma
   {
     const ScalarGrid seen = View(input, input.Perceived.empty() ? input.Grey : input.Perceived);
-    const double margin = 3.0 * sigma + 2.0 * *std::max_element(grid.Spacing.begin(), grid.Spacing.end());
+    const double margin =
+      3.0 * sigma + 2.0 * *std::max_element(grid.Spacing.begin(), grid.Spacing.end());
     const BlurredVolume blurred(seen, sigma, LatticeRegionOfInterest(result.Lattice, seen, margin));
     SilhouetteOptions silhouetteOptions;
     silhouetteOptions.GradientFloor = options.GradientFloor;
@@ -245,13 +255,15 @@ CatcherResult CatchVolume(
   report(0.2, "stroke depth");
 
   // 3. Depth: the optimal path through the silhouette matrix.
-  result.Path = OptimalDepthPath(result.Silhouette, result.Lattice.DepthSamples,
-    result.Lattice.StrokeSamples, options.Continuity, result.Lattice.Closed);
+  result.Path =
+    OptimalDepthPath(result.Silhouette, result.Lattice.DepthSamples, result.Lattice.StrokeSamples,
+                     options.Continuity, result.Lattice.Closed);
   clock.Lap("depth");
   report(0.22, "constraints");
 
   // 4. Constraints, and the domain SRM runs on.
-  result.Constraints = MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
+  result.Constraints =
+    MakeStrokeConstraints(result.Lattice, result.Path, input.TheStroke, result.Offset);
   std::vector<std::uint8_t> seeds = SeedVolume(grid, result.Constraints);
   if (options.DropInvisibleSeeds && !input.Perceived.empty())
   {
@@ -285,7 +297,7 @@ CatcherResult CatchVolume(
     // stray foreground seed reached from spilling through the air around the object. A ring
     // 6 pixels wide beyond the error margin is barrier enough; SRM runs inside it.
     inside = InsideStrokeMask(grid, input.TheStroke, options.ErrorMarginPixels,
-      options.ErrorMarginPixels + 6.0);
+                              options.ErrorMarginPixels + 6.0);
     if (options.SeedOutsideStroke)
     {
       for (std::size_t v = 0; v < count; ++v)
@@ -297,8 +309,8 @@ CatcherResult CatchVolume(
   else if (options.SeedOutsideStroke)
   {
     // An open stroke's outside is its left: a band there beyond the margin is background.
-    const std::vector<std::uint8_t> band = OutsideBandMask(grid, input.TheStroke,
-      options.ErrorMarginPixels, 6.0);
+    const std::vector<std::uint8_t> band =
+      OutsideBandMask(grid, input.TheStroke, options.ErrorMarginPixels, 6.0);
     for (std::size_t v = 0; v < count; ++v)
     {
       seeds[v] = band[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
@@ -317,10 +329,12 @@ CatcherResult CatchVolume(
       seeds[v] = keep ? std::uint8_t(BackgroundSeed) : seeds[v];
     }
   }
-  const bool anyForeground = std::any_of(seeds.begin(), seeds.end(), [](std::uint8_t s) { return s == ForegroundSeed; });
+  const bool anyForeground =
+    std::any_of(seeds.begin(), seeds.end(), [](std::uint8_t s) { return s == ForegroundSeed; });
   if (!anyForeground)
   {
-    throw InputError("no foreground constraint falls inside the volume: draw the stroke over the data");
+    throw InputError(
+      "no foreground constraint falls inside the volume: draw the stroke over the data");
   }
   clock.Lap("constraints");
   report(0.3, "sorting voxel pairs");
@@ -337,7 +351,8 @@ CatcherResult CatchVolume(
   Release(input.Grey);
   const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
   Release(seeds);
-  const std::vector<std::uint8_t> subInside = inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
+  const std::vector<std::uint8_t> subInside =
+    inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
   std::vector<std::uint8_t> domain;
   if (!subInside.empty())
   {
@@ -347,9 +362,11 @@ CatcherResult CatchVolume(
       domain[v] = subInside[v] != OutsideZone;
     }
   }
-  std::vector<std::uint8_t> levels = QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
+  std::vector<std::uint8_t> levels =
+    QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
   Release(subGrey);
-  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims, domain.empty() ? nullptr : &domain);
+  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims,
+                                                    domain.empty() ? nullptr : &domain);
   Release(domain);
   clock.Lap("pairs");
   report(0.45, "region merging");
@@ -379,7 +396,8 @@ CatcherResult CatchVolume(
     for (std::size_t k = 0; k < options.CandidateQ.size(); ++k)
     {
       masks.push_back(segment(options.CandidateQ[k]));
-      result.VoxelsPerQ.emplace_back(options.CandidateQ[k],
+      result.VoxelsPerQ.emplace_back(
+        options.CandidateQ[k],
         static_cast<std::size_t>(std::count(masks.back().begin(), masks.back().end(), 1)));
       report(0.45 + 0.4 * double(k + 1) / options.CandidateQ.size(), "region merging");
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgVolumeCatcher.h
  * @brief Owada's volume catcher as one plain C++ pipeline: a stroke in, a 3D region out.
@@ -55,9 +57,9 @@ struct CatcherOptions
 {
   double Q = RegionMergingOptions{}.Q; ///< 0: choose per stroke from CandidateQ (ChooseStableQ)
   std::vector<double> CandidateQ{ 8, 16, 32, 64, 128, 256 }; ///< the ladder for Q = 0
-  double ErrorMarginPixels = 5.0;                          ///< sets the blur radius R
-  int Continuity = 1;                                      ///< c of the depth path
-  double StepFraction = 0.003;                             ///< lattice step / sphere diameter
+  double ErrorMarginPixels = 5.0;                            ///< sets the blur radius R
+  int Continuity = 1;                                        ///< c of the depth path
+  double StepFraction = 0.003;                               ///< lattice step / sphere diameter
   double GradientFloor = SilhouetteOptions{}.GradientFloor;
   double GradientWeighting = SilhouetteOptions{}.GradientWeighting; ///< see SilhouetteOptions
   /// For closed strokes: voxels projecting well outside the stroke are background seeds.
@@ -120,7 +122,8 @@ using CatcherProgress = std::function<void(double fraction, const char* stage)>;
 /// Runs the catcher, consuming the input's arrays. Throws pvg::InputError for unusable input
 /// (see BuildSweepLattice; an empty or constant volume; no constraint inside the volume).
 PVGSEGMENTATION_EXPORT CatcherResult CatchVolume(CatcherInput input,
-  const CatcherOptions& options = CatcherOptions(), const CatcherProgress& progress = nullptr);
+                                                 const CatcherOptions& options = CatcherOptions(),
+                                                 const CatcherProgress& progress = nullptr);
 
 /// The intensity range SRM quantises to 256 levels: the data's range when it spans at most
 /// 256 integer levels, else the 0.1 and 99.9 percentiles.
@@ -131,10 +134,12 @@ PVGSEGMENTATION_EXPORT std::pair<float, float> SegmentationRange(const ScalarGri
  * neighbours on the ladder (the smaller of the two; one at the ends) is largest, ties to the
  * larger Q. Results with no voxel never win unless all are empty.
  */
-PVGSEGMENTATION_EXPORT std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks);
+PVGSEGMENTATION_EXPORT std::size_t ChooseStableQ(
+  const std::vector<std::vector<std::uint8_t>>& masks);
 
 /// Dice overlap 2|A n B| / (|A| + |B|) of two masks (1 when both are empty).
-PVGSEGMENTATION_EXPORT double Dice(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b);
+PVGSEGMENTATION_EXPORT double Dice(const std::vector<std::uint8_t>& a,
+                                   const std::vector<std::uint8_t>& b);
 }
 
 #endif

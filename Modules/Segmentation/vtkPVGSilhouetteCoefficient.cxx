@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGSilhouetteCoefficient.h"
 
 #include "pvgCatcherImages.h"
@@ -44,12 +46,14 @@ vtkMTimeType vtkPVGSilhouetteCoefficient::GetMTime()
 
 int vtkPVGSilhouetteCoefficient::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkStructuredGrid" : "vtkImageData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(),
+            port == 0 ? "vtkStructuredGrid" : "vtkImageData");
   return 1;
 }
 
-int vtkPVGSilhouetteCoefficient::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGSilhouetteCoefficient::RequestInformation(vtkInformation*,
+                                                    vtkInformationVector** inputVector,
+                                                    vtkInformationVector* outputVector)
 {
   // The output is the lattice (input 0), not the volume (input 1): take its extent only.
   vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
@@ -61,27 +65,28 @@ int vtkPVGSilhouetteCoefficient::RequestInformation(
   return 1;
 }
 
-int vtkPVGSilhouetteCoefficient::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGSilhouetteCoefficient::RequestUpdateExtent(vtkInformation*,
+                                                     vtkInformationVector** inputVector,
+                                                     vtkInformationVector* outputVector)
 {
   vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
   if (lattice && lattice->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     lattice->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                 lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   (void)outputVector;
   vtkInformation* volume = inputVector[1]->GetInformationObject(0);
   if (volume && volume->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     volume->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      volume->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                volume->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   return 1;
 }
 
-int vtkPVGSilhouetteCoefficient::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGSilhouetteCoefficient::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                             vtkInformationVector* outputVector)
 {
   vtkStructuredGrid* input = vtkStructuredGrid::GetData(inputVector[0], 0);
   vtkImageData* volume = vtkImageData::GetData(inputVector[1], 0);
@@ -95,12 +100,17 @@ int vtkPVGSilhouetteCoefficient::RequestData(
       throw pvg::InputError("no volume (source) to take gradients of");
     }
     const pvg::SweepLattice lattice = pvg::LatticeFromGrid(input);
-    const std::vector<float> values = pvg::PerceivedValues(volume, this->Preset ? &this->Preset->GetPreset() : nullptr);
+    const std::vector<float> values =
+      pvg::PerceivedValues(volume, this->Preset ? &this->Preset->GetPreset() : nullptr);
     const pvg::ScalarGrid grid = pvg::GridOf(volume, values);
-    const double radius = this->BlurRadius > 0.0 ? this->BlurRadius : pvg::BlurRadiusForMargin(lattice, this->ErrorMargin);
+    const double radius = this->BlurRadius > 0.0
+      ? this->BlurRadius
+      : pvg::BlurRadiusForMargin(lattice, this->ErrorMargin);
     const double sigma = 0.5 * radius;
-    const double margin = 3.0 * sigma + 2.0 * *std::max_element(grid.Spacing.begin(), grid.Spacing.end());
-    const pvg::BlurredVolume blurred(grid, sigma, pvg::LatticeRegionOfInterest(lattice, grid, margin));
+    const double margin =
+      3.0 * sigma + 2.0 * *std::max_element(grid.Spacing.begin(), grid.Spacing.end());
+    const pvg::BlurredVolume blurred(grid, sigma,
+                                     pvg::LatticeRegionOfInterest(lattice, grid, margin));
     pvg::SilhouetteOptions options;
     options.GradientFloor = this->GradientFloor;
     const std::vector<float> s = pvg::SilhouetteCoefficients(lattice, blurred, options);
@@ -127,7 +137,8 @@ int vtkPVGSilhouetteCoefficient::RequestData(
 void vtkPVGSilhouetteCoefficient::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "BlurRadius: " << this->BlurRadius << (this->BlurRadius == 0 ? " (from ErrorMargin)" : "") << "\n";
+  os << indent << "BlurRadius: " << this->BlurRadius
+     << (this->BlurRadius == 0 ? " (from ErrorMargin)" : "") << "\n";
   os << indent << "ErrorMargin: " << this->ErrorMargin << "\n";
   os << indent << "GradientFloor: " << this->GradientFloor << "\n";
   os << indent << "Preset: " << this->Preset << "\n";

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSilhouetteCoefficient
  * @brief   silhouette coefficients S = |N . G| of a volume on a stroke's sweep lattice

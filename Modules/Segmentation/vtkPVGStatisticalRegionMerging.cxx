@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStatisticalRegionMerging.h"
 
 #include "pvgCatcherImages.h"
@@ -32,16 +34,19 @@ int vtkPVGStatisticalRegionMerging::FillInputPortInformation(int port, vtkInform
   return 1;
 }
 
-int vtkPVGStatisticalRegionMerging::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStatisticalRegionMerging::RequestInformation(vtkInformation* request,
+                                                       vtkInformationVector** inputVector,
+                                                       vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
-  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0),
+                                              VTK_UNSIGNED_CHAR, 1);
   return 1;
 }
 
-int vtkPVGStatisticalRegionMerging::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGStatisticalRegionMerging::RequestUpdateExtent(vtkInformation*,
+                                                        vtkInformationVector** inputVector,
+                                                        vtkInformationVector*)
 {
   // The whole volume and every seed: neither may be cropped to the output's extent (the
   // default of image filters, which would crop a sweep lattice upstream of the seeds).
@@ -49,7 +54,7 @@ int vtkPVGStatisticalRegionMerging::RequestUpdateExtent(
   if (volume && volume->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     volume->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      volume->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                volume->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   if (vtkInformation* seeds = inputVector[1]->GetInformationObject(0))
   {
@@ -61,8 +66,8 @@ int vtkPVGStatisticalRegionMerging::RequestUpdateExtent(
   return 1;
 }
 
-int vtkPVGStatisticalRegionMerging::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStatisticalRegionMerging::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                                vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkPointSet* seedsIn = vtkPointSet::GetData(inputVector[1], 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStatisticalRegionMerging
  * @brief   constrained Statistical Region Merging of a volume from seed points

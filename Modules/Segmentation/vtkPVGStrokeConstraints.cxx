@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStrokeConstraints.h"
 
 #include "pvgError.h"
@@ -30,8 +32,8 @@ vtkMTimeType vtkPVGStrokeConstraints::GetMTime()
   return this->Stroke ? std::max(t, this->Stroke->GetMTime()) : t;
 }
 
-int vtkPVGStrokeConstraints::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStrokeConstraints::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                         vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -65,7 +67,8 @@ int vtkPVGStrokeConstraints::RequestData(
     const pvg::Stroke& stroke = this->Stroke->GetStroke();
     const bool closed = stroke.IsClosed();
     const bool insideOnRight = !closed || pvg::IsClockwise(stroke.Points);
-    const pvg::StrokeConstraints c = pvg::OffsetPath(path, closed, insideOnRight, stroke.Camera, offset);
+    const pvg::StrokeConstraints c =
+      pvg::OffsetPath(path, closed, insideOnRight, stroke.Camera, offset);
 
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> verts;
@@ -96,5 +99,6 @@ void vtkPVGStrokeConstraints::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Stroke: " << this->Stroke << "\n";
-  os << indent << "Offset: " << this->Offset << (this->Offset == 0 ? " (2 x BlurRadius)" : "") << "\n";
+  os << indent << "Offset: " << this->Offset << (this->Offset == 0 ? " (2 x BlurRadius)" : "")
+     << "\n";
 }

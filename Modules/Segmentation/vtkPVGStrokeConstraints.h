@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStrokeConstraints
  * @brief   foreground and background constraint points on either side of a stroke's 3D path

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGStrokeDepth.h"
 
 #include "pvgDepthPath.h"
@@ -26,21 +28,21 @@ int vtkPVGStrokeDepth::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkPVGStrokeDepth::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGStrokeDepth::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                           vtkInformationVector*)
 {
   // The path needs the whole lattice, whatever piece is asked of the output.
   vtkInformation* lattice = inputVector[0]->GetInformationObject(0);
   if (lattice && lattice->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
   {
     lattice->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                 lattice->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   }
   return 1;
 }
 
-int vtkPVGStrokeDepth::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGStrokeDepth::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                   vtkInformationVector* outputVector)
 {
   vtkStructuredGrid* lattice = vtkStructuredGrid::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -50,8 +52,8 @@ int vtkPVGStrokeDepth::RequestData(
   vtkDataArray* closedFlag = lattice ? lattice->GetFieldData()->GetArray("Closed") : nullptr;
   if (!s || !closedFlag)
   {
-    return pvg::FailRequest(
-      this, outputVector, this->ErrorMessage, "the input is not a lattice with silhouette coefficients");
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage,
+                            "the input is not a lattice with silhouette coefficients");
   }
   int dims[3];
   lattice->GetDimensions(dims);
@@ -62,8 +64,9 @@ int vtkPVGStrokeDepth::RequestData(
   }
   const bool closed = closedFlag->GetTuple1(0) != 0.0;
   pvg::DepthPath path;
-  if (!pvg::RunRequest(this, outputVector, this->ErrorMessage,
-        [&] { path = pvg::OptimalDepthPath(scores, dims[0], dims[1], this->Continuity, closed); }))
+  if (!pvg::RunRequest(this, outputVector, this->ErrorMessage, [&] {
+        path = pvg::OptimalDepthPath(scores, dims[0], dims[1], this->Continuity, closed);
+      }))
   {
     return 0;
   }
@@ -74,7 +77,8 @@ int vtkPVGStrokeDepth::RequestData(
   std::vector<vtkIdType> ids;
   for (int j = 0; j < static_cast<int>(path.Rows.size()); ++j)
   {
-    ids.push_back(points->InsertNextPoint(lattice->GetPoint(path.Rows[j] + static_cast<vtkIdType>(dims[0]) * j)));
+    ids.push_back(points->InsertNextPoint(
+      lattice->GetPoint(path.Rows[j] + static_cast<vtkIdType>(dims[0]) * j)));
     depth->InsertNextValue(path.Rows[j]);
   }
   if (closed && !ids.empty())

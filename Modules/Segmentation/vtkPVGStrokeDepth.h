@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGStrokeDepth
  * @brief   the 3D path of a stroke: the optimal path through its silhouette coefficients

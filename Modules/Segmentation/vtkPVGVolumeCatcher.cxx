@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGVolumeCatcher.h"
 
 #include "pvgCatcherImages.h"
@@ -64,7 +66,8 @@ vtkPolyData* vtkPVGVolumeCatcher::GetPathAndConstraints()
 vtkMTimeType vtkPVGVolumeCatcher::GetMTime()
 {
   vtkMTimeType t = this->Superclass::GetMTime();
-  for (vtkObject* o : { static_cast<vtkObject*>(this->Stroke), static_cast<vtkObject*>(this->Preset),
+  for (vtkObject* o :
+       { static_cast<vtkObject*>(this->Stroke), static_cast<vtkObject*>(this->Preset),
          static_cast<vtkObject*>(this->CurrentMask) })
   {
     if (o)
@@ -81,12 +84,13 @@ int vtkPVGVolumeCatcher::FillOutputPortInformation(int port, vtkInformation* inf
   return 1;
 }
 
-int vtkPVGVolumeCatcher::RequestInformation(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGVolumeCatcher::RequestInformation(vtkInformation* request,
+                                            vtkInformationVector** inputVector,
+                                            vtkInformationVector* outputVector)
 {
   this->Superclass::RequestInformation(request, inputVector, outputVector);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outputVector->GetInformationObject(0), VTK_UNSIGNED_CHAR, 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0),
+                                              VTK_UNSIGNED_CHAR, 1);
   return 1;
 }
 
@@ -131,8 +135,8 @@ vtkSmartPointer<vtkPolyData> PathAndConstraints(const pvg::CatcherResult& result
 }
 }
 
-int vtkPVGVolumeCatcher::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGVolumeCatcher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                     vtkInformationVector* outputVector)
 {
   const auto start = std::chrono::steady_clock::now();
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
@@ -174,7 +178,8 @@ int vtkPVGVolumeCatcher::RequestData(
     std::vector<std::uint8_t> current;
     if (this->Mode != REPLACE)
     {
-      if (!this->CurrentMask || this->CurrentMask->GetNumberOfPoints() != input->GetNumberOfPoints())
+      if (!this->CurrentMask ||
+          this->CurrentMask->GetNumberOfPoints() != input->GetNumberOfPoints())
       {
         throw pvg::InputError("a correction stroke needs the current mask, of the volume's size");
       }
@@ -195,8 +200,8 @@ int vtkPVGVolumeCatcher::RequestData(
     options.AssignUnseeded = this->AssignUnseededRegions;
     options.KeepHoles = this->KeepHoles;
     options.DropInvisibleSeeds = this->DropInvisibleSeeds;
-    const pvg::CatcherResult result = pvg::CatchVolume(std::move(in), options,
-      [this](double f, const char* stage) {
+    const pvg::CatcherResult result =
+      pvg::CatchVolume(std::move(in), options, [this](double f, const char* stage) {
         this->SetProgressText(stage);
         this->UpdateProgress(0.9 * f);
       });
@@ -223,7 +228,8 @@ int vtkPVGVolumeCatcher::RequestData(
       this->SetProgressText("surface");
       this->UpdateProgress(0.9);
       surface->ShallowCopy(pvg::LabelSurface(mask));
-      surfaceMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
+      surfaceMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - s0).count();
     }
     const double total =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGVolumeCatcher
  * @brief   one stroke over a volume rendering in, the 3D region inside it out

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Sketch: the volumetric sketch modeler (dissertation, chapter 3).
 set(classes
   vtkPVGSketchCreate

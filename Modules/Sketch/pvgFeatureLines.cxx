@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgFeatureLines.h"
 
 #include <algorithm>
@@ -86,8 +88,9 @@ std::vector<MeshEdge> BuildMeshEdges(const std::vector<std::array<std::int64_t, 
   return edges;
 }
 
-std::vector<unsigned char> CreaseEdges(
-  const std::vector<Point3>& points, const std::vector<MeshEdge>& edges, double featureAngleDegrees)
+std::vector<unsigned char> CreaseEdges(const std::vector<Point3>& points,
+                                       const std::vector<MeshEdge>& edges,
+                                       double featureAngleDegrees)
 {
   const double limit = std::cos(featureAngleDegrees * 3.14159265358979323846 / 180.0);
   std::vector<unsigned char> flags(edges.size(), 0);
@@ -104,7 +107,8 @@ std::vector<unsigned char> CreaseEdges(
 }
 
 std::vector<unsigned char> ClassifyEdges(const std::vector<Point3>& points,
-  const std::vector<MeshEdge>& edges, const FeatureView& view, double featureAngleDegrees)
+                                         const std::vector<MeshEdge>& edges,
+                                         const FeatureView& view, double featureAngleDegrees)
 {
   std::vector<unsigned char> flags = CreaseEdges(points, edges, featureAngleDegrees);
   for (std::size_t i = 0; i < edges.size(); ++i)
@@ -118,8 +122,8 @@ std::vector<unsigned char> ClassifyEdges(const std::vector<Point3>& points,
     const Point3& a = points[e.A];
     const Point3& b = points[e.B];
     // The plane through the eye and AB (or through AB along the projection direction).
-    const Point3 n = view.Parallel ? Cross(Sub(b, a), view.Direction)
-                                   : Cross(Sub(a, view.Eye), Sub(b, view.Eye));
+    const Point3 n =
+      view.Parallel ? Cross(Sub(b, a), view.Direction) : Cross(Sub(a, view.Eye), Sub(b, view.Eye));
     const double sc = Dot(n, Sub(points[e.C], a));
     const double sd = Dot(n, Sub(points[e.D], a));
     if (sc * sd > 0.0)
@@ -130,8 +134,8 @@ std::vector<unsigned char> ClassifyEdges(const std::vector<Point3>& points,
   return flags;
 }
 
-std::vector<std::vector<std::int64_t>> ChainEdges(
-  const std::vector<MeshEdge>& edges, const std::vector<bool>& selected)
+std::vector<std::vector<std::int64_t>> ChainEdges(const std::vector<MeshEdge>& edges,
+                                                  const std::vector<bool>& selected)
 {
   // Adjacency of the selected edges by point.
   std::unordered_map<std::int64_t, std::vector<std::size_t>> around;
@@ -195,7 +199,8 @@ std::vector<std::vector<std::int64_t>> ChainEdges(
 }
 
 std::vector<std::vector<Point3>> SplitIntoDashes(const std::vector<Point3>& world,
-  const std::vector<Point2>& display, double dash, double gap, double phase)
+                                                 const std::vector<Point2>& display, double dash,
+                                                 double gap, double phase)
 {
   std::vector<std::vector<Point3>> dashes;
   const std::size_t n = std::min(world.size(), display.size());
@@ -230,8 +235,8 @@ std::vector<std::vector<Point3>> SplitIntoDashes(const std::vector<Point3>& worl
       t += toSwitch;
       const double u = length > 0.0 ? t / length : 1.0;
       const Point3 q{ { world[i][0] + u * (world[i + 1][0] - world[i][0]),
-        world[i][1] + u * (world[i + 1][1] - world[i][1]),
-        world[i][2] + u * (world[i + 1][2] - world[i][2]) } };
+                        world[i][1] + u * (world[i + 1][1] - world[i][1]),
+                        world[i][2] + u * (world[i + 1][2] - world[i][2]) } };
       if (on)
       {
         current.push_back(q);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Feature lines of a triangle mesh for the sketch model's non-photorealistic display
 // (dissertation, section 3.4): view-dependent silhouettes, boundaries and creases, chained into
 // polylines, and polylines split into dashes measured in display pixels. Plain C++ so that
@@ -50,11 +52,14 @@ struct FeatureView
 /// seen from the eye. Creases compare the normals of ABC and BAD (orientation-free too) against
 /// `featureAngleDegrees`.
 PVGSKETCH_EXPORT std::vector<unsigned char> ClassifyEdges(const std::vector<Point3>& points,
-  const std::vector<MeshEdge>& edges, const FeatureView& view, double featureAngleDegrees);
+                                                          const std::vector<MeshEdge>& edges,
+                                                          const FeatureView& view,
+                                                          double featureAngleDegrees);
 
 /// Only the crease flags (view-independent), computed once per mesh.
-PVGSKETCH_EXPORT std::vector<unsigned char> CreaseEdges(
-  const std::vector<Point3>& points, const std::vector<MeshEdge>& edges, double featureAngleDegrees);
+PVGSKETCH_EXPORT std::vector<unsigned char> CreaseEdges(const std::vector<Point3>& points,
+                                                        const std::vector<MeshEdge>& edges,
+                                                        double featureAngleDegrees);
 
 /// Chains the selected edges into polylines of point ids, joining edges through points where
 /// exactly two selected edges meet; closed loops repeat their first id at the end.
@@ -65,8 +70,9 @@ PVGSKETCH_EXPORT std::vector<std::vector<std::int64_t>> ChainEdges(
 /// the arc length of its display positions (one per world point), starting with a dash at
 /// `phase` pixels into the pattern. Each dash is a list of world points, interpolated linearly
 /// where a dash starts or ends inside a segment. A polyline shorter than one dash is one dash.
-PVGSKETCH_EXPORT std::vector<std::vector<Point3>> SplitIntoDashes(const std::vector<Point3>& world,
-  const std::vector<Point2>& display, double dash, double gap, double phase = 0.0);
+PVGSKETCH_EXPORT std::vector<std::vector<Point3>> SplitIntoDashes(
+  const std::vector<Point3>& world, const std::vector<Point2>& display, double dash, double gap,
+  double phase = 0.0);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMeshTopology.h"
 
 #include <vtkCellArray.h>
@@ -81,8 +83,10 @@ MeshTopology MeasureTopology(vtkPolyData* mesh)
     i = j;
   }
   topology.Vertices = std::size_t(std::count(used.begin(), used.end(), 1));
-  topology.Euler = (long long)topology.Vertices - (long long)topology.Edges + (long long)topology.Triangles;
-  topology.Closed = topology.Triangles > 0 && topology.BoundaryEdges == 0 && topology.NonManifoldEdges == 0;
+  topology.Euler =
+    (long long)topology.Vertices - (long long)topology.Edges + (long long)topology.Triangles;
+  topology.Closed =
+    topology.Triangles > 0 && topology.BoundaryEdges == 0 && topology.NonManifoldEdges == 0;
 
   // Per component: V - E + F, counting each edge once (at its first point's root).
   std::vector<long long> euler(std::size_t(points), 0);
@@ -120,7 +124,8 @@ MeshTopology MeasureTopology(vtkPolyData* mesh)
       sized.emplace_back(size[p], euler[p]);
     }
   }
-  std::sort(sized.begin(), sized.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::sort(sized.begin(), sized.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& s : sized)
   {
     topology.ComponentEuler.push_back(s.second);

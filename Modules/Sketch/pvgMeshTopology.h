@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshTopology.h
  * @brief Connected components, Euler characteristic and closedness of a triangle mesh.

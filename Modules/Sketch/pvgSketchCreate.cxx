@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchCreate.h"
 
 #include "pvgError.h"
@@ -86,29 +88,31 @@ std::size_t ApplyCreate(SketchGrid& grid, const std::vector<Stroke>& contours)
       }
     }
   }
-  const VoxelBox box = ScreenBoxToVoxels(grid, frame, x0 - 1.0, y0 - 1.0, x1 + 2.0, y1 + 2.0,
-    focalDepth - maxHalf - grid.Spacing(), focalDepth + maxHalf + grid.Spacing());
+  const VoxelBox box =
+    ScreenBoxToVoxels(grid, frame, x0 - 1.0, y0 - 1.0, x1 + 2.0, y1 + 2.0,
+                      focalDepth - maxHalf - grid.Spacing(), focalDepth + maxHalf + grid.Spacing());
   const Field2& height = shape.Height;
-  const std::size_t added = grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-    if (old != VoxelEmpty)
-    {
-      return old;
-    }
-    const Vec3 p = grid.World(i, j, k);
-    const double depth = frame.Depth(p);
-    if (depth <= 0.0)
-    {
-      return old;
-    }
-    const double dz = std::abs(depth - focalDepth);
-    if (dz >= maxHalf)
-    {
-      return old;
-    }
-    const auto screen = frame.Project(p);
-    const double h = height.Interpolate(screen[0], screen[1], 0.0) * scale;
-    return dz < h ? VoxelActive : old;
-  });
+  const std::size_t added =
+    grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
+      if (old != VoxelEmpty)
+      {
+        return old;
+      }
+      const Vec3 p = grid.World(i, j, k);
+      const double depth = frame.Depth(p);
+      if (depth <= 0.0)
+      {
+        return old;
+      }
+      const double dz = std::abs(depth - focalDepth);
+      if (dz >= maxHalf)
+      {
+        return old;
+      }
+      const auto screen = frame.Project(p);
+      const double h = height.Interpolate(screen[0], screen[1], 0.0) * scale;
+      return dz < h ? VoxelActive : old;
+    });
   return added;
 }
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchCreate.h
  * @brief Create: inflate the region between nested contours (dissertation, section 3.4).
@@ -27,9 +29,9 @@ namespace pvg
 /// The inflated shape of contours in screen space: half-thickness (pixels) per pixel.
 struct InflatedRegion
 {
-  Mask2 Region;   ///< the drawn region (window pixels)
-  Mask2 Axis;     ///< medial-axis pixels (ball centres)
-  Field2 Height;  ///< half-thickness in pixels, 0 outside the union of balls
+  Mask2 Region;  ///< the drawn region (window pixels)
+  Mask2 Axis;    ///< medial-axis pixels (ball centres)
+  Field2 Height; ///< half-thickness in pixels, 0 outside the union of balls
   double MaxHeight = 0.0;
 };
 

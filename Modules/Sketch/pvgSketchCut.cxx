@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchCut.h"
 
 #include "pvgError.h"
@@ -26,7 +28,8 @@ DeactivateGesture ReadDeactivateGesture(const Stroke& stroke)
   const EndCorner corner = DetectEndCorner(stroke.Points);
   if (!corner.Found || corner.Index < 1)
   {
-    throw InputError("deactivate: the stroke has no sharp corner at its end (its tail picks the side)");
+    throw InputError(
+      "deactivate: the stroke has no sharp corner at its end (its tail picks the side)");
   }
   DeactivateGesture gesture;
   gesture.Body.Camera = stroke.Camera;
@@ -58,13 +61,17 @@ std::size_t ApplyDeactivate(SketchGrid& grid, const Stroke& stroke)
     throw InputError("deactivate: the stroke crosses itself");
   }
   const Mask2 region = LeftOfStroke(grid, gesture.Body);
-  return ApplyScreenRegion(grid, stroke.Camera, region, VoxelActive, VoxelDeactivated, gesture.LeftSide);
+  return ApplyScreenRegion(grid, stroke.Camera, region, VoxelActive, VoxelDeactivated,
+                           gesture.LeftSide);
 }
 
 std::size_t ApplyReactivate(SketchGrid& grid)
 {
-  return grid.Modify(grid.All(),
-    [](int, int, int, std::uint8_t old) -> std::uint8_t { return old == VoxelDeactivated ? VoxelActive : old; },
+  return grid.Modify(
+    grid.All(),
+    [](int, int, int, std::uint8_t old) -> std::uint8_t {
+      return old == VoxelDeactivated ? VoxelActive : old;
+    },
     true);
 }
 

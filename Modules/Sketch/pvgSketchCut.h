@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchCut.h
  * @brief Cut, deactivate and reactivate (dissertation, sections 3.3.3 and 3.4).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchExtrude.h"
 
 #include "pvgError.h"
@@ -9,8 +11,8 @@
 
 namespace pvg
 {
-ContourFrame FrameContour(
-  const SketchGrid& grid, const std::vector<Stroke>& contours, const Camera& second, const std::string& what)
+ContourFrame FrameContour(const SketchGrid& grid, const std::vector<Stroke>& contours,
+                          const Camera& second, const std::string& what)
 {
   if (contours.empty())
   {
@@ -22,7 +24,8 @@ ContourFrame FrameContour(
   for (std::size_t c = 0; c < contours.size(); ++c)
   {
     const Stroke& contour = contours[c];
-    const std::string name = what + ": contour" + (contours.size() > 1 ? " " + std::to_string(c + 1) : "");
+    const std::string name =
+      what + ": contour" + (contours.size() > 1 ? " " + std::to_string(c + 1) : "");
     if (contour.Points.size() < 3 || !contour.IsClosed())
     {
       throw InputError(name + " is not closed (its ends must be within 20 pixels)");
@@ -50,7 +53,9 @@ ContourFrame FrameContour(
   const Vec3 t = Sub(frame.Normal, Scale(frame.W, Dot(frame.Normal, frame.W)));
   if (Norm(t) < 0.5)
   {
-    throw InputError(what + ": the second view does not see the contour edge-on (turn the model about 90 degrees)");
+    throw InputError(
+      what +
+      ": the second view does not see the contour edge-on (turn the model about 90 degrees)");
   }
   frame.T = Normalized(t);
   frame.U = Normalized(Cross(frame.T, frame.W));
@@ -102,7 +107,10 @@ ContourEnds EndsOf(const ContourFrame& frame)
   return ends;
 }
 
-double Distance(const Point2& a, const Point2& b) { return std::hypot(a[0] - b[0], a[1] - b[1]); }
+double Distance(const Point2& a, const Point2& b)
+{
+  return std::hypot(a[0] - b[0], a[1] - b[1]);
+}
 }
 
 bool EndsNearContour(const ContourFrame& frame, const Stroke& silhouette, double tolerance)
@@ -212,7 +220,8 @@ double FarSurface(const SketchGrid& grid, const Vec3& start, const Vec3& directi
 }
 }
 
-ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour, const Stroke& silhouette, const ExtrudeOptions& options)
+ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour, const Stroke& silhouette,
+                           const ExtrudeOptions& options)
 {
   if (silhouette.Points.size() < 2)
   {
@@ -246,8 +255,9 @@ ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour, const Stroke
   {
     if (!EndsNearContour(frame, silhouette, options.EndTolerance))
     {
-      throw InputError("extrude: the silhouette's ends are not near the ends of the projected contour "
-                       "(a path away from the contour is a sweep)");
+      throw InputError(
+        "extrude: the silhouette's ends are not near the ends of the projected contour "
+        "(a path away from the contour is a sweep)");
     }
     double extreme = 0.0;
     for (const Point2& p : shape)
@@ -351,7 +361,8 @@ ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour, const Stroke
     {
       for (double w : { wc - wHalf, wc + wHalf })
       {
-        corners.push_back(Add(frame.Origin, Add(Scale(frame.U, u), Add(Scale(frame.T, t), Scale(frame.W, w)))));
+        corners.push_back(
+          Add(frame.Origin, Add(Scale(frame.U, u), Add(Scale(frame.T, t), Scale(frame.W, w)))));
       }
     }
   }
@@ -384,17 +395,20 @@ ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour, const Stroke
     const double w = wc + (Dot(d, frame.W) - wc) / scale;
     return sectionMask.Lookup(u, w, 0) != 0;
   };
-  result.Changed = grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-    if (add ? old != VoxelEmpty : old == VoxelEmpty)
-    {
-      return old;
-    }
-    if (!inside(grid.World(i, j, k)))
-    {
-      return old;
-    }
-    return add ? VoxelActive : VoxelEmpty;
-  }, !add);
+  result.Changed = grid.Modify(
+    box,
+    [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
+      if (add ? old != VoxelEmpty : old == VoxelEmpty)
+      {
+        return old;
+      }
+      if (!inside(grid.World(i, j, k)))
+      {
+        return old;
+      }
+      return add ? VoxelActive : VoxelEmpty;
+    },
+    !add);
   return result;
 }
 }

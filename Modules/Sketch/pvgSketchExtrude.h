@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchExtrude.h
  * @brief Extrusion and loop extrusion (dissertation, sections 3.3.2, 3.3.3 and 3.4).
@@ -30,8 +32,8 @@ namespace pvg
 {
 struct ExtrudeOptions
 {
-  bool Pierce = false;   ///< let a dig go through the far wall (the paper's behaviour)
-  double WallVoxels = 4; ///< wall a dig leaves when it does not pierce
+  bool Pierce = false;        ///< let a dig go through the far wall (the paper's behaviour)
+  double WallVoxels = 4;      ///< wall a dig leaves when it does not pierce
   double EndTolerance = 0.35; ///< silhouette ends within this fraction of the contour's width
 };
 
@@ -52,34 +54,37 @@ struct ExtrudeResult
 /// The frame of a contour on the surface seen from a second camera (section 3.3.5).
 struct ContourFrame
 {
-  Vec3 Origin;  ///< centroid of the contour's surface points
-  Vec3 Normal;  ///< best-fit plane normal, towards the contour's camera
-  Vec3 T;       ///< Normal projected on the second view's screen plane (unit)
-  Vec3 U;       ///< across the contour on the second view's screen (unit)
-  Vec3 W;       ///< the second view's direction
+  Vec3 Origin; ///< centroid of the contour's surface points
+  Vec3 Normal; ///< best-fit plane normal, towards the contour's camera
+  Vec3 T;      ///< Normal projected on the second view's screen plane (unit)
+  Vec3 U;      ///< across the contour on the second view's screen (unit)
+  Vec3 W;      ///< the second view's direction
   std::vector<std::vector<Vec3>> Contours; ///< each contour on the surface
-  std::size_t Outer = 0; ///< the outermost contour (largest on the first screen)
-  double Spacing = 0.0;  ///< the grid's voxel spacing
+  std::size_t Outer = 0;                   ///< the outermost contour (largest on the first screen)
+  double Spacing = 0.0;                    ///< the grid's voxel spacing
   double PixelSize = 0.0; ///< world size of a pixel of the second view at the contour
 };
 
 /// Lifts a contour onto the active surface and sets up its frame for a second camera. Throws
 /// pvg::InputError when the contour is not on the model or the second view does not see it
 /// roughly edge-on.
-PVGSKETCH_EXPORT ContourFrame FrameContour(
-  const SketchGrid& grid, const std::vector<Stroke>& contours, const Camera& second, const std::string& what);
+PVGSKETCH_EXPORT ContourFrame FrameContour(const SketchGrid& grid,
+                                           const std::vector<Stroke>& contours,
+                                           const Camera& second, const std::string& what);
 
 /// A stroke of the second view in the contour frame's (u, t) coordinates.
 PVGSKETCH_EXPORT Polyline2 StrokeInFrame(const ContourFrame& frame, const Stroke& stroke);
 
 /// Whether the silhouette's ends lie near the ends of the projected contour (an extrusion,
 /// not a sweep path).
-PVGSKETCH_EXPORT bool EndsNearContour(const ContourFrame& frame, const Stroke& silhouette, double tolerance = 0.35);
+PVGSKETCH_EXPORT bool EndsNearContour(const ContourFrame& frame, const Stroke& silhouette,
+                                      double tolerance = 0.35);
 
 /// Extrudes (adds, digs or loop-digs) as one pass of the current operation. Throws
 /// pvg::InputError on bad strokes (the grid unchanged).
-PVGSKETCH_EXPORT ExtrudeResult ApplyExtrude(
-  SketchGrid& grid, const Stroke& contour, const Stroke& silhouette, const ExtrudeOptions& options = ExtrudeOptions());
+PVGSKETCH_EXPORT ExtrudeResult ApplyExtrude(SketchGrid& grid, const Stroke& contour,
+                                            const Stroke& silhouette,
+                                            const ExtrudeOptions& options = ExtrudeOptions());
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchGrid.h"
 
 #include "pvgError.h"
@@ -50,7 +52,7 @@ SketchGrid::SketchGrid(int size)
 std::uint8_t SketchGrid::AtWorld(const Vec3& p) const
 {
   return this->At(int(std::lround(this->IndexOf(p[0]))), int(std::lround(this->IndexOf(p[1]))),
-    int(std::lround(this->IndexOf(p[2]))));
+                  int(std::lround(this->IndexOf(p[2]))));
 }
 
 std::size_t SketchGrid::Count(std::uint8_t state) const
@@ -68,7 +70,8 @@ VoxelBox SketchGrid::BoxOfWorld(const Vec3& lo, const Vec3& hi, int margin) cons
   VoxelBox box;
   for (int a = 0; a < 3; ++a)
   {
-    const double l = std::floor(this->IndexOf(lo[a])) - margin, h = std::ceil(this->IndexOf(hi[a])) + margin;
+    const double l = std::floor(this->IndexOf(lo[a])) - margin,
+                 h = std::ceil(this->IndexOf(hi[a])) + margin;
     box.Min[a] = int(std::max(0.0, std::min(double(this->N), l)));
     box.Max[a] = int(std::max(-1.0, std::min(double(this->N - 1), h)));
   }
@@ -167,9 +170,11 @@ void SketchGrid::ApplyPass(const std::vector<BrickDiff>& pass, bool forward)
       for (std::uint16_t word : diff.Words)
       {
         const int local = word >> 4;
-        const int i = lo[0] + local % SketchBrickSize, j = lo[1] + (local / SketchBrickSize) % SketchBrickSize,
+        const int i = lo[0] + local % SketchBrickSize,
+                  j = lo[1] + (local / SketchBrickSize) % SketchBrickSize,
                   k = lo[2] + local / (SketchBrickSize * SketchBrickSize);
-        const std::uint8_t from = static_cast<std::uint8_t>(forward ? ((word >> 2) & 3) : (word & 3));
+        const std::uint8_t from =
+          static_cast<std::uint8_t>(forward ? ((word >> 2) & 3) : (word & 3));
         const std::uint8_t to = static_cast<std::uint8_t>(forward ? (word & 3) : ((word >> 2) & 3));
         this->Voxels[this->Offset(i, j, k)] = to;
         this->Occupancy[diff.Brick] += (to != VoxelEmpty) - (from != VoxelEmpty);
@@ -191,14 +196,15 @@ void SketchGrid::MarkDirty(const BrickDiff& diff)
   {
     const int local = word >> 4;
     const int l[3] = { local % SketchBrickSize, (local / SketchBrickSize) % SketchBrickSize,
-      local / (SketchBrickSize * SketchBrickSize) };
+                       local / (SketchBrickSize * SketchBrickSize) };
     for (int a = 0; a < 3; ++a)
     {
       lo[a] = std::min(lo[a], l[a]);
       hi[a] = std::max(hi[a], l[a]);
     }
   }
-  const int b[3] = { diff.Brick % this->B, (diff.Brick / this->B) % this->B, diff.Brick / (this->B * this->B) };
+  const int b[3] = { diff.Brick % this->B, (diff.Brick / this->B) % this->B,
+                     diff.Brick / (this->B * this->B) };
   int from[3], to[3];
   for (int a = 0; a < 3; ++a)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchGrid.h
  * @brief The voxel grid of the sketch modeler, its bricks, dirty flags and undo history.
@@ -76,7 +78,10 @@ public:
   int Size() const { return this->N; }
   /// World distance between neighbouring points: 2 / (N - 1).
   double Spacing() const { return this->H; }
-  Vec3 World(int i, int j, int k) const { return { -1.0 + i * this->H, -1.0 + j * this->H, -1.0 + k * this->H }; }
+  Vec3 World(int i, int j, int k) const
+  {
+    return { -1.0 + i * this->H, -1.0 + j * this->H, -1.0 + k * this->H };
+  }
   /// Continuous index of a world coordinate along one axis.
   double IndexOf(double world) const { return (world + 1.0) / this->H; }
   /// The state of a voxel; Empty outside the grid.
@@ -121,7 +126,7 @@ public:
    * records the changes as one pass of the current operation (one is opened when none is).
    * The rule must be safe to call from several threads. Returns the number of changed voxels.
    */
-  template <class Rule>
+  template<class Rule>
   std::size_t Modify(const VoxelBox& box, Rule rule, bool occupiedOnly = false);
   /// Whether a brick holds any non-empty voxel.
   bool BrickOccupied(int brick) const { return this->Occupancy[brick] > 0; }
@@ -162,7 +167,7 @@ private:
   bool ImplicitOperation = false;
 };
 
-template <class Rule>
+template<class Rule>
 std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly)
 {
   if (box.Empty())
@@ -180,7 +185,8 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
   vtkSMPTools::For(0, vtkIdType(diffs.size()), [&](vtkIdType first, vtkIdType last) {
     for (vtkIdType t = first; t < last; ++t)
     {
-      const int bx = b0[0] + int(t % nx), by = b0[1] + int((t / nx) % ny), bz = b0[2] + int(t / (vtkIdType(nx) * ny));
+      const int bx = b0[0] + int(t % nx), by = b0[1] + int((t / nx) % ny),
+                bz = b0[2] + int(t / (vtkIdType(nx) * ny));
       BrickDiff& diff = diffs[t];
       diff.Brick = (bz * this->B + by) * this->B + bx;
       if (occupiedOnly && this->Occupancy[diff.Brick] == 0)
@@ -188,11 +194,14 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
         continue;
       }
       int occupancy = 0;
-      const int lo[3] = { std::max(box.Min[0], bx * SketchBrickSize), std::max(box.Min[1], by * SketchBrickSize),
-        std::max(box.Min[2], bz * SketchBrickSize) };
-      const int hi[3] = { std::min({ box.Max[0], bx * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
+      const int lo[3] = { std::max(box.Min[0], bx * SketchBrickSize),
+                          std::max(box.Min[1], by * SketchBrickSize),
+                          std::max(box.Min[2], bz * SketchBrickSize) };
+      const int hi[3] = {
+        std::min({ box.Max[0], bx * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
         std::min({ box.Max[1], by * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
-        std::min({ box.Max[2], bz * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }) };
+        std::min({ box.Max[2], bz * SketchBrickSize + SketchBrickSize - 1, this->N - 1 })
+      };
       // Two passes over the brick: the rule once per voxel into a local buffer, then the
       // words, allocated once at their exact size (no growth, no shrink_to_fit copy).
       std::uint8_t now[SketchBrickSize * SketchBrickSize * SketchBrickSize];
@@ -202,7 +211,8 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
         for (int j = lo[1]; j <= hi[1]; ++j)
         {
           const std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
-          std::uint8_t* local = now + ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
+          std::uint8_t* local = now +
+            ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
           for (int i = lo[0]; i <= hi[0]; ++i)
           {
             const std::uint8_t value = static_cast<std::uint8_t>(rule(i, j, k, row[i]));
@@ -221,7 +231,8 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
         for (int j = lo[1]; j <= hi[1]; ++j)
         {
           std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
-          const int base = ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
+          const int base =
+            ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
           for (int i = lo[0]; i <= hi[0]; ++i)
           {
             const std::uint8_t old = row[i];

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchModel.h
  * @brief The sketch model: voxel grid, operations as undoable steps, incremental surfaces.
@@ -38,7 +40,8 @@ public:
 
   /// Each returns the number of changed voxels; throws pvg::InputError (model unchanged).
   std::size_t Create(const std::vector<Stroke>& contours);
-  ExtrudeResult Extrude(const Stroke& contour, const Stroke& silhouette, const ExtrudeOptions& options = ExtrudeOptions());
+  ExtrudeResult Extrude(const Stroke& contour, const Stroke& silhouette,
+                        const ExtrudeOptions& options = ExtrudeOptions());
   SweepResult Sweep(const std::vector<Stroke>& contours, const Stroke& path);
   std::size_t Cut(const Stroke& stroke);
   std::size_t Deactivate(const Stroke& stroke);
@@ -48,7 +51,8 @@ public:
 
   /// Runs `work` as one operation named `name`; throws pvg::InputError with `nothing` when
   /// it changes no voxel. Any exception rolls the grid back.
-  std::size_t Run(const std::string& name, const std::function<void()>& work, const std::string& nothing);
+  std::size_t Run(const std::string& name, const std::function<void()>& work,
+                  const std::string& nothing);
 
   /// Re-extracts the dirty bricks of both surfaces. Returns the number of bricks re-extracted.
   std::size_t UpdateSurfaces();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchProjection.h"
 
 #include "pvgError.h"
@@ -12,7 +14,8 @@ namespace pvg
 {
 VoxelBox PointsToVoxels(const SketchGrid& grid, const std::vector<Vec3>& points, int margin)
 {
-  Vec3 lo{ std::numeric_limits<double>::max(), std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
+  Vec3 lo{ std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+           std::numeric_limits<double>::max() };
   Vec3 hi{ -lo[0], -lo[1], -lo[2] };
   for (const Vec3& p : points)
   {
@@ -29,8 +32,8 @@ VoxelBox PointsToVoxels(const SketchGrid& grid, const std::vector<Vec3>& points,
   return grid.BoxOfWorld(lo, hi, margin);
 }
 
-VoxelBox ScreenBoxToVoxels(const SketchGrid& grid, const CameraFrame& frame, double x0, double y0, double x1,
-  double y1, double near, double far)
+VoxelBox ScreenBoxToVoxels(const SketchGrid& grid, const CameraFrame& frame, double x0, double y0,
+                           double x1, double y1, double near, double far)
 {
   near = std::max(near, 1e-6);
   if (far <= near)
@@ -68,7 +71,8 @@ bool ClipToCube(const Ray& ray, double& t0, double& t1)
       }
       continue;
     }
-    double ta = (-1.0 - ray.Origin[a]) / ray.Direction[a], tb = (1.0 - ray.Origin[a]) / ray.Direction[a];
+    double ta = (-1.0 - ray.Origin[a]) / ray.Direction[a],
+           tb = (1.0 - ray.Origin[a]) / ray.Direction[a];
     if (ta > tb)
     {
       std::swap(ta, tb);
@@ -80,7 +84,8 @@ bool ClipToCube(const Ray& ray, double& t0, double& t1)
 }
 }
 
-std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame, double x, double y)
+std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame, double x,
+                                double y)
 {
   const Ray ray = frame.RayThrough(x, y);
   double t0, t1;
@@ -89,7 +94,9 @@ std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame
     return std::nullopt;
   }
   const double step = grid.Spacing() * 0.5;
-  auto solid = [&](double t) { return grid.AtWorld(Add(ray.Origin, Scale(ray.Direction, t))) == VoxelActive; };
+  auto solid = [&](double t) {
+    return grid.AtWorld(Add(ray.Origin, Scale(ray.Direction, t))) == VoxelActive;
+  };
   for (double t = t0; t <= t1; t += step)
   {
     if (solid(t))
@@ -106,7 +113,8 @@ std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame
   return std::nullopt;
 }
 
-std::vector<Vec3> StrokeOnSurface(const SketchGrid& grid, const Stroke& stroke, const std::string& what, double spacing)
+std::vector<Vec3> StrokeOnSurface(const SketchGrid& grid, const Stroke& stroke,
+                                  const std::string& what, double spacing)
 {
   const CameraFrame frame(stroke.Camera);
   const Polyline2 points = ResampleEvenly(stroke.Points, spacing, stroke.IsClosed());
@@ -120,8 +128,8 @@ std::vector<Vec3> StrokeOnSurface(const SketchGrid& grid, const Stroke& stroke, 
   }
   if (points.empty() || hits.size() * 10 < points.size() * 9)
   {
-    throw InputError(what + " is not on the model (" + std::to_string(points.size() - hits.size()) + " of " +
-      std::to_string(points.size()) + " points miss the surface)");
+    throw InputError(what + " is not on the model (" + std::to_string(points.size() - hits.size()) +
+                     " of " + std::to_string(points.size()) + " points miss the surface)");
   }
   return hits;
 }
@@ -151,15 +159,19 @@ Point2 ToBorder(const Point2& tip, const Point2& direction, const double rect[4]
 double BorderParameter(const Point2& p, const double rect[4])
 {
   const double w = rect[1] - rect[0], h = rect[3] - rect[2];
-  const double dx[4] = { std::abs(p[1] - rect[2]), std::abs(p[0] - rect[1]), std::abs(p[1] - rect[3]),
-    std::abs(p[0] - rect[0]) };
+  const double dx[4] = { std::abs(p[1] - rect[2]), std::abs(p[0] - rect[1]),
+                         std::abs(p[1] - rect[3]), std::abs(p[0] - rect[0]) };
   const int side = int(std::min_element(dx, dx + 4) - dx);
   switch (side)
   {
-    case 0: return std::clamp(p[0] - rect[0], 0.0, w);
-    case 1: return w + std::clamp(p[1] - rect[2], 0.0, h);
-    case 2: return w + h + std::clamp(rect[1] - p[0], 0.0, w);
-    default: return 2 * w + h + std::clamp(rect[3] - p[1], 0.0, h);
+    case 0:
+      return std::clamp(p[0] - rect[0], 0.0, w);
+    case 1:
+      return w + std::clamp(p[1] - rect[2], 0.0, h);
+    case 2:
+      return w + h + std::clamp(rect[1] - p[0], 0.0, w);
+    default:
+      return 2 * w + h + std::clamp(rect[3] - p[1], 0.0, h);
   }
 }
 
@@ -185,7 +197,8 @@ Point2 EndDirection(const Polyline2& points, bool atEnd)
   return { (tip[0] - back[0]) / len, (tip[1] - back[1]) / len };
 }
 
-bool RayIntersection(const Point2& p, const Point2& d, const Point2& q, const Point2& e, double& s, double& t)
+bool RayIntersection(const Point2& p, const Point2& d, const Point2& q, const Point2& e, double& s,
+                     double& t)
 {
   const double den = d[0] * e[1] - d[1] * e[0];
   if (std::abs(den) < 1e-12)
@@ -231,7 +244,8 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   }
   for (int a = 0; a < 4; ++a)
   {
-    rect[a] = std::clamp(rect[a], -8.0 * (width + height), 9.0 * (width + height)) + (a % 2 ? 2.0 : -2.0);
+    rect[a] =
+      std::clamp(rect[a], -8.0 * (width + height), 9.0 * (width + height)) + (a % 2 ? 2.0 : -2.0);
   }
   const double screen[4] = { 0.0, width, 0.0, height };
 
@@ -242,7 +256,8 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   if (RayIntersection(points.front(), dStart, points.back(), dEnd, s, t))
   {
     const Point2 meet{ points.front()[0] + s * dStart[0], points.front()[1] + s * dStart[1] };
-    loop = meet[0] >= screen[0] && meet[0] <= screen[1] && meet[1] >= screen[2] && meet[1] <= screen[3];
+    loop =
+      meet[0] >= screen[0] && meet[0] <= screen[1] && meet[1] >= screen[2] && meet[1] <= screen[3];
     if (loop)
     {
       polygon.push_back(meet);
@@ -251,7 +266,8 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   }
   if (!loop)
   {
-    const Point2 start = ToBorder(points.front(), dStart, rect), end = ToBorder(points.back(), dEnd, rect);
+    const Point2 start = ToBorder(points.front(), dStart, rect),
+                 end = ToBorder(points.back(), dEnd, rect);
     polygon.push_back(start);
     polygon.insert(polygon.end(), points.begin(), points.end());
     polygon.push_back(end);
@@ -264,8 +280,10 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
       to += perimeter;
     }
     const double cornerAt[4] = { rect[1] - rect[0], (rect[1] - rect[0]) + (rect[3] - rect[2]),
-      2 * (rect[1] - rect[0]) + (rect[3] - rect[2]), perimeter };
-    const Point2 corners[4] = { { rect[1], rect[2] }, { rect[1], rect[3] }, { rect[0], rect[3] }, { rect[0], rect[2] } };
+                                 2 * (rect[1] - rect[0]) + (rect[3] - rect[2]), perimeter };
+    const Point2 corners[4] = {
+      { rect[1], rect[2] }, { rect[1], rect[3] }, { rect[0], rect[3] }, { rect[0], rect[2] }
+    };
     for (int lap = 0; lap < 2; ++lap)
     {
       for (int c = 0; c < 4; ++c)
@@ -285,7 +303,8 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   mask.X0 = rect[0];
   mask.Y0 = rect[2];
   mask.Cell = cell;
-  mask.Resize(int(std::ceil((rect[1] - rect[0]) / cell)), int(std::ceil((rect[3] - rect[2]) / cell)), 0);
+  mask.Resize(int(std::ceil((rect[1] - rect[0]) / cell)),
+              int(std::ceil((rect[3] - rect[2]) / cell)), 0);
   FillEvenOdd(mask, { polygon });
   if (loop && SignedArea(polygon) < 0.0)
   {
@@ -298,24 +317,27 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   return mask;
 }
 
-std::size_t ApplyScreenRegion(
-  SketchGrid& grid, const Camera& camera, const Mask2& region, std::uint8_t from, std::uint8_t to, bool inside)
+std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera, const Mask2& region,
+                              std::uint8_t from, std::uint8_t to, bool inside)
 {
   const CameraFrame frame(camera);
   const std::uint8_t hit = inside ? 1 : 0;
-  return grid.Modify(grid.All(), [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-    if (old == VoxelEmpty || old == to || (from != 0 && old != from))
-    {
-      return old;
-    }
-    const Vec3 p = grid.World(i, j, k);
-    if (frame.Depth(p) <= 0.0)
-    {
-      return old;
-    }
-    const auto screen = frame.Project(p);
-    return region.Lookup(screen[0], screen[1], 1 - hit) == hit ? to : old;
-  }, true);
+  return grid.Modify(
+    grid.All(),
+    [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
+      if (old == VoxelEmpty || old == to || (from != 0 && old != from))
+      {
+        return old;
+      }
+      const Vec3 p = grid.World(i, j, k);
+      if (frame.Depth(p) <= 0.0)
+      {
+        return old;
+      }
+      const auto screen = frame.Project(p);
+      return region.Lookup(screen[0], screen[1], 1 - hit) == hit ? to : old;
+    },
+    true);
 }
 
 void FitPlane(const std::vector<Vec3>& points, Vec3& centroid, Vec3& normal)

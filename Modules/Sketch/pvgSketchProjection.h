@@ -1,12 +1,14 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchProjection.h
  * @brief Between the screen and the voxel grid: boxes, picking the surface, cut regions.
  *
- * The sketch operations take strokes in display pixels with their cameras (Documentation/formats.md). These
- * helpers bound the voxels a screen region can reach, find where a stroke lies on the visible
- * (active) surface, and build the screen region a cutting stroke removes (dissertation,
- * section 3.4: "both ends of the cutting stroke are extended until they intersect or reach the
- * edges of the screen"; the region to the left of the stroke is deleted).
+ * The sketch operations take strokes in display pixels with their cameras
+ * (Documentation/formats.md). These helpers bound the voxels a screen region can reach, find where
+ * a stroke lies on the visible (active) surface, and build the screen region a cutting stroke
+ * removes (dissertation, section 3.4: "both ends of the cutting stroke are extended until they
+ * intersect or reach the edges of the screen"; the region to the left of the stroke is deleted).
  */
 #ifndef pvgSketchProjection_h
 #define pvgSketchProjection_h
@@ -23,20 +25,23 @@ namespace pvg
 {
 /// The voxels that project into the screen rectangle [x0, x1] x [y0, y1] at depths within
 /// [near, far] (a box around the frustum piece), clipped to the grid.
-PVGSKETCH_EXPORT VoxelBox ScreenBoxToVoxels(const SketchGrid& grid, const CameraFrame& frame, double x0, double y0,
-  double x1, double y1, double near, double far);
+PVGSKETCH_EXPORT VoxelBox ScreenBoxToVoxels(const SketchGrid& grid, const CameraFrame& frame,
+                                            double x0, double y0, double x1, double y1, double near,
+                                            double far);
 
 /// The voxels within a world-space box given by corner points (any number of them).
-PVGSKETCH_EXPORT VoxelBox PointsToVoxels(const SketchGrid& grid, const std::vector<Vec3>& points, int margin = 2);
+PVGSKETCH_EXPORT VoxelBox PointsToVoxels(const SketchGrid& grid, const std::vector<Vec3>& points,
+                                         int margin = 2);
 
 /// First point where the ray through a display point enters an Active voxel, refined to the
 /// boundary; empty when the ray misses (Deactivated voxels are transparent).
-PVGSKETCH_EXPORT std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame, double x, double y);
+PVGSKETCH_EXPORT std::optional<Vec3> PickSurface(const SketchGrid& grid, const CameraFrame& frame,
+                                                 double x, double y);
 
 /// The 3D points of a stroke on the active surface (resampled every `spacing` pixels). Throws
 /// pvg::InputError naming `what` when more than a tenth of the points miss the model.
-PVGSKETCH_EXPORT std::vector<Vec3> StrokeOnSurface(
-  const SketchGrid& grid, const Stroke& stroke, const std::string& what, double spacing = 3.0);
+PVGSKETCH_EXPORT std::vector<Vec3> StrokeOnSurface(const SketchGrid& grid, const Stroke& stroke,
+                                                   const std::string& what, double spacing = 3.0);
 
 /**
  * The screen region to the left of an open cutting stroke, as a mask that also covers the
@@ -50,8 +55,9 @@ PVGSKETCH_EXPORT Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke
 /// Removes every Active or Deactivated voxel that projects into `region` (from `camera`):
 /// state `to` is written instead (Empty for a cut), only over voxels of state `from`
 /// (0: both Active and Deactivated). Returns the number of changed voxels.
-PVGSKETCH_EXPORT std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera, const Mask2& region,
-  std::uint8_t from, std::uint8_t to, bool inside = true);
+PVGSKETCH_EXPORT std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera,
+                                               const Mask2& region, std::uint8_t from,
+                                               std::uint8_t to, bool inside = true);
 
 /// Principal axes of a point set: centroid and the unit normal of the best-fit plane.
 PVGSKETCH_EXPORT void FitPlane(const std::vector<Vec3>& points, Vec3& centroid, Vec3& normal);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchRaster.h"
 
 #include <vtkSMPTools.h>
@@ -31,7 +33,7 @@ Mask2 MaskAround(const std::vector<Polyline2>& polygons, double cell, int margin
   mask.X0 = lo[0] - margin * cell;
   mask.Y0 = lo[1] - margin * cell;
   mask.Resize(int(std::ceil((hi[0] - lo[0]) / cell)) + 2 * margin + 1,
-    int(std::ceil((hi[1] - lo[1]) / cell)) + 2 * margin + 1, 0);
+              int(std::ceil((hi[1] - lo[1]) / cell)) + 2 * margin + 1, 0);
   return mask;
 }
 
@@ -60,7 +62,8 @@ void FillEvenOdd(Mask2& mask, const std::vector<Polyline2>& polygons)
     {
       // Cells whose centre lies in [crossings[c], crossings[c + 1]).
       const int x0 = std::max(0, int(std::ceil((crossings[c] - mask.X0) / mask.Cell - 0.5)));
-      const int x1 = std::min(mask.Width - 1, int(std::ceil((crossings[c + 1] - mask.X0) / mask.Cell - 0.5)) - 1);
+      const int x1 = std::min(mask.Width - 1,
+                              int(std::ceil((crossings[c + 1] - mask.X0) / mask.Cell - 0.5)) - 1);
       for (int x = x0; x <= x1; ++x)
       {
         mask(x, y) = 1;
@@ -77,7 +80,8 @@ bool InsidePolygon(const Polyline2& polygon, const Point2& p)
   {
     const Point2& a = polygon[i];
     const Point2& b = polygon[j];
-    if ((a[1] > p[1]) != (b[1] > p[1]) && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
+    if ((a[1] > p[1]) != (b[1] > p[1]) &&
+        p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0])
     {
       inside = !inside;
     }
@@ -85,8 +89,8 @@ bool InsidePolygon(const Polyline2& polygon, const Point2& p)
   return inside;
 }
 
-void DistanceTransform1D(float* f, int n, std::ptrdiff_t stride, std::vector<float>& scratch, std::vector<int>& v,
-  std::vector<float>& z)
+void DistanceTransform1D(float* f, int n, std::ptrdiff_t stride, std::vector<float>& scratch,
+                         std::vector<int>& v, std::vector<float>& z)
 {
   const float inf = std::numeric_limits<float>::infinity();
   scratch.resize(n);
@@ -190,7 +194,9 @@ Mask2 DistanceRidges(const Field2& distance, double minimum)
   // (slope 1 towards the inside): its ball is then not inside a neighbour's ball. The 0.85
   // leaves room for the 8 directions (a slope seen at up to 22.5 degrees is >= 0.92).
   const int dx[8] = { 1, -1, 0, 0, 1, 1, -1, -1 }, dy[8] = { 0, 0, 1, -1, 1, -1, 1, -1 };
-  const float step[8] = { 1, 1, 1, 1, float(M_SQRT2), float(M_SQRT2), float(M_SQRT2), float(M_SQRT2) };
+  const float step[8] = {
+    1, 1, 1, 1, float(M_SQRT2), float(M_SQRT2), float(M_SQRT2), float(M_SQRT2)
+  };
   for (int y = 1; y + 1 < distance.Height; ++y)
   {
     for (int x = 1; x + 1 < distance.Width; ++x)

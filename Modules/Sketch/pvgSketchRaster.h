@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchRaster.h
  * @brief 2D rasters the sketch operations work on: polygon masks and distance transforms.
@@ -21,7 +23,7 @@ namespace pvg
 {
 /// A grid of values over the rectangle [X0, X0 + Width * Cell) x [Y0, Y0 + Height * Cell);
 /// value (x, y) is the cell whose centre is (X0 + (x + 0.5) Cell, Y0 + (y + 0.5) Cell).
-template <class T>
+template<class T>
 struct Raster
 {
   double X0 = 0.0, Y0 = 0.0, Cell = 1.0;
@@ -96,8 +98,9 @@ PVGSKETCH_EXPORT Field2 InsideDistance(const Mask2& mask);
 PVGSKETCH_EXPORT Mask2 DistanceRidges(const Field2& distance, double minimum = 0.5);
 
 /// 1D version used along rows and columns: in place over `n` values `stride` apart.
-PVGSKETCH_EXPORT void DistanceTransform1D(float* f, int n, std::ptrdiff_t stride, std::vector<float>& scratch,
-  std::vector<int>& v, std::vector<float>& z);
+PVGSKETCH_EXPORT void DistanceTransform1D(float* f, int n, std::ptrdiff_t stride,
+                                          std::vector<float>& scratch, std::vector<int>& v,
+                                          std::vector<float>& z);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchScript.h"
 
 #include "pvgAtomicFile.h"
@@ -31,12 +33,16 @@ std::vector<Stroke> StrokeList(const json& op, const char* field, const std::str
   std::vector<Stroke> strokes;
   for (std::size_t i = 0; i < op[field].size(); ++i)
   {
-    strokes.push_back(ParseStroke(op[field][i].dump(), where + "." + field + "[" + std::to_string(i) + "]"));
+    strokes.push_back(
+      ParseStroke(op[field][i].dump(), where + "." + field + "[" + std::to_string(i) + "]"));
   }
   return strokes;
 }
 
-json StrokeJson(const Stroke& stroke) { return json::parse(FormatStroke(stroke)); }
+json StrokeJson(const Stroke& stroke)
+{
+  return json::parse(FormatStroke(stroke));
+}
 }
 
 SketchScript ParseSketchScript(const std::string& text, const std::string& source)
@@ -87,7 +93,7 @@ SketchScript ParseSketchScript(const std::string& text, const std::string& sourc
       if (op.contains("wall_voxels"))
       {
         if (!op["wall_voxels"].is_number() || !(op["wall_voxels"].get<double>() >= 0.0) ||
-          !(op["wall_voxels"].get<double>() <= 1e6))
+            !(op["wall_voxels"].get<double>() <= 1e6))
         {
           throw InputError(where + ": field 'wall_voxels' must be a number in [0, 1e6]");
         }
@@ -103,10 +109,11 @@ SketchScript ParseSketchScript(const std::string& text, const std::string& sourc
     {
       operation.First = StrokeField(op, "stroke", where);
     }
-    else if (operation.Op != "reactivate" && operation.Op != "undo" && operation.Op != "redo" && operation.Op != "new")
+    else if (operation.Op != "reactivate" && operation.Op != "undo" && operation.Op != "redo" &&
+             operation.Op != "new")
     {
       throw InputError(where + ": unknown op '" + operation.Op +
-        "' (create, extrude, sweep, cut, deactivate, reactivate, undo, redo, new)");
+                       "' (create, extrude, sweep, cut, deactivate, reactivate, undo, redo, new)");
     }
     script.Operations.push_back(std::move(operation));
   }
@@ -174,14 +181,17 @@ SketchOutcome RunSketchOperation(SketchModel& model, const SketchOperation& oper
     const ExtrudeResult result = model.Extrude(operation.First, operation.Second, options);
     outcome.Extrude = result;
     outcome.Changed = result.Changed;
-    outcome.Detail = result.Type == ExtrudeResult::Add ? "add" : result.Type == ExtrudeResult::Dig ? "dig" : "loop";
+    outcome.Detail = result.Type == ExtrudeResult::Add ? "add"
+      : result.Type == ExtrudeResult::Dig              ? "dig"
+                                                       : "loop";
   }
   else if (op == "sweep")
   {
     const SweepResult result = model.Sweep(operation.Strokes, operation.First);
     outcome.Sweep = result;
     outcome.Changed = result.Removed + result.Added;
-    outcome.Detail = "removed " + std::to_string(result.Removed) + ", added " + std::to_string(result.Added);
+    outcome.Detail =
+      "removed " + std::to_string(result.Removed) + ", added " + std::to_string(result.Added);
   }
   else if (op == "cut")
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchScript.h
  * @brief Sketch scripts: a JSON list of operations with their strokes, replayed on a model.
@@ -8,8 +10,8 @@
  *   {"op": "sweep", "contours": [STROKE, ...], "path": STROKE},
  *   {"op": "cut", "stroke": STROKE}, {"op": "deactivate", "stroke": STROKE},
  *   {"op": "reactivate"}, {"op": "undo"}, {"op": "redo"}, {"op": "new"}]}
- * STROKE is PVG's stroke JSON, each with its own camera (Documentation/formats.md). An extrude whose
- * silhouette is closed around the contour is a loop extrusion. "size" defaults to 256.
+ * STROKE is PVG's stroke JSON, each with its own camera (Documentation/formats.md). An extrude
+ * whose silhouette is closed around the contour is a loop extrusion. "size" defaults to 256.
  */
 #ifndef pvgSketchScript_h
 #define pvgSketchScript_h
@@ -25,7 +27,7 @@ namespace pvg
 {
 struct SketchOperation
 {
-  std::string Op;              ///< create, extrude, sweep, cut, deactivate, reactivate, undo, redo, new
+  std::string Op; ///< create, extrude, sweep, cut, deactivate, reactivate, undo, redo, new
   std::vector<Stroke> Strokes; ///< create: contours; sweep: contours
   Stroke First;                ///< extrude: contour; cut/deactivate: stroke; sweep: path
   Stroke Second;               ///< extrude: silhouette
@@ -48,7 +50,7 @@ PVGSKETCH_EXPORT std::string FormatSketchScript(const SketchScript& script);
 struct SketchOutcome
 {
   std::size_t Changed = 0;
-  std::string Detail; ///< e.g. "add", "dig", "loop", "removed 123, added 456"
+  std::string Detail;    ///< e.g. "add", "dig", "loop", "removed 123, added 456"
   ExtrudeResult Extrude; ///< for "extrude"
   SweepResult Sweep;     ///< for "sweep"
 };
@@ -59,7 +61,8 @@ struct SketchOutcome
  * filters (vtkPVGSketchCreate, vtkPVGSketchCut, vtkPVGSketchExtrude, vtkPVGSketchSweep) all
  * come through here, so they validate and report alike.
  */
-PVGSKETCH_EXPORT SketchOutcome RunSketchOperation(SketchModel& model, const SketchOperation& operation);
+PVGSKETCH_EXPORT SketchOutcome RunSketchOperation(SketchModel& model,
+                                                  const SketchOperation& operation);
 }
 
 #endif

@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchSurface.h"
 
 #include <vtkCellArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
 #include <vtkMultiBlockDataSet.h>
@@ -43,8 +45,14 @@ struct Box3
 {
   int D[3] = { 0, 0, 0 };
   std::vector<float> V;
-  float& operator()(int i, int j, int k) { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
-  float operator()(int i, int j, int k) const { return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i]; }
+  float& operator()(int i, int j, int k)
+  {
+    return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i];
+  }
+  float operator()(int i, int j, int k) const
+  {
+    return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i];
+  }
 };
 
 // The separable [1 2 1] / 4 kernel along x, y and z; values within `valid` of the box's faces
@@ -87,7 +95,8 @@ float Sample(const Box3& f, const double x[3], double gradient[3])
   {
     const int o[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
     const int i = c[0] + o[0], j = c[1] + o[1], k = c[2] + o[2];
-    const double w = (o[0] ? t[0] : 1.0 - t[0]) * (o[1] ? t[1] : 1.0 - t[1]) * (o[2] ? t[2] : 1.0 - t[2]);
+    const double w =
+      (o[0] ? t[0] : 1.0 - t[0]) * (o[1] ? t[1] : 1.0 - t[1]) * (o[2] ? t[2] : 1.0 - t[2]);
     value += w * f(i, j, k);
     gradient[0] += w * 0.5 * (f(i + 1, j, k) - f(i - 1, j, k));
     gradient[1] += w * 0.5 * (f(i, j + 1, k) - f(i, j - 1, k));
@@ -362,7 +371,8 @@ vtkMultiBlockDataSet* SketchSurface::Pieces()
       {
         continue;
       }
-      const vtkIdType points = vtkIdType(piece.Keys.size()), triangles = vtkIdType(piece.Triangles.size() / 3);
+      const vtkIdType points = vtkIdType(piece.Keys.size()),
+                      triangles = vtkIdType(piece.Triangles.size() / 3);
       vtkNew<vtkFloatArray> coordinates, normals;
       coordinates->SetNumberOfComponents(3);
       coordinates->SetNumberOfTuples(points);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchSurface.h
  * @brief The surface of the sketch model, re-extracted brick by brick (dissertation, 3.4).

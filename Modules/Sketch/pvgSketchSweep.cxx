@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchSweep.h"
 
 #include "pvgError.h"
@@ -34,10 +36,14 @@ void LateralField(const Polyline2& path, double reach, Field2& field)
         continue;
       }
       const double len = std::sqrt(len2);
-      const int y0 = std::max(first, int(std::floor((std::min(a[1], b[1]) - reach - field.Y0) / field.Cell)));
-      const int y1 = std::min(last - 1, int(std::ceil((std::max(a[1], b[1]) + reach - field.Y0) / field.Cell)));
-      const int x0 = std::max(0, int(std::floor((std::min(a[0], b[0]) - reach - field.X0) / field.Cell)));
-      const int x1 = std::min(field.Width - 1, int(std::ceil((std::max(a[0], b[0]) + reach - field.X0) / field.Cell)));
+      const int y0 =
+        std::max(first, int(std::floor((std::min(a[1], b[1]) - reach - field.Y0) / field.Cell)));
+      const int y1 =
+        std::min(last - 1, int(std::ceil((std::max(a[1], b[1]) + reach - field.Y0) / field.Cell)));
+      const int x0 =
+        std::max(0, int(std::floor((std::min(a[0], b[0]) - reach - field.X0) / field.Cell)));
+      const int x1 = std::min(
+        field.Width - 1, int(std::ceil((std::max(a[0], b[0]) + reach - field.X0) / field.Cell)));
       for (int y = y0; y <= y1; ++y)
       {
         const double py = field.Y0 + (y + 0.5) * field.Cell;
@@ -57,7 +63,8 @@ void LateralField(const Polyline2& path, double reach, Field2& field)
           // Beyond an open end the caps are flat: the cell is out unless a segment is nearer.
           const bool beyond = (i == 0 && s < 0.0) || (i + 2 == n && s > 1.0);
           const double l = ((px - cx) * dy - (py - cy) * dx) / len;
-          field.Values[cell] = beyond || std::abs(l) > reach ? std::numeric_limits<float>::quiet_NaN() : float(l);
+          field.Values[cell] =
+            beyond || std::abs(l) > reach ? std::numeric_limits<float>::quiet_NaN() : float(l);
         }
       }
     }
@@ -86,7 +93,8 @@ Polyline2 PathWithin(const Polyline2& path, double limit)
       // Where the segment from the last kept point crosses the circle.
       const Point2& a = kept.back();
       const double dx = p[0] - a[0], dy = p[1] - a[1];
-      const double qa = dx * dx + dy * dy, qb = 2.0 * (a[0] * dx + a[1] * dy), qc = a[0] * a[0] + a[1] * a[1] - limit * limit;
+      const double qa = dx * dx + dy * dy, qb = 2.0 * (a[0] * dx + a[1] * dy),
+                   qc = a[0] * a[0] + a[1] * a[1] - limit * limit;
       const double t = (-qb + std::sqrt(std::max(0.0, qb * qb - 4.0 * qa * qc))) / (2.0 * qa);
       kept.push_back({ a[0] + t * dx, a[1] + t * dy });
     }
@@ -96,7 +104,8 @@ Polyline2 PathWithin(const Polyline2& path, double limit)
 }
 }
 
-SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, const Stroke& pathStroke)
+SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours,
+                       const Stroke& pathStroke)
 {
   if (pathStroke.Points.size() < 2 || pathStroke.Closed.value_or(false))
   {
@@ -109,7 +118,8 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
   const ContourFrame frame = FrameContour(grid, contours, pathStroke.Camera, "sweep");
   if (contours.size() == 1 && EndsNearContour(frame, pathStroke))
   {
-    throw InputError("sweep: the path's ends are at the ends of the projected contour (that is an extrusion)");
+    throw InputError(
+      "sweep: the path's ends are at the ends of the projected contour (that is an extrusion)");
   }
   const double h = grid.Spacing();
 
@@ -168,7 +178,8 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
     throw InputError("sweep: the path has no length");
   }
   {
-    const double dx = path[1][0] - path[0][0], dy = path[1][1] - path[0][1], len = std::hypot(dx, dy);
+    const double dx = path[1][0] - path[0][0], dy = path[1][1] - path[0][1],
+                 len = std::hypot(dx, dy);
     double back = (thi - tlo) + 3.0 * h;
     const Vec3 backward = Normalized(Add(Scale(frame.U, -dx), Scale(frame.T, -dy)));
     if (Dot(backward, frame.T) > 0.0)
@@ -193,7 +204,8 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
   {
     const Mask2 around = MaskAround({ path }, h * 0.5, int(std::ceil(reach / (h * 0.5))));
     double lo[2] = { around.X0, around.Y0 };
-    double hi[2] = { around.X0 + around.Width * around.Cell, around.Y0 + around.Height * around.Cell };
+    double hi[2] = { around.X0 + around.Width * around.Cell,
+                     around.Y0 + around.Height * around.Cell };
     double clo[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
     double chi[2] = { -clo[0], -clo[1] };
     for (const Vec3& c : cube)
@@ -214,8 +226,9 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
     lateral.Cell = around.Cell;
     lateral.X0 = lo[0];
     lateral.Y0 = lo[1];
-    lateral.Resize(int(std::ceil((hi[0] - lo[0]) / lateral.Cell)) + 1, int(std::ceil((hi[1] - lo[1]) / lateral.Cell)) + 1,
-      std::numeric_limits<float>::quiet_NaN());
+    lateral.Resize(int(std::ceil((hi[0] - lo[0]) / lateral.Cell)) + 1,
+                   int(std::ceil((hi[1] - lo[1]) / lateral.Cell)) + 1,
+                   std::numeric_limits<float>::quiet_NaN());
   }
   LateralField(path, reach, lateral);
 
@@ -226,7 +239,8 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
     {
       for (double w : { wlo - 2.0 * h, whi + 2.0 * h })
       {
-        corners.push_back(Add(frame.Origin, Add(Scale(frame.U, u), Add(Scale(frame.T, t), Scale(frame.W, w)))));
+        corners.push_back(
+          Add(frame.Origin, Add(Scale(frame.U, u), Add(Scale(frame.T, t), Scale(frame.W, w)))));
       }
     }
   }
@@ -244,9 +258,12 @@ SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, co
     return section.Lookup(std::isnan(l) ? nearest : l, Dot(d, frame.W), 0) != 0;
   };
   SweepResult result;
-  result.Removed = grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-    return old != VoxelEmpty && inSection(outer, i, j, k) ? VoxelEmpty : old;
-  }, true);
+  result.Removed = grid.Modify(
+    box,
+    [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
+      return old != VoxelEmpty && inSection(outer, i, j, k) ? VoxelEmpty : old;
+    },
+    true);
   result.Added = grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
     return old == VoxelEmpty && inSection(ring, i, j, k) ? VoxelActive : old;
   });

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchSweep.h
  * @brief Sweep one or more contours along a path (dissertation, sections 3.3.4 and 3.4).
@@ -32,7 +34,8 @@ struct SweepResult
 };
 
 /// Sweeps as two passes of the current operation. Throws pvg::InputError on bad strokes.
-PVGSKETCH_EXPORT SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours, const Stroke& path);
+PVGSKETCH_EXPORT SweepResult ApplySweep(SketchGrid& grid, const std::vector<Stroke>& contours,
+                                        const Stroke& path);
 }
 
 #endif

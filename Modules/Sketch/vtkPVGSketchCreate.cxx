@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGSketchCreate.h"
 
 #include "pvgError.h"
@@ -5,7 +7,6 @@
 #include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGStroke.h"
-
 
 #include <vtkObjectFactory.h>
 
@@ -42,7 +43,10 @@ void vtkPVGSketchCreate::RemoveAllContours()
   this->Modified();
 }
 
-int vtkPVGSketchCreate::GetNumberOfContours() { return int(this->Contours->size()); }
+int vtkPVGSketchCreate::GetNumberOfContours()
+{
+  return int(this->Contours->size());
+}
 
 vtkIdType vtkPVGSketchCreate::Run(vtkPVGSketchModel* model)
 {

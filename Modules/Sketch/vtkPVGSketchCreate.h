@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSketchCreate
  * @brief   Create: inflate the region between one or more closed contours

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSketchExtrude
  * @brief   Extrusion and loop extrusion: a contour on the surface, a silhouette seen edge-on

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGSketchModel.h"
 
 #include "pvgError.h"
@@ -39,8 +41,14 @@ bool vtkPVGSketchModel::Initialize(int size)
   return true;
 }
 
-int vtkPVGSketchModel::GetSize() { return this->Model->Grid().Size(); }
-double vtkPVGSketchModel::GetSpacing() { return this->Model->Grid().Spacing(); }
+int vtkPVGSketchModel::GetSize()
+{
+  return this->Model->Grid().Size();
+}
+double vtkPVGSketchModel::GetSpacing()
+{
+  return this->Model->Grid().Spacing();
+}
 
 bool vtkPVGSketchModel::Undo()
 {
@@ -62,10 +70,22 @@ bool vtkPVGSketchModel::Redo()
   return done;
 }
 
-bool vtkPVGSketchModel::CanUndo() { return this->Model->Grid().CanUndo(); }
-bool vtkPVGSketchModel::CanRedo() { return this->Model->Grid().CanRedo(); }
-int vtkPVGSketchModel::GetNumberOfUndoSteps() { return int(this->Model->Grid().UndoHistory().size()); }
-vtkIdType vtkPVGSketchModel::GetHistoryBytes() { return vtkIdType(this->Model->Grid().HistoryBytes()); }
+bool vtkPVGSketchModel::CanUndo()
+{
+  return this->Model->Grid().CanUndo();
+}
+bool vtkPVGSketchModel::CanRedo()
+{
+  return this->Model->Grid().CanRedo();
+}
+int vtkPVGSketchModel::GetNumberOfUndoSteps()
+{
+  return int(this->Model->Grid().UndoHistory().size());
+}
+vtkIdType vtkPVGSketchModel::GetHistoryBytes()
+{
+  return vtkIdType(this->Model->Grid().HistoryBytes());
+}
 
 bool vtkPVGSketchModel::Reactivate()
 {
@@ -83,12 +103,18 @@ bool vtkPVGSketchModel::Reactivate()
   return true;
 }
 
-vtkIdType vtkPVGSketchModel::GetNumberOfActiveVoxels() { return vtkIdType(this->Model->Grid().Count(pvg::VoxelActive)); }
+vtkIdType vtkPVGSketchModel::GetNumberOfActiveVoxels()
+{
+  return vtkIdType(this->Model->Grid().Count(pvg::VoxelActive));
+}
 vtkIdType vtkPVGSketchModel::GetNumberOfDeactivatedVoxels()
 {
   return vtkIdType(this->Model->Grid().Count(pvg::VoxelDeactivated));
 }
-int vtkPVGSketchModel::GetVoxel(int i, int j, int k) { return this->Model->Grid().At(i, j, k); }
+int vtkPVGSketchModel::GetVoxel(int i, int j, int k)
+{
+  return this->Model->Grid().At(i, j, k);
+}
 
 void vtkPVGSketchModel::GetVolume(vtkImageData* volume)
 {

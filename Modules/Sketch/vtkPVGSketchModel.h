@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSketchModel
  * @brief   the voxel model of the volumetric sketch modeler, with undo and its surfaces
@@ -90,8 +92,14 @@ public:
   const char* GetErrorMessage() { return this->ErrorMessage.c_str(); }
 
 #ifndef __VTK_WRAP__
-  pvg::SketchModel& GetModel() { return *this->Model; }
-  void SetErrorMessage(const std::string& message) { this->ErrorMessage = message; }
+  pvg::SketchModel& GetModel()
+  {
+    return *this->Model;
+  }
+  void SetErrorMessage(const std::string& message)
+  {
+    this->ErrorMessage = message;
+  }
 #endif
 
 protected:

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGSketchNPRScene.h"
 
 #include "pvgFeatureLines.h"
@@ -49,7 +51,7 @@ struct PreparedMesh
   {
     const vtkMTimeType time = source ? source->GetMTime() : 0;
     if (source == this->Source && time == this->SourceTime && iterations == this->Iterations &&
-      passBand == this->PassBand && featureAngle == this->FeatureAngle)
+        passBand == this->PassBand && featureAngle == this->FeatureAngle)
     {
       return false;
     }
@@ -62,7 +64,7 @@ struct PreparedMesh
     this->Points.clear();
     this->Edges.clear();
     if (!source || source->GetNumberOfPoints() == 0 ||
-      source->GetNumberOfPolys() + source->GetNumberOfStrips() == 0)
+        source->GetNumberOfPolys() + source->GetNumberOfStrips() == 0)
     {
       return true;
     }
@@ -79,8 +81,8 @@ struct PreparedMesh
     smooth->FeatureEdgeSmoothingOff();
     smooth->NonManifoldSmoothingOff();
     vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(
-      iterations > 0 ? smooth->GetOutputPort() : triangles->GetOutputPort());
+    normals->SetInputConnection(iterations > 0 ? smooth->GetOutputPort()
+                                               : triangles->GetOutputPort());
     normals->SplittingOff();
     normals->ConsistencyOff();
     normals->AutoOrientNormalsOff();
@@ -177,7 +179,8 @@ vtkPVGSketchNPRScene::vtkPVGSketchNPRScene()
   d.SurfaceActor->SetMapper(d.SurfaceMapper);
   // Push the surface's depth back by its own slope (what glPolygonOffset's factor does), so
   // that lines on its silhouette and creases pass the depth test; local to this actor.
-  d.SurfaceActor->GetShaderProperty()->AddFragmentShaderReplacement("//VTK::Depth::Impl", true,
+  d.SurfaceActor->GetShaderProperty()->AddFragmentShaderReplacement(
+    "//VTK::Depth::Impl", true,
     "float pvgDepthSlope = length(vec2(dFdx(gl_FragCoord.z), dFdy(gl_FragCoord.z)));\n"
     "  gl_FragDepth = min(1.0, gl_FragCoord.z + 2.0 * pvgDepthSlope + 0.00002);\n",
     false);
@@ -368,11 +371,12 @@ void vtkPVGSketchNPRScene::Update()
   d.DeactivatedActor->GetProperty()->SetLineWidth(float(this->HiddenLineWidth));
 
   vtkPolyData* active = d.Model ? d.Model->GetSurface() : d.Active.GetPointer();
-  vtkPolyData* deactivated = d.Model ? d.Model->GetDeactivatedSurface() : d.Deactivated.GetPointer();
+  vtkPolyData* deactivated =
+    d.Model ? d.Model->GetDeactivatedSurface() : d.Deactivated.GetPointer();
   bool changed =
     d.ActiveMesh.Prepare(active, this->SmoothingIterations, this->PassBand, this->FeatureAngle);
-  changed |= d.DeactivatedMesh.Prepare(
-    deactivated, this->SmoothingIterations, this->PassBand, this->FeatureAngle);
+  changed |= d.DeactivatedMesh.Prepare(deactivated, this->SmoothingIterations, this->PassBand,
+                                       this->FeatureAngle);
   if (changed)
   {
     if (d.ActiveMesh.Mesh)
@@ -425,14 +429,15 @@ void vtkPVGSketchNPRScene::Update()
     }
   }
   key.insert(key.end(),
-    { double(size[0]), double(size[1]), this->DashLength, this->GapLength,
-      double(this->ShowCreases) });
+             { double(size[0]), double(size[1]), this->DashLength, this->GapLength,
+               double(this->ShowCreases) });
   if (changed || key != d.ViewKey)
   {
     d.ViewKey = key;
     pvg::FeatureView view;
     view.Eye = { { position[0], position[1], position[2] } };
-    double direction[3] = { focal[0] - position[0], focal[1] - position[1], focal[2] - position[2] };
+    double direction[3] = { focal[0] - position[0], focal[1] - position[1],
+                            focal[2] - position[2] };
     vtkMath::Normalize(direction);
     view.Direction = { { direction[0], direction[1], direction[2] } };
     view.Parallel = camera->GetParallelProjection() != 0;
@@ -448,7 +453,7 @@ void vtkPVGSketchNPRScene::Update()
     };
 
     auto lines = [&](const PreparedMesh& mesh, bool solid, vtkPolyData* solidOut,
-                   vtkPolyData* dashedOut) {
+                     vtkPolyData* dashedOut) {
       vtkNew<vtkPoints> solidPoints;
       vtkNew<vtkCellArray> solidCells;
       vtkNew<vtkPoints> dashPoints;
@@ -478,7 +483,7 @@ void vtkPVGSketchNPRScene::Update()
             AddPolyline(world, solidPoints, solidCells);
           }
           for (const auto& dash :
-            pvg::SplitIntoDashes(world, display, this->DashLength, this->GapLength))
+               pvg::SplitIntoDashes(world, display, this->DashLength, this->GapLength))
           {
             AddPolyline(dash, dashPoints, dashCells);
           }
@@ -540,8 +545,8 @@ void vtkPVGSketchNPRScene::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GapLength: " << this->GapLength << "\n";
   os << indent << "LineWidth: " << this->LineWidth << "\n";
   os << indent << "HiddenLineWidth: " << this->HiddenLineWidth << "\n";
-  os << indent << "SurfaceColor: " << this->SurfaceColor[0] << " " << this->SurfaceColor[1]
-     << " " << this->SurfaceColor[2] << "\n";
+  os << indent << "SurfaceColor: " << this->SurfaceColor[0] << " " << this->SurfaceColor[1] << " "
+     << this->SurfaceColor[2] << "\n";
   os << indent << "LineColor: " << this->LineColor[0] << " " << this->LineColor[1] << " "
      << this->LineColor[2] << "\n";
   os << indent << "DeactivatedColor: " << this->DeactivatedColor[0] << " "

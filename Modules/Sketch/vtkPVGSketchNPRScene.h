@@ -1,6 +1,9 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSketchNPRScene
- * @brief   non-photorealistic display of the sketch model: silhouettes, creases, dashed hidden lines
+ * @brief   non-photorealistic display of the sketch model: silhouettes, creases, dashed hidden
+ * lines
  *
  * Draws a surface the way Owada's sketch modeler shows it (dissertation, section 3.4, after
  * the hand-drawn look of Teddy): the Active surface flat-lit in a light tone, its

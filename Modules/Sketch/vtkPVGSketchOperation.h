@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGSketchOperation
  * @brief   base of the sketch modeler's operations: strokes in, one undo step on a model

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGSketchPendingStrokes.h"
 
 #include "pvgSketchModel.h"
@@ -145,6 +147,7 @@ void vtkPVGSketchPendingStrokes::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Strokes: " << this->Impl->Strokes.size() << "\n";
   os << indent << "Model: " << this->Impl->Model.GetPointer() << "\n";
-  os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2] << "\n";
+  os << indent << "Color: " << this->Color[0] << " " << this->Color[1] << " " << this->Color[2]
+     << "\n";
   os << indent << "LineWidth: " << this->LineWidth << "\n";
 }

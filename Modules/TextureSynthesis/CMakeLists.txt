@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::TextureSynthesis: 2D pixel-based synthesis (dissertation, chapter 4: the sections of
 # volumetric illustrations; Wei & Levoy 2000, Tong et al. 2002), quality measures, GIMP patterns.
 set(classes

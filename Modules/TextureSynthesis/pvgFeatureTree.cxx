@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgFeatureTree.h"
 
 #include <algorithm>
@@ -18,7 +20,8 @@ struct Best
   std::size_t K;
   float Worst() const
   {
-    return this->Heap.size() < this->K ? std::numeric_limits<float>::infinity() : this->Heap.front().first;
+    return this->Heap.size() < this->K ? std::numeric_limits<float>::infinity()
+                                       : this->Heap.front().first;
   }
   void Offer(float d, int index)
   {
@@ -60,8 +63,8 @@ FeatureTree::FeatureTree(const std::vector<float>& features, int dimensions, int
   for (int i = 0; i < n; ++i)
   {
     std::copy(features.begin() + static_cast<std::size_t>(this->Order[i]) * dimensions,
-      features.begin() + static_cast<std::size_t>(this->Order[i] + 1) * dimensions,
-      this->Packed.begin() + static_cast<std::size_t>(i) * dimensions);
+              features.begin() + static_cast<std::size_t>(this->Order[i] + 1) * dimensions,
+              this->Packed.begin() + static_cast<std::size_t>(i) * dimensions);
   }
 }
 
@@ -81,7 +84,8 @@ int FeatureTree::Build(int begin, int end)
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     for (int i = begin; i < end; ++i)
     {
-      const float v = this->Features[static_cast<std::size_t>(this->Order[i]) * this->Dimensions + d];
+      const float v =
+        this->Features[static_cast<std::size_t>(this->Order[i]) * this->Dimensions + d];
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
@@ -99,8 +103,9 @@ int FeatureTree::Build(int begin, int end)
   const auto value = [this, axis](int p) {
     return std::make_pair(this->Features[static_cast<std::size_t>(p) * this->Dimensions + axis], p);
   };
-  std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid, this->Order.begin() + end,
-    [&value](int a, int b) { return value(a) < value(b); });
+  std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid,
+                   this->Order.begin() + end,
+                   [&value](int a, int b) { return value(a) < value(b); });
   const float split = value(this->Order[mid]).first;
   // Points equal to the split value may lie on both sides; the search visits both when needed.
   const int left = this->Build(begin, mid);
@@ -115,8 +120,8 @@ int FeatureTree::Build(int begin, int end)
 
 // Depth-first search with the incremental distance bound of Arya & Mount (1993): `bound` is the
 // squared distance from the query to the node's cell, `offsets` its per-axis parts.
-void FeatureTree::Search(int id, const float* q, int qx, int qy, int exclusion, float bound, float* offsets,
-  void* bestPointer) const
+void FeatureTree::Search(int id, const float* q, int qx, int qy, int exclusion, float bound,
+                         float* offsets, void* bestPointer) const
 {
   Best& best = *static_cast<Best*>(bestPointer);
   const Node& node = this->Nodes[id];
@@ -125,7 +130,8 @@ void FeatureTree::Search(int id, const float* q, int qx, int qy, int exclusion, 
     for (int i = node.Begin; i < node.End; ++i)
     {
       const int p = this->Order[i];
-      if (std::abs(p % this->Width - qx) <= exclusion && std::abs(p / this->Width - qy) <= exclusion)
+      if (std::abs(p % this->Width - qx) <= exclusion &&
+          std::abs(p / this->Width - qy) <= exclusion)
       {
         continue;
       }
@@ -141,13 +147,15 @@ void FeatureTree::Search(int id, const float* q, int qx, int qy, int exclusion, 
     return;
   }
   const float diff = q[node.Axis] - node.Split;
-  this->Search(diff < 0.0f ? node.Left : node.Right, q, qx, qy, exclusion, bound, offsets, bestPointer);
+  this->Search(diff < 0.0f ? node.Left : node.Right, q, qx, qy, exclusion, bound, offsets,
+               bestPointer);
   const float old = offsets[node.Axis];
   const float farBound = bound - old * old + diff * diff;
   if (farBound <= best.Worst())
   {
     offsets[node.Axis] = diff;
-    this->Search(diff < 0.0f ? node.Right : node.Left, q, qx, qy, exclusion, farBound, offsets, bestPointer);
+    this->Search(diff < 0.0f ? node.Right : node.Left, q, qx, qy, exclusion, farBound, offsets,
+                 bestPointer);
     offsets[node.Axis] = old;
   }
 }
@@ -161,7 +169,8 @@ std::vector<int> FeatureTree::Nearest(int query, int k, int exclusion) const
   }
   const float* q = this->Features.data() + static_cast<std::size_t>(query) * this->Dimensions;
   std::vector<float> offsets(this->Dimensions, 0.0f);
-  this->Search(0, q, query % this->Width, query / this->Width, exclusion, 0.0f, offsets.data(), &best);
+  this->Search(0, q, query % this->Width, query / this->Width, exclusion, 0.0f, offsets.data(),
+               &best);
   std::sort(best.Heap.begin(), best.Heap.end());
   std::vector<int> result;
   result.reserve(best.Heap.size());

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgFeatureTree.h
  * @brief Exact k nearest neighbours among the pixels of an image in a low-dimensional feature
@@ -33,14 +35,14 @@ public:
 private:
   struct Node
   {
-    int Begin, End;      // range in Order (leaves)
-    int Axis = -1;       // split axis, -1 for a leaf
-    float Split = 0.0f;  // points with feature[Axis] < Split go left
+    int Begin, End;     // range in Order (leaves)
+    int Axis = -1;      // split axis, -1 for a leaf
+    float Split = 0.0f; // points with feature[Axis] < Split go left
     int Left = -1, Right = -1;
   };
   int Build(int begin, int end);
-  void Search(int node, const float* query, int qx, int qy, int exclusion, float bound, float* offsets,
-    void* best) const;
+  void Search(int node, const float* query, int qx, int qy, int exclusion, float bound,
+              float* offsets, void* best) const;
 
   const std::vector<float>& Features;
   int Dimensions;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgGimpPattern.h"
 
 #include "pvgError.h"
@@ -14,8 +16,8 @@ namespace
 {
 std::uint32_t BigEndian(const std::vector<unsigned char>& b, std::size_t at)
 {
-  return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) | (std::uint32_t(b[at + 2]) << 8) |
-    std::uint32_t(b[at + 3]);
+  return (std::uint32_t(b[at]) << 24) | (std::uint32_t(b[at + 1]) << 16) |
+    (std::uint32_t(b[at + 2]) << 8) | std::uint32_t(b[at + 3]);
 }
 
 bool Exists(const std::string& path)
@@ -27,7 +29,8 @@ bool Exists(const std::string& path)
 
 GimpPattern ParseGimpPattern(const std::vector<unsigned char>& bytes, const std::string& what)
 {
-  if (bytes.size() < 24 || bytes[20] != 'G' || bytes[21] != 'P' || bytes[22] != 'A' || bytes[23] != 'T')
+  if (bytes.size() < 24 || bytes[20] != 'G' || bytes[21] != 'P' || bytes[22] != 'A' ||
+      bytes[23] != 'T')
   {
     throw InputError(what + ": not a GIMP pattern (no GPAT magic)");
   }
@@ -38,26 +41,30 @@ GimpPattern ParseGimpPattern(const std::vector<unsigned char>& bytes, const std:
   const std::uint32_t depth = BigEndian(bytes, 16);
   if (version != 1)
   {
-    throw InputError(what + ": GIMP pattern version " + std::to_string(version) + " (only version 1 exists)");
+    throw InputError(what + ": GIMP pattern version " + std::to_string(version) +
+                     " (only version 1 exists)");
   }
   if (headerSize < 24 || headerSize > bytes.size())
   {
-    throw InputError(what + ": GIMP pattern header size " + std::to_string(headerSize) + " is out of range");
+    throw InputError(what + ": GIMP pattern header size " + std::to_string(headerSize) +
+                     " is out of range");
   }
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
   {
-    throw InputError(what + ": GIMP pattern of " + std::to_string(width) + "x" + std::to_string(height) +
-      " pixels (1 to 16384 each way)");
+    throw InputError(what + ": GIMP pattern of " + std::to_string(width) + "x" +
+                     std::to_string(height) + " pixels (1 to 16384 each way)");
   }
   if (depth < 1 || depth > 4)
   {
-    throw InputError(what + ": GIMP pattern with " + std::to_string(depth) + " bytes per pixel (1 to 4)");
+    throw InputError(what + ": GIMP pattern with " + std::to_string(depth) +
+                     " bytes per pixel (1 to 4)");
   }
   const std::size_t pixels = static_cast<std::size_t>(width) * height * depth;
   if (bytes.size() - headerSize < pixels)
   {
-    throw InputError(what + ": truncated GIMP pattern (" + std::to_string(bytes.size() - headerSize) + " of " +
-      std::to_string(pixels) + " pixel bytes)");
+    throw InputError(what + ": truncated GIMP pattern (" +
+                     std::to_string(bytes.size() - headerSize) + " of " + std::to_string(pixels) +
+                     " pixel bytes)");
   }
   GimpPattern pattern;
   std::string name(bytes.begin() + 24, bytes.begin() + headerSize);
@@ -76,7 +83,8 @@ GimpPattern ReadGimpPattern(const std::string& path)
   {
     throw InputError(path + ": cannot open the file");
   }
-  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
   if (in.bad())
   {
     throw InputError(path + ": cannot read the file");

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgGimpPattern.h
  * @brief GIMP's pattern files (*.pat): a 24-byte big-endian header, the pattern's name, raw pixels.
@@ -27,12 +29,14 @@ struct PVGTEXTURESYNTHESIS_EXPORT GimpPattern
 };
 
 /// Reads a GIMP pattern. Throws pvg::InputError naming the file: unreadable, not a pattern
-/// (magic, version, header size), a size of zero or above 16384, 0 or > 4 bytes per pixel, truncated.
+/// (magic, version, header size), a size of zero or above 16384, 0 or > 4 bytes per pixel,
+/// truncated.
 PVGTEXTURESYNTHESIS_EXPORT GimpPattern ReadGimpPattern(const std::string& path);
 
 /// Parses a pattern from memory (what ReadGimpPattern does after reading the file); `what`
 /// names the source in error messages.
-PVGTEXTURESYNTHESIS_EXPORT GimpPattern ParseGimpPattern(const std::vector<unsigned char>& bytes, const std::string& what);
+PVGTEXTURESYNTHESIS_EXPORT GimpPattern ParseGimpPattern(const std::vector<unsigned char>& bytes,
+                                                        const std::string& what);
 
 /// The folder of GIMP's installed patterns: $PVG_GIMP_PATTERNS, else /usr/share/gimp/2.0/patterns
 /// when it exists, else "".

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSynthesisImage.h"
 
 #include <algorithm>
@@ -8,7 +10,9 @@ SynthesisImage::SynthesisImage(int width, int height, int channels, float value)
   : Width(width)
   , Height(height)
   , Channels(channels)
-  , Values(static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0) * std::max(channels, 0), value)
+  , Values(static_cast<std::size_t>(std::max(width, 0)) * std::max(height, 0) *
+             std::max(channels, 0),
+           value)
 {
 }
 
@@ -72,7 +76,8 @@ std::vector<SynthesisImage> GaussianPyramid(const SynthesisImage& image, int lev
   return pyramid;
 }
 
-std::vector<unsigned char> DownsampleMask(const std::vector<unsigned char>& mask, int width, int height)
+std::vector<unsigned char> DownsampleMask(const std::vector<unsigned char>& mask, int width,
+                                          int height)
 {
   const int cw = (width + 1) / 2;
   const int ch = (height + 1) / 2;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSynthesisImage.h
  * @brief The float images texture synthesis works on, and their Gaussian pyramids.
@@ -29,7 +31,10 @@ struct PVGTEXTURESYNTHESIS_EXPORT SynthesisImage
 
   bool Empty() const { return this->Width <= 0 || this->Height <= 0 || this->Channels <= 0; }
   std::size_t PixelCount() const { return static_cast<std::size_t>(this->Width) * this->Height; }
-  float* Pixel(int x, int y) { return this->Values.data() + (static_cast<std::size_t>(y) * this->Width + x) * this->Channels; }
+  float* Pixel(int x, int y)
+  {
+    return this->Values.data() + (static_cast<std::size_t>(y) * this->Width + x) * this->Channels;
+  }
   const float* Pixel(int x, int y) const
   {
     return this->Values.data() + (static_cast<std::size_t>(y) * this->Width + x) * this->Channels;
@@ -46,7 +51,8 @@ struct PVGTEXTURESYNTHESIS_EXPORT SynthesisImage
 PVGTEXTURESYNTHESIS_EXPORT SynthesisImage Downsample(const SynthesisImage& image);
 
 /// Levels 0 (the image itself) to levels-1 (the coarsest), each Downsample of the one before.
-PVGTEXTURESYNTHESIS_EXPORT std::vector<SynthesisImage> GaussianPyramid(const SynthesisImage& image, int levels);
+PVGTEXTURESYNTHESIS_EXPORT std::vector<SynthesisImage> GaussianPyramid(const SynthesisImage& image,
+                                                                       int levels);
 
 /// A mask one pyramid level down: a coarse pixel is set when any of its 2x2 children is.
 PVGTEXTURESYNTHESIS_EXPORT std::vector<unsigned char> DownsampleMask(

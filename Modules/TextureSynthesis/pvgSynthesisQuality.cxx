@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSynthesisQuality.h"
 
 #include "pvgError.h"
@@ -64,8 +66,8 @@ Patches AllPatches(const SynthesisImage& image)
 // outwards from the query's S can stop on each side once that bound passes the best distance.
 struct SortedPatches
 {
-  std::vector<int> Order;   // patch indices by S
-  std::vector<float> Sums;  // S in that order
+  std::vector<int> Order;  // patch indices by S
+  std::vector<float> Sums; // S in that order
 };
 
 SortedPatches SortBySum(const Patches& ref)
@@ -92,9 +94,10 @@ SortedPatches SortBySum(const Patches& ref)
 }
 
 // Squared distance from query patch q to the nearest reference patch, skipping those within
-// `exclusion` of (qx, qy) when exclusion >= 0. Exact: only patches that cannot be nearer are skipped.
-float Nearest(const float* q, const float* qMean, const Patches& ref, const SortedPatches& sorted, int qx, int qy,
-  int exclusion)
+// `exclusion` of (qx, qy) when exclusion >= 0. Exact: only patches that cannot be nearer are
+// skipped.
+float Nearest(const float* q, const float* qMean, const Patches& ref, const SortedPatches& sorted,
+              int qx, int qy, int exclusion)
 {
   const int n = static_cast<int>(sorted.Order.size());
   const int rowDims = Side * ref.Channels;
@@ -138,7 +141,8 @@ float Nearest(const float* q, const float* qMean, const Patches& ref, const Sort
     }
     best = std::min(best, d);
   };
-  int up = static_cast<int>(std::lower_bound(sorted.Sums.begin(), sorted.Sums.end(), qSum) - sorted.Sums.begin());
+  int up = static_cast<int>(std::lower_bound(sorted.Sums.begin(), sorted.Sums.end(), qSum) -
+                            sorted.Sums.begin());
   int down = up - 1;
   while (up < n || down >= 0)
   {
@@ -162,7 +166,7 @@ float Nearest(const float* q, const float* qMean, const Patches& ref, const Sort
 }
 
 double MeanNearest(const Patches& queries, const Patches& ref, int stride, bool leaveOneOut,
-  const std::vector<unsigned char>* usable)
+                   const std::vector<unsigned char>* usable)
 {
   std::vector<int> chosen;
   for (int y = 0; y < queries.Rows; y += stride)
@@ -186,9 +190,10 @@ double MeanNearest(const Patches& queries, const Patches& ref, int stride, bool 
     for (vtkIdType k = b; k < e; ++k)
     {
       const int i = chosen[k];
-      distances[k] = Nearest(queries.Values.data() + static_cast<std::size_t>(i) * queries.Dims,
-        queries.Means.data() + static_cast<std::size_t>(i) * queries.Channels, ref, sorted, i % queries.Columns,
-        i / queries.Columns, leaveOneOut ? Exclusion : -1);
+      distances[k] =
+        Nearest(queries.Values.data() + static_cast<std::size_t>(i) * queries.Dims,
+                queries.Means.data() + static_cast<std::size_t>(i) * queries.Channels, ref, sorted,
+                i % queries.Columns, i / queries.Columns, leaveOneOut ? Exclusion : -1);
     }
   });
   double sum = 0.0;
@@ -200,17 +205,18 @@ double MeanNearest(const Patches& queries, const Patches& ref, int stride, bool 
 }
 }
 
-double PatchCoherenceEnergy(
-  const SynthesisImage& image, const SynthesisImage& reference, int stride, const std::vector<int>* source)
+double PatchCoherenceEnergy(const SynthesisImage& image, const SynthesisImage& reference,
+                            int stride, const std::vector<int>* source)
 {
-  if (image.Width < Side || image.Height < Side || reference.Width < Side || reference.Height < Side)
+  if (image.Width < Side || image.Height < Side || reference.Width < Side ||
+      reference.Height < Side)
   {
     throw InputError("patch-coherence energy needs images of at least 7x7 pixels");
   }
   if (image.Channels != reference.Channels)
   {
-    throw InputError("the image has " + std::to_string(image.Channels) + " channels, the reference " +
-      std::to_string(reference.Channels));
+    throw InputError("the image has " + std::to_string(image.Channels) +
+                     " channels, the reference " + std::to_string(reference.Channels));
   }
   if (source && source->size() != image.PixelCount())
   {
@@ -253,12 +259,14 @@ double LeaveOneOutEnergy(const SynthesisImage& reference, int stride)
   return MeanNearest(ref, ref, std::max(1, stride), true, nullptr);
 }
 
-VerbatimCopy LargestVerbatimCopy(const std::vector<int>& source, int width, int height, int referenceWidth)
+VerbatimCopy LargestVerbatimCopy(const std::vector<int>& source, int width, int height,
+                                 int referenceWidth)
 {
   const std::size_t n = static_cast<std::size_t>(width) * height;
   if (source.size() != n || referenceWidth < 1)
   {
-    throw InputError("the source map must have width x height entries and a positive reference width");
+    throw InputError(
+      "the source map must have width x height entries and a positive reference width");
   }
   const auto offset = [&](std::size_t i, int& ox, int& oy) {
     ox = source[i] % referenceWidth - static_cast<int>(i % width);

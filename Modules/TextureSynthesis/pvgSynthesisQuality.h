@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSynthesisQuality.h
  * @brief Measures of a synthesized texture against its reference: the patch-coherence energy,
@@ -35,11 +37,14 @@ namespace pvg
  * Throws pvg::InputError when either image is smaller than 7x7, channels differ, or no patch
  * qualifies.
  */
-PVGTEXTURESYNTHESIS_EXPORT double PatchCoherenceEnergy(const SynthesisImage& image, const SynthesisImage& reference,
-  int stride = 1, const std::vector<int>* source = nullptr);
+PVGTEXTURESYNTHESIS_EXPORT double PatchCoherenceEnergy(const SynthesisImage& image,
+                                                       const SynthesisImage& reference,
+                                                       int stride = 1,
+                                                       const std::vector<int>* source = nullptr);
 
 /// The reference's leave-one-out energy (patches more than 3 px apart). Throws for under 15x15.
-PVGTEXTURESYNTHESIS_EXPORT double LeaveOneOutEnergy(const SynthesisImage& reference, int stride = 1);
+PVGTEXTURESYNTHESIS_EXPORT double LeaveOneOutEnergy(const SynthesisImage& reference,
+                                                    int stride = 1);
 
 struct PVGTEXTURESYNTHESIS_EXPORT VerbatimCopy
 {
@@ -54,8 +59,9 @@ struct PVGTEXTURESYNTHESIS_EXPORT VerbatimCopy
  * share one source offset (reference position minus output position). `source` holds per output
  * pixel the reference pixel index (y * referenceWidth + x), -1 where nothing was synthesized.
  */
-PVGTEXTURESYNTHESIS_EXPORT VerbatimCopy LargestVerbatimCopy(
-  const std::vector<int>& source, int width, int height, int referenceWidth);
+PVGTEXTURESYNTHESIS_EXPORT VerbatimCopy LargestVerbatimCopy(const std::vector<int>& source,
+                                                            int width, int height,
+                                                            int referenceWidth);
 }
 
 #endif

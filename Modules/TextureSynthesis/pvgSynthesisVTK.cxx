@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSynthesisVTK.h"
 
 #include "pvgError.h"
@@ -36,7 +38,8 @@ SynthesisImage SynthesisImageFromVTK(vtkImageData* image, const std::string& wha
   image->GetDimensions(dims);
   if (dims[2] != 1)
   {
-    throw InputError(what + " is 3D (" + std::to_string(dims[2]) + " slices); synthesis needs a 2D image");
+    throw InputError(what + " is 3D (" + std::to_string(dims[2]) +
+                     " slices); synthesis needs a 2D image");
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars)
@@ -54,7 +57,8 @@ SynthesisImage SynthesisImageFromVTK(vtkImageData* image, const std::string& wha
   {
     for (int j = 0; j < c; ++j)
     {
-      out.Values[static_cast<std::size_t>(i) * c + j] = static_cast<float>(scalars->GetComponent(i, j));
+      out.Values[static_cast<std::size_t>(i) * c + j] =
+        static_cast<float>(scalars->GetComponent(i, j));
     }
   }
   return out;
@@ -71,7 +75,8 @@ vtkSmartPointer<vtkImageData> GimpPatternToVTK(const GimpPattern& pattern)
   const std::size_t row = static_cast<std::size_t>(pattern.Width) * pattern.Bytes;
   for (int y = 0; y < pattern.Height; ++y)
   {
-    const unsigned char* from = pattern.Pixels.data() + static_cast<std::size_t>(pattern.Height - 1 - y) * row;
+    const unsigned char* from =
+      pattern.Pixels.data() + static_cast<std::size_t>(pattern.Height - 1 - y) * row;
     std::copy(from, from + row, pixels->GetPointer(0) + static_cast<std::size_t>(y) * row);
   }
   image->GetPointData()->SetScalars(pixels);
@@ -81,9 +86,11 @@ vtkSmartPointer<vtkImageData> GimpPatternToVTK(const GimpPattern& pattern)
 vtkSmartPointer<vtkImageData> ReadExemplarImage(const std::string& path)
 {
   std::string lower = path;
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
   const auto endsWith = [&lower](const std::string& tail) {
-    return lower.size() >= tail.size() && lower.compare(lower.size() - tail.size(), tail.size(), tail) == 0;
+    return lower.size() >= tail.size() &&
+      lower.compare(lower.size() - tail.size(), tail.size(), tail) == 0;
   };
   if (endsWith(".pat"))
   {
@@ -112,7 +119,7 @@ vtkSmartPointer<vtkImageData> ReadExemplarImage(const std::string& path)
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (failed || reader->GetErrorCode() != 0 || !image || image->GetNumberOfPoints() == 0 ||
-    !image->GetPointData()->GetScalars())
+      !image->GetPointData()->GetScalars())
   {
     throw InputError(path + ": cannot read the PNG image");
   }

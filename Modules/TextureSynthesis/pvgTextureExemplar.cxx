@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTextureExemplar.h"
 
 #include "pvgError.h"
@@ -13,8 +15,8 @@ namespace pvg
 {
 namespace
 {
-constexpr int FeatureRadius = 2;   // 5x5 neighbourhoods for the k-coherence sets
-constexpr int Exclusion = 2;       // similar pixels lie more than 2 px away (Tong et al.)
+constexpr int FeatureRadius = 2; // 5x5 neighbourhoods for the k-coherence sets
+constexpr int Exclusion = 2;     // similar pixels lie more than 2 px away (Tong et al.)
 constexpr int ProjectedDimensions = 8;
 
 // The 5x5 neighbourhood of every pixel, clamped at the edges, channels interleaved.
@@ -45,8 +47,8 @@ std::vector<float> NeighbourhoodVectors(const SynthesisImage& image, int& dims)
 
 // The leading principal directions of the vectors (power iteration with deflation on the
 // covariance of a regular subsample); deterministic: fixed start vectors, fixed iterations.
-std::vector<float> PrincipalProjection(
-  const std::vector<float>& vectors, int dims, std::size_t count, int components, std::vector<float>& mean)
+std::vector<float> PrincipalProjection(const std::vector<float>& vectors, int dims,
+                                       std::size_t count, int components, std::vector<float>& mean)
 {
   const std::size_t stride = std::max<std::size_t>(1, count / 4096);
   mean.assign(dims, 0.0f);
@@ -230,21 +232,24 @@ int DepthLevelOf(float value, int levels)
   return std::min(levels - 1, static_cast<int>(std::floor(v * levels)));
 }
 
-TextureExemplar::TextureExemplar(
-  const SynthesisImage& reference, const ExemplarOptions& options, const SynthesisImage* control)
+TextureExemplar::TextureExemplar(const SynthesisImage& reference, const ExemplarOptions& options,
+                                 const SynthesisImage* control)
   : Settings(options)
 {
   if (options.Levels < 1 || options.Levels > 6)
   {
-    throw InputError("synthesis needs 1 to 6 pyramid levels, not " + std::to_string(options.Levels));
+    throw InputError("synthesis needs 1 to 6 pyramid levels, not " +
+                     std::to_string(options.Levels));
   }
   if (options.CoherenceK < 1 || options.CoherenceK > 32)
   {
-    throw InputError("the k of k-coherence must lie in 1..32, not " + std::to_string(options.CoherenceK));
+    throw InputError("the k of k-coherence must lie in 1..32, not " +
+                     std::to_string(options.CoherenceK));
   }
   if (options.DepthLevels < 2 || options.DepthLevels > 1024)
   {
-    throw InputError("depth levels must lie in 2..1024, not " + std::to_string(options.DepthLevels));
+    throw InputError("depth levels must lie in 2..1024, not " +
+                     std::to_string(options.DepthLevels));
   }
   if (reference.Empty() || reference.Values.size() != reference.PixelCount() * reference.Channels)
   {
@@ -252,14 +257,16 @@ TextureExemplar::TextureExemplar(
   }
   if (reference.Channels > 4)
   {
-    throw InputError("the reference image has " + std::to_string(reference.Channels) + " channels (1 to 4 supported)");
+    throw InputError("the reference image has " + std::to_string(reference.Channels) +
+                     " channels (1 to 4 supported)");
   }
   const int minimum = 3 << (options.Levels - 1);
   if (reference.Width < minimum || reference.Height < minimum)
   {
     throw InputError("the reference image is " + std::to_string(reference.Width) + "x" +
-      std::to_string(reference.Height) + " pixels; " + std::to_string(options.Levels) + " pyramid levels need at least " +
-      std::to_string(minimum) + "x" + std::to_string(minimum));
+                     std::to_string(reference.Height) + " pixels; " +
+                     std::to_string(options.Levels) + " pyramid levels need at least " +
+                     std::to_string(minimum) + "x" + std::to_string(minimum));
   }
   for (float v : reference.Values)
   {
@@ -271,10 +278,12 @@ TextureExemplar::TextureExemplar(
   std::vector<SynthesisImage> controls;
   if (control)
   {
-    if (control->Width != reference.Width || control->Height != reference.Height || control->Channels != 1)
+    if (control->Width != reference.Width || control->Height != reference.Height ||
+        control->Channels != 1)
     {
       throw InputError("the reference control map must be one channel of the reference's size (" +
-        std::to_string(reference.Width) + "x" + std::to_string(reference.Height) + ")");
+                       std::to_string(reference.Width) + "x" + std::to_string(reference.Height) +
+                       ")");
     }
     for (float v : control->Values)
     {

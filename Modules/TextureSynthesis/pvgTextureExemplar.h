@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTextureExemplar.h
  * @brief A reference image analysed once for pixel-based synthesis: its Gaussian pyramid, the
@@ -38,10 +40,10 @@ struct PVGTEXTURESYNTHESIS_EXPORT ExemplarLevel
   std::vector<int> Similar; ///< K per pixel, nearest first, -1 where fewer exist
 
   // Layered synthesis only (empty otherwise).
-  std::vector<float> Control;        ///< control map (depth, 0 at the upper bound, 1 at the lower)
-  std::vector<float> GradientX;      ///< unit gradient direction of the control map ((1, 0) where flat)
+  std::vector<float> Control;   ///< control map (depth, 0 at the upper bound, 1 at the lower)
+  std::vector<float> GradientX; ///< unit gradient direction of the control map ((1, 0) where flat)
   std::vector<float> GradientY;
-  std::vector<int> Depth;            ///< quantised control value, 0 .. DepthLevels-1
+  std::vector<int> Depth;                ///< quantised control value, 0 .. DepthLevels-1
   std::vector<std::vector<int>> Buckets; ///< the pixels of each depth level, by index
 };
 
@@ -58,8 +60,8 @@ public:
    * pixels), a control map of another size or with non-finite values, or options out of range.
    * Uses vtkSMPTools; the result does not depend on the number of threads.
    */
-  explicit TextureExemplar(
-    const SynthesisImage& reference, const ExemplarOptions& options = {}, const SynthesisImage* control = nullptr);
+  explicit TextureExemplar(const SynthesisImage& reference, const ExemplarOptions& options = {},
+                           const SynthesisImage* control = nullptr);
 
   int Levels() const { return static_cast<int>(this->Pyramid.size()); }
   bool Layered() const { return !this->Pyramid.front().Control.empty(); }

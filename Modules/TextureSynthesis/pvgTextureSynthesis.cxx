@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTextureSynthesis.h"
 
 #include "pvgError.h"
@@ -153,7 +155,8 @@ struct LevelSearch
 class LevelSynthesizer
 {
 public:
-  LevelSynthesizer(const TextureExemplar& exemplar, const SynthesisOptions& options, SynthesisResult& result)
+  LevelSynthesizer(const TextureExemplar& exemplar, const SynthesisOptions& options,
+                   SynthesisResult& result)
     : Exemplar(exemplar)
     , Options(options)
     , Result(result)
@@ -161,8 +164,9 @@ public:
   }
 
   // Synthesizes level `l`; `parent` is level l+1 (null at the coarsest).
-  bool Run(int l, int width, int height, const std::vector<unsigned char>& mask, const SynthesisImage* control,
-    const SynthesisLevel* parent, SynthesisLevel& out, double progressBase, double progressSpan)
+  bool Run(int l, int width, int height, const std::vector<unsigned char>& mask,
+           const SynthesisImage* control, const SynthesisLevel* parent, SynthesisLevel& out,
+           double progressBase, double progressSpan)
   {
     const bool coarsest = parent == nullptr;
     const bool layered = control != nullptr;
@@ -245,7 +249,7 @@ public:
     if (layered)
     {
       std::stable_sort(order.begin(), order.end(),
-        [control](int a, int b) { return control->Values[a] < control->Values[b]; });
+                       [control](int a, int b) { return control->Values[a] < control->Values[b]; });
     }
 
     const int dims = search.Dims;
@@ -262,7 +266,8 @@ public:
       for (int i : order)
       {
         if ((++visited & 4095) == 0 && this->Options.Progress &&
-          !this->Options.Progress(progressBase + progressSpan * static_cast<double>(visited) / total))
+            !this->Options.Progress(progressBase +
+                                    progressSpan * static_cast<double>(visited) / total))
         {
           return false;
         }
@@ -304,7 +309,8 @@ public:
             const std::size_t q = static_cast<std::size_t>(qy) * width + qx;
             const float* c = out.Image.Values.data() + q * channels;
             std::copy(c, c + channels, target.data() + component);
-            // Coherent candidate: the source of q, shifted back by the offset in the reference frame.
+            // Coherent candidate: the source of q, shifted back by the offset in the reference
+            // frame.
             const int s = out.Source[q];
             int rx, ry;
             search.RefFrames.Shift(static_cast<std::size_t>(s), o, rx, ry);
@@ -320,7 +326,8 @@ public:
           {
             int dx, dy;
             frames.Shift(static_cast<std::size_t>(i), o, dx, dy);
-            const int px = std::clamp(x / 2 + dx, 0, pw - 1), py = std::clamp(y / 2 + dy, 0, ph - 1);
+            const int px = std::clamp(x / 2 + dx, 0, pw - 1),
+                      py = std::clamp(y / 2 + dy, 0, ph - 1);
             const std::size_t q = static_cast<std::size_t>(py) * pw + px;
             const bool known = parent->Source[q] >= 0;
             if (known)
@@ -328,7 +335,8 @@ public:
               const float* c = parent->Image.Values.data() + q * channels;
               std::copy(c, c + channels, target.data() + component);
             }
-            std::fill(weight.begin() + component, weight.begin() + component + channels, known ? 1.0f : 0.0f);
+            std::fill(weight.begin() + component, weight.begin() + component + channels,
+                      known ? 1.0f : 0.0f);
             component += channels;
           }
           // The child of the coarser pixel's source (multi-resolution coherence).
@@ -336,12 +344,14 @@ public:
           if (ps >= 0)
           {
             const int prw = search.RefParent->Colour.Width;
-            offer(std::min(2 * (ps % prw) + x % 2, rw - 1), std::min(2 * (ps / prw) + y % 2, rh - 1));
+            offer(std::min(2 * (ps % prw) + x % 2, rw - 1),
+                  std::min(2 * (ps / prw) + y % 2, rh - 1));
           }
         }
         if (coarsest && out.Source[i] >= 0)
         {
-          offer(out.Source[i] % rw, out.Source[i] / rw); // the current (noise or earlier pass) source
+          offer(out.Source[i] % rw,
+                out.Source[i] / rw); // the current (noise or earlier pass) source
         }
         if (candidates.empty()) // nothing admissible: exhaustive search
         {
@@ -378,7 +388,8 @@ public:
             const float t = target[j] - f[j];
             part[0] += weight[j] * t * t;
           }
-          const float d = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+          const float d = ((part[0] + part[1]) + (part[2] + part[3])) +
+            ((part[4] + part[5]) + (part[6] + part[7]));
           if (d < bestDistance || (d == bestDistance && s < best))
           {
             bestDistance = d;
@@ -434,8 +445,8 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
   const int w = options.Width, h = options.Height;
   if (w < 1 || h < 1 || w > 16384 || h > 16384)
   {
-    throw InputError("the output size must be 1 to 16384 pixels each way, not " + std::to_string(w) + "x" +
-      std::to_string(h));
+    throw InputError("the output size must be 1 to 16384 pixels each way, not " +
+                     std::to_string(w) + "x" + std::to_string(h));
   }
   const int levels = exemplar.Levels();
   if (options.FinestLevel < 0 || options.FinestLevel >= levels)
@@ -445,7 +456,8 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
   const std::size_t n = static_cast<std::size_t>(w) * h;
   if (options.Mask && options.Mask->size() != n)
   {
-    throw InputError("the mask must have the output's size (" + std::to_string(w) + "x" + std::to_string(h) + ")");
+    throw InputError("the mask must have the output's size (" + std::to_string(w) + "x" +
+                     std::to_string(h) + ")");
   }
   std::vector<SynthesisImage> controls;
   if (options.TargetControl)
@@ -457,8 +469,8 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
     }
     if (t.Width != w || t.Height != h || t.Channels != 1 || t.Values.size() != n)
     {
-      throw InputError("the target control map must be one channel of the output's size (" + std::to_string(w) +
-        "x" + std::to_string(h) + ")");
+      throw InputError("the target control map must be one channel of the output's size (" +
+                       std::to_string(w) + "x" + std::to_string(h) + ")");
     }
     for (float v : t.Values)
     {
@@ -496,8 +508,9 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
     LevelSize(w, h, l, lw, lh);
     SynthesisLevel level;
     const double span = std::ldexp(1.0, -2 * l) / totalWork;
-    const bool finished = synthesizer.Run(l, lw, lh, masks[l], controls.empty() ? nullptr : &controls[l],
-      l == levels - 1 ? nullptr : &previous, level, base, span);
+    const bool finished =
+      synthesizer.Run(l, lw, lh, masks[l], controls.empty() ? nullptr : &controls[l],
+                      l == levels - 1 ? nullptr : &previous, level, base, span);
     base += span;
     level.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.LevelSeconds[l] = level.Seconds;

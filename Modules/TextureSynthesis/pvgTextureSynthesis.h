@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTextureSynthesis.h
  * @brief Pixel-based texture synthesis: Wei & Levoy's multi-resolution neighbourhood search
@@ -44,10 +46,11 @@ namespace pvg
 /// One synthesized pyramid level.
 struct PVGTEXTURESYNTHESIS_EXPORT SynthesisLevel
 {
-  int Level = 0;          ///< 0 is the finest (the requested size)
-  SynthesisImage Image;   ///< colours, copied from the exemplar's level
-  std::vector<int> Source; ///< per pixel the exemplar pixel (y * width + x at this level); -1 outside the mask
-  double Seconds = 0.0;   ///< time spent on this level
+  int Level = 0;        ///< 0 is the finest (the requested size)
+  SynthesisImage Image; ///< colours, copied from the exemplar's level
+  std::vector<int>
+    Source; ///< per pixel the exemplar pixel (y * width + x at this level); -1 outside the mask
+  double Seconds = 0.0; ///< time spent on this level
 };
 
 struct PVGTEXTURESYNTHESIS_EXPORT SynthesisOptions
@@ -55,8 +58,8 @@ struct PVGTEXTURESYNTHESIS_EXPORT SynthesisOptions
   int Width = 300;
   int Height = 300;
   std::uint64_t Seed = 0;
-  int CoarsePasses = 2;   ///< refinement passes over the noise of the coarsest level
-  int FinestLevel = 0;    ///< stop after this level; Levels()-1 gives the coarse preview only
+  int CoarsePasses = 2; ///< refinement passes over the noise of the coarsest level
+  int FinestLevel = 0;  ///< stop after this level; Levels()-1 gives the coarse preview only
   /// Layered synthesis: the target control map (one channel, Width x Height). Needs an exemplar
   /// analysed with a reference control map.
   const SynthesisImage* TargetControl = nullptr;
@@ -78,7 +81,8 @@ struct PVGTEXTURESYNTHESIS_EXPORT SynthesisResult
 };
 
 /// Output size of a pyramid level: each level halves, rounding up.
-PVGTEXTURESYNTHESIS_EXPORT void LevelSize(int width, int height, int level, int& levelWidth, int& levelHeight);
+PVGTEXTURESYNTHESIS_EXPORT void LevelSize(int width, int height, int level, int& levelWidth,
+                                          int& levelHeight);
 
 /**
  * Synthesizes a texture like the exemplar. Throws pvg::InputError for a size of zero or above
@@ -86,8 +90,8 @@ PVGTEXTURESYNTHESIS_EXPORT void LevelSize(int width, int height, int level, int&
  * layered exemplar (or a layered exemplar used with a target control map missing is fine:
  * isotropic synthesis), FinestLevel out of range.
  */
-PVGTEXTURESYNTHESIS_EXPORT SynthesisResult SynthesizeTexture(
-  const TextureExemplar& exemplar, const SynthesisOptions& options);
+PVGTEXTURESYNTHESIS_EXPORT SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar,
+                                                             const SynthesisOptions& options);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGGimpPatternReader.h"
 
 #include "pvgError.h"
@@ -17,7 +19,8 @@ vtkPVGGimpPatternReader::vtkPVGGimpPatternReader()
   this->SetNumberOfInputPorts(0);
 }
 
-int vtkPVGGimpPatternReader::RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGGimpPatternReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                                vtkInformationVector* outputVector)
 {
   // The header is read with the pixels: patterns are small (GIMP's are at most 160 x 160).
   vtkInformation* out = outputVector->GetInformationObject(0);
@@ -39,7 +42,8 @@ int vtkPVGGimpPatternReader::RequestInformation(vtkInformation*, vtkInformationV
   return 1;
 }
 
-int vtkPVGGimpPatternReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGGimpPatternReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                         vtkInformationVector* outputVector)
 {
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();

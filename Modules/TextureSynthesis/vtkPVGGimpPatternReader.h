@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGGimpPatternReader
  * @brief   reads a GIMP pattern (*.pat) into a 2D vtkImageData of unsigned chars

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGTextureSynthesis.h"
 
 #include "pvgError.h"
@@ -56,13 +58,14 @@ void vtkPVGTextureSynthesis::OutputDimensions(vtkInformationVector** inputVector
   }
 }
 
-int vtkPVGTextureSynthesis::RequestInformation(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGTextureSynthesis::RequestInformation(vtkInformation*, vtkInformationVector** inputVector,
+                                               vtkInformationVector* outputVector)
 {
   int size[2];
   this->OutputDimensions(inputVector, size);
   int w = 0, h = 0;
-  pvg::LevelSize(std::max(size[0], 1), std::max(size[1], 1), std::min(this->FinestLevel, this->Levels - 1), w, h);
+  pvg::LevelSize(std::max(size[0], 1), std::max(size[1], 1),
+                 std::min(this->FinestLevel, this->Levels - 1), w, h);
   vtkInformation* out = outputVector->GetInformationObject(0);
   const int extent[6] = { 0, w - 1, 0, h - 1, 0, 0 };
   out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -70,17 +73,21 @@ int vtkPVGTextureSynthesis::RequestInformation(
   out->Set(vtkDataObject::SPACING(), s, s, 1.0);
   out->Set(vtkDataObject::ORIGIN(), 0.0, 0.0, 0.0);
   vtkInformation* ref = inputVector[0]->GetInformationObject(0);
-  vtkInformation* scalars = ref ? vtkDataObject::GetActiveFieldInformation(ref,
-    vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS) : nullptr;
+  vtkInformation* scalars = ref
+    ? vtkDataObject::GetActiveFieldInformation(ref, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+                                               vtkDataSetAttributes::SCALARS)
+    : nullptr;
   if (scalars)
   {
-    vtkDataObject::SetPointDataActiveScalarInfo(out, scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE()),
+    vtkDataObject::SetPointDataActiveScalarInfo(
+      out, scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE()),
       scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()));
   }
   return 1;
 }
 
-int vtkPVGTextureSynthesis::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+int vtkPVGTextureSynthesis::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                                vtkInformationVector*)
 {
   for (int port = 0; port < 4; ++port)
   {
@@ -88,14 +95,14 @@ int vtkPVGTextureSynthesis::RequestUpdateExtent(vtkInformation*, vtkInformationV
     if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
     {
       info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+                info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
     }
   }
   return 1;
 }
 
-int vtkPVGTextureSynthesis::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkPVGTextureSynthesis::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                        vtkInformationVector* outputVector)
 {
   vtkImageData* reference = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* referenceControl = vtkImageData::GetData(inputVector[1], 0);
@@ -123,8 +130,8 @@ int vtkPVGTextureSynthesis::RequestData(
     }
     std::ostringstream key;
     key << reference << ':' << reference->GetMTime() << ':' << referenceControl << ':'
-        << (referenceControl ? referenceControl->GetMTime() : 0) << ':' << this->Levels << ':' << this->CoherenceK
-        << ':' << this->DepthLevels;
+        << (referenceControl ? referenceControl->GetMTime() : 0) << ':' << this->Levels << ':'
+        << this->CoherenceK << ':' << this->DepthLevels;
     if (!this->Exemplar || key.str() != this->ExemplarKey)
     {
       this->Exemplar.reset();
@@ -132,8 +139,8 @@ int vtkPVGTextureSynthesis::RequestData(
       options.Levels = this->Levels;
       options.CoherenceK = this->CoherenceK;
       options.DepthLevels = this->DepthLevels;
-      this->Exemplar =
-        std::make_unique<pvg::TextureExemplar>(ref, options, referenceControl ? &refControl : nullptr);
+      this->Exemplar = std::make_unique<pvg::TextureExemplar>(
+        ref, options, referenceControl ? &refControl : nullptr);
       this->ExemplarKey = key.str();
     }
 
@@ -207,7 +214,9 @@ int vtkPVGTextureSynthesis::RequestData(
       for (int j = 0; j < c; ++j)
       {
         // At the finest level the reference's own values: an exact copy of the source pixel.
-        const double v = s < 0 ? 0.0 : (level.Level == 0 ? refScalars->GetComponent(s, j) : level.Image.Values[i * c + j]);
+        const double v = s < 0
+          ? 0.0
+          : (level.Level == 0 ? refScalars->GetComponent(s, j) : level.Image.Values[i * c + j]);
         colours->SetComponent(i, j, v);
       }
       sources->SetTypedComponent(i, 0, s < 0 ? -1 : s % rw);

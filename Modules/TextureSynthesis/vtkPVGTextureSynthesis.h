@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGTextureSynthesis
  * @brief   synthesizes a 2D texture like a reference image, recording where each pixel came from
@@ -9,7 +11,8 @@
  * exhaustive search where none is admissible. With both control maps given the synthesis is
  * layered (Owada's dissertation "Practical Volume Graphics", section 4.4.2): neighbourhoods are
  * rotated so that the two control maps' gradients agree, pixels are visited by depth, and only
- * reference pixels of the same depth level (of DepthLevels) are searched. See pvgTextureSynthesis.h.
+ * reference pixels of the same depth level (of DepthLevels) are searched. See
+ * pvgTextureSynthesis.h.
  *
  * Inputs: port 0 the reference (vtkImageData, 2D, 1 to 4 components); optional port 1 the
  * reference control map and port 2 the target control map (one component each, values 0 at the
@@ -52,15 +55,22 @@ public:
   ///@{
   /// Optional inputs: reference control map (port 1), target control map (port 2), mask (port 3).
   void SetReferenceControlData(vtkDataObject* data) { this->SetInputData(1, data); }
-  void SetReferenceControlConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetReferenceControlConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
   void SetTargetControlData(vtkDataObject* data) { this->SetInputData(2, data); }
-  void SetTargetControlConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetTargetControlConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
   void SetMaskData(vtkDataObject* data) { this->SetInputData(3, data); }
   void SetMaskConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(3, output); }
   ///@}
 
   ///@{
-  /// Output size in pixels when neither a target control map nor a mask gives it. Default 300 x 300.
+  /// Output size in pixels when neither a target control map nor a mask gives it. Default 300 x
+  /// 300.
   vtkSetVector2Macro(OutputSize, int);
   vtkGetVector2Macro(OutputSize, int);
   ///@}

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Topology: Owada's contour topology enumerator (dissertation, chapter 5).
 set(classes
   vtkPVGContourStackMesher

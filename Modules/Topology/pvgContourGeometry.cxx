@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgContourGeometry.h"
 
 #include <algorithm>
@@ -55,7 +57,7 @@ bool ContainsPoint(const Polygon2& polygon, const Point2& point)
     const Point2& a = polygon[i];
     const Point2& b = polygon[j];
     if ((a[1] > point[1]) != (b[1] > point[1]) &&
-      point[0] < (b[0] - a[0]) * (point[1] - a[1]) / (b[1] - a[1]) + a[0])
+        point[0] < (b[0] - a[0]) * (point[1] - a[1]) / (b[1] - a[1]) + a[0])
     {
       inside = !inside;
     }
@@ -95,8 +97,8 @@ double Orient(const Point2& a, const Point2& b, const Point2& c)
 bool OnSegment(const Point2& p, const Point2& q, const Point2& r)
 {
   // r is collinear with pq: is it within the box of pq?
-  return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) && std::min(p[1], q[1]) <= r[1] &&
-    r[1] <= std::max(p[1], q[1]);
+  return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
+    std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
 }
 
 int Sign(double v)
@@ -106,8 +108,9 @@ int Sign(double v)
 
 bool BoxesOverlap(const Point2& p, const Point2& q, const Point2& r, const Point2& s)
 {
-  return std::max(p[0], q[0]) >= std::min(r[0], s[0]) && std::max(r[0], s[0]) >= std::min(p[0], q[0]) &&
-    std::max(p[1], q[1]) >= std::min(r[1], s[1]) && std::max(r[1], s[1]) >= std::min(p[1], q[1]);
+  return std::max(p[0], q[0]) >= std::min(r[0], s[0]) &&
+    std::max(r[0], s[0]) >= std::min(p[0], q[0]) && std::max(p[1], q[1]) >= std::min(r[1], s[1]) &&
+    std::max(r[1], s[1]) >= std::min(p[1], q[1]);
 }
 }
 
@@ -123,8 +126,8 @@ bool SegmentsIntersect(const Point2& p, const Point2& q, const Point2& r, const 
   {
     return true;
   }
-  return (d1 == 0 && OnSegment(r, s, p)) || (d2 == 0 && OnSegment(r, s, q)) || (d3 == 0 && OnSegment(p, q, r)) ||
-    (d4 == 0 && OnSegment(p, q, s));
+  return (d1 == 0 && OnSegment(r, s, p)) || (d2 == 0 && OnSegment(r, s, q)) ||
+    (d3 == 0 && OnSegment(p, q, r)) || (d4 == 0 && OnSegment(p, q, s));
 }
 
 std::array<int, 2> FindSelfIntersection(const Polygon2& polygon)
@@ -151,7 +154,8 @@ std::array<int, 2> FindSelfIntersection(const Polygon2& polygon)
       const Point2& shared = j == i + 1 ? q : p;
       const Point2& a = j == i + 1 ? p : q;
       const Point2& b = j == i + 1 ? s : r;
-      if (Orient(a, shared, b) == 0.0 && (a[0] - shared[0]) * (b[0] - shared[0]) + (a[1] - shared[1]) * (b[1] - shared[1]) > 0.0)
+      if (Orient(a, shared, b) == 0.0 &&
+          (a[0] - shared[0]) * (b[0] - shared[0]) + (a[1] - shared[1]) * (b[1] - shared[1]) > 0.0)
       {
         return { i, j };
       }
@@ -162,7 +166,8 @@ std::array<int, 2> FindSelfIntersection(const Polygon2& polygon)
 
 bool BoundariesIntersect(const Polygon2& a, const Polygon2& b)
 {
-  double boxA[4] = { a[0][0], a[0][0], a[0][1], a[0][1] }, boxB[4] = { b[0][0], b[0][0], b[0][1], b[0][1] };
+  double boxA[4] = { a[0][0], a[0][0], a[0][1], a[0][1] },
+         boxB[4] = { b[0][0], b[0][0], b[0][1], b[0][1] };
   for (const Point2& p : a)
   {
     boxA[0] = std::min(boxA[0], p[0]);
@@ -206,7 +211,8 @@ double DistanceToSegment(const Point2& p, const Point2& a, const Point2& b)
   return std::sqrt(ex * ex + ey * ey);
 }
 
-void Simplify(const Polygon2& points, int first, int last, double tolerance, std::vector<bool>& keep)
+void Simplify(const Polygon2& points, int first, int last, double tolerance,
+              std::vector<bool>& keep)
 {
   if (last <= first + 1)
   {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgContourGeometry.h
  * @brief Planar polygon geometry for traced contours: area, centroid, containment, distances,
@@ -33,7 +35,8 @@ struct ClosestPair
 };
 PVGTOPOLOGY_EXPORT ClosestPair ClosestVertices(const Polygon2& a, const Polygon2& b);
 /// Whether closed segments pq and rs share a point (touching counts).
-PVGTOPOLOGY_EXPORT bool SegmentsIntersect(const Point2& p, const Point2& q, const Point2& r, const Point2& s);
+PVGTOPOLOGY_EXPORT bool SegmentsIntersect(const Point2& p, const Point2& q, const Point2& r,
+                                          const Point2& s);
 /// Index of a pair of edges of `polygon` that cross or touch (not counting the shared vertex
 /// of neighbouring edges), or {-1,-1} if the polygon is simple.
 PVGTOPOLOGY_EXPORT std::array<int, 2> FindSelfIntersection(const Polygon2& polygon);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgContourOverlap.h"
 
 #include "pvgContourTree.h"
@@ -73,7 +75,8 @@ void YRange(const Polygon2& polygon, double& lo, double& hi)
 }
 }
 
-SliceOverlap ComputeOverlap(const std::vector<Polygon2>& lower, const std::vector<Polygon2>& upper, int rows)
+SliceOverlap ComputeOverlap(const std::vector<Polygon2>& lower, const std::vector<Polygon2>& upper,
+                            int rows)
 {
   SliceOverlap result;
   for (const Polygon2& c : lower)
@@ -85,7 +88,8 @@ SliceOverlap ComputeOverlap(const std::vector<Polygon2>& lower, const std::vecto
     result.UpperAreas.push_back(std::abs(SignedArea(c)));
   }
   result.Overlap.assign(lower.size(), std::vector<double>(upper.size(), 0.0));
-  const ContourTree lowerTree = ContourTree::FromContours(lower), upperTree = ContourTree::FromContours(upper);
+  const ContourTree lowerTree = ContourTree::FromContours(lower),
+                    upperTree = ContourTree::FromContours(upper);
   for (std::size_t i = 0; i < lower.size(); ++i)
   {
     result.LowerSigns.push_back(lowerTree.Depth(int(i)) % 2 == 1 ? 1 : -1);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgContourOverlap.h
  * @brief How much the contours of two neighbouring slices overlap when projected onto each
@@ -21,16 +23,16 @@ namespace pvg
 {
 struct SliceOverlap
 {
-  std::vector<double> LowerAreas;            ///< the interior area of each lower contour
+  std::vector<double> LowerAreas; ///< the interior area of each lower contour
   std::vector<double> UpperAreas;
-  std::vector<std::vector<double>> Overlap;  ///< [lower][upper]: area of the interiors' intersection
+  std::vector<std::vector<double>> Overlap; ///< [lower][upper]: area of the interiors' intersection
   /// +1 for a contour bounding material (odd depth in its slice's contour tree), -1 for a hole.
   std::vector<int> LowerSigns, UpperSigns;
 };
 
 /// Overlap of every pair; `rows` strips over the common extent in y (at least 16).
 PVGTOPOLOGY_EXPORT SliceOverlap ComputeOverlap(const std::vector<Polygon2>& lower,
-  const std::vector<Polygon2>& upper, int rows = 512);
+                                               const std::vector<Polygon2>& upper, int rows = 512);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgContourStack.h"
 
 #include "pvgAtomicFile.h"
@@ -66,14 +68,17 @@ ContourStack ParseContourStack(const std::string& text, const std::string& sourc
       {
         if (!contour.is_array())
         {
-          throw InputError(where + ".contours[" + std::to_string(c) + "]: must be an array of [x,y] points");
+          throw InputError(where + ".contours[" + std::to_string(c) +
+                           "]: must be an array of [x,y] points");
         }
         Polygon2 polygon;
         for (const auto& point : contour)
         {
-          if (!point.is_array() || point.size() < 2 || !point[0].is_number() || !point[1].is_number())
+          if (!point.is_array() || point.size() < 2 || !point[0].is_number() ||
+              !point[1].is_number())
           {
-            throw InputError(where + ".contours[" + std::to_string(c) + "]: points must be [x,y] numbers");
+            throw InputError(where + ".contours[" + std::to_string(c) +
+                             "]: points must be [x,y] numbers");
           }
           polygon.push_back({ point[0].get<double>(), point[1].get<double>() });
         }
@@ -103,7 +108,8 @@ ContourStack ReadContourStackFile(const std::string& path)
   text.resize(std::size_t(file.gcount()));
   if (text.size() > limit)
   {
-    throw InputError(path + ": larger than " + std::to_string(limit >> 20) + " MiB; not a contour stack PVG reads");
+    throw InputError(path + ": larger than " + std::to_string(limit >> 20) +
+                     " MiB; not a contour stack PVG reads");
   }
   return ParseContourStack(text, path);
 }
@@ -158,7 +164,8 @@ void ValidateContourStack(ContourStack& stack, const std::string& source)
     if (slicePoints > std::size_t(MaximumSlicePoints))
     {
       throw InputError(where + ": " + std::to_string(slicePoints) + " points; at most " +
-        std::to_string(MaximumSlicePoints) + " per slice (simplify or resample the contours)");
+                       std::to_string(MaximumSlicePoints) +
+                       " per slice (simplify or resample the contours)");
     }
     for (std::size_t c = 0; c < slice.Contours.size(); ++c)
     {
@@ -172,19 +179,23 @@ void ValidateContourStack(ContourStack& stack, const std::string& source)
       }
       if (polygon.size() > std::size_t(MaximumContourPoints))
       {
-        throw InputError(where + ", contour " + std::to_string(c) + ": " + std::to_string(polygon.size()) +
-          " points; at most " + std::to_string(MaximumContourPoints) + " per contour (simplify or resample it)");
+        throw InputError(where + ", contour " + std::to_string(c) + ": " +
+                         std::to_string(polygon.size()) + " points; at most " +
+                         std::to_string(MaximumContourPoints) +
+                         " per contour (simplify or resample it)");
       }
       polygon = RemoveDuplicateVertices(polygon);
       if (polygon.size() < 3)
       {
-        throw InputError(where + ", contour " + std::to_string(c) + ": fewer than 3 distinct points");
+        throw InputError(where + ", contour " + std::to_string(c) +
+                         ": fewer than 3 distinct points");
       }
       const auto crossing = FindSelfIntersection(polygon);
       if (crossing[0] >= 0)
       {
-        throw InputError(where + ", contour " + std::to_string(c) + ": self-intersecting or touching itself (edges " +
-          std::to_string(crossing[0]) + " and " + std::to_string(crossing[1]) + ")");
+        throw InputError(where + ", contour " + std::to_string(c) +
+                         ": self-intersecting or touching itself (edges " +
+                         std::to_string(crossing[0]) + " and " + std::to_string(crossing[1]) + ")");
       }
       if (std::abs(SignedArea(polygon)) <= 0.0)
       {
@@ -197,19 +208,21 @@ void ValidateContourStack(ContourStack& stack, const std::string& source)
       {
         if (BoundariesIntersect(slice.Contours[a], slice.Contours[b]))
         {
-          throw InputError(where + ": contours " + std::to_string(a) + " and " + std::to_string(b) + " cross or touch");
+          throw InputError(where + ": contours " + std::to_string(a) + " and " + std::to_string(b) +
+                           " cross or touch");
         }
       }
     }
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return stack.Slices[a].Z < stack.Slices[b].Z; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return stack.Slices[a].Z < stack.Slices[b].Z; });
   for (std::size_t i = 1; i < order.size(); ++i)
   {
     const double za = stack.Slices[order[i - 1]].Z, zb = stack.Slices[order[i]].Z;
     if (std::abs(zb - za) <= 1e-9 * std::max(1.0, std::abs(za)))
     {
-      throw InputError(source + ": slices " + std::to_string(order[i - 1]) + " and " + std::to_string(order[i]) +
-        " are both at z " + std::to_string(za));
+      throw InputError(source + ": slices " + std::to_string(order[i - 1]) + " and " +
+                       std::to_string(order[i]) + " are both at z " + std::to_string(za));
     }
   }
   std::vector<ContourSlice> sorted;
@@ -287,8 +300,10 @@ ContourStack ContourStackFromPolyData(vtkPolyData* input, double tolerance)
       {
         polygon.pop_back();
       }
-      auto slice = std::find_if(stack.Slices.begin(), stack.Slices.end(),
-        [&](const ContourSlice& s) { return std::abs(s.Z - z) <= tolerance * std::max(1.0, std::abs(z)); });
+      auto slice =
+        std::find_if(stack.Slices.begin(), stack.Slices.end(), [&](const ContourSlice& s) {
+          return std::abs(s.Z - z) <= tolerance * std::max(1.0, std::abs(z));
+        });
       if (slice == stack.Slices.end())
       {
         stack.Slices.push_back(ContourSlice{ z, {} });
@@ -300,7 +315,7 @@ ContourStack ContourStackFromPolyData(vtkPolyData* input, double tolerance)
   addCells(input->GetLines());
   addCells(input->GetPolys());
   std::stable_sort(stack.Slices.begin(), stack.Slices.end(),
-    [](const ContourSlice& a, const ContourSlice& b) { return a.Z < b.Z; });
+                   [](const ContourSlice& a, const ContourSlice& b) { return a.Z < b.Z; });
   return stack;
 }
 }

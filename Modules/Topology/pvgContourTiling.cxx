@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgContourTiling.h"
 
 #include <algorithm>
@@ -12,7 +14,8 @@ int TriangleMesh::AddPoint(double x, double y, double z)
   return int(this->Points.size()) - 1;
 }
 
-void TileSteps(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper, const std::vector<bool>& steps)
+void TileSteps(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper,
+               const std::vector<bool>& steps)
 {
   const std::size_t m = lower.size(), n = upper.size();
   std::size_t i = 0, j = 0;
@@ -33,11 +36,13 @@ void TileSteps(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& up
 
 namespace
 {
-double TriangleArea(const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& c)
+double TriangleArea(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                    const std::array<double, 3>& c)
 {
   const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
   const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+  const double w[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                        u[0] * v[1] - u[1] * v[0] };
   return 0.5 * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
 }
 
@@ -45,8 +50,8 @@ double TriangleArea(const std::array<double, 3>& a, const std::array<double, 3>&
 /// two runs (all of one loop's steps together) would make two fans pinched at one rung, so the
 /// path starts with a lower step and must hold at least two runs of upper steps; states: 0 no
 /// upper step yet, 1 in the first upper run, 2 a lower step after it, 3 a second upper run.
-double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper, std::size_t offset,
-  std::vector<bool>* steps)
+double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper,
+                std::size_t offset, std::vector<bool>* steps)
 {
   const std::size_t m = lower.size(), n = upper.size();
   auto L = [&](std::size_t i) { return mesh.Points[lower[i % m]]; };
@@ -54,7 +59,9 @@ double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexL
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> cost(4 * (m + 1) * (n + 1), inf);
   std::vector<signed char> from(4 * (m + 1) * (n + 1), -1);
-  auto at = [&](std::size_t i, std::size_t j, int s) { return (i * (n + 1) + j) * 4 + std::size_t(s); };
+  auto at = [&](std::size_t i, std::size_t j, int s) {
+    return (i * (n + 1) + j) * 4 + std::size_t(s);
+  };
   cost[at(0, 0, 0)] = 0.0;
   for (std::size_t i = 0; i <= m; ++i)
   {
@@ -116,7 +123,8 @@ double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexL
 }
 }
 
-void TileMinimumArea(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper, double maxWork)
+void TileMinimumArea(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper,
+                     double maxWork)
 {
   const std::size_t m = lower.size(), n = upper.size();
   std::vector<std::size_t> starts;
@@ -161,7 +169,8 @@ void TileMinimumArea(TriangleMesh& mesh, const VertexLoop& lower, const VertexLo
     bestStart = starts.empty() ? 0 : starts.front();
     for (std::size_t i = 0, j = 0; i < m || j < n;)
     {
-      const bool lowerStep = j == n || (i < m && double(i + 1) / double(m) <= double(j + 1) / double(n));
+      const bool lowerStep =
+        j == n || (i < m && double(i + 1) / double(m) <= double(j + 1) / double(n));
       steps.push_back(lowerStep);
       (lowerStep ? i : j) += 1;
     }
@@ -186,7 +195,8 @@ void TileAligned(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& 
   TileSteps(mesh, lower, upper, steps);
 }
 
-void TileInserted(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper, int after, bool copyIsUpper)
+void TileInserted(TriangleMesh& mesh, const VertexLoop& lower, const VertexLoop& upper, int after,
+                  bool copyIsUpper)
 {
   std::vector<bool> steps;
   const int n = int(copyIsUpper ? lower.size() : upper.size());
@@ -220,7 +230,8 @@ void TileCone(TriangleMesh& mesh, const VertexLoop& loop, int apex, bool apexAbo
 
 namespace
 {
-double Cross(const std::array<double, 3>& o, const std::array<double, 3>& a, const std::array<double, 3>& b)
+double Cross(const std::array<double, 3>& o, const std::array<double, 3>& a,
+             const std::array<double, 3>& b)
 {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
@@ -237,7 +248,8 @@ double LoopArea(const TriangleMesh& mesh, const VertexLoop& loop)
   return 0.5 * area;
 }
 
-double SegmentDistance(const std::array<double, 3>& p, const std::array<double, 3>& a, const std::array<double, 3>& b)
+double SegmentDistance(const std::array<double, 3>& p, const std::array<double, 3>& a,
+                       const std::array<double, 3>& b)
 {
   const double dx = b[0] - a[0], dy = b[1] - a[1];
   const double length2 = dx * dx + dy * dy;
@@ -247,7 +259,8 @@ double SegmentDistance(const std::array<double, 3>& p, const std::array<double, 
 }
 
 /// Ear clipping (triangles in the loop's orientation); false when no ear is found.
-bool EarClip(const TriangleMesh& mesh, const VertexLoop& loop, double sign, std::vector<std::array<int, 3>>& out)
+bool EarClip(const TriangleMesh& mesh, const VertexLoop& loop, double sign,
+             std::vector<std::array<int, 3>>& out)
 {
   std::vector<int> remaining(loop.begin(), loop.end());
   auto P = [&](int v) -> const std::array<double, 3>& { return mesh.Points[v]; };
@@ -295,7 +308,8 @@ bool EarClip(const TriangleMesh& mesh, const VertexLoop& loop, double sign, std:
 }
 }
 
-bool TileCap(TriangleMesh& mesh, const VertexLoop& loop, const std::array<double, 3>& apex, bool apexAbove)
+bool TileCap(TriangleMesh& mesh, const VertexLoop& loop, const std::array<double, 3>& apex,
+             bool apexAbove)
 {
   const std::size_t n = loop.size();
   const double sign = LoopArea(mesh, loop) >= 0.0 ? 1.0 : -1.0;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgContourTree.h"
 
 #include <cmath>
@@ -89,7 +91,8 @@ ContourTree ContourTree::FromContours(const std::vector<Polygon2>& contours)
     for (int j = 0; j < n; ++j)
     {
       // Contours do not cross, so one vertex tells whether i lies inside j.
-      if (j != i && areas[j] > areas[i] && areas[j] < smallest && ContainsPoint(contours[j], contours[i][0]))
+      if (j != i && areas[j] > areas[i] && areas[j] < smallest &&
+          ContainsPoint(contours[j], contours[i][0]))
       {
         smallest = areas[j];
         parents[i] = j;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgContourTree.h
  * @brief The contour tree of a slice (Owada, dissertation section 5.3): each contour is a

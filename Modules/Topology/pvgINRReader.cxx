@@ -1,10 +1,12 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgINRReader.h"
 
 #include "pvgError.h"
 
+#include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkPointData.h>
-#include <vtkDataArray.h>
 
 #include <zlib.h>
 
@@ -19,7 +21,8 @@ namespace pvg
 bool IsINRPath(const std::string& path)
 {
   auto ends = [&](const std::string& suffix) {
-    return path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return path.size() >= suffix.size() &&
+      path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   return ends(".inr") || ends(".inr.gz");
 }
@@ -64,7 +67,8 @@ vtkSmartPointer<vtkImageData> ReadINRImage(const std::string& path)
     auto it = fields.find(name);
     return it == fields.end() ? fallback : std::atof(it->second.c_str());
   };
-  const int nx = integer("XDIM", 0), ny = integer("YDIM", 0), nz = integer("ZDIM", 1), nv = integer("VDIM", 1);
+  const int nx = integer("XDIM", 0), ny = integer("YDIM", 0), nz = integer("ZDIM", 1),
+            nv = integer("VDIM", 1);
   const std::string type = fields.count("TYPE") ? fields["TYPE"] : "unsigned fixed";
   const int bits = integer("PIXSIZE", 8);
   const std::string cpu = fields.count("CPU") ? fields["CPU"] : "decm";
@@ -75,7 +79,10 @@ vtkSmartPointer<vtkImageData> ReadINRImage(const std::string& path)
   int vtkType = -1;
   if (type == "unsigned fixed")
   {
-    vtkType = bits == 8 ? VTK_UNSIGNED_CHAR : bits == 16 ? VTK_UNSIGNED_SHORT : bits == 32 ? VTK_UNSIGNED_INT : -1;
+    vtkType = bits == 8 ? VTK_UNSIGNED_CHAR
+      : bits == 16      ? VTK_UNSIGNED_SHORT
+      : bits == 32      ? VTK_UNSIGNED_INT
+                        : -1;
   }
   else if (type == "signed fixed")
   {
@@ -87,7 +94,8 @@ vtkSmartPointer<vtkImageData> ReadINRImage(const std::string& path)
   }
   if (vtkType < 0)
   {
-    throw InputError(path + ": INR voxel type '" + type + "' with " + std::to_string(bits) + " bits is not supported");
+    throw InputError(path + ": INR voxel type '" + type + "' with " + std::to_string(bits) +
+                     " bits is not supported");
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(nx, ny, nz);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgINRReader.h
  * @brief Reads INRIMAGE-4 volumes (.inr, .inr.gz), the format of CGAL's demo images.

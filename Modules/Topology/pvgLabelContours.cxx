@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgLabelContours.h"
 
 #include "pvgError.h"
@@ -35,7 +37,8 @@ std::vector<Polygon2> SliceOutlines(vtkImageData* labels, int k, int label)
   vtkNew<vtkImageData> mask;
   mask->SetDimensions(nx + 2, ny + 2, 1);
   mask->SetSpacing(spacing[0], spacing[1], 1.0);
-  mask->SetOrigin(origin[0] + (extent[0] - 1) * spacing[0], origin[1] + (extent[2] - 1) * spacing[1], 0.0);
+  mask->SetOrigin(origin[0] + (extent[0] - 1) * spacing[0],
+                  origin[1] + (extent[2] - 1) * spacing[1], 0.0);
   mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   auto* out = static_cast<unsigned char*>(mask->GetScalarPointer());
   std::fill(out, out + std::size_t(nx + 2) * (ny + 2), 0);
@@ -126,7 +129,8 @@ std::vector<int> EveryNthSlice(vtkImageData* labels, int step, int label)
   return slices;
 }
 
-ContourStack ContoursFromLabels(vtkImageData* labels, const std::vector<int>& slices, const LabelContourOptions& options)
+ContourStack ContoursFromLabels(vtkImageData* labels, const std::vector<int>& slices,
+                                const LabelContourOptions& options)
 {
   if (!labels || !labels->GetPointData()->GetScalars())
   {
@@ -137,15 +141,17 @@ ContourStack ContoursFromLabels(vtkImageData* labels, const std::vector<int>& sl
   double origin[3], spacing[3];
   labels->GetOrigin(origin);
   labels->GetSpacing(spacing);
-  const double tolerance = options.Tolerance >= 0.0 ? options.Tolerance : 0.5 * std::min(spacing[0], spacing[1]);
-  const double minimumArea = options.MinimumArea >= 0.0 ? options.MinimumArea : 4.0 * spacing[0] * spacing[1];
+  const double tolerance =
+    options.Tolerance >= 0.0 ? options.Tolerance : 0.5 * std::min(spacing[0], spacing[1]);
+  const double minimumArea =
+    options.MinimumArea >= 0.0 ? options.MinimumArea : 4.0 * spacing[0] * spacing[1];
   ContourStack stack;
   for (int k : slices)
   {
     if (k < extent[4] || k > extent[5])
     {
-      throw InputError("slice " + std::to_string(k) + " is outside the volume (z indices " + std::to_string(extent[4]) +
-        " to " + std::to_string(extent[5]) + ")");
+      throw InputError("slice " + std::to_string(k) + " is outside the volume (z indices " +
+                       std::to_string(extent[4]) + " to " + std::to_string(extent[5]) + ")");
     }
     std::vector<Polygon2> outlines;
     for (Polygon2& outline : SliceOutlines(labels, k, options.Label))
@@ -163,7 +169,8 @@ ContourStack ContoursFromLabels(vtkImageData* labels, const std::vector<int>& sl
       one.Slices.push_back(ContourSlice{ slice.Z, {} });
       for (const Polygon2& outline : outlines)
       {
-        one.Slices[0].Contours.push_back(t > 0.01 * tolerance ? SimplifyPolygon(outline, t) : outline);
+        one.Slices[0].Contours.push_back(t > 0.01 * tolerance ? SimplifyPolygon(outline, t)
+                                                              : outline);
       }
       try
       {
@@ -175,7 +182,8 @@ ContourStack ContoursFromLabels(vtkImageData* labels, const std::vector<int>& sl
       {
         if (t <= 0.01 * tolerance)
         {
-          throw InputError("labels: the outlines of slice " + std::to_string(k) + " touch each other");
+          throw InputError("labels: the outlines of slice " + std::to_string(k) +
+                           " touch each other");
         }
       }
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshSelfIntersection.h
  * @brief Whether a triangle mesh intersects itself: CGAL's
@@ -22,14 +24,16 @@ namespace pvg
 {
 struct SelfIntersectionCheck
 {
-  bool Checked = false;            ///< false: the triangles do not form a manifold surface CGAL accepts
-  std::size_t IntersectingPairs = 0; ///< pairs of triangles that intersect (not counting shared edges)
+  bool Checked = false; ///< false: the triangles do not form a manifold surface CGAL accepts
+  std::size_t IntersectingPairs =
+    0; ///< pairs of triangles that intersect (not counting shared edges)
   std::vector<std::array<int, 2>> Pairs; ///< the first pairs found (triangle indices), at most 64
   bool SelfIntersecting() const { return !this->Checked || this->IntersectingPairs > 0; }
 };
 
 /// Counts intersecting pairs of triangles (reported up to `limit`).
-PVGTOPOLOGY_EXPORT SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& mesh, std::size_t limit = 100000);
+PVGTOPOLOGY_EXPORT SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& mesh,
+                                                               std::size_t limit = 100000);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMeshSubdivision.h"
 
 #include <cmath>
@@ -81,8 +83,8 @@ struct Topology
 };
 
 /// Splits every triangle into four with the edges' new vertices; kept edges pass to halves.
-TriangleMesh Split(const TriangleMesh& mesh, Topology& topology, std::vector<Point> points, const MeshEdges& kept,
-  MeshEdges& keptOut)
+TriangleMesh Split(const TriangleMesh& mesh, Topology& topology, std::vector<Point> points,
+                   const MeshEdges& kept, MeshEdges& keptOut)
 {
   TriangleMesh out;
   out.Points = std::move(points);
@@ -187,7 +189,8 @@ TriangleMesh LoopOnce(const TriangleMesh& mesh, const MeshEdges& creases, MeshEd
 }
 
 /// The ring of v in cyclic order (closed manifold), starting at `first`; empty if not a disk.
-std::vector<int> OrderedRing(const TriangleMesh& mesh, const std::vector<std::vector<int>>& faces, int v, int first)
+std::vector<int> OrderedRing(const TriangleMesh& mesh, const std::vector<std::vector<int>>& faces,
+                             int v, int first)
 {
   std::unordered_map<int, int> next;
   for (int f : faces[v])
@@ -220,8 +223,8 @@ std::vector<int> OrderedRing(const TriangleMesh& mesh, const std::vector<std::ve
   return {};
 }
 
-bool ExtraordinaryPoint(const TriangleMesh& mesh, const std::vector<std::vector<int>>& faces, int v, int other,
-  Point& out)
+bool ExtraordinaryPoint(const TriangleMesh& mesh, const std::vector<std::vector<int>>& faces, int v,
+                        int other, Point& out)
 {
   const std::vector<int> ring = OrderedRing(mesh, faces, v, other);
   const int K = int(ring.size());
@@ -242,7 +245,8 @@ bool ExtraordinaryPoint(const TriangleMesh& mesh, const std::vector<std::vector<
   {
     for (int j = 0; j < K; ++j)
     {
-      s[std::size_t(j)] = (0.25 + std::cos(2.0 * Pi * j / K) + 0.5 * std::cos(4.0 * Pi * j / K)) / K;
+      s[std::size_t(j)] =
+        (0.25 + std::cos(2.0 * Pi * j / K) + 0.5 * std::cos(4.0 * Pi * j / K)) / K;
     }
   }
   const Point& p = mesh.Points[v];
@@ -281,12 +285,13 @@ TriangleMesh ButterflyOnce(const TriangleMesh& mesh, const MeshEdges& kept, Mesh
     Point q = Midpoint(a, b);
     if (e.Faces == 2 && !e.Kept)
     {
-      const int va = int(topology.Neighbours[e.A].size()), vb = int(topology.Neighbours[e.B].size());
+      const int va = int(topology.Neighbours[e.A].size()),
+                vb = int(topology.Neighbours[e.B].size());
       if (va == 6 && vb == 6)
       {
         const int c = e.Opposite[0], d = e.Opposite[1];
         const int wing[4] = { topology.Across(e.A, c, e.B), topology.Across(e.B, c, e.A),
-          topology.Across(e.A, d, e.B), topology.Across(e.B, d, e.A) };
+                              topology.Across(e.A, d, e.B), topology.Across(e.B, d, e.A) };
         bool complete = true;
         for (int w : wing)
         {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgMeshSubdivision.h
  * @brief Subdivision of closed triangle meshes without a limit on vertex valence, for the
@@ -42,9 +44,11 @@ using MeshEdges = std::vector<std::array<int, 2>>;
 
 /// Refined mesh after `levels` Loop subdivisions (levels <= 0: a copy); `creases` are kept as
 /// creases (their vertex ids refer to `mesh`).
-PVGTOPOLOGY_EXPORT TriangleMesh LoopSubdivide(const TriangleMesh& mesh, int levels, const MeshEdges& creases = {});
+PVGTOPOLOGY_EXPORT TriangleMesh LoopSubdivide(const TriangleMesh& mesh, int levels,
+                                              const MeshEdges& creases = {});
 /// Refined mesh after `levels` modified butterfly subdivisions; `kept` edges stay straight.
-PVGTOPOLOGY_EXPORT TriangleMesh ButterflySubdivide(const TriangleMesh& mesh, int levels, const MeshEdges& kept = {});
+PVGTOPOLOGY_EXPORT TriangleMesh ButterflySubdivide(const TriangleMesh& mesh, int levels,
+                                                   const MeshEdges& kept = {});
 }
 
 #endif

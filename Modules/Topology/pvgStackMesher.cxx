@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackMesher.h"
 
 #include <algorithm>
@@ -21,7 +23,11 @@ struct Loop
 class InterspaceMesher
 {
 public:
-  InterspaceMesher(TriangleMesh& mesh, const std::vector<std::vector<VertexLoop>>& loops) : Mesh(mesh), Loops(loops) {}
+  InterspaceMesher(TriangleMesh& mesh, const std::vector<std::vector<VertexLoop>>& loops)
+    : Mesh(mesh)
+    , Loops(loops)
+  {
+  }
 
   void Mesh1(const ContourStack& stack, std::size_t s, const TopologyCandidate& candidate)
   {
@@ -29,7 +35,8 @@ public:
     const ContourTree lowerTree = ContourTree::FromContours(stack.Slices[s].Contours);
     const ContourTree upperTree = ContourTree::FromContours(stack.Slices[s + 1].Contours);
     this->Cones(stack.Slices[s], lowerTree, this->Loops[s], candidate.Lower, z0, 0.5 * (z1 - z0));
-    this->Cones(stack.Slices[s + 1], upperTree, this->Loops[s + 1], candidate.Upper, z1, -0.5 * (z1 - z0));
+    this->Cones(stack.Slices[s + 1], upperTree, this->Loops[s + 1], candidate.Upper, z1,
+                -0.5 * (z1 - z0));
     for (std::size_t i = 0; i < candidate.Lower.Nodes.size(); ++i)
     {
       const int j = candidate.Correspondence[i];
@@ -51,15 +58,18 @@ public:
       }
       // Singular points of this component spread evenly in height, the lower slice's first.
       const double step = (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
-      const Loop lowerLoop = this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
-      const Loop upperLoop = this->Join(stack.Slices[s + 1], this->Loops[s + 1], upperOps, upperMask, z1, -step);
+      const Loop lowerLoop =
+        this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
+      const Loop upperLoop =
+        this->Join(stack.Slices[s + 1], this->Loops[s + 1], upperOps, upperMask, z1, -step);
       TileMinimumArea(this->Mesh, lowerLoop.Vertices, upperLoop.Vertices);
     }
   }
 
   /// Cones for the vanishing contours of one side; `reach` is signed (towards the other slice).
-  void Cones(const ContourSlice& slice, const ContourTree& tree, const std::vector<VertexLoop>& loops,
-    const TreeTransformation& t, double z, double reach)
+  void Cones(const ContourSlice& slice, const ContourTree& tree,
+             const std::vector<VertexLoop>& loops, const TreeTransformation& t, double z,
+             double reach)
   {
     for (const MorseOperator& op : t.Operators)
     {
@@ -74,13 +84,14 @@ public:
         removedAncestors += (t.Removed >> p & 1) ? 1 : 0;
       }
       const Point2 centre = AreaCentroid(slice.Contours[c]);
-      TileCap(this->Mesh, loops[c], { centre[0], centre[1], z + reach * std::pow(0.6, removedAncestors) }, reach > 0.0);
+      TileCap(this->Mesh, loops[c],
+              { centre[0], centre[1], z + reach * std::pow(0.6, removedAncestors) }, reach > 0.0);
     }
   }
 
   /// Applies the e1 operators of one component from one side; returns the joined loop.
-  Loop Join(const ContourSlice& slice, const std::vector<VertexLoop>& loops, const std::vector<MorseOperator>& ops,
-    ContourMask nodeMask, double z, double step)
+  Loop Join(const ContourSlice& slice, const std::vector<VertexLoop>& loops,
+            const std::vector<MorseOperator>& ops, ContourMask nodeMask, double z, double step)
   {
     std::map<ContourMask, Loop> current;
     for (int c = 0; c < int(slice.Contours.size()); ++c)
@@ -205,8 +216,9 @@ private:
 };
 }
 
-TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
-  const StackMeshOptions& options)
+TriangleMesh MeshContourStack(const ContourStack& stack,
+                              const std::vector<TopologyCandidate>& chosen,
+                              const StackMeshOptions& options)
 {
   TriangleMesh mesh;
   const std::size_t slices = stack.Slices.size();
@@ -263,8 +275,9 @@ TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<Topol
     {
       const Point2 centre = AreaCentroid(stack.Slices[s].Contours[c]);
       const int depth = trees[s].Depth(int(c));
-      TileCap(mesh, loops[s][c], { centre[0], centre[1], stack.Slices[s].Z + reach * std::pow(0.6, depth - 1) },
-        reach > 0.0);
+      TileCap(mesh, loops[s][c],
+              { centre[0], centre[1], stack.Slices[s].Z + reach * std::pow(0.6, depth - 1) },
+              reach > 0.0);
     }
   };
   if (options.Caps)
@@ -275,7 +288,8 @@ TriangleMesh MeshContourStack(const ContourStack& stack, const std::vector<Topol
   return mesh;
 }
 
-int ExpectedEulerCharacteristic(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen)
+int ExpectedEulerCharacteristic(const ContourStack& stack,
+                                const std::vector<TopologyCandidate>& chosen)
 {
   if (stack.Slices.empty())
   {
@@ -323,7 +337,8 @@ MeshCheck CheckMesh(const TriangleMesh& mesh)
     {
       check.Oriented = false;
     }
-    undirected.insert({ std::min(entry.first.first, entry.first.second), std::max(entry.first.first, entry.first.second) });
+    undirected.insert({ std::min(entry.first.first, entry.first.second),
+                        std::max(entry.first.first, entry.first.second) });
   }
   // Each vertex: its triangles form one fan (connected through shared edges at the vertex).
   check.Manifold = check.Closed;
@@ -341,7 +356,9 @@ MeshCheck CheckMesh(const TriangleMesh& mesh)
     {
       group[i] = int(i);
     }
-    std::function<int(int)> find = [&](int i) { return group[i] == i ? i : group[i] = find(group[i]); };
+    std::function<int(int)> find = [&](int i) {
+      return group[i] == i ? i : group[i] = find(group[i]);
+    };
     for (std::size_t a = 0; a < tris.size(); ++a)
     {
       for (std::size_t b = a + 1; b < tris.size(); ++b)
@@ -471,21 +488,22 @@ void CheckSubdivisions(int subdivisions, double triangles)
 {
   if (subdivisions > MaximumSubdivisions)
   {
-    throw InputError("at most " + std::to_string(MaximumSubdivisions) + " subdivision levels, not " +
-      std::to_string(subdivisions) + " (each level makes four times the triangles)");
+    throw InputError("at most " + std::to_string(MaximumSubdivisions) +
+                     " subdivision levels, not " + std::to_string(subdivisions) +
+                     " (each level makes four times the triangles)");
   }
   const double result = triangles * std::pow(4.0, std::max(subdivisions, 0));
   if (result > MaximumSmoothedTriangles)
   {
     std::ostringstream text;
-    text << subdivisions << " subdivision levels would make " << result << " triangles from " << triangles
-         << "; at most " << MaximumSmoothedTriangles << " (use fewer levels)";
+    text << subdivisions << " subdivision levels would make " << result << " triangles from "
+         << triangles << "; at most " << MaximumSmoothedTriangles << " (use fewer levels)";
     throw InputError(text.str());
   }
 }
 
 void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
-  const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output)
+                     const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output)
 {
   if (smoothing == StackSmoothing::None || subdivisions <= 0)
   {

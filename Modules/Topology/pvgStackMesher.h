@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStackMesher.h
  * @brief The initial mesh of a chosen topology (Owada, dissertation section 5.4.1).
@@ -38,13 +40,14 @@ struct StackMeshOptions
 };
 
 /// Meshes a validated stack with one chosen candidate per interspace (slices i and i+1).
-PVGTOPOLOGY_EXPORT TriangleMesh MeshContourStack(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen, const StackMeshOptions& options = StackMeshOptions());
+PVGTOPOLOGY_EXPORT TriangleMesh
+MeshContourStack(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
+                 const StackMeshOptions& options = StackMeshOptions());
 
 /// The Euler characteristic the topology implies: the contours of the first and last slices
 /// (each capped by a disk) plus, per interspace, e0 minus e1 singular points.
 PVGTOPOLOGY_EXPORT int ExpectedEulerCharacteristic(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen);
+                                                   const std::vector<TopologyCandidate>& chosen);
 
 /// Checks of a triangle mesh: every edge in exactly two triangles, used once each way, every
 /// vertex's triangles one fan (a disk). Components and Euler characteristic V - E + F.
@@ -81,8 +84,10 @@ PVGTOPOLOGY_EXPORT TriangleMesh PolyDataToTriangleMesh(vtkPolyData* input);
 /// Smooths a closed triangle mesh (pvgMeshSubdivision.h); `contourEdges` are the traced
 /// contours: Loop keeps them as creases in their slice planes (the surface passes through
 /// their B-spline), Interpolating keeps them on the surface exactly.
-PVGTOPOLOGY_EXPORT void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing, int subdivisions,
-  const std::vector<std::array<int, 2>>& contourEdges, vtkPolyData* output);
+PVGTOPOLOGY_EXPORT void SmoothStackMesh(vtkPolyData* mesh, StackSmoothing smoothing,
+                                        int subdivisions,
+                                        const std::vector<std::array<int, 2>>& contourEdges,
+                                        vtkPolyData* output);
 }
 
 #endif

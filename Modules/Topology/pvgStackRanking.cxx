@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackRanking.h"
 
 #include "pvgContourOverlap.h"
@@ -26,15 +28,19 @@ int FirstBit(ContourMask mask)
 struct Classes
 {
   std::vector<int> Root;
-  explicit Classes(int n) : Root(std::size_t(n)) { std::iota(this->Root.begin(), this->Root.end(), 0); }
+  explicit Classes(int n)
+    : Root(std::size_t(n))
+  {
+    std::iota(this->Root.begin(), this->Root.end(), 0);
+  }
   int Find(int i) { return this->Root[i] == i ? i : this->Root[i] = this->Find(this->Root[i]); }
   void Join(int a, int b) { this->Root[this->Find(a)] = this->Find(b); }
 };
 
 /// One interspace step of the component count: `labels` says which lower contours are
 /// connected below; returns the labels of the upper contours and adds the classes that end.
-std::vector<int> StepComponents(const std::vector<int>& labels, int upperCount, const TopologyCandidate& c,
-  int& closed)
+std::vector<int> StepComponents(const std::vector<int>& labels, int upperCount,
+                                const TopologyCandidate& c, int& closed)
 {
   const int n = int(labels.size());
   Classes classes(n + upperCount);
@@ -115,8 +121,9 @@ bool CandidateBetter(const TopologyCandidate& a, const TopologyCandidate& b)
 
 /// Re-ranks one interspace by evidence, adding the level of two more singular points when
 /// the number was automatic.
-void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice& upperSlice, bool automatic,
-  const StackRankingOptions& options, InterspaceCandidates& result)
+void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice& upperSlice,
+                              bool automatic, const StackRankingOptions& options,
+                              InterspaceCandidates& result)
 {
   const ContourTree lower = ContourTree::FromContours(lowerSlice.Contours);
   const ContourTree upper = ContourTree::FromContours(upperSlice.Contours);
@@ -139,9 +146,11 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
   const int maxLevel = automatic ? result.SingularPoints + 2 : result.SingularPoints;
   for (int level = result.SingularPoints; level <= maxLevel; level += 2)
   {
-    const std::uint64_t count =
-      level == result.SingularPoints ? result.Count : CountCandidates(lower, upper, level, enumeration.MaximumTransformations);
-    if (count == 0 || (level != result.SingularPoints && double(count) > enumeration.MaximumCandidates))
+    const std::uint64_t count = level == result.SingularPoints
+      ? result.Count
+      : CountCandidates(lower, upper, level, enumeration.MaximumTransformations);
+    if (count == 0 ||
+        (level != result.SingularPoints && double(count) > enumeration.MaximumCandidates))
     {
       continue;
     }
@@ -155,7 +164,8 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
       some.SingularPoints = level;
       some.TopK = std::max<int>(int(keep), 256);
       some.CountOnly = false;
-      for (const TopologyCandidate& c : EnumerateInterspace(lower, upper, lowerGeometry, upperGeometry, some).Top)
+      for (const TopologyCandidate& c :
+           EnumerateInterspace(lower, upper, lowerGeometry, upperGeometry, some).Top)
       {
         add(c);
       }
@@ -206,8 +216,9 @@ bool PartialBetter(const Partial& a, const Partial& b)
   return a.Objective < b.Objective;
 }
 
-std::vector<StackCandidate> RankByEvidence(const ContourStack& stack, const std::vector<InterspaceCandidates>& results,
-  const StackRankingOptions& options)
+std::vector<StackCandidate> RankByEvidence(const ContourStack& stack,
+                                           const std::vector<InterspaceCandidates>& results,
+                                           const StackRankingOptions& options)
 {
   const std::size_t keep = std::size_t(std::max(1, options.StackTopK));
   std::map<std::vector<int>, std::vector<Partial>> states;
@@ -286,17 +297,20 @@ std::vector<StackCandidate> RankByEvidence(const ContourStack& stack, const std:
   std::vector<StackCandidate> out;
   for (std::size_t k = 0; k < finals.size() && k < keep; ++k)
   {
-    out.push_back({ finals[k].Ranks, finals[k].Closed, finals[k].Cost, finals[k].SingularPoints, finals[k].Objective });
+    out.push_back({ finals[k].Ranks, finals[k].Closed, finals[k].Cost, finals[k].SingularPoints,
+                    finals[k].Objective });
   }
   return out;
 }
 
 /// Owada's order stack-wide: fewest singular points in all, then the smallest summed distance.
 std::vector<StackCandidate> RankByDissertation(const ContourStack& stack,
-  const std::vector<InterspaceCandidates>& results, std::size_t keep)
+                                               const std::vector<InterspaceCandidates>& results,
+                                               std::size_t keep)
 {
   auto better = [](const StackCandidate& a, const StackCandidate& b) {
-    return a.SingularPoints != b.SingularPoints ? a.SingularPoints < b.SingularPoints : a.Objective < b.Objective;
+    return a.SingularPoints != b.SingularPoints ? a.SingularPoints < b.SingularPoints
+                                                : a.Objective < b.Objective;
   };
   std::vector<StackCandidate> best(1);
   for (const InterspaceCandidates& interspace : results)
@@ -345,13 +359,14 @@ const char* TopologyRankingName(TopologyRanking ranking)
   return ranking == TopologyRanking::Evidence ? "evidence" : "dissertation";
 }
 
-double EvidenceCost(const TopologyCandidate& c, const ContourSlice& lower, const ContourSlice& upper,
-  const SliceOverlap& overlap)
+double EvidenceCost(const TopologyCandidate& c, const ContourSlice& lower,
+                    const ContourSlice& upper, const SliceOverlap& overlap)
 {
   const double h = std::abs(upper.Z - lower.Z);
   // A node's region: the alternating sum of its contours' interiors (a parent merged with its
   // hole is the material between them), signed so that its outermost contour counts +1.
-  auto outermostSign = [](ContourMask mask, const std::vector<int>& signs, const ContourTree& tree) {
+  auto outermostSign = [](ContourMask mask, const std::vector<int>& signs,
+                          const ContourTree& tree) {
     int best = -1;
     for (std::size_t i = 0; i < signs.size(); ++i)
     {
@@ -430,7 +445,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     if (topology.Interspaces[s].Top.empty())
     {
       throw InputError("interspace " + std::to_string(s) + " has no candidate with " +
-        std::to_string(topology.Interspaces[s].SingularPoints) + " singular points");
+                       std::to_string(topology.Interspaces[s].SingularPoints) + " singular points");
     }
   }
   if (options.Ranking == TopologyRanking::Dissertation)
@@ -441,11 +456,13 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
   }
   for (std::size_t s = 0; s < topology.Interspaces.size(); ++s)
   {
-    const int requested = s < options.Topology.SingularPoints.size() ? options.Topology.SingularPoints[s]
-                                                                      : options.Topology.Enumeration.SingularPoints;
+    const int requested = s < options.Topology.SingularPoints.size()
+      ? options.Topology.SingularPoints[s]
+      : options.Topology.Enumeration.SingularPoints;
     try
     {
-      RankInterspaceByEvidence(stack.Slices[s], stack.Slices[s + 1], requested < 0, options, topology.Interspaces[s]);
+      RankInterspaceByEvidence(stack.Slices[s], stack.Slices[s + 1], requested < 0, options,
+                               topology.Interspaces[s]);
     }
     catch (const InputError& e)
     {
@@ -467,7 +484,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     if (c.SelfIntersecting == 0)
     {
       std::rotate(topology.Candidates.begin(), topology.Candidates.begin() + long(k),
-        topology.Candidates.begin() + long(k) + 1);
+                  topology.Candidates.begin() + long(k) + 1);
       break;
     }
   }
@@ -479,12 +496,13 @@ std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology, s
   if (index >= topology.Candidates.size())
   {
     throw InputError("there is no stack candidate " + std::to_string(index) + "; " +
-      std::to_string(topology.Candidates.size()) + " are listed");
+                     std::to_string(topology.Candidates.size()) + " are listed");
   }
   return ChosenCandidates(topology, topology.Candidates[index].Ranks);
 }
 
-std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology, const std::vector<int>& ranks)
+std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology,
+                                                const std::vector<int>& ranks)
 {
   std::vector<TopologyCandidate> chosen;
   for (std::size_t s = 0; s < topology.Interspaces.size(); ++s)
@@ -493,7 +511,8 @@ std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology, c
     if (r < 0 || r >= int(topology.Interspaces[s].Top.size()))
     {
       throw InputError("interspace " + std::to_string(s) + " lists " +
-        std::to_string(topology.Interspaces[s].Top.size()) + " candidates; there is no rank " + std::to_string(r));
+                       std::to_string(topology.Interspaces[s].Top.size()) +
+                       " candidates; there is no rank " + std::to_string(r));
     }
     chosen.push_back(topology.Interspaces[s].Top[std::size_t(r)]);
   }
@@ -501,7 +520,7 @@ std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology, c
 }
 
 std::string StackTopologyReportJSON(const ContourStack& stack, const StackTopology& topology,
-  const std::vector<int>& chosen, std::size_t listed)
+                                    const std::vector<int>& chosen, std::size_t listed)
 {
   std::vector<InterspaceCandidates> shown = topology.Interspaces;
   for (InterspaceCandidates& r : shown)
@@ -524,8 +543,12 @@ std::string StackTopologyReportJSON(const ContourStack& stack, const StackTopolo
   for (std::size_t k = 0; k < topology.Candidates.size() && k < listed; ++k)
   {
     const StackCandidate& c = topology.Candidates[k];
-    report["stack_candidates"].push_back({ { "rank", k }, { "components", c.Components }, { "cost", c.Cost },
-      { "singular_points", c.SingularPoints }, { "objective", c.Objective }, { "ranks", c.Ranks } });
+    report["stack_candidates"].push_back({ { "rank", k },
+                                           { "components", c.Components },
+                                           { "cost", c.Cost },
+                                           { "singular_points", c.SingularPoints },
+                                           { "objective", c.Objective },
+                                           { "ranks", c.Ranks } });
     if (c.SelfIntersecting >= 0)
     {
       report["stack_candidates"].back()["initial_mesh_self_intersecting"] = c.SelfIntersecting == 1;
@@ -544,13 +567,15 @@ int EncodedChoiceSize(const ContourStack& stack)
   return size;
 }
 
-std::vector<int> EncodeChoice(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen)
+std::vector<int> EncodeChoice(const ContourStack& stack,
+                              const std::vector<TopologyCandidate>& chosen)
 {
   std::vector<int> code;
   for (std::size_t s = 0; s + 1 < stack.Slices.size() && s < chosen.size(); ++s)
   {
     const TopologyCandidate& c = chosen[s];
-    std::vector<int> lower(stack.Slices[s].Contours.size(), -1), upper(stack.Slices[s + 1].Contours.size(), -1);
+    std::vector<int> lower(stack.Slices[s].Contours.size(), -1),
+      upper(stack.Slices[s + 1].Contours.size(), -1);
     for (std::size_t k = 0; k < c.Lower.Nodes.size(); ++k)
     {
       for (std::size_t i = 0; i < lower.size(); ++i)
@@ -572,8 +597,9 @@ std::vector<TopologyCandidate> DecodeChoice(const ContourStack& stack, const std
 {
   if (int(code.size()) != EncodedChoiceSize(stack))
   {
-    throw InputError("the encoded topology has " + std::to_string(code.size()) + " entries for a stack of " +
-      std::to_string(EncodedChoiceSize(stack)) + " contour entries");
+    throw InputError("the encoded topology has " + std::to_string(code.size()) +
+                     " entries for a stack of " + std::to_string(EncodedChoiceSize(stack)) +
+                     " contour entries");
   }
   std::vector<TopologyCandidate> chosen;
   std::size_t at = 0;
@@ -604,7 +630,8 @@ std::vector<TopologyCandidate> DecodeChoice(const ContourStack& stack, const std
       }
       if (!ApplyIndexing(*trees[side], removed, index, *sides[side]))
       {
-        throw InputError("interspace " + std::to_string(s) + ": the encoded topology is not a valid transformation");
+        throw InputError("interspace " + std::to_string(s) +
+                         ": the encoded topology is not a valid transformation");
       }
     }
     if (c.Lower.Nodes.size() != c.Upper.Nodes.size())
@@ -621,8 +648,8 @@ std::vector<TopologyCandidate> DecodeChoice(const ContourStack& stack, const std
       }
       if (match < 0)
       {
-        throw InputError("interspace " + std::to_string(s) + ": the encoded node " + std::to_string(label) +
-          " has no partner");
+        throw InputError("interspace " + std::to_string(s) + ": the encoded node " +
+                         std::to_string(label) + " has no partner");
       }
       c.Correspondence.push_back(match);
     }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStackRanking.h
  * @brief The one entry point of contour topology for a whole stack: every interspace
@@ -47,7 +49,7 @@ namespace pvg
 {
 enum class TopologyRanking
 {
-  Evidence,   ///< overlap and cap costs, then components (see above)
+  Evidence,    ///< overlap and cap costs, then components (see above)
   Dissertation ///< fewest singular points, then the sum of distances (Owada)
 };
 
@@ -57,9 +59,9 @@ PVGTOPOLOGY_EXPORT const char* TopologyRankingName(TopologyRanking ranking);
 
 struct StackRankingOptions
 {
-  StackTopologyOptions Topology;   ///< per interspace (TopK: the candidates kept per interspace)
+  StackTopologyOptions Topology; ///< per interspace (TopK: the candidates kept per interspace)
   TopologyRanking Ranking = TopologyRanking::Evidence;
-  int StackTopK = 20;               ///< stack-wide candidates listed
+  int StackTopK = 20; ///< stack-wide candidates listed
   /// Evidence: an interspace with at most this many candidates at a level is scored in full;
   /// above it, Owada's best 256 of that level are re-scored.
   double ScoreAllLimit = 2e5;
@@ -76,11 +78,11 @@ struct StackRankingOptions
 /// One choice per interspace.
 struct StackCandidate
 {
-  std::vector<int> Ranks;   ///< rank in each interspace's Top
-  int Components = 0;       ///< connected components of the whole object
-  double Cost = 0.0;        ///< summed evidence cost (0 for the dissertation ranking)
+  std::vector<int> Ranks; ///< rank in each interspace's Top
+  int Components = 0;     ///< connected components of the whole object
+  double Cost = 0.0;      ///< summed evidence cost (0 for the dissertation ranking)
   int SingularPoints = 0;
-  double Objective = 0.0;   ///< summed distances (Owada's objective)
+  double Objective = 0.0; ///< summed distances (Owada's objective)
   /// Whether its initial mesh intersects itself: 1 yes, 0 no, -1 not checked.
   int SelfIntersecting = -1;
 };
@@ -94,37 +96,41 @@ struct StackTopology
 
 /// Enumerates and ranks the whole stack (validated). Throws pvg::InputError as EnumerateStack.
 /// With Topology.Enumeration.CountOnly only the counts are filled.
-PVGTOPOLOGY_EXPORT StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& options);
+PVGTOPOLOGY_EXPORT StackTopology RankStack(const ContourStack& stack,
+                                           const StackRankingOptions& options);
 
 /// The per-interspace candidates of stack candidate `index`.
 PVGTOPOLOGY_EXPORT std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology,
-  std::size_t index);
+                                                                   std::size_t index);
 /// The per-interspace candidates of explicit ranks (one per interspace). Throws
 /// pvg::InputError naming the interspace when a rank is not listed.
 PVGTOPOLOGY_EXPORT std::vector<TopologyCandidate> ChosenCandidates(const StackTopology& topology,
-  const std::vector<int>& ranks);
+                                                                   const std::vector<int>& ranks);
 
 /// Connected components of the object a choice per interspace makes (the mesh's components).
 PVGTOPOLOGY_EXPORT int CountStackComponents(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen);
+                                            const std::vector<TopologyCandidate>& chosen);
 
 /// The evidence cost of one candidate of the interspace between `lower` and `upper`.
-PVGTOPOLOGY_EXPORT double EvidenceCost(const TopologyCandidate& candidate, const ContourSlice& lower,
-  const ContourSlice& upper, const struct SliceOverlap& overlap);
+PVGTOPOLOGY_EXPORT double EvidenceCost(const TopologyCandidate& candidate,
+                                       const ContourSlice& lower, const ContourSlice& upper,
+                                       const struct SliceOverlap& overlap);
 
 /// The report JSON of TopologyReportJSON plus "ranking" and "stack_candidates":
 /// [{"rank":k,"components":c,"cost":x,"singular_points":s,"objective":d,"ranks":[...]}].
-PVGTOPOLOGY_EXPORT std::string StackTopologyReportJSON(const ContourStack& stack, const StackTopology& topology,
-  const std::vector<int>& chosen, std::size_t listed);
+PVGTOPOLOGY_EXPORT std::string StackTopologyReportJSON(const ContourStack& stack,
+                                                       const StackTopology& topology,
+                                                       const std::vector<int>& chosen,
+                                                       std::size_t listed);
 
 /// Encodes a choice as one integer per contour entry: for interspace i, the contours of slice
 /// i then of slice i+1, each the index of the node it belongs to in the common tree, -1 when
 /// it vanishes (E0). DecodeChoice rebuilds the candidates (operators included) from it.
 PVGTOPOLOGY_EXPORT std::vector<int> EncodeChoice(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen);
+                                                 const std::vector<TopologyCandidate>& chosen);
 PVGTOPOLOGY_EXPORT int EncodedChoiceSize(const ContourStack& stack);
 PVGTOPOLOGY_EXPORT std::vector<TopologyCandidate> DecodeChoice(const ContourStack& stack,
-  const std::vector<int>& code);
+                                                               const std::vector<int>& code);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackSurface.h"
 
 #include "pvgError.h"
@@ -9,8 +11,9 @@
 
 namespace pvg
 {
-StackMeshResult BuildStackSurface(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
-  const StackSurfaceOptions& options)
+StackMeshResult BuildStackSurface(const ContourStack& stack,
+                                  const std::vector<TopologyCandidate>& chosen,
+                                  const StackSurfaceOptions& options)
 {
   StackMeshResult result;
   result.Initial = MeshContourStack(stack, chosen, options.Mesh);
@@ -23,7 +26,8 @@ StackMeshResult BuildStackSurface(const ContourStack& stack, const std::vector<T
   vtkNew<vtkPolyData> initial;
   TriangleMeshToPolyData(result.Initial, initial);
   result.Smoothed = vtkSmartPointer<vtkPolyData>::New();
-  SmoothStackMesh(initial, options.Smoothing, options.Subdivisions, StackContourEdges(stack), result.Smoothed);
+  SmoothStackMesh(initial, options.Smoothing, options.Subdivisions, StackContourEdges(stack),
+                  result.Smoothed);
   if (options.CheckSelfIntersection)
   {
     result.Intersections = CheckSelfIntersection(PolyDataToTriangleMesh(result.Smoothed));
@@ -33,8 +37,9 @@ StackMeshResult BuildStackSurface(const ContourStack& stack, const std::vector<T
   return result;
 }
 
-StackMeshResult BuildStackMesh(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
-  StackSmoothing smoothing, int subdivisions)
+StackMeshResult BuildStackMesh(const ContourStack& stack,
+                               const std::vector<TopologyCandidate>& chosen,
+                               StackSmoothing smoothing, int subdivisions)
 {
   StackSurfaceOptions options;
   options.Smoothing = smoothing;
@@ -44,11 +49,14 @@ StackMeshResult BuildStackMesh(const ContourStack& stack, const std::vector<Topo
 
 std::string StackMeshReport(const StackMeshResult& result)
 {
-  nlohmann::json report = { { "triangles", result.Smoothed ? result.Smoothed->GetNumberOfPolys() : 0 },
-    { "initial_triangles", result.Check.Faces }, { "components", result.Check.Components },
-    { "euler_characteristic", result.Check.EulerCharacteristic },
-    { "expected_euler_characteristic", result.ExpectedEuler }, { "closed", result.Check.Closed },
-    { "manifold", result.Check.Manifold } };
+  nlohmann::json report = { { "triangles",
+                              result.Smoothed ? result.Smoothed->GetNumberOfPolys() : 0 },
+                            { "initial_triangles", result.Check.Faces },
+                            { "components", result.Check.Components },
+                            { "euler_characteristic", result.Check.EulerCharacteristic },
+                            { "expected_euler_characteristic", result.ExpectedEuler },
+                            { "closed", result.Check.Closed },
+                            { "manifold", result.Check.Manifold } };
   if (result.IntersectionsChecked)
   {
     report["self_intersecting"] = result.SelfIntersecting;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStackSurface.h
  * @brief The one entry point from a chosen topology to the surface PVG shows and writes:
@@ -32,7 +34,7 @@ struct StackSurfaceOptions
 struct StackMeshResult
 {
   TriangleMesh Initial;
-  MeshCheck Check;                    ///< of the initial mesh
+  MeshCheck Check; ///< of the initial mesh
   int ExpectedEuler = 0;
   vtkSmartPointer<vtkPolyData> Smoothed;
   SelfIntersectionCheck Intersections; ///< of the smoothed mesh (when checked)
@@ -42,11 +44,13 @@ struct StackMeshResult
 
 /// Meshes, checks and smooths. Throws pvg::Error when the initial mesh is not a closed
 /// manifold (a bug) and pvg::InputError for smoothing beyond the limits.
-PVGTOPOLOGY_EXPORT StackMeshResult BuildStackSurface(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen, const StackSurfaceOptions& options = StackSurfaceOptions());
+PVGTOPOLOGY_EXPORT StackMeshResult
+BuildStackSurface(const ContourStack& stack, const std::vector<TopologyCandidate>& chosen,
+                  const StackSurfaceOptions& options = StackSurfaceOptions());
 /// For the CLI: as above with smoothing and levels.
 PVGTOPOLOGY_EXPORT StackMeshResult BuildStackMesh(const ContourStack& stack,
-  const std::vector<TopologyCandidate>& chosen, StackSmoothing smoothing, int subdivisions);
+                                                  const std::vector<TopologyCandidate>& chosen,
+                                                  StackSmoothing smoothing, int subdivisions);
 /// JSON object: triangles, initial_triangles, components, euler_characteristic,
 /// expected_euler_characteristic, closed, manifold, self_intersecting, intersecting_pairs.
 PVGTOPOLOGY_EXPORT std::string StackMeshReport(const StackMeshResult& result);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackTopology.h"
 
 #include "pvgContourTree.h"
@@ -9,7 +11,8 @@
 
 namespace pvg
 {
-std::vector<InterspaceCandidates> EnumerateStack(const ContourStack& stack, const StackTopologyOptions& options)
+std::vector<InterspaceCandidates> EnumerateStack(const ContourStack& stack,
+                                                 const StackTopologyOptions& options)
 {
   std::vector<InterspaceCandidates> results;
   for (std::size_t s = 0; s + 1 < stack.Slices.size(); ++s)
@@ -23,9 +26,10 @@ std::vector<InterspaceCandidates> EnumerateStack(const ContourStack& stack, cons
     }
     try
     {
-      results.push_back(EnumerateInterspace(ContourTree::FromContours(lower.Contours),
-        ContourTree::FromContours(upper.Contours), SliceGeometry::FromContours(lower.Contours),
-        SliceGeometry::FromContours(upper.Contours), enumeration));
+      results.push_back(EnumerateInterspace(
+        ContourTree::FromContours(lower.Contours), ContourTree::FromContours(upper.Contours),
+        SliceGeometry::FromContours(lower.Contours), SliceGeometry::FromContours(upper.Contours),
+        enumeration));
     }
     catch (const InputError& e)
     {
@@ -61,15 +65,18 @@ std::string DescribeOperators(const TopologyCandidate& candidate)
   return "lower: " + side(candidate.Lower) + "; upper: " + side(candidate.Upper);
 }
 
-std::string TopologyReportJSON(const ContourStack& stack, const std::vector<InterspaceCandidates>& results,
-  const std::vector<int>& chosen)
+std::string TopologyReportJSON(const ContourStack& stack,
+                               const std::vector<InterspaceCandidates>& results,
+                               const std::vector<int>& chosen)
 {
   nlohmann::json report;
   report["slices"] = nlohmann::json::array();
   for (const ContourSlice& slice : stack.Slices)
   {
-    report["slices"].push_back({ { "z", slice.Z }, { "contours", slice.Contours.size() },
-      { "tree", ContourTree::FromContours(slice.Contours).Describe() } });
+    report["slices"].push_back(
+      { { "z", slice.Z },
+        { "contours", slice.Contours.size() },
+        { "tree", ContourTree::FromContours(slice.Contours).Describe() } });
   }
   report["interspaces"] = nlohmann::json::array();
   for (std::size_t i = 0; i < results.size(); ++i)
@@ -106,8 +113,11 @@ std::string TopologyReportJSON(const ContourStack& stack, const std::vector<Inte
         correspondence.push_back(
           { DescribeMask(c.Lower.Nodes[n]), DescribeMask(c.Upper.Nodes[c.Correspondence[n]]) });
       }
-      entry["top"].push_back({ { "rank", k }, { "singular_points", c.SingularPoints }, { "objective", c.Objective },
-        { "operators", ops }, { "correspondence", correspondence } });
+      entry["top"].push_back({ { "rank", k },
+                               { "singular_points", c.SingularPoints },
+                               { "objective", c.Objective },
+                               { "operators", ops },
+                               { "correspondence", correspondence } });
     }
     report["interspaces"].push_back(entry);
   }

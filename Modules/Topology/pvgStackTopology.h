@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgStackTopology.h
  * @brief The enumerator over a whole contour stack: one ranked candidate list per interspace,
@@ -30,11 +32,12 @@ struct StackTopologyOptions
 };
 
 /// Ranks every interspace; throws pvg::InputError "interspace I (z A to B): ...".
-PVGTOPOLOGY_EXPORT std::vector<InterspaceCandidates> EnumerateStack(const ContourStack& stack,
-  const StackTopologyOptions& options);
+PVGTOPOLOGY_EXPORT std::vector<InterspaceCandidates> EnumerateStack(
+  const ContourStack& stack, const StackTopologyOptions& options);
 /// The report JSON; `chosen` (rank per interspace, may be empty) fills "chosen".
 PVGTOPOLOGY_EXPORT std::string TopologyReportJSON(const ContourStack& stack,
-  const std::vector<InterspaceCandidates>& results, const std::vector<int>& chosen);
+                                                  const std::vector<InterspaceCandidates>& results,
+                                                  const std::vector<int>& chosen);
 /// The correspondence as text, "0+1>0 2>1" (lower node > upper node).
 PVGTOPOLOGY_EXPORT std::string DescribeCorrespondence(const TopologyCandidate& candidate);
 /// Operators of both sides, "lower: E0(2) E1_SI(0,1); upper: -".

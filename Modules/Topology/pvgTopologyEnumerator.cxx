@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTopologyEnumerator.h"
 
 #include "pvgError.h"
@@ -74,7 +76,8 @@ std::string DescribeOperator(const MorseOperator& op)
   return "";
 }
 
-bool ApplyIndexing(const ContourTree& tree, ContourMask removed, const std::vector<int>& index, TreeTransformation& out)
+bool ApplyIndexing(const ContourTree& tree, ContourMask removed, const std::vector<int>& index,
+                   TreeTransformation& out)
 {
   const int n = tree.Size();
   out = TreeTransformation();
@@ -89,7 +92,7 @@ bool ApplyIndexing(const ContourTree& tree, ContourMask removed, const std::vect
     }
   }
   std::stable_sort(removedContours.begin(), removedContours.end(),
-    [&](int a, int b) { return tree.Depth(a) > tree.Depth(b); });
+                   [&](int a, int b) { return tree.Depth(a) > tree.Depth(b); });
   for (int c : removedContours)
   {
     out.Operators.push_back({ MorseOperatorType::E0, ContourMask(1) << c, 0 });
@@ -185,7 +188,7 @@ bool ApplyIndexing(const ContourTree& tree, ContourMask removed, const std::vect
 }
 
 void EnumerateTransformations(const ContourTree& tree, int nodes,
-  const std::function<void(const TreeTransformation&)>& visit)
+                              const std::function<void(const TreeTransformation&)>& visit)
 {
   const int n = tree.Size();
   if (n > 64)
@@ -218,7 +221,8 @@ void EnumerateTransformations(const ContourTree& tree, int nodes,
   TreeTransformation transformation;
 
   // Restricted growth strings over the survivors with exactly `nodes` blocks.
-  std::function<void(std::size_t, int, ContourMask)> assign = [&](std::size_t k, int used, ContourMask removed) {
+  std::function<void(std::size_t, int, ContourMask)> assign = [&](std::size_t k, int used,
+                                                                  ContourMask removed) {
     const int left = int(survivors.size() - k);
     if (used + left < nodes)
     {
@@ -240,7 +244,8 @@ void EnumerateTransformations(const ContourTree& tree, int nodes,
     index[survivors[k]] = -1;
   };
 
-  std::function<void(std::size_t, ContourMask, int)> mark = [&](std::size_t k, ContourMask removed, int count) {
+  std::function<void(std::size_t, ContourMask, int)> mark = [&](std::size_t k, ContourMask removed,
+                                                                int count) {
     if (k == order.size())
     {
       survivors.clear();
@@ -375,10 +380,10 @@ namespace
 struct Prepared
 {
   TreeTransformation T;
-  double Cost = 0.0;                 ///< e0 radii and e1 gaps
-  std::vector<Point2> Centroids;     ///< per node
-  std::vector<int> CodeIds;          ///< per node, shared dictionary
-  std::vector<int> Order;            ///< nodes parents first
+  double Cost = 0.0;             ///< e0 radii and e1 gaps
+  std::vector<Point2> Centroids; ///< per node
+  std::vector<int> CodeIds;      ///< per node, shared dictionary
+  std::vector<int> Order;        ///< nodes parents first
   std::uint64_t Automorphisms = 1;
   int ShapeId = 0;
 };
@@ -394,14 +399,15 @@ void CheckBound(const ContourTree& tree, int nodes, double limit)
   const double bound = TransformationBound(tree.Size(), nodes);
   if (bound > limit)
   {
-    throw InputError("a slice with " + std::to_string(tree.Size()) + " contours has up to " + Thousands(bound) +
-      " transformations to " + std::to_string(nodes) + " nodes, more than the limit " + Thousands(limit) +
-      "; give fewer singular points or fewer contours");
+    throw InputError("a slice with " + std::to_string(tree.Size()) + " contours has up to " +
+                     Thousands(bound) + " transformations to " + std::to_string(nodes) +
+                     " nodes, more than the limit " + Thousands(limit) +
+                     "; give fewer singular points or fewer contours");
   }
 }
 
-Side Prepare(const ContourTree& tree, const SliceGeometry& geometry, int nodes, std::map<std::string, int>& codes,
-  double limit, bool withGeometry)
+Side Prepare(const ContourTree& tree, const SliceGeometry& geometry, int nodes,
+             std::map<std::string, int>& codes, double limit, bool withGeometry)
 {
   CheckBound(tree, nodes, limit);
   Side side;
@@ -469,7 +475,8 @@ Side Prepare(const ContourTree& tree, const SliceGeometry& geometry, int nodes, 
       }
       p.Order.push_back(k);
     }
-    std::stable_sort(p.Order.begin(), p.Order.end(), [&](int a, int b) { return depth[a] < depth[b]; });
+    std::stable_sort(p.Order.begin(), p.Order.end(),
+                     [&](int a, int b) { return depth[a] < depth[b]; });
     side.ByShape[p.ShapeId].push_back(int(side.Items.size()));
     side.Items.push_back(std::move(p));
   });
@@ -537,7 +544,8 @@ struct Key
 /// Every isomorphism between two trees of one shape, parents first, with pruning.
 /// `visit(mapping, objective)`; `bound()` returns the current pruning threshold (infinity: none).
 void Isomorphisms(const Prepared& a, const Prepared& b, double base, bool withGeometry,
-  const std::function<double()>& threshold, const std::function<void(const std::vector<int>&, double)>& visit)
+                  const std::function<double()>& threshold,
+                  const std::function<void(const std::vector<int>&, double)>& visit)
 {
   const int m = int(a.T.Nodes.size());
   std::vector<int> mapping(m, -1);
@@ -591,7 +599,8 @@ void Isomorphisms(const Prepared& a, const Prepared& b, double base, bool withGe
   extend(0, base, remaining);
 }
 
-TopologyCandidate MakeCandidate(const Prepared& a, const Prepared& b, const std::vector<int>& mapping, double objective)
+TopologyCandidate MakeCandidate(const Prepared& a, const Prepared& b,
+                                const std::vector<int>& mapping, double objective)
 {
   TopologyCandidate candidate;
   candidate.Lower = a.T;
@@ -603,7 +612,8 @@ TopologyCandidate MakeCandidate(const Prepared& a, const Prepared& b, const std:
 }
 }
 
-int MinimumSingularPoints(const ContourTree& lower, const ContourTree& upper, double maximumTransformations)
+int MinimumSingularPoints(const ContourTree& lower, const ContourTree& upper,
+                          double maximumTransformations)
 {
   const int na = lower.Size(), nb = upper.Size();
   for (int nodes = std::min(na, nb); nodes >= 0; --nodes)
@@ -617,8 +627,8 @@ int MinimumSingularPoints(const ContourTree& lower, const ContourTree& upper, do
   return na + nb;
 }
 
-std::uint64_t CountCandidates(const ContourTree& lower, const ContourTree& upper, int singularPoints,
-  double maximumTransformations)
+std::uint64_t CountCandidates(const ContourTree& lower, const ContourTree& upper,
+                              int singularPoints, double maximumTransformations)
 {
   int nodes = 0;
   if (!NodesFor(lower.Size(), upper.Size(), singularPoints, nodes))
@@ -626,14 +636,18 @@ std::uint64_t CountCandidates(const ContourTree& lower, const ContourTree& upper
     return 0;
   }
   std::map<std::string, int> codes;
-  const Side a = Prepare(lower, SliceGeometry::Neutral(lower.Size()), nodes, codes, maximumTransformations, false);
-  const Side b = Prepare(upper, SliceGeometry::Neutral(upper.Size()), nodes, codes, maximumTransformations, false);
+  const Side a = Prepare(lower, SliceGeometry::Neutral(lower.Size()), nodes, codes,
+                         maximumTransformations, false);
+  const Side b = Prepare(upper, SliceGeometry::Neutral(upper.Size()), nodes, codes,
+                         maximumTransformations, false);
   bool saturated = false;
   return CountSides(a, b, saturated);
 }
 
 InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const ContourTree& upper,
-  const SliceGeometry& lowerGeometry, const SliceGeometry& upperGeometry, const EnumerationOptions& options)
+                                         const SliceGeometry& lowerGeometry,
+                                         const SliceGeometry& upperGeometry,
+                                         const EnumerationOptions& options)
 {
   InterspaceCandidates result;
   result.LowerContours = lower.Size();
@@ -647,8 +661,10 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
     return result;
   }
   std::map<std::string, int> codes;
-  const Side a = Prepare(lower, lowerGeometry, nodes, codes, options.MaximumTransformations, !options.CountOnly);
-  const Side b = Prepare(upper, upperGeometry, nodes, codes, options.MaximumTransformations, !options.CountOnly);
+  const Side a =
+    Prepare(lower, lowerGeometry, nodes, codes, options.MaximumTransformations, !options.CountOnly);
+  const Side b =
+    Prepare(upper, upperGeometry, nodes, codes, options.MaximumTransformations, !options.CountOnly);
   result.Count = CountSides(a, b, result.Saturated);
   if (options.CountOnly || options.TopK <= 0 || result.Count == 0)
   {
@@ -656,7 +672,8 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
   }
   if (result.Saturated || double(result.Count) > options.MaximumCandidates)
   {
-    throw InputError(std::to_string(lower.Size()) + " and " + std::to_string(upper.Size()) + " contours with " +
+    throw InputError(
+      std::to_string(lower.Size()) + " and " + std::to_string(upper.Size()) + " contours with " +
       std::to_string(result.SingularPoints) + " singular points give " +
       (result.Saturated ? std::string("more than 2^64") : Thousands(double(result.Count))) +
       " candidates, more than the limit " + Thousands(options.MaximumCandidates) +
@@ -682,18 +699,19 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
       {
         const Prepared& pa = a.Items[ia];
         const Prepared& pb = b.Items[ib];
-        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, threshold, [&](const std::vector<int>& mapping, double objective) {
-          Key key{ objective, ia, ib, mapping };
-          if (heap.size() < k)
-          {
-            heap.push(std::move(key));
-          }
-          else if (key < heap.top())
-          {
-            heap.pop();
-            heap.push(std::move(key));
-          }
-        });
+        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, threshold,
+                     [&](const std::vector<int>& mapping, double objective) {
+                       Key key{ objective, ia, ib, mapping };
+                       if (heap.size() < k)
+                       {
+                         heap.push(std::move(key));
+                       }
+                       else if (key < heap.top())
+                       {
+                         heap.pop();
+                         heap.push(std::move(key));
+                       }
+                     });
       }
     }
   }
@@ -706,13 +724,15 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
   std::reverse(keys.begin(), keys.end());
   for (const Key& key : keys)
   {
-    result.Top.push_back(MakeCandidate(a.Items[key.Lower], b.Items[key.Upper], key.Mapping, key.Objective));
+    result.Top.push_back(
+      MakeCandidate(a.Items[key.Lower], b.Items[key.Upper], key.Mapping, key.Objective));
   }
   return result;
 }
 
-void VisitCandidates(const ContourTree& lower, const ContourTree& upper, const SliceGeometry& lowerGeometry,
-  const SliceGeometry& upperGeometry, int singularPoints, const std::function<void(const TopologyCandidate&)>& visit)
+void VisitCandidates(const ContourTree& lower, const ContourTree& upper,
+                     const SliceGeometry& lowerGeometry, const SliceGeometry& upperGeometry,
+                     int singularPoints, const std::function<void(const TopologyCandidate&)>& visit)
 {
   int nodes = 0;
   if (!NodesFor(lower.Size(), upper.Size(), singularPoints, nodes))
@@ -736,9 +756,10 @@ void VisitCandidates(const ContourTree& lower, const ContourTree& upper, const S
       {
         const Prepared& pa = a.Items[ia];
         const Prepared& pb = b.Items[ib];
-        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, none, [&](const std::vector<int>& mapping, double objective) {
-          visit(MakeCandidate(pa, pb, mapping, objective));
-        });
+        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, none,
+                     [&](const std::vector<int>& mapping, double objective) {
+                       visit(MakeCandidate(pa, pb, mapping, objective));
+                     });
       }
     }
   }

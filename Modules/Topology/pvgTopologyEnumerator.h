@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyEnumerator.h
  * @brief Owada's topology enumerator (dissertation section 5.3): every way the contours of two
@@ -71,12 +73,12 @@ struct PVGTOPOLOGY_EXPORT TreeTransformation
 
 /// Applies E0 marks (`removed`, closed under descendants) and an index assignment (one index
 /// per contour; ignored for removed ones). Returns false when the assignment is invalid.
-PVGTOPOLOGY_EXPORT bool ApplyIndexing(const ContourTree& tree, ContourMask removed, const std::vector<int>& index,
-  TreeTransformation& out);
+PVGTOPOLOGY_EXPORT bool ApplyIndexing(const ContourTree& tree, ContourMask removed,
+                                      const std::vector<int>& index, TreeTransformation& out);
 
 /// Streams every transformation of `tree` to exactly `nodes` nodes (n - nodes singular points).
-PVGTOPOLOGY_EXPORT void EnumerateTransformations(const ContourTree& tree, int nodes,
-  const std::function<void(const TreeTransformation&)>& visit);
+PVGTOPOLOGY_EXPORT void EnumerateTransformations(
+  const ContourTree& tree, int nodes, const std::function<void(const TreeTransformation&)>& visit);
 
 /// Upper bound of how many transformations of n contours to m nodes exist (exact for
 /// siblings: the sum over j of C(n, j) S(n - j, m)).
@@ -96,8 +98,8 @@ struct PVGTOPOLOGY_EXPORT SliceGeometry
 {
   std::vector<Point2> Centroids;
   std::vector<double> Areas;
-  std::vector<double> Radii;              ///< sqrt(area / pi)
-  std::vector<std::vector<double>> Gaps;  ///< closest distance between contours
+  std::vector<double> Radii;             ///< sqrt(area / pi)
+  std::vector<std::vector<double>> Gaps; ///< closest distance between contours
   static SliceGeometry FromContours(const std::vector<Polygon2>& contours);
   /// n contours at the origin with unit areas and zero gaps (trees without geometry).
   static SliceGeometry Neutral(int n);
@@ -112,18 +114,18 @@ struct PVGTOPOLOGY_EXPORT TopologyCandidate
   /// Whether this interspace's part of the initial mesh intersects itself (evidence ranking;
   /// -1: not checked).
   int SelfIntersecting = -1;
-  TreeTransformation Lower;        ///< the transformation of the lower slice (smaller z)
+  TreeTransformation Lower; ///< the transformation of the lower slice (smaller z)
   TreeTransformation Upper;
   std::vector<int> Correspondence; ///< Lower node i joins Upper node Correspondence[i]
 };
 
 struct EnumerationOptions
 {
-  int SingularPoints = -1;                 ///< -1: the smallest number with a candidate
-  int TopK = 20;                           ///< candidates kept, best first
-  bool CountOnly = false;                  ///< count, list none
-  double MaximumCandidates = 1e8;          ///< more candidates than this: refused (not CountOnly)
-  double MaximumTransformations = 2e7;     ///< per slice; beyond this the interspace is refused
+  int SingularPoints = -1;             ///< -1: the smallest number with a candidate
+  int TopK = 20;                       ///< candidates kept, best first
+  bool CountOnly = false;              ///< count, list none
+  double MaximumCandidates = 1e8;      ///< more candidates than this: refused (not CountOnly)
+  double MaximumTransformations = 2e7; ///< per slice; beyond this the interspace is refused
 };
 
 struct PVGTOPOLOGY_EXPORT InterspaceCandidates
@@ -131,7 +133,7 @@ struct PVGTOPOLOGY_EXPORT InterspaceCandidates
   int LowerContours = 0;
   int UpperContours = 0;
   int SingularPoints = 0;
-  std::uint64_t Count = 0;   ///< number of candidates (saturates at 2^64-1)
+  std::uint64_t Count = 0; ///< number of candidates (saturates at 2^64-1)
   bool Saturated = false;
   std::vector<TopologyCandidate> Top; ///< best first
 };
@@ -139,18 +141,23 @@ struct PVGTOPOLOGY_EXPORT InterspaceCandidates
 /// The smallest number of singular points for which a candidate exists (always exists: every
 /// contour may vanish). Throws pvg::InputError when a slice is beyond the limits.
 PVGTOPOLOGY_EXPORT int MinimumSingularPoints(const ContourTree& lower, const ContourTree& upper,
-  double maximumTransformations = 2e7);
+                                             double maximumTransformations = 2e7);
 /// Number of candidates with `singularPoints` singular points (saturating).
 PVGTOPOLOGY_EXPORT std::uint64_t CountCandidates(const ContourTree& lower, const ContourTree& upper,
-  int singularPoints, double maximumTransformations = 2e7);
+                                                 int singularPoints,
+                                                 double maximumTransformations = 2e7);
 /// Counts and ranks the candidates of an interspace. Throws pvg::InputError (naming the count
 /// and the limit) when there are more than options.MaximumCandidates and not CountOnly.
-PVGTOPOLOGY_EXPORT InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const ContourTree& upper,
-  const SliceGeometry& lowerGeometry, const SliceGeometry& upperGeometry, const EnumerationOptions& options);
+PVGTOPOLOGY_EXPORT InterspaceCandidates EnumerateInterspace(const ContourTree& lower,
+                                                            const ContourTree& upper,
+                                                            const SliceGeometry& lowerGeometry,
+                                                            const SliceGeometry& upperGeometry,
+                                                            const EnumerationOptions& options);
 /// Streams every candidate, unranked (for tests and exports); memory independent of the count.
 PVGTOPOLOGY_EXPORT void VisitCandidates(const ContourTree& lower, const ContourTree& upper,
-  const SliceGeometry& lowerGeometry, const SliceGeometry& upperGeometry, int singularPoints,
-  const std::function<void(const TopologyCandidate&)>& visit);
+                                        const SliceGeometry& lowerGeometry,
+                                        const SliceGeometry& upperGeometry, int singularPoints,
+                                        const std::function<void(const TopologyCandidate&)>& visit);
 }
 
 #endif

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGContourStackMesher.h"
 
 #include "pvgContourStack.h"
@@ -9,9 +11,9 @@
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-#include <vtkIntArray.h>
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 
@@ -64,7 +66,7 @@ int vtkPVGContourStackMesher::FillInputPortInformation(int port, vtkInformation*
 }
 
 int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+                                          vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -81,18 +83,20 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
     pvg::ContourStack stack = pvg::ContourStackFromPolyData(input);
     pvg::ValidateContourStack(stack, "input");
     std::vector<pvg::TopologyCandidate> chosen;
-    vtkTable* candidates = this->GetNumberOfInputConnections(1) > 0 ? vtkTable::GetData(inputVector[1], 0) : nullptr;
+    vtkTable* candidates =
+      this->GetNumberOfInputConnections(1) > 0 ? vtkTable::GetData(inputVector[1], 0) : nullptr;
     if (candidates)
     {
       vtkIntArray* choice = vtkIntArray::SafeDownCast(candidates->GetColumnByName("choice"));
       if (!choice || choice->GetNumberOfTuples() == 0)
       {
-        throw pvg::InputError("input 1 holds no stack candidates (the topology filter failed or listed none)");
+        throw pvg::InputError(
+          "input 1 holds no stack candidates (the topology filter failed or listed none)");
       }
       if (this->Candidate >= choice->GetNumberOfTuples())
       {
-        throw pvg::InputError("there is no stack candidate " + std::to_string(this->Candidate) + "; " +
-          std::to_string(choice->GetNumberOfTuples()) + " are listed");
+        throw pvg::InputError("there is no stack candidate " + std::to_string(this->Candidate) +
+                              "; " + std::to_string(choice->GetNumberOfTuples()) + " are listed");
       }
       std::vector<int> code(std::size_t(pvg::EncodedChoiceSize(stack)));
       if (int(code.size()) > choice->GetNumberOfComponents())
@@ -108,7 +112,8 @@ int vtkPVGContourStackMesher::RequestData(vtkInformation*, vtkInformationVector*
     else
     {
       pvg::StackRankingOptions options;
-      options.Ranking = this->Ranking == 1 ? pvg::TopologyRanking::Dissertation : pvg::TopologyRanking::Evidence;
+      options.Ranking =
+        this->Ranking == 1 ? pvg::TopologyRanking::Dissertation : pvg::TopologyRanking::Evidence;
       options.Topology.Enumeration.SingularPoints = this->SingularPoints;
       options.Topology.Enumeration.MaximumCandidates = this->MaximumCandidates;
       int most = 19;

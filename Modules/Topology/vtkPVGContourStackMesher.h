@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGContourStackMesher
  * @brief   Meshes a contour stack with a chosen topology per interspace, then smooths it.
@@ -72,7 +74,8 @@ public:
   void SetTopologyConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
-  /// Without input 1: the ranking (vtkPVGContourTopology::EVIDENCE or DISSERTATION). Default EVIDENCE.
+  /// Without input 1: the ranking (vtkPVGContourTopology::EVIDENCE or DISSERTATION). Default
+  /// EVIDENCE.
   vtkSetClampMacro(Ranking, int, 0, 1);
   vtkGetMacro(Ranking, int);
   ///@}

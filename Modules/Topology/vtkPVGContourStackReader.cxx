@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGContourStackReader.h"
 
 #include "pvgContourStack.h"
@@ -21,7 +23,8 @@ vtkPVGContourStackReader::~vtkPVGContourStackReader()
   this->SetFileName(nullptr);
 }
 
-int vtkPVGContourStackReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkPVGContourStackReader::RequestData(vtkInformation*, vtkInformationVector**,
+                                          vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->ErrorText.clear();

@@ -1,8 +1,11 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGContourStackReader
  * @brief   Reads a contour stack JSON file into closed polylines.
  *
- * The contour stack format (Documentation/formats.md) is `{"slices":[{"z":z, "contours":[[[x,y],...], ...]},
+ * The contour stack format (Documentation/formats.md) is `{"slices":[{"z":z,
+ * "contours":[[[x,y],...], ...]},
  * ...]}` in world units. The output has one closed polyline per contour at its slice's z,
  * with cell data "slice" and "contour" (indices after sorting the slices by z). Bad input
  * (a contour crossing itself or another, fewer than 3 points, two slices at one height) is an

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVGContourTopology.h"
 
 #include "pvgContourStack.h"
@@ -116,7 +118,7 @@ int vtkPVGContourTopology::FillInputPortInformation(int, vtkInformation* info)
 }
 
 int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+                                       vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
@@ -134,7 +136,8 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
     stack = pvg::ContourStackFromPolyData(input);
     pvg::ValidateContourStack(stack, "input");
     pvg::StackRankingOptions options;
-    options.Ranking = this->Ranking == DISSERTATION ? pvg::TopologyRanking::Dissertation : pvg::TopologyRanking::Evidence;
+    options.Ranking = this->Ranking == DISSERTATION ? pvg::TopologyRanking::Dissertation
+                                                    : pvg::TopologyRanking::Evidence;
     options.StackTopK = this->TopK;
     options.Topology.Enumeration.SingularPoints = this->SingularPoints;
     options.Topology.Enumeration.TopK = this->TopK;
@@ -145,7 +148,8 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
       options.Topology.SingularPoints.push_back(s == -2 ? this->SingularPoints : s);
     }
     this->Internal->Topology = pvg::RankStack(stack, options);
-    this->Report = pvg::StackTopologyReportJSON(stack, this->Internal->Topology, {}, std::size_t(this->TopK));
+    this->Report =
+      pvg::StackTopologyReportJSON(stack, this->Internal->Topology, {}, std::size_t(this->TopK));
   }
   catch (const pvg::Error& e)
   {
@@ -190,11 +194,13 @@ int vtkPVGContourTopology::RequestData(vtkInformation*, vtkInformationVector** i
     for (std::size_t k = 0; k < result.Top.size(); ++k)
     {
       const pvg::TopologyCandidate& c = result.Top[k];
-      row(i, int(k), c.SingularPoints, c.Objective, pvg::DescribeOperators(c), pvg::DescribeCorrespondence(c));
+      row(i, int(k), c.SingularPoints, c.Objective, pvg::DescribeOperators(c),
+          pvg::DescribeCorrespondence(c));
     }
   }
-  for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{ interspace, rank, singular, objective,
-         candidates, lowerCount, upperCount, operators, correspondence })
+  for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{
+         interspace, rank, singular, objective, candidates, lowerCount, upperCount, operators,
+         correspondence })
   {
     output->AddColumn(column);
   }
@@ -233,8 +239,8 @@ void vtkPVGContourTopology::FillStackTable(const pvg::ContourStack& stack, vtkTa
     code.resize(std::size_t(choice->GetNumberOfComponents()), -1);
     choice->InsertNextTypedTuple(code.data());
   }
-  for (vtkAbstractArray* column :
-    std::initializer_list<vtkAbstractArray*>{ rank, components, cost, singular, objective, ranks, choice })
+  for (vtkAbstractArray* column : std::initializer_list<vtkAbstractArray*>{
+         rank, components, cost, singular, objective, ranks, choice })
   {
     output->AddColumn(column);
   }
@@ -243,7 +249,8 @@ void vtkPVGContourTopology::FillStackTable(const pvg::ContourStack& stack, vtkTa
 void vtkPVGContourTopology::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Ranking: " << (this->Ranking == DISSERTATION ? "dissertation" : "evidence") << "\n";
+  os << indent << "Ranking: " << (this->Ranking == DISSERTATION ? "dissertation" : "evidence")
+     << "\n";
   os << indent << "SingularPoints: " << this->SingularPoints << "\n";
   os << indent << "TopK: " << this->TopK << "\n";
   os << indent << "CountOnly: " << this->CountOnly << "\n";

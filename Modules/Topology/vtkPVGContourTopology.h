@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkPVGContourTopology
  * @brief   Enumerates and ranks the topologies connecting the contours of neighbouring slices.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // PVG::Cutting: a stroke cut of a closed ~100k-triangle mesh (the budget: 150 ms on the
 // 2-core machine), the one-time check of a mesh when it is loaded, and a reference pass in the
 // same run: vtkClipPolyData of the same mesh by the stroke's plane (no caps, inexact), so that
@@ -62,7 +64,8 @@ Model& Get(int which)
     }
     if (!model->Mesh.Triangles.empty())
     {
-      model->Solid = std::make_unique<SolidMesh>(SolidMesh::FromIndexedMesh(model->Mesh, model->Name));
+      model->Solid =
+        std::make_unique<SolidMesh>(SolidMesh::FromIndexedMesh(model->Mesh, model->Name));
       model->Data = vtkSmartPointer<vtkPolyData>::New();
       IndexedMeshToPolyData(model->Mesh, model->Data);
     }
@@ -141,7 +144,8 @@ void BM_CheckSolid(benchmark::State& state)
   }
   for (auto _ : state)
   {
-    benchmark::DoNotOptimize(SolidMesh::FromIndexedMesh(model.Mesh, model.Name).NumberOfTriangles());
+    benchmark::DoNotOptimize(
+      SolidMesh::FromIndexedMesh(model.Mesh, model.Name).NumberOfTriangles());
   }
   state.SetLabel(model.Name);
 }

@@ -1,11 +1,13 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sketch modeler's operations at the size people model (issue 15): a ball from a circle
 // of radius 0.8 fills 27 % of the grid; the hollow-sphere sequence on it (create, an "L"
 // deactivation, a loop extrusion on the cut face, reactivate), then the smaller scenes of
 // issue 5. Each iteration times the operation with its display update (the dirty bricks
 // re-extracted and their pieces rebuilt, SketchModel::SurfacePieces); the merged export mesh
 // is timed apart (export_ms). The machine is shared: every run also times a reference pass,
-// vtkFlyingEdges3D over the model's own grid as the operation leaves it (a size^3 volume), and reports ratio = time /
-// reference. Budget: 150 ms at 256^3 and 400 ms at 400^3 per operation.
+// vtkFlyingEdges3D over the model's own grid as the operation leaves it (a size^3 volume), and
+// reports ratio = time / reference. Budget: 150 ms at 256^3 and 400 ms at 400^3 per operation.
 #include "pvgSketchModel.h"
 #include "pvgSketchScript.h"
 #include "pvgSketchStrokes.h"
@@ -16,9 +18,9 @@
 #include <vtkImageData.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 
 #include <algorithm>
 #include <chrono>
@@ -42,8 +44,10 @@ enum Operation
   Undo
 };
 
-const char* Names[] = { "create (ball r 0.8)", "deactivate (L)", "loop extrusion", "reactivate", "cut", "extrude add",
-  "extrude dig", "sweep", "undo of the sweep" };
+const char* Names[] = {
+  "create (ball r 0.8)", "deactivate (L)", "loop extrusion", "reactivate",       "cut",
+  "extrude add",         "extrude dig",    "sweep",          "undo of the sweep"
+};
 
 // The script whose last operation is timed, the ones before it set the scene.
 pvg::SketchScript Scene(int op, int size)
@@ -51,14 +55,25 @@ pvg::SketchScript Scene(int op, int size)
   pvg::SketchScript s = HollowSphereScript(size, 0.8, 90.0);
   switch (op)
   {
-    case Create: s.Operations.resize(1); return s;
-    case Deactivate: s.Operations.resize(2); return s;
-    case LoopExtrude: s.Operations.resize(3); return s;
-    case Reactivate: return s;
-    case Cut: return CutScript(size);
-    case ExtrudeAdd: return ExtrudeScript(size, false);
-    case ExtrudeDig: return ExtrudeScript(size, true);
-    case Sweep: return TubeScript(size);
+    case Create:
+      s.Operations.resize(1);
+      return s;
+    case Deactivate:
+      s.Operations.resize(2);
+      return s;
+    case LoopExtrude:
+      s.Operations.resize(3);
+      return s;
+    case Reactivate:
+      return s;
+    case Cut:
+      return CutScript(size);
+    case ExtrudeAdd:
+      return ExtrudeScript(size, false);
+    case ExtrudeDig:
+      return ExtrudeScript(size, true);
+    case Sweep:
+      return TubeScript(size);
     default:
     {
       s = TubeScript(size);
@@ -119,7 +134,8 @@ void SketchOperation(benchmark::State& state)
   Display(model);
   const std::size_t historyBefore = model.Grid().HistoryBytes();
   std::size_t changed = 0, historyBytes = 0;
-  const std::size_t undone = model.Grid().UndoHistory().empty() ? 0 : model.Grid().UndoHistory().back().ChangedVoxels();
+  const std::size_t undone =
+    model.Grid().UndoHistory().empty() ? 0 : model.Grid().UndoHistory().back().ChangedVoxels();
   double total = 0.0, exportTotal = 0.0, filled = 0.0;
   int iterations = 0;
   for (auto _ : state)
@@ -135,7 +151,8 @@ void SketchOperation(benchmark::State& state)
     benchmark::DoNotOptimize(model.Surface());
     benchmark::DoNotOptimize(model.DeactivatedSurface());
     exportTotal += Milliseconds(merge, Clock::now());
-    filled = double(model.Grid().Count(pvg::VoxelActive) + model.Grid().Count(pvg::VoxelDeactivated)) /
+    filled =
+      double(model.Grid().Count(pvg::VoxelActive) + model.Grid().Count(pvg::VoxelDeactivated)) /
       double(model.Grid().Data().size());
     if (op == Undo)
     {
@@ -168,7 +185,9 @@ void SketchOperation(benchmark::State& state)
 }
 
 BENCHMARK(SketchOperation)
-  ->ArgsProduct({ { Create, Deactivate, LoopExtrude, Reactivate, Cut, ExtrudeAdd, ExtrudeDig, Sweep, Undo }, { 256, 400 } })
+  ->ArgsProduct({ { Create, Deactivate, LoopExtrude, Reactivate, Cut, ExtrudeAdd, ExtrudeDig, Sweep,
+                    Undo },
+                  { 256, 400 } })
   ->Unit(benchmark::kMillisecond)
   ->UseManualTime()
   ->Iterations(3);

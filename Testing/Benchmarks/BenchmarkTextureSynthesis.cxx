@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // PVG::TextureSynthesis at the size of an illustration's section (300x300), from a real GIMP
 // pattern (Stone/granite1, 100x100, and Wood/walnut, 128x128, when gimp-data is installed).
 // Issue 11's budget: isotropic <= 0.5 s, layered <= 1.5 s, the coarse preview <= 0.1 s. The
@@ -41,8 +43,9 @@ pvg::SynthesisImage Ramp(int w, int h, bool radial)
   {
     for (int x = 0; x < w; ++x)
     {
-      c.Pixel(x, y)[0] = radial ? std::min(1.0f, std::hypot(x - 0.5f * w, y - 0.5f * h) / (0.5f * w))
-                                : (y + 0.5f) / h;
+      c.Pixel(x, y)[0] = radial
+        ? std::min(1.0f, std::hypot(x - 0.5f * w, y - 0.5f * h) / (0.5f * w))
+        : (y + 0.5f) / h;
     }
   }
   return c;
@@ -126,6 +129,10 @@ void BM_ReferenceGaussianSmooth300(benchmark::State& state)
 BENCHMARK(BM_ReferenceGaussianSmooth300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExemplarAnalysis)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Synthesis300)
-  ->Args({ 0, 0 })->Args({ 0, 1 })->Args({ 0, 2 })
-  ->Args({ 1, 0 })->Args({ 1, 1 })->Args({ 1, 2 })
+  ->Args({ 0, 0 })
+  ->Args({ 0, 1 })
+  ->Args({ 0, 2 })
+  ->Args({ 1, 0 })
+  ->Args({ 1, 1 })
+  ->Args({ 1, 2 })
   ->Unit(benchmark::kMillisecond);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Contour topology: counting and keeping the top 20 candidates of an interspace with 7 and 8
 // sibling contours and 1 singular point (181,440 candidates); and 3 singular points
 // (9.3 million candidates), where the branch and bound keeps the work small. Peak resident
@@ -136,7 +138,8 @@ const Liver* LoadLiver()
   return liver.Labels ? &liver : nullptr;
 }
 
-/// vtkFlyingEdges3D over the label volume at 0.5: the reference, timed now (the machine's load changes).
+/// vtkFlyingEdges3D over the label volume at 0.5: the reference, timed now (the machine's load
+/// changes).
 double ReferenceSeconds(vtkImageData* labels)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -157,7 +160,8 @@ void BM_TopologyLiverRank(benchmark::State& state)
     return;
   }
   pvg::StackRankingOptions options;
-  options.Ranking = state.range(0) == 0 ? pvg::TopologyRanking::Evidence : pvg::TopologyRanking::Dissertation;
+  options.Ranking =
+    state.range(0) == 0 ? pvg::TopologyRanking::Evidence : pvg::TopologyRanking::Dissertation;
   double seconds = 0.0, reference = 0.0;
   int components = 0;
   for (auto _ : state)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The volume catcher on a 256^3 head: stroke to mask and surface, each stage as a counter, and
 // the peak memory beyond the input per voxel. Issue 14's targets: 1.0 s at 256^3, 0.8 s for a
 // 256x256x176 head, 24 bytes per voxel; and, because machines and their loads differ, at most
@@ -79,8 +81,8 @@ void CatchHead(benchmark::State& state)
   auto brain = Resized(pvg::ReadVolume(brainPath), size, slices, true);
   double bounds[6];
   head->GetBounds(bounds);
-  const pvg::Camera camera = pvg::AnatomicalCamera(
-    pvg::AnatomicalView::Left, bounds, pvg::PatientDirection(head), 800, 600);
+  const pvg::Camera camera =
+    pvg::AnatomicalCamera(pvg::AnatomicalView::Left, bounds, pvg::PatientDirection(head), 800, 600);
   vtkNew<vtkPVGStroke> stroke;
   stroke->SetStroke(pvg::testing::OutlineStroke(brain, camera, 3.0, 1));
   brain = nullptr;
@@ -124,7 +126,8 @@ void CatchHead(benchmark::State& state)
     stages = nlohmann::json::parse(catcher->GetTimingsJSON());
     voxels = static_cast<double>(catcher->GetVoxelCount());
     benchmark::DoNotOptimize(catcher->GetSurface()->GetNumberOfPoints());
-    catchMs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+    catchMs.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
   }
   const double peak = ResidentMemory().second;
   const double count = double(size) * size * size;

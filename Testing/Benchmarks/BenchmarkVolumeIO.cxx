@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // What the reliability checks of volume IO cost (issue 9): reading a 256^3 head through
 // pvg::ReadVolume (header checks, the whole gzip stream and its CRC, then ITK) against VTK's own
 // NIfTI reader on the same file, and writing through pvg::WriteVolume (temporary, read back,

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks (Google Benchmark), not part of the test run. One command runs them all and
 # writes JSON: Utilities/benchmark.sh (see Documentation/benchmarks.md).
 find_package(benchmark REQUIRED)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # End-to-end tests (label e2e): Python unittest scripts run with /usr/bin/python3, driving the
 # built `pvg` and `pvg-studio`. Every script gets the same environment: the binaries, the
 # source tree (for Data/), a scratch folder, the fetched CGAL demo data, Qt's xcb platform.

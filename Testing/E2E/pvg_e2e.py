@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """What the end-to-end tests share: finding the default head, reading PNGs, running pvg-studio.
 
 Imported by the test scripts beside it (Python puts a script's folder on sys.path). Reads PNGs

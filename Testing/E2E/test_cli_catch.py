@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg catch` catches the brain of the ITK example head from the stroke shipped
 in Data/Strokes, writes mask (with the head's header), surface and report, and refuses bad
 input with exit 2 and one line on stderr, writing nothing.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg cut` splits the shared pepper by a stroke (every piece closed, volumes adding
 up to the mesh's, caps labelled), the bunny after --close-holes, and refuses bad input (an open
 mesh, a stroke that misses) with exit 2 and one line on stderr, writing nothing.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg info` and `pvg locate` on real data, and bad files reported as one line.
 
 Run by CTest (test e2e.cli.info) with PVG_BIN set to the `pvg` executable and PVG_TEST_TMP to

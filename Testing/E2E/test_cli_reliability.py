@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: nothing crashes, nothing is lost (issue 9).
 
 Every bad input of the fault campaign's kinds ends quickly with exit 2 and one line on stderr,

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg render` of the ITK example head writes a PNG in which the head is visible,
 and a camera JSON that reproduces the image; bad input exits 2 with one line.
 

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg sketch` replays the example scripts of Data/Sketch: a torus (one closed
 surface of genus 1), a hollow sphere (two closed surfaces), a tube; writes surface, volume and
 report; refuses bad input (a stroke that misses the model, a self-crossing contour, an

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: meshes written for a volume are in its patient frame.
 
 `pvg topology --from-labels` on the brain labels of the ITK example head writes its mesh in the

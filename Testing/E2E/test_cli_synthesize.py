@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg synthesize` on a real GIMP pattern and on the ITK example cryosection.
 
 Run by CTest (test e2e.cli.synthesize) with PVG_BIN set to the `pvg` executable and

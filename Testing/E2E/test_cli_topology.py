@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg topology` on the shipped contour stacks (counts, ranking, report, mesh,
 choice of another candidate), on the liver label map of libcgal-demo cut every 8 mm (skipped
 when absent), and bad input: exit 2 with one line naming the slice and contour, nothing written.

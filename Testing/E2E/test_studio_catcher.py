@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: pvg-studio's volume catcher replays a stroke around the brain of the default head.
 
   pvg-studio --workflow catcher --stroke Data/Strokes/head-brain-left.json --screenshot OUT.png

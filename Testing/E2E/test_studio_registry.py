@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: studio workflows register themselves; a test-only workflow opens like the others.
 
 pvg-studio-test is pvg-studio linked with one more source file,

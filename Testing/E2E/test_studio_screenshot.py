@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: pvg-studio --screenshot renders the default head inside the studio window.
 
 Run with /usr/bin/python3 under an X server (xvfb-run -a); the binary comes from PVG_STUDIO_BIN.

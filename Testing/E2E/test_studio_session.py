@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: the studio's autosaved session survives a kill (issue 10, "no lost work").
 
 pvg-studio runs interactively on the default head with a stroke around the brain

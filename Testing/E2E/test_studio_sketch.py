@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: pvg-studio's sketch workflow replays, shows and records a sketch script.
 
   pvg-studio --workflow sketch --script Data/Sketch/torus.json --size 1000x700

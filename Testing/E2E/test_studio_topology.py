@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """End to end: pvg-studio's contour topology workflow shows a stack's candidates and a mesh.
 
   pvg-studio --workflow topology --contours Data/Contours/vessel-branch.json --size 1100x750

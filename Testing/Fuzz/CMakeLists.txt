@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG's libFuzzer targets: a project of its own, built with clang into its own folder by
 # Utilities/fuzz.sh (not part of the main build). The readers and parsers under test are
 # compiled here with coverage instrumentation and ASan + UBSan; what they call beyond that

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for one volume or mesh reader, chosen at compile time by the extension
 // PVG_FUZZ_EXTENSION (".nii", ".ply", ...) and PVG_FUZZ_MESH: the input is written to a file
 // of that extension (readers take paths) and read; it must read or raise pvg::Error. A mesh
@@ -23,7 +25,8 @@ namespace
 std::string ScratchPath()
 {
   const char* folder = std::getenv("PVG_FUZZ_SCRATCH");
-  return std::string(folder ? folder : "/tmp") + "/pvg-fuzz-" + std::to_string(::getpid()) + PVG_FUZZ_EXTENSION;
+  return std::string(folder ? folder : "/tmp") + "/pvg-fuzz-" + std::to_string(::getpid()) +
+    PVG_FUZZ_EXTENSION;
 }
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for one of PVG's JSON formats, chosen at compile time (PVG_FUZZ_FORMAT):
 // any input must parse or raise pvg::Error; anything else (another exception, a crash, a
 // sanitizer report, a runaway) is a finding. Built by Testing/Fuzz/CMakeLists.txt.

@@ -1,4 +1,6 @@
 #!/usr/bin/python3
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the seed corpus of PVG's fuzz targets into corpus/ beside this script.
 
 Every seed is made here, small and from scratch (vtkmodules writers or text), so the corpus

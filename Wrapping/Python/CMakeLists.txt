@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python package `pvg` in the build tree, and the pvgpython launcher.
 #
 # vtk_module_wrap_python builds one extension module per PVG module into

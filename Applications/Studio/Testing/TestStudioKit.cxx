@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The studio kit: the registry and the command line made from it, FilterRun's reading of VTK's
 // error and progress events, and the document that every workflow follows (a region caught on
 // one volume does not survive another workflow opening another volume). Runs under Xvfb with
@@ -14,15 +16,15 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QMessageBox>
-#include <QPushButton>
-#include <QTimer>
-#include <QLabel>
-#include <QProgressBar>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QStatusBar>
+#include <QTimer>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -120,7 +122,7 @@ TEST(StudioOptions, AWorkflowsOptionSelectsIt)
   EXPECT_EQ(strokes.File.toStdString(), "head.nii.gz");
   ASSERT_EQ(strokes.Arguments.count(QStringLiteral("--stroke")), 1u);
   EXPECT_EQ(strokes.Arguments.at(QStringLiteral("--stroke")).join(',').toStdString(),
-    "a.json,b.json"); // repeatable, in order
+            "a.json,b.json"); // repeatable, in order
   EXPECT_EQ(Parse({ "--contours", "s.json", "--choose", "2" }).Workflow.toStdString(), "topology");
   EXPECT_EQ(Parse({ "--script", "t.json" }).Workflow.toStdString(), "sketch");
   EXPECT_EQ(Parse({ "--workflow", "inspect" }).Workflow.toStdString(), "inspect");
@@ -132,11 +134,11 @@ TEST(StudioOptions, BadCombinationsAreOneLineErrors)
   const std::vector<std::vector<QString>> bad = {
     { "--workflow", "inspect", "--stroke", "x.json" }, // another workflow's option
     { "--stroke", "x.json", "--script", "y.json" },    // options of two workflows
-    { "--choose", "1" },                                // needs --contours
-    { "--contours", "s.json", "--choose", "-1" },       // checked by the option
+    { "--choose", "1" },                               // needs --contours
+    { "--contours", "s.json", "--choose", "-1" },      // checked by the option
     { "--script", "not-json.txt" },
-    { "--workflow", "knife" },                          // not registered
-    { "--stroke" },                                     // no value
+    { "--workflow", "knife" }, // not registered
+    { "--stroke" },            // no value
     { "--size", "10x10" },
     { "--frobnicate" },
   };
@@ -190,7 +192,7 @@ TEST(FilterRun, StopsOnTheFiltersErrorEventAndShowsItsStages)
   EXPECT_EQ(pvg::FilterRun::MessageOf("ERROR: In /src/x.cxx, line 12\nvtkFoo (0x55d0a1): it "
                                       "broke\n\n")
               .toStdString(),
-    "it broke");
+            "it broke");
 }
 
 TEST(StudioDocument, CountsRevisionsAndNotifies)
@@ -234,7 +236,8 @@ TEST(StudioWindow, ARegionDoesNotSurviveAnotherVolume)
   EXPECT_TRUE(window.hasUnsavedResults()) << "the caught brain is not saved";
 
   ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
-  ASSERT_TRUE(window.openFile(QString::fromStdString(other))) << window.errorMessage().toStdString();
+  ASSERT_TRUE(window.openFile(QString::fromStdString(other)))
+    << window.errorMessage().toStdString();
   EXPECT_EQ(window.activeWorkflowId().toStdString(), "topology") << "the mode chosen stays";
   ASSERT_TRUE(window.activateWorkflow(QStringLiteral("catcher")));
   EXPECT_FALSE(window.hasUnsavedResults()) << "the old head's region was dropped";
@@ -352,8 +355,10 @@ TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
     << error.toStdString();
   const QJsonObject session = window.sessionJson();
   EXPECT_EQ(session.value(QStringLiteral("file")).toString().toStdString(), head);
-  const QJsonObject catcher =
-    session.value(QStringLiteral("workflows")).toObject().value(QStringLiteral("catcher")).toObject();
+  const QJsonObject catcher = session.value(QStringLiteral("workflows"))
+                                .toObject()
+                                .value(QStringLiteral("catcher"))
+                                .toObject();
   ASSERT_EQ(catcher.value(QStringLiteral("strokes")).toArray().size(), 1);
   EXPECT_FALSE(catcher.value(QStringLiteral("saved")).toBool());
 
@@ -367,7 +372,7 @@ TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
   ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
   EXPECT_TRUE(again.hasUnsavedResults());
   EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
-    QJsonDocument(session.value(QStringLiteral("workflows")).toObject()))
+            QJsonDocument(session.value(QStringLiteral("workflows")).toObject()))
     << "restoring replays the same strokes";
   // A session naming a workflow this studio lacks is refused with one line.
   QJsonObject bad = session;
@@ -396,10 +401,13 @@ TEST(StudioWindow, SessionHoldsTheTopologyContours)
     { { QStringLiteral("--contours"), { QString::fromStdString(stack) } } }, &error))
     << error.toStdString();
   const QJsonObject session = window.sessionJson();
-  const QJsonObject topology =
-    session.value(QStringLiteral("workflows")).toObject().value(QStringLiteral("topology")).toObject();
+  const QJsonObject topology = session.value(QStringLiteral("workflows"))
+                                 .toObject()
+                                 .value(QStringLiteral("topology"))
+                                 .toObject();
   ASSERT_FALSE(topology.isEmpty());
-  EXPECT_NE(topology.value(QStringLiteral("contours")).toString().indexOf(QStringLiteral("slices")), -1);
+  EXPECT_NE(topology.value(QStringLiteral("contours")).toString().indexOf(QStringLiteral("slices")),
+            -1);
 
   pvg::StudioMainWindow again;
   again.setBatchMode(true);
@@ -409,7 +417,7 @@ TEST(StudioWindow, SessionHoldsTheTopologyContours)
   ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
   EXPECT_EQ(again.activeWorkflowId().toStdString(), "topology");
   EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
-    QJsonDocument(session.value(QStringLiteral("workflows")).toObject()));
+            QJsonDocument(session.value(QStringLiteral("workflows")).toObject()));
   // Broken contours in a session are refused with one line, not half restored.
   QJsonObject broken = topology;
   broken.insert(QStringLiteral("contours"), QStringLiteral("{\"slices\": 3}"));
@@ -451,7 +459,8 @@ TEST(StudioWindow, ShowsTheStageAndProgressOfARun)
   filter->AddObserver(vtkCommand::ProgressEvent, probe, -1.0); // after FilterRun's observer
   QString error;
   EXPECT_FALSE(run.update(filter, &window, QStringLiteral("Stages"), &error));
-  EXPECT_TRUE(seen.contains(QStringLiteral("first stage 25 shown"))) << seen.join('|').toStdString();
+  EXPECT_TRUE(seen.contains(QStringLiteral("first stage 25 shown")))
+    << seen.join('|').toStdString();
   EXPECT_TRUE(seen.contains(QStringLiteral("second stage 75 shown")));
   EXPECT_FALSE(bar->isVisible()) << "hidden again after the run";
 }

@@ -1,13 +1,15 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // A trivial workflow that exists only in the test build of the studio (pvg-studio-test): it
 // shows that a workflow registers from its own source file, with its own option and panel,
 // and opens with --workflow test-cube --screenshot, with no other file of the studio changed.
 // Testing/E2E/test_studio_registry.py drives it.
 #include "pvgError.h"
+#include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioRegistry.h"
+#include "pvgStudioScene.h"
 #include "pvgStudioWorkflow.h"
 #include "pvgWorkflowPanel.h"
-#include "pvgQVTKOpenGLWidget.h"
-#include "pvgStudioScene.h"
 
 #include <QColor>
 #include <QLabel>
@@ -15,10 +17,10 @@
 
 #include <vtkActor.h>
 #include <vtkCubeSource.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
-#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
@@ -48,7 +50,7 @@ public:
   {
     QVBoxLayout* layout = nullptr;
     QWidget* panel = CreateWorkflowPanel(parent, QStringLiteral("TestCubePanel"),
-      QStringLiteral("A test workflow: one cube."), layout);
+                                         QStringLiteral("A test workflow: one cube."), layout);
     layout->addWidget(new QLabel(QStringLiteral("Cube"), panel));
     layout->addStretch(1);
     return panel;
@@ -101,13 +103,13 @@ const StudioWorkflowRegistration Registration({
   false,
   false,
   { { QStringLiteral("--cube-colour"), QStringLiteral("NAME"),
-    QStringLiteral("the cube's colour, a Qt colour name (red)"), false,
-    [](const QString& value) {
-      if (!QColor::isValidColorName(value))
-      {
-        throw InputError("--cube-colour: '" + value.toStdString() + "' is not a colour name");
-      }
-    } } },
+      QStringLiteral("the cube's colour, a Qt colour name (red)"), false,
+      [](const QString& value) {
+        if (!QColor::isValidColorName(value))
+        {
+          throw InputError("--cube-colour: '" + value.toStdString() + "' is not a colour name");
+        }
+      } } },
   {},
   []() { return std::make_unique<TestCubeWorkflow>(); },
 });

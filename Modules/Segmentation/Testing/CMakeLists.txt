@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests beside the code: C++ (GoogleTest units and real-data tests) and Python.
 add_subdirectory(Cxx)
 add_subdirectory(Python)

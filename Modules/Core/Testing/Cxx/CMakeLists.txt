@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Unit tests of PVG::Core's plain C++ cores and filters (GoogleTest, label "unit").
 add_executable(PVGCoreUnitTests
   TestAtomicFile.cxx

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Files are written to a temporary name and renamed: a failure leaves the old file intact.
 #include "pvgAtomicFile.h"
 #include "pvgError.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg::CameraFrame agrees with VTK's own display/world mapping, for both projections.
 #include "pvgCamera.h"
 #include "pvgError.h"
@@ -72,7 +74,8 @@ TEST(Camera, FrameIsOrthonormalAndRightHanded)
   EXPECT_NEAR(pvg::Dot(frame.Right(), frame.Up()), 0.0, 1e-12);
   EXPECT_NEAR(pvg::Dot(frame.ViewDirection(), frame.Up()), 0.0, 1e-12);
   const pvg::Vec3 c = pvg::Cross(frame.Right(), frame.Up());
-  EXPECT_NEAR(pvg::Dot(c, frame.ViewDirection()), -1.0, 1e-12) << "right x up points back at the eye";
+  EXPECT_NEAR(pvg::Dot(c, frame.ViewDirection()), -1.0, 1e-12)
+    << "right x up points back at the eye";
 }
 
 TEST(Camera, VTKRoundTrip)

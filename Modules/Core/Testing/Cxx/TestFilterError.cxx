@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK's error convention through pvg::RunRequest / pvg::FailRequest: a PVG filter that fails
 // raises ErrorEvent with its one-line message, keeps GetErrorMessage(), empties its output and
 // returns 0 from RequestData, so the executive does not execute what lies downstream.
@@ -28,7 +30,7 @@
 namespace
 {
 // A downstream filter that counts its RequestData calls and passes its input through.
-template <typename Base, typename Data>
+template<typename Base, typename Data>
 class Counting : public Base
 {
 public:
@@ -190,10 +192,12 @@ TEST(FilterError, RunRequestPassesAndFails)
   EXPECT_EQ(message, "");
   EXPECT_EQ(data->GetNumberOfPoints(), 1);
   EXPECT_FALSE(errors.HasError());
-  EXPECT_EQ(pvg::RunRequest(filter, outputs, message, [] { throw pvg::InputError("bad\ninput"); }), 0);
+  EXPECT_EQ(pvg::RunRequest(filter, outputs, message, [] { throw pvg::InputError("bad\ninput"); }),
+            0);
   EXPECT_EQ(message, "bad; input");
   EXPECT_EQ(errors.Message(), "bad; input");
   EXPECT_EQ(data->GetNumberOfPoints(), 0) << "a failed request empties its outputs";
   // Other exceptions are not PVG's one-line errors: they pass through.
-  EXPECT_THROW(pvg::RunRequest(filter, outputs, message, [] { throw std::logic_error("bug"); }), std::logic_error);
+  EXPECT_THROW(pvg::RunRequest(filter, outputs, message, [] { throw std::logic_error("bug"); }),
+               std::logic_error);
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Camera and stroke JSON: round trips, and one-line errors that name the field.
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
@@ -78,23 +80,24 @@ TEST(JsonFormats, MalformedStrokesNameTheField)
 {
   EXPECT_NE(StrokeError("{").find("not valid JSON"), std::string::npos);
   EXPECT_NE(StrokeError("[1,2]").find("JSON object"), std::string::npos);
-  EXPECT_NE(StrokeError(R"({"points":[[0,0],[1,1]]})").find("'camera' is missing"), std::string::npos);
+  EXPECT_NE(StrokeError(R"({"points":[[0,0],[1,1]]})").find("'camera' is missing"),
+            std::string::npos);
   EXPECT_NE(StrokeError(WithCamera(ValidCamera, R"("pts":[])")).find("'points' is missing"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(StrokeError(WithCamera(ValidCamera, R"("points":[[0,0]])")).find("at least 2"),
-    std::string::npos);
-  EXPECT_NE(StrokeError(WithCamera(ValidCamera, R"("points":[[0,0],[1,"a"]])")).find("points[1][1]"),
+            std::string::npos);
+  EXPECT_NE(
+    StrokeError(WithCamera(ValidCamera, R"("points":[[0,0],[1,"a"]])")).find("points[1][1]"),
     std::string::npos);
   EXPECT_NE(StrokeError(WithCamera(ValidCamera, R"("points":[[0,0],[1,2,3]])")).find("points[1]"),
-    std::string::npos);
+            std::string::npos);
   EXPECT_NE(StrokeError(WithCamera(ValidCamera, R"("points":[[0,0],[1,2]],"closed":"yes")"))
               .find("'closed'"),
-    std::string::npos);
+            std::string::npos);
 
-  const std::string noSize =
-    R"({"position":[0,0,1],"focal_point":[0,0,0],"view_up":[0,1,0]})";
+  const std::string noSize = R"({"position":[0,0,1],"focal_point":[0,0,0],"view_up":[0,1,0]})";
   EXPECT_NE(StrokeError(WithCamera(noSize, R"("points":[[0,0],[1,1]])")).find("camera.window_size"),
-    std::string::npos);
+            std::string::npos);
   const std::string badUp =
     R"({"position":[0,0,1],"focal_point":[0,0,0],"view_up":[0,0,3],"window_size":[10,10]})";
   const std::string upError = StrokeError(WithCamera(badUp, R"("points":[[0,0],[1,1]])"));
@@ -103,7 +106,7 @@ TEST(JsonFormats, MalformedStrokesNameTheField)
   const std::string badSize =
     R"({"position":[0,0,1],"focal_point":[0,0,0],"view_up":[0,1,0],"window_size":[10.5,10]})";
   EXPECT_NE(StrokeError(WithCamera(badSize, R"("points":[[0,0],[1,1]])")).find("window_size"),
-    std::string::npos);
+            std::string::npos);
   // Every message is a single line that starts with the source name.
   const std::string message = StrokeError(WithCamera(badSize, R"("points":[[0,0],[1,1]])"));
   EXPECT_EQ(message.rfind("s.json: ", 0), 0u);
@@ -114,7 +117,8 @@ TEST(JsonFormats, FilesRoundTripAndMissingFilesFail)
 {
   const char* tmp = std::getenv("PVG_TEST_TMP");
   const std::filesystem::path folder =
-    std::filesystem::path(tmp ? tmp : std::filesystem::temp_directory_path().string()) / "JsonFiles";
+    std::filesystem::path(tmp ? tmp : std::filesystem::temp_directory_path().string()) /
+    "JsonFiles";
   std::filesystem::create_directories(folder);
   pvg::Stroke stroke;
   stroke.Camera = pvg::ParseCamera(ValidCamera, "c");

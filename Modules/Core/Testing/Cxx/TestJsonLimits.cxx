@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // JSON numbers and sizes beyond what PVG can hold: each is one InputError naming the field,
 // never nlohmann's out_of_range, a wrapped integer, or a runaway later on.
 #include "pvgCoreTestSupport.h"
@@ -30,20 +32,23 @@ TEST(JsonLimits, NumberBeyondDoubleIsAnInputError)
   const std::string message = pvg::testing::InputErrorOf(
     [] { pvg::ParseStroke(Stroke(Camera(), "[[1e999,0],[1,1]]"), "s.json"); }, "1e999 point");
   EXPECT_NE(message.find("s.json: not valid JSON"), std::string::npos) << message;
-  EXPECT_NE(pvg::testing::InputErrorOf([] { pvg::ParseCamera(Camera("1e999"), "c.json"); }, "camera")
-              .find("too large"),
+  EXPECT_NE(
+    pvg::testing::InputErrorOf([] { pvg::ParseCamera(Camera("1e999"), "c.json"); }, "camera")
+      .find("too large"),
     std::string::npos);
-  EXPECT_NE(pvg::testing::InputErrorOf([] { pvg::ParseJson("[-1e999]", "x"); }, "negative").find("x: "),
+  EXPECT_NE(
+    pvg::testing::InputErrorOf([] { pvg::ParseJson("[-1e999]", "x"); }, "negative").find("x: "),
     std::string::npos);
 }
 
 TEST(JsonLimits, WindowSizeIsCheckedBeforeConversion)
 {
   // 65536 passed validation and died later with an X error; 4294967360 wrapped to 64.
-  for (const char* window : { "[65536,600]", "[4294967360,600]", "[800,8193]", "[800.5,600]", "[0,600]" })
+  for (const char* window :
+       { "[65536,600]", "[4294967360,600]", "[800,8193]", "[800.5,600]", "[0,600]" })
   {
-    const std::string message = pvg::testing::InputErrorOf(
-      [&] { pvg::ParseCamera(Camera("1", window), "c.json"); }, window);
+    const std::string message =
+      pvg::testing::InputErrorOf([&] { pvg::ParseCamera(Camera("1", window), "c.json"); }, window);
     EXPECT_NE(message.find("window_size"), std::string::npos) << window << ": " << message;
   }
   const pvg::Camera largest = pvg::ParseCamera(Camera("1", "[8192,8192]"), "c.json");
@@ -63,7 +68,7 @@ TEST(JsonLimits, HugeParallelScaleIsRefused)
 {
   EXPECT_NE(pvg::testing::InputErrorOf([] { pvg::ParseCamera(Camera("1e300"), "c.json"); }, "scale")
               .find("parallel_scale"),
-    std::string::npos);
+            std::string::npos);
 }
 
 TEST(JsonLimits, SweepLatticeRefusesBeforeResampling)
@@ -83,10 +88,12 @@ TEST(JsonLimits, IntegerRange)
   using nlohmann::json;
   EXPECT_EQ(pvg::JsonInteger(json::parse("64"), "s", "size", 16, 512), 64);
   EXPECT_EQ(pvg::JsonInteger(json::parse("64.0"), "s", "size", 16, 512), 64);
-  for (const char* bad : { "4294967360", "18446744073709551615", "-9223372036854775808", "64.5", "\"64\"", "1e300" })
+  for (const char* bad :
+       { "4294967360", "18446744073709551615", "-9223372036854775808", "64.5", "\"64\"", "1e300" })
   {
-    const std::string message =
-      pvg::testing::InputErrorOf([&] { pvg::JsonInteger(json::parse(bad), "s", "size", 16, 512); }, bad);
-    EXPECT_NE(message.find("field 'size' must be an integer in [16, 512]"), std::string::npos) << message;
+    const std::string message = pvg::testing::InputErrorOf(
+      [&] { pvg::JsonInteger(json::parse(bad), "s", "size", 16, 512); }, bad);
+    EXPECT_NE(message.find("field 'size' must be an integer in [16, 512]"), std::string::npos)
+      << message;
   }
 }

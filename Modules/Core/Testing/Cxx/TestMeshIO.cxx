@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Mesh IO on real scans: the bunny reads with its vertex count, every writable format keeps
 // point and triangle counts, PVG's own OFF reader handles the format's variants and rejects
 // malformed files with one-line InputErrors naming the file and line.
@@ -19,9 +21,9 @@
 
 #include <array>
 #include <cstdlib>
-#include <set>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -134,7 +136,7 @@ TEST(MeshIO, EveryWritableFormatKeepsPointsAndTriangles)
       // STL stores triangles, not vertices: its reader merges the corners again, and
       // vertices no triangle uses are lost.
       EXPECT_EQ(back->GetNumberOfPoints(),
-        extension == ".stl" ? DistinctUsedPoints(mesh) : mesh->GetNumberOfPoints());
+                extension == ".stl" ? DistinctUsedPoints(mesh) : mesh->GetNumberOfPoints());
       EXPECT_EQ(Triangles(back), Triangles(mesh));
       double a[6], b[6];
       mesh->GetBounds(a);
@@ -145,7 +147,7 @@ TEST(MeshIO, EveryWritableFormatKeepsPointsAndTriangles)
       }
     }
     EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()),
-      static_cast<long>(pvg::WritableMeshExtensions().size()));
+              static_cast<long>(pvg::WritableMeshExtensions().size()));
   }
   if (!found)
   {
@@ -161,12 +163,14 @@ TEST(MeshIO, OffReadsPolygonsCommentsAndVariants)
   EXPECT_EQ(cube->GetNumberOfPolys(), 6);
   EXPECT_EQ(cube->GetPolys()->GetMaxCellSize(), 4);
   // Counts on the header line, CRLF line ends, a coloured face, comments after values.
-  auto one = pvg::ReadMesh(WriteText(folder, "one.off",
+  auto one = pvg::ReadMesh(WriteText(
+    folder, "one.off",
     "OFF 4 2 0\r\n0 0 0 # corner\r\n1 0 0\r\n0 1 0\r\n0 0 1\r\n3 0 1 2 255 0 0\r\n3 0 1 3\r\n"));
   EXPECT_EQ(one->GetNumberOfPoints(), 4);
   EXPECT_EQ(one->GetNumberOfPolys(), 2);
   // COFF: vertices with colours; a pentagon.
-  auto coff = pvg::ReadMesh(WriteText(folder, "c.off",
+  auto coff = pvg::ReadMesh(WriteText(
+    folder, "c.off",
     "COFF\n5 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n1 1 0 1 1 1 1\n0.5 1.5 0 1 1 1 1\n0 1 0 1 1 1 1\n"
     "5 0 1 2 3 4\n"));
   EXPECT_EQ(coff->GetNumberOfPolys(), 1);
@@ -226,8 +230,9 @@ TEST(MeshIO, BadFilesRaiseOneLineInputErrors)
     WriteText(folder, "text.ply", "this is not a ply file\n"),
     WriteText(folder, "text.vtp", "<not xml"),
     WriteText(folder, "text.obj", "hello\nworld\n"),
-    WriteText(folder, "truncated.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                       "property float y\nproperty float z\nend_header\n0 0 0\n"),
+    WriteText(folder, "truncated.ply",
+              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+              "property float y\nproperty float z\nend_header\n0 0 0\n"),
   };
   fs::create_directories(folder / "folder.ply");
   paths.push_back((folder / "folder.ply").string());

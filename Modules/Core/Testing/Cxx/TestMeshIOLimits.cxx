@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Mesh files that lie (issue 9): truncated or byte-flipped PLY, OBJ faces naming vertices that
 // do not exist, element counts beyond the file. Each is one InputError naming the file; a
 // mesh that reads has only valid cells, so nothing downstream can crash on it.
@@ -98,26 +100,36 @@ TEST(MeshIOLimits, PlyCountsBeyondTheFile)
 {
   const fs::path folder = TestFolder("MeshIOLimitsPlyCounts");
   const std::string path = (folder / "huge.ply").string();
-  Write(path, "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
-              "property float y\nproperty float z\nend_header\n" + std::string(120, '\0'));
+  Write(path,
+        "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\n"
+        "property float y\nproperty float z\nend_header\n" +
+          std::string(120, '\0'));
   ExpectOneLineNaming(ReadError(path), path);
   const std::string claims = (folder / "claims.ply").string();
-  Write(claims, "ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\n"
-                "property float y\nproperty float z\nelement face 2000000\nproperty list uchar int vertex_indices\n"
-                "end_header\n" + std::string(1200, '\0'));
+  Write(claims,
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000\nproperty float x\n"
+        "property float y\nproperty float z\nelement face 2000000\nproperty list uchar int "
+        "vertex_indices\n"
+        "end_header\n" +
+          std::string(1200, '\0'));
   EXPECT_NE(ReadError(claims).find("truncated"), std::string::npos) << ReadError(claims);
   // Found by fuzz-mesh-ply: a face element without vertex_indices made vtkPLYReader free
   // memory it never allocated.
   const std::string noIndices = (folder / "no-indices.ply").string();
-  Write(noIndices, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                   "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n\n");
+  Write(noIndices,
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+        "float z\n"
+        "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
+        "0\n\n");
   EXPECT_NE(ReadError(noIndices).find("vertex_indices"), std::string::npos) << ReadError(noIndices);
   // Also found by fuzz-mesh-ply: no vertex element at all (a null dereference in vtkPLY).
   const std::string noVertex = (folder / "no-vertex.ply").string();
   Write(noVertex, "ply\nformat ascii 1.0\nelement vertmx 1\nproperty float x\nend_header\n0\n");
   EXPECT_NE(ReadError(noVertex).find("element vertex"), std::string::npos) << ReadError(noVertex);
   const std::string unknown = (folder / "unknown.ply").string();
-  Write(unknown, "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n");
+  Write(
+    unknown,
+    "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty quaternion x\nend_header\n");
   ExpectOneLineNaming(ReadError(unknown), unknown);
 }
 

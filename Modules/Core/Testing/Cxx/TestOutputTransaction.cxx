@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Outputs all or nothing (issue 9): a transaction commits every staged file or none, a full
 // disk is an error for every writer (not a truncated file committed with success), signals
 // remove temporaries, and the temporaries of a dead process go on the next write there.
@@ -39,7 +41,8 @@ std::string Content(const fs::path& path)
 
 std::size_t FileCount(const fs::path& folder)
 {
-  return static_cast<std::size_t>(std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
+  return static_cast<std::size_t>(
+    std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
 }
 
 // The id of a process that has ended (a child reaped at once).

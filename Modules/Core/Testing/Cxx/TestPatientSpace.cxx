@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Meshes in patient space. A mask with a non-identity, mirroring direction is written as NIfTI;
 // its surface, taken in PVG's data coordinates and written in LPS, read back, coincides with the
 // mask's voxels mapped by ITK's own TransformIndexToPhysicalPoint (ITK reads the NIfTI here,
@@ -40,8 +42,15 @@ namespace
 using MaskImage = itk::Image<unsigned char, 3>;
 
 // A mirroring rotation: 30 degrees about z, then x negated (det -1), as a NIfTI with qfac -1 has.
-const std::array<double, 9> Mirrored = { -std::cos(0.5235987755982988), std::sin(0.5235987755982988), 0.0,
-  std::sin(0.5235987755982988), std::cos(0.5235987755982988), 0.0, 0.0, 0.0, 1.0 };
+const std::array<double, 9> Mirrored = { -std::cos(0.5235987755982988),
+                                         std::sin(0.5235987755982988),
+                                         0.0,
+                                         std::sin(0.5235987755982988),
+                                         std::cos(0.5235987755982988),
+                                         0.0,
+                                         0.0,
+                                         0.0,
+                                         1.0 };
 
 // An L-shaped block, asymmetric in every axis, so that a mirror or a swap shows.
 vtkSmartPointer<vtkImageData> LMask()
@@ -163,7 +172,8 @@ std::string Head(const std::string& path, std::size_t bytes)
 
 // Writes the surface of `maskPath`'s label in LPS as STL, reads it back, and checks both ways
 // that its vertices lie within half a voxel of ITK's boundary voxels.
-void ExpectSurfaceOverlaysMask(const std::string& maskPath, unsigned char label, const std::string& out)
+void ExpectSurfaceOverlaysMask(const std::string& maskPath, unsigned char label,
+                               const std::string& out)
 {
   vtkSmartPointer<vtkImageData> mask = pvg::ReadVolume(maskPath);
   vtkSmartPointer<vtkPolyData> data = Surface(mask, label);
@@ -202,10 +212,12 @@ TEST(PatientSpace, BrainSurfaceOfTheDefaultHeadOverlaysItsMask)
   const std::string brain = pvg::FindDataFile("KmeansTest_T1RawSkullStrip.nii.gz");
   if (brain.empty())
   {
-    GTEST_SKIP() << "KmeansTest_T1RawSkullStrip.nii.gz not found (install insighttoolkit5-examples)";
+    GTEST_SKIP()
+      << "KmeansTest_T1RawSkullStrip.nii.gz not found (install insighttoolkit5-examples)";
   }
   // Label 5 of the brain's tissue labels, as it lies in the file's own header.
-  ExpectSurfaceOverlaysMask(brain, 5, (pvg::testing::TestFolder("PatientSpaceHead") / "brain.vtp").string());
+  ExpectSurfaceOverlaysMask(brain, 5,
+                            (pvg::testing::TestFolder("PatientSpaceHead") / "brain.vtp").string());
 }
 
 TEST(PatientSpace, MatrixIsITKsIndexToPhysicalMapping)
@@ -229,8 +241,10 @@ TEST(PatientSpace, MatrixIsITKsIndexToPhysicalMapping)
     {
       expected[row] += Mirrored[3 * row + c] * index[c] * spacing[c];
     }
-    const double lps = m[4 * row] * x[0] + m[4 * row + 1] * x[1] + m[4 * row + 2] * x[2] + m[4 * row + 3];
-    const double ras = r[4 * row] * x[0] + r[4 * row + 1] * x[1] + r[4 * row + 2] * x[2] + r[4 * row + 3];
+    const double lps =
+      m[4 * row] * x[0] + m[4 * row + 1] * x[1] + m[4 * row + 2] * x[2] + m[4 * row + 3];
+    const double ras =
+      r[4 * row] * x[0] + r[4 * row + 1] * x[1] + r[4 * row + 2] * x[2] + r[4 * row + 3];
     EXPECT_NEAR(lps, expected[row], 1e-9) << "row " << row;
     EXPECT_NEAR(ras, row < 2 ? -expected[row] : expected[row], 1e-9) << "row " << row;
   }
@@ -248,7 +262,8 @@ TEST(PatientSpace, MirroringKeepsTrianglesWindingOutward)
   for (pvg::MeshSpace space : { pvg::MeshSpace::LPS, pvg::MeshSpace::RAS })
   {
     vtkSmartPointer<vtkPolyData> patient = pvg::MeshToSpace(data, mask, space);
-    EXPECT_NEAR(SignedVolume6(patient), before, 1e-3 * std::abs(before)) << pvg::MeshSpaceName(space);
+    EXPECT_NEAR(SignedVolume6(patient), before, 1e-3 * std::abs(before))
+      << pvg::MeshSpaceName(space);
     EXPECT_EQ(pvg::MeshSpaceOf(patient), space);
     EXPECT_FALSE(pvg::MeshSpaceOf(data).has_value()) << "the input must not be tagged";
     // And back: the data mesh again, untagged.
@@ -268,7 +283,8 @@ TEST(PatientSpace, EveryFormatCarriesTheSpaceAndReadsBackForDisplay)
   {
     for (pvg::MeshSpace space : { pvg::MeshSpace::LPS, pvg::MeshSpace::RAS, pvg::MeshSpace::Data })
     {
-      const std::string path = (folder / (std::string("l-") + pvg::MeshSpaceName(space) + ext)).string();
+      const std::string path =
+        (folder / (std::string("l-") + pvg::MeshSpaceName(space) + ext)).string();
       pvg::WriteMesh(path, pvg::MeshToSpace(data, mask, space));
       const std::optional<pvg::MeshSpace> read = pvg::MeshFileSpace(path);
       if (space == pvg::MeshSpace::Data)
@@ -286,25 +302,30 @@ TEST(PatientSpace, EveryFormatCarriesTheSpaceAndReadsBackForDisplay)
   // The tags as 3D Slicer looks for them.
   EXPECT_NE(Head((folder / "l-LPS.stl").string(), 80).find("SPACE=LPS"), std::string::npos);
   EXPECT_EQ(Head((folder / "l-RAS.obj").string(), 24), "# PVG output. SPACE=RAS\n");
-  EXPECT_NE(Head((folder / "l-LPS.ply").string(), 200).find("comment SPACE=LPS\n"), std::string::npos);
-  EXPECT_NE(Head((folder / "l-LPS.off").string(), 60).find("# PVG output. SPACE=LPS\n"), std::string::npos);
+  EXPECT_NE(Head((folder / "l-LPS.ply").string(), 200).find("comment SPACE=LPS\n"),
+            std::string::npos);
+  EXPECT_NE(Head((folder / "l-LPS.off").string(), 60).find("# PVG output. SPACE=LPS\n"),
+            std::string::npos);
   EXPECT_EQ(Head((folder / "l-data.obj").string(), 200).find("SPACE="), std::string::npos);
 }
 
 TEST(PatientSpace, BadInputsSayWhatIsWrong)
 {
-  const std::string unknown = pvg::testing::InputErrorOf([] { pvg::ParseMeshSpace("world"); }, "space 'world'");
+  const std::string unknown =
+    pvg::testing::InputErrorOf([] { pvg::ParseMeshSpace("world"); }, "space 'world'");
   EXPECT_EQ(unknown, "unknown space 'world' (expected lps, ras or data)");
   EXPECT_EQ(pvg::ParseMeshSpace("LPS"), pvg::MeshSpace::LPS);
   EXPECT_EQ(pvg::ParseMeshSpace("ras"), pvg::MeshSpace::RAS);
   EXPECT_EQ(pvg::ParseMeshSpace("Data"), pvg::MeshSpace::Data);
   vtkNew<vtkPolyData> mesh;
-  EXPECT_NE(pvg::testing::InputErrorOf([&] { pvg::MeshToSpace(mesh, nullptr, pvg::MeshSpace::LPS); }, "no volume")
+  EXPECT_NE(pvg::testing::InputErrorOf(
+              [&] { pvg::MeshToSpace(mesh, nullptr, pvg::MeshSpace::LPS); }, "no volume")
               .find("no volume"),
-    std::string::npos);
+            std::string::npos);
   vtkSmartPointer<vtkImageData> flat = LMask();
   pvg::SetPatientDirection(flat, { 1, 0, 0, 0, 1, 0, 0, 0, 0 });
-  EXPECT_NE(pvg::testing::InputErrorOf([&] { pvg::MeshToSpace(mesh, flat, pvg::MeshSpace::LPS); }, "singular")
+  EXPECT_NE(pvg::testing::InputErrorOf([&] { pvg::MeshToSpace(mesh, flat, pvg::MeshSpace::LPS); },
+                                       "singular")
               .find("singular"),
-    std::string::npos);
+            std::string::npos);
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Unit tests of the 2D stroke geometry: resampling, closed/open, orientation, crossings, corners.
 #include "pvgStrokeGeometry.h"
 
@@ -153,12 +155,14 @@ struct Jitter
 // right by `turn` degrees for `tail` pixels. Points every 2-4 pixels as a mouse reports them.
 // With a seed, the hand trembles (a slow sideways wave of 0.5-1.5 px over 40-80 px) and every
 // point is rounded to whole pixels, as window systems report them.
-pvg::Polyline2 HandCorner(double turn, double body, double tail, unsigned seed = 0, bool wholePixels = true)
+pvg::Polyline2 HandCorner(double turn, double body, double tail, unsigned seed = 0,
+                          bool wholePixels = true)
 {
   Jitter random{ seed * 7919ULL + 17ULL };
   const double a = turn * Pi / 180.0;
   const double tx = std::sin(a), ty = std::cos(a); // the tail's direction; the body goes (0, 1)
-  const double amplitude = seed ? 0.5 + random.Next() : 0.0, wavelength = 40.0 + 40.0 * random.Next();
+  const double amplitude = seed ? 0.5 + random.Next() : 0.0,
+               wavelength = 40.0 + 40.0 * random.Next();
   const double phase = 2.0 * Pi * random.Next();
   pvg::Polyline2 points;
   double s = 0.0;
@@ -215,7 +219,7 @@ double LargestTurnIn10Pixels(const pvg::Polyline2& points)
     const double len = cumulative[i] - cumulative[i - 1];
     const double t = len > 0.0 ? std::clamp((s - cumulative[i - 1]) / len, 0.0, 1.0) : 0.0;
     return pvg::Point2{ points[i - 1][0] + t * (points[i][0] - points[i - 1][0]),
-      points[i - 1][1] + t * (points[i][1] - points[i - 1][1]) };
+                        points[i - 1][1] + t * (points[i][1] - points[i - 1][1]) };
   };
   double largest = 0.0;
   for (double s = 5.0; s + 5.0 <= cumulative.back(); s += 0.5)
@@ -244,7 +248,8 @@ TEST(StrokeGeometry, EndCornersAsHandsDrawThem)
       EXPECT_NEAR(corner.TailPixels, tail, 1.0);
       EXPECT_NEAR(stroke[corner.Index][1], 400.0, 2.0) << "the corner is where the body ends";
       const double a = turn * Pi / 180.0;
-      EXPECT_GT(corner.TailDirection[0] * std::sin(a) + corner.TailDirection[1] * std::cos(a), 0.99);
+      EXPECT_GT(corner.TailDirection[0] * std::sin(a) + corner.TailDirection[1] * std::cos(a),
+                0.99);
     }
   }
 }
@@ -307,7 +312,8 @@ TEST(StrokeGeometry, SmoothAndWobblyStrokesAreCuts)
   {
     ASSERT_LE(LargestTurnIn10Pixels(strokes[i]), 30.0) << "stroke " << i << " is not wobbly only";
     const pvg::EndCorner corner = pvg::DetectEndCorner(strokes[i]);
-    EXPECT_FALSE(corner.Found) << "stroke " << i << ": a corner of " << corner.TurnDegrees << " degrees";
+    EXPECT_FALSE(corner.Found) << "stroke " << i << ": a corner of " << corner.TurnDegrees
+                               << " degrees";
   }
   // As the window system reports them (whole pixels): still cuts, and so is a 30 degree kink.
   for (unsigned seed = 1; seed <= 25; ++seed)

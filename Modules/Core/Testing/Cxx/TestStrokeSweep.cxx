@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sweep surface of a stroke (dissertation 6.3.1): lattice geometry, normals, bad input.
 #include "pvgError.h"
 #include "pvgSweepLattice.h"
@@ -67,7 +69,7 @@ TEST(SweepLattice, CoversTheVolumeInDepthWithTheDissertationsStep)
     EXPECT_GE(lattice.DepthOf(lattice.DepthSamples - 1), 430.0 - 1e-9);
     EXPECT_LT(lattice.DepthOf(lattice.DepthSamples - 2), 430.0);
     EXPECT_EQ(lattice.Points.size(),
-      static_cast<std::size_t>(lattice.DepthSamples) * lattice.StrokeSamples);
+              static_cast<std::size_t>(lattice.DepthSamples) * lattice.StrokeSamples);
     // Along the stroke, neighbouring columns are one step apart at the centre's depth (400).
     const pvg::CameraFrame frame(FrontCamera(parallel));
     const auto& d0 = lattice.DisplayPoints[0];
@@ -106,7 +108,8 @@ TEST(SweepLattice, NormalsPointRightOfTheDrawingDirection)
   {
     for (bool clockwise : { true, false })
     {
-      const pvg::SweepLattice lattice = pvg::BuildSweepLattice(CircleStroke(parallel, clockwise), Bounds);
+      const pvg::SweepLattice lattice =
+        pvg::BuildSweepLattice(CircleStroke(parallel, clockwise), Bounds);
       for (int j = 0; j < lattice.StrokeSamples; ++j)
       {
         const int i = lattice.DepthSamples / 2;
@@ -124,7 +127,8 @@ TEST(SweepLattice, NormalsPointRightOfTheDrawingDirection)
           EXPECT_LT(c, -0.95) << "column " << j;
         }
         // The normal is perpendicular to the ray through the column.
-        const pvg::Vec3 ray = pvg::Normalized(pvg::Sub(lattice.Point(i + 1, j), lattice.Point(i, j)));
+        const pvg::Vec3 ray =
+          pvg::Normalized(pvg::Sub(lattice.Point(i + 1, j), lattice.Point(i, j)));
         EXPECT_NEAR(pvg::Dot(n, ray), 0.0, 1e-6);
       }
     }

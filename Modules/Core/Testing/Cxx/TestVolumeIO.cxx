@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Volume IO on real data: every writable format round-trips the ITK head, a mask written from
 // a NIfTI keeps its header, the shared data sets read with the right shape, bad files raise
 // one-line InputErrors naming the file, and failed writes leave nothing behind.
@@ -48,7 +50,8 @@ std::size_t FileCount(const fs::path& folder)
 // The message of the InputError that reading `path` raises; fails the test on anything else.
 std::string SourceFormat(vtkImageData* image)
 {
-  auto* array = vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("PVGSourceFormat"));
+  auto* array =
+    vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("PVGSourceFormat"));
   return array && array->GetNumberOfValues() ? array->GetValue(0) : "";
 }
 
@@ -88,10 +91,10 @@ vtkIdType DifferentValues(vtkImageData* a, vtkImageData* b)
   return different;
 }
 
-#define PVG_REQUIRE_DATA(variable, name)                                                          \
-  const std::string variable = pvg::FindDataFile(name);                                          \
-  if (variable.empty())                                                                          \
-  {                                                                                              \
+#define PVG_REQUIRE_DATA(variable, name)                                                           \
+  const std::string variable = pvg::FindDataFile(name);                                            \
+  if (variable.empty())                                                                            \
+  {                                                                                                \
     GTEST_SKIP() << name << " not found (install insighttoolkit5-examples or see ../shared/data)"; \
   }
 
@@ -137,7 +140,8 @@ TEST(VolumeIO, ReadsTheITKHead)
   const auto d = pvg::PatientDirection(head);
   for (int r = 0; r < 3; ++r)
   {
-    EXPECT_NEAR(d[r * 3] * d[r * 3] + d[r * 3 + 1] * d[r * 3 + 1] + d[r * 3 + 2] * d[r * 3 + 2], 1, 1e-6);
+    EXPECT_NEAR(d[r * 3] * d[r * 3] + d[r * 3 + 1] * d[r * 3 + 1] + d[r * 3 + 2] * d[r * 3 + 2], 1,
+                1e-6);
   }
 }
 
@@ -224,7 +228,7 @@ TEST(VolumeIO, CroppedVolumeKeepsItsPlaceInPatientSpace)
     back->GetPoint(0, first);
     const auto d = pvg::PatientDirection(head);
     const double offset[3] = { 10 * head->GetSpacing()[0], 20 * head->GetSpacing()[1],
-      5 * head->GetSpacing()[2] };
+                               5 * head->GetSpacing()[2] };
     const bool patient = std::string(extension) == ".nii.gz";
     for (int i = 0; i < 3; ++i)
     {
@@ -233,9 +237,9 @@ TEST(VolumeIO, CroppedVolumeKeepsItsPlaceInPatientSpace)
                  : offset[i]);
       EXPECT_NEAR(first[i], expected[i], 1e-4) << "axis " << i;
     }
-    EXPECT_EQ(*static_cast<short*>(back->GetScalarPointer(back->GetExtent()[0] + 5,
-                back->GetExtent()[2] + 7, back->GetExtent()[4] + 3)),
-      *static_cast<short*>(head->GetScalarPointer(15, 27, 8)));
+    EXPECT_EQ(*static_cast<short*>(back->GetScalarPointer(
+                back->GetExtent()[0] + 5, back->GetExtent()[2] + 7, back->GetExtent()[4] + 3)),
+              *static_cast<short*>(head->GetScalarPointer(15, 27, 8)));
   }
 }
 
@@ -255,7 +259,8 @@ TEST(VolumeIO, RGBNiftiStaysThreeComponents)
   vtkIdType coloured = 0;
   for (vtkIdType i = 0; i < s->GetNumberOfTuples(); ++i)
   {
-    coloured += s->GetComponent(i, 0) != s->GetComponent(i, 1) || s->GetComponent(i, 1) != s->GetComponent(i, 2);
+    coloured += s->GetComponent(i, 0) != s->GetComponent(i, 1) ||
+      s->GetComponent(i, 1) != s->GetComponent(i, 2);
   }
   EXPECT_GT(coloured, 1000);
   // And it writes back as RGB.
@@ -281,9 +286,9 @@ TEST(VolumeIO, ReadsTheSharedVTKDataSets)
     const char* Format;
   };
   const Case cases[] = { { "neghip.slc", { 66, 66, 66 }, VTK_UNSIGNED_CHAR, "slc" },
-    { "ironProt.vtk", { 68, 68, 68 }, VTK_UNSIGNED_CHAR, "vtk" },
-    { "carotid.vtk", { 76, 49, 45 }, VTK_FLOAT, "vtk" },
-    { "HeadMRVolume.mhd", { 48, 62, 42 }, VTK_UNSIGNED_CHAR, "metaimage" } };
+                         { "ironProt.vtk", { 68, 68, 68 }, VTK_UNSIGNED_CHAR, "vtk" },
+                         { "carotid.vtk", { 76, 49, 45 }, VTK_FLOAT, "vtk" },
+                         { "HeadMRVolume.mhd", { 48, 62, 42 }, VTK_UNSIGNED_CHAR, "metaimage" } };
   int found = 0;
   for (const Case& c : cases)
   {
@@ -369,7 +374,8 @@ TEST(VolumeIO, BadFilesRaiseOneLineInputErrors)
       const std::string whole = (folder / (std::string("whole-") + name)).string();
       pvg::WriteVolume(whole, volume);
       std::ifstream in(whole, std::ios::binary);
-      const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string bytes((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
       const std::string half = (folder / name).string();
       std::ofstream(half, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
       paths.push_back(half);

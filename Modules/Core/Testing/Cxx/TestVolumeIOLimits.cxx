@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Volume files that claim more than they hold, or hold what PVG must not trust (issue 9): each
 // is one InputError naming the file, raised before anything of the claimed size is allocated,
 // and never a crash, a std::bad_alloc, or garbage read as voxels.
@@ -60,7 +62,7 @@ void Write(const std::string& path, const std::string& bytes)
 }
 
 // Reading must end quickly: the claimed sizes are refused before allocation.
-template <typename Action>
+template<typename Action>
 double Seconds(Action&& action)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -78,7 +80,8 @@ TEST(VolumeIOLimits, NiftiSformWithNaNIsRefusedBeforeITK)
   std::string bytes = Bytes(good);
   const short sformCode = 1;
   std::memcpy(&bytes[254], &sformCode, 2);
-  for (float bad : { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity() })
+  for (float bad :
+       { std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity() })
   {
     std::string patched = bytes;
     std::memcpy(&patched[280 + 4], &bad, 4); // srow_x[1]
@@ -176,14 +179,17 @@ TEST(VolumeIOLimits, SlcReadsAndRefusesWhatItCannotHold)
 TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
 {
   const fs::path folder = TestFolder("VolumeIOLimitsMeta");
-  auto mha = [&](const std::string& name, const std::string& dims, const std::string& spacing, std::size_t bytes) {
+  auto mha = [&](const std::string& name, const std::string& dims, const std::string& spacing,
+                 std::size_t bytes) {
     const std::string path = (folder / name).string();
-    Write(path, "ObjectType = Image\nNDims = 3\nDimSize = " + dims + "\nElementSpacing = " + spacing +
-        "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(bytes, '\x01'));
+    Write(path,
+          "ObjectType = Image\nNDims = 3\nDimSize = " + dims + "\nElementSpacing = " + spacing +
+            "\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(bytes, '\x01'));
     return path;
   };
   for (const auto& path : { mha("negative.mha", "-5 10 10", "1 1 1", 500),
-         mha("huge.mha", "100000 100000 100000", "1 1 1", 500), mha("claims.mha", "1000 1000 1000", "1 1 1", 500) })
+                            mha("huge.mha", "100000 100000 100000", "1 1 1", 500),
+                            mha("claims.mha", "1000 1000 1000", "1 1 1", 500) })
   {
     SCOPED_TRACE(path);
     std::string message;
@@ -199,7 +205,9 @@ TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
   EXPECT_NO_THROW(pvg::ReadVolume(mha("fine.mha", "10 10 5", "1 1 1", 500)));
   // A detached header whose data file is shorter than it claims.
   const std::string mhd = (folder / "short.mhd").string();
-  Write(mhd, "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = MET_SHORT\nElementDataFile = short.raw\n");
+  Write(mhd,
+        "ObjectType = Image\nNDims = 3\nDimSize = 64 64 64\nElementType = "
+        "MET_SHORT\nElementDataFile = short.raw\n");
   Write((folder / "short.raw").string(), std::string(1000, '\0'));
   EXPECT_NE(ReadError(mhd).find("truncated"), std::string::npos);
 }
@@ -212,16 +220,20 @@ TEST(VolumeIOLimits, NrrdClaimingMoreThanItHolds)
   for (const char* encoding : { "raw", "gzip" })
   {
     const std::string path = (folder / (std::string(encoding) + ".nrrd")).string();
-    Write(path, std::string("NRRD0004\ntype: short\nendian: little\ndimension: 3\nsizes: 700 700 700\nencoding: ") + encoding +
-        "\n\n" + std::string(2 << 20, '\0'));
+    Write(path,
+          std::string(
+            "NRRD0004\ntype: short\nendian: little\ndimension: 3\nsizes: 700 700 700\nencoding: ") +
+            encoding + "\n\n" + std::string(2 << 20, '\0'));
     std::string message;
     EXPECT_LT(Seconds([&] { message = ReadError(path); }), 2.0);
     ExpectOneLineNaming(message, path);
     EXPECT_NE(message.find("truncated"), std::string::npos) << message;
   }
   const std::string huge = (folder / "huge.nrrd").string();
-  Write(huge, "NRRD0004\ntype: short\nendian: little\ndimension: 3\nsizes: 1500 1500 1500\nencoding: raw\n\n" +
-      std::string(2 << 20, '\0'));
+  Write(huge,
+        "NRRD0004\ntype: short\nendian: little\ndimension: 3\nsizes: 1500 1500 1500\nencoding: "
+        "raw\n\n" +
+          std::string(2 << 20, '\0'));
   EXPECT_NE(ReadError(huge).find("too large"), std::string::npos) << ReadError(huge);
   const std::string good = (folder / "good.nrrd").string();
   pvg::WriteVolume(good, Ramp());
@@ -245,13 +257,18 @@ TEST(VolumeIOLimits, VtkFormatsExtentsAndShortArrays)
   EXPECT_NE(ReadError(inverted).find("extent"), std::string::npos) << ReadError(inverted);
   // A legacy file with 3 of 64 values read uninitialised memory.
   const std::string shortAscii = (folder / "short.vtk").string();
-  Write(shortAscii, "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
-                    "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 64\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n1 2 3\n");
+  Write(shortAscii,
+        "# vtk DataFile Version 3.0\nshort\nASCII\nDATASET STRUCTURED_POINTS\nDIMENSIONS 4 4 4\n"
+        "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 64\nSCALARS s unsigned_char 1\nLOOKUP_TABLE "
+        "default\n1 2 3\n");
   ExpectOneLineNaming(ReadError(shortAscii), shortAscii);
   // Huge DIMENSIONS over a tiny file: refused before the reader allocates them.
   const std::string huge = (folder / "huge.vtk").string();
-  Write(huge, "# vtk DataFile Version 3.0\nhuge\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 60000 60000 60000\n"
-              "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 1\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n\x01\n");
+  Write(huge,
+        "# vtk DataFile Version 3.0\nhuge\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 60000 "
+        "60000 60000\n"
+        "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 1\nSCALARS s unsigned_char 1\nLOOKUP_TABLE "
+        "default\n\x01\n");
   std::string message;
   EXPECT_LT(Seconds([&] { message = ReadError(huge); }), 2.0);
   ExpectOneLineNaming(message, huge);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgCoreTestSupport.h
  * @brief Small helpers the Core tests share: scratch folders and checks of one-line errors.
@@ -30,7 +32,7 @@ inline std::filesystem::path TestFolder(const std::string& name)
 
 /// The message of the pvg::InputError that `action` throws; a failure if it throws none or
 /// another kind.
-template <typename Action>
+template<typename Action>
 std::string InputErrorOf(Action&& action, const std::string& what)
 {
   try

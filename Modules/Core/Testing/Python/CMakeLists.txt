@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests of PVG::Core through the pvgpython launcher (label "python").
 pvg_add_python_test(Core TestStrokeSweepPipeline.py)
 pvg_add_python_test(Core TestFilterErrorPipeline.py)

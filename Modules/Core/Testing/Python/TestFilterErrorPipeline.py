@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """VTK's error convention from Python: a PVG filter that fails stops the pipeline.
 
 An upstream PVG filter fails (a mesh reader given a missing file; a stroke sweep without a

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """PVG filters chain with vtkmodules filters: a stroke's sweep lattice probes a volume.
 
 A sphere is sampled into a volume; a circle drawn around its silhouette is swept into the

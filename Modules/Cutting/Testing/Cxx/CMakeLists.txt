@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Cutting: unit tests of the cores (GoogleTest, label "unit"): solids, swept strokes, cuts
 # of cubes, tori, a U shape, nested and chained cuts, bad input; the shared bunny and pepper
 # (skipped when ../shared/data is absent).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Cuts: every piece closed and manifold, volumes adding up, caps right on sections with
 // several loops (torus, U), nested and chained cuts, open cutting surfaces, bad input, and the
 // shared bunny and pepper.
@@ -33,7 +35,8 @@ void ExpectValidCut(const CutResult& cut, bool selfIntersection = true)
       EXPECT_NO_THROW(SolidMesh::FromIndexedMesh(piece.Solid.ToIndexedMesh(), "piece"));
     }
     EXPECT_GT(piece.Volume, 0.0);
-    EXPECT_NEAR(piece.Volume, MeshVolume(piece.Solid.ToIndexedMesh()), 1e-9 * std::abs(piece.Volume));
+    EXPECT_NEAR(piece.Volume, MeshVolume(piece.Solid.ToIndexedMesh()),
+                1e-9 * std::abs(piece.Volume));
     sums[piece.Source] += piece.Volume;
   }
   for (std::size_t s = 0; s < sums.size(); ++s)
@@ -43,7 +46,7 @@ void ExpectValidCut(const CutResult& cut, bool selfIntersection = true)
 }
 
 CutResult CutByWorldLine(const std::vector<const SolidMesh*>& solids, const Camera& camera,
-  double x0, double y0, double x1, double y1)
+                         double x0, double y0, double x1, double y1)
 {
   double bounds[6] = { 1, -1, 1, -1, 1, -1 };
   for (std::size_t i = 0; i < solids.size(); ++i)
@@ -55,8 +58,8 @@ CutResult CutByWorldLine(const std::vector<const SolidMesh*>& solids, const Came
       bounds[2 * k + 1] = i ? std::max(bounds[2 * k + 1], b[2 * k + 1]) : b[2 * k + 1];
     }
   }
-  return CutSolids(solids,
-    SweptStrokeSurface(test::WorldLineStroke(camera, x0, y0, x1, y1), bounds), "stroke");
+  return CutSolids(
+    solids, SweptStrokeSurface(test::WorldLineStroke(camera, x0, y0, x1, y1), bounds), "stroke");
 }
 
 std::string CutError(const std::vector<const SolidMesh*>& solids, const IndexedMesh& surface)
@@ -75,7 +78,8 @@ std::string CutError(const std::vector<const SolidMesh*>& solids, const IndexedM
 TEST(MeshCut, CubeByAStrokeLeftAndRight)
 {
   const SolidMesh cube = SolidMesh::FromIndexedMesh(test::Cube(1.0), "cube");
-  const CutResult cut = CutByWorldLine({ &cube }, test::TopCamera({ 0, 0, 0 }, 2), -0.5, 0.3, 0.5, 0.3);
+  const CutResult cut =
+    CutByWorldLine({ &cube }, test::TopCamera({ 0, 0, 0 }, 2), -0.5, 0.3, 0.5, 0.3);
   ASSERT_EQ(cut.Pieces.size(), 2u);
   ExpectValidCut(cut);
   // Drawn left to right, the part above (+y) is on the stroke's left.
@@ -113,8 +117,8 @@ TEST(MeshCut, TorusCutsGetEveryCap)
   Camera side = top;
   side.Position = { 0, -20, 0 };
   side.ViewUp = { 0, 0, 1 };
-  const CutResult equator = CutSolids({ &torus },
-    SweptStrokeSurface(test::WorldLineStroke(side, -1, 0, 1, 0), bounds));
+  const CutResult equator =
+    CutSolids({ &torus }, SweptStrokeSurface(test::WorldLineStroke(side, -1, 0, 1, 0), bounds));
   ASSERT_EQ(equator.Pieces.size(), 2u);
   ExpectValidCut(equator);
   for (const CutPiece& piece : equator.Pieces)
@@ -159,8 +163,8 @@ TEST(MeshCut, NestedModelsAreCutTogether)
     SolidMesh::FromIndexedMesh(test::Sphere(0.45, 16, 24, { 0.1, 0.0, 0.0 }), "yolk");
   const SolidMesh apart =
     SolidMesh::FromIndexedMesh(test::Sphere(0.2, 8, 12, { 0.0, -0.7, 0.0 }), "seed");
-  const CutResult cut = CutByWorldLine(
-    { &white, &yolk, &apart }, test::TopCamera({ 0, 0, 0 }, 2), -0.3, -0.6, 0.6, 0.5);
+  const CutResult cut = CutByWorldLine({ &white, &yolk, &apart }, test::TopCamera({ 0, 0, 0 }, 2),
+                                       -0.3, -0.6, 0.6, 0.5);
   ExpectValidCut(cut);
   std::vector<int> perSource(3, 0);
   for (const CutPiece& piece : cut.Pieces)
@@ -254,8 +258,9 @@ TEST(MeshCut, PerspectiveStrokeCutsAlongTheRays)
       {
         const Point2 a = stroke.Points[k], b = stroke.Points[k + 1];
         const double abx = b[0] - a[0], aby = b[1] - a[1];
-        const double s = std::max(0.0, std::min(1.0,
-          ((d[0] - a[0]) * abx + (d[1] - a[1]) * aby) / (abx * abx + aby * aby)));
+        const double s = std::max(
+          0.0,
+          std::min(1.0, ((d[0] - a[0]) * abx + (d[1] - a[1]) * aby) / (abx * abx + aby * aby)));
         best = std::min(best, std::hypot(d[0] - a[0] - s * abx, d[1] - a[1] - s * aby));
       }
       EXPECT_LT(best, 0.5); // resampling at 4 px moves the polyline by well under a pixel here
@@ -311,10 +316,11 @@ TEST(MeshCut, BadCutsGetOneLine)
   const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
   const IndexedMesh missing = SweptStrokeSurface(test::WorldLineStroke(top, -3, 2, 3, 2.5), bounds);
   EXPECT_EQ(CutError({ &cube }, missing),
-    "stroke.json misses the model: it crosses none of its surfaces");
+            "stroke.json misses the model: it crosses none of its surfaces");
   IndexedMesh folded = SweptStrokeSurface(test::WorldLineStroke(top, -3, 0, 3, 0.5), bounds);
   std::swap(folded.Triangles[0][1], folded.Triangles[0][2]);
-  EXPECT_NE(CutError({ &cube }, folded).find("stroke.json: triangles are not consistently oriented"),
+  EXPECT_NE(
+    CutError({ &cube }, folded).find("stroke.json: triangles are not consistently oriented"),
     std::string::npos);
   EXPECT_THROW(CutSolids({}, missing), InputError);
 }
@@ -369,8 +375,9 @@ TEST(MeshCut, SharedBunnyAndPepper)
     for (int k = 0; k <= 40; ++k)
     {
       const double t = k / 40.0;
-      const auto d = frame.Project({ b[0] + t * (b[1] - b[0]),
-        centre[1] + 0.15 * size * std::sin(6 * t) + 0.1 * size, centre[2] });
+      const auto d =
+        frame.Project({ b[0] + t * (b[1] - b[0]),
+                        centre[1] + 0.15 * size * std::sin(6 * t) + 0.1 * size, centre[2] });
       stroke.Points.push_back({ d[0], d[1] });
     }
     const double bounds[6] = { b[0], b[1], b[2], b[3], b[4], b[5] };

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // SolidMesh validation (closed, manifold, oriented, no self-intersection), hole closing, and
 // the swept stroke surface.
 #include "pvgCuttingTestMeshes.h"
@@ -159,7 +161,7 @@ TEST(SweptStrokeSurface, FacesTheRightOfTheStrokeAndCoversTheBox)
   for (const auto& t : surface.Triangles)
   {
     const Vec3 n = Cross(Sub(surface.Points[t[1]], surface.Points[t[0]]),
-      Sub(surface.Points[t[2]], surface.Points[t[0]]));
+                         Sub(surface.Points[t[2]], surface.Points[t[0]]));
     EXPECT_LT(n[1], 0.0); // moving right (+x), the right-hand side is -y
   }
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Not a test: renders the pictures of Documentation/cutting.md with the program itself.
 //   pvg-cutting-pictures OUT.png
 // Three views side by side: the shared bunny (holes closed) cut by a wavy stroke, a torus cut
@@ -89,8 +91,9 @@ Stroke Wavy(const Camera& camera, const std::array<double, 6>& b, double amplitu
   for (int k = 0; k <= 40; ++k)
   {
     const double t = k / 40.0;
-    const auto d = frame.Project({ b[0] + t * (b[1] - b[0]),
-      cy + shift * h + amplitude * h * std::sin(6 * t), (b[4] + b[5]) / 2 });
+    const auto d =
+      frame.Project({ b[0] + t * (b[1] - b[0]), cy + shift * h + amplitude * h * std::sin(6 * t),
+                      (b[4] + b[5]) / 2 });
     stroke.Points.push_back({ d[0], d[1] });
   }
   return stroke;
@@ -114,8 +117,8 @@ int main(int argc, char* argv[])
   auto bunnyView = View(0, 1.0 / 3);
   if (!bunnyPath.empty())
   {
-    const SolidMesh bunny = SolidMesh::FromIndexedMesh(
-      CloseHoles(test::ReadPLY(bunnyPath), "bunny.ply"), "bunny.ply");
+    const SolidMesh bunny =
+      SolidMesh::FromIndexedMesh(CloseHoles(test::ReadPLY(bunnyPath), "bunny.ply"), "bunny.ply");
     const auto b = bunny.Bounds();
     const Vec3 c{ (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
     const Camera front = test::TopCamera(c, 0.6 * (b[3] - b[2]));
@@ -124,8 +127,7 @@ int main(int argc, char* argv[])
       CutSolids({ &bunny }, SweptStrokeSurface(Wavy(front, b, 0.06, 0.12), bounds));
     AddPieces(bunnyView, cut, { 0.0, 0.25 * (b[3] - b[2]), 0.0 });
     bunnyView->GetActiveCamera()->SetFocalPoint(c[0], c[1] + 0.1 * (b[3] - b[2]), c[2]);
-    bunnyView->GetActiveCamera()->SetPosition(
-      c[0] + 0.2, c[1] + 0.35, c[2] + 0.35);
+    bunnyView->GetActiveCamera()->SetPosition(c[0] + 0.2, c[1] + 0.35, c[2] + 0.35);
     bunnyView->ResetCamera();
     bunnyView->GetActiveCamera()->Zoom(1.3);
   }
@@ -136,8 +138,8 @@ int main(int argc, char* argv[])
     const SolidMesh torus = SolidMesh::FromIndexedMesh(test::Torus(1.0, 0.35, 96, 48), "torus");
     const Camera top = test::TopCamera({ 0, 0, 0 }, 2);
     const double bounds[6] = { -1.4, 1.4, -1.4, 1.4, -0.4, 0.4 };
-    const CutResult cut = CutSolids({ &torus },
-      SweptStrokeSurface(test::WorldLineStroke(top, 0.1, -1.5, -0.1, 1.5), bounds));
+    const CutResult cut = CutSolids(
+      { &torus }, SweptStrokeSurface(test::WorldLineStroke(top, 0.1, -1.5, -0.1, 1.5), bounds));
     auto view = View(1.0 / 3, 2.0 / 3);
     AddPieces(view, cut, { -0.6, 0.0, 0.0 });
     view->GetActiveCamera()->SetPosition(3, -4, 3.5);
@@ -154,8 +156,9 @@ int main(int argc, char* argv[])
       SolidMesh::FromIndexedMesh(test::Sphere(0.5, 32, 48, { 0.1, -0.1, 0 }), "yolk");
     const Camera top = test::TopCamera({ 0, 0, 0 }, 2);
     const double bounds[6] = { -1, 1, -1, 1, -1, 1 };
-    const CutResult cut = CutSolids({ &white, &yolk },
-      SweptStrokeSurface(test::WorldLineStroke(top, -1.2, -0.5, 1.2, 0.4), bounds));
+    const CutResult cut =
+      CutSolids({ &white, &yolk },
+                SweptStrokeSurface(test::WorldLineStroke(top, -1.2, -0.5, 1.2, 0.4), bounds));
     auto view = View(2.0 / 3, 1);
     AddPieces(view, cut, { -0.35, 0.9, 0.0 });
     view->GetActiveCamera()->SetPosition(1.5, -3, 4);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCuttingTestMeshes.h"
 
 #include "vtkCellArray.h"
@@ -23,8 +25,8 @@ IndexedMesh Cube(double h, const Vec3& c)
     mesh.Points.push_back(
       { c[0] + ((i & 1) ? h : -h), c[1] + ((i & 2) ? h : -h), c[2] + ((i & 4) ? h : -h) });
   }
-  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
+  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 },
+                            { 2, 6, 7, 3 }, { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
   for (const auto& q : quads)
   {
     mesh.Triangles.push_back({ q[0], q[1], q[2] });
@@ -45,7 +47,8 @@ IndexedMesh Sphere(double radius, int rings, int segments, const Vec3& c)
     {
       const double phi = 2 * pi * j / segments;
       mesh.Points.push_back({ c[0] + radius * std::sin(theta) * std::cos(phi),
-        c[1] + radius * std::sin(theta) * std::sin(phi), c[2] + radius * std::cos(theta) });
+                              c[1] + radius * std::sin(theta) * std::sin(phi),
+                              c[2] + radius * std::cos(theta) });
     }
   }
   mesh.Points.push_back({ c[0], c[1], c[2] - radius });
@@ -78,7 +81,7 @@ IndexedMesh Torus(double R, double r, int around, int tube)
     {
       const double v = 2 * pi * (j + 0.25) / tube;
       mesh.Points.push_back({ (R + r * std::cos(v)) * std::cos(u),
-        (R + r * std::cos(v)) * std::sin(u), r * std::sin(v) });
+                              (R + r * std::cos(v)) * std::sin(u), r * std::sin(v) });
     }
   }
   auto at = [&](int i, int j) { return (i % around) * tube + (j % tube); };
@@ -95,11 +98,11 @@ IndexedMesh Torus(double R, double r, int around, int tube)
 
 IndexedMesh UPrism()
 {
-  const double polygon[8][2] = { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 2, 3 }, { 2, 1 }, { 1, 1 },
-    { 1, 3 }, { 0, 3 } };
+  const double polygon[8][2] = { { 0, 0 }, { 3, 0 }, { 3, 3 }, { 2, 3 },
+                                 { 2, 1 }, { 1, 1 }, { 1, 3 }, { 0, 3 } };
   // The U as six counter-clockwise triangles of its own corners.
-  const int triangles[6][3] = { { 0, 1, 4 }, { 0, 4, 5 }, { 1, 2, 3 }, { 1, 3, 4 }, { 0, 5, 6 },
-    { 0, 6, 7 } };
+  const int triangles[6][3] = { { 0, 1, 4 }, { 0, 4, 5 }, { 1, 2, 3 },
+                                { 1, 3, 4 }, { 0, 5, 6 }, { 0, 6, 7 } };
   IndexedMesh mesh;
   for (int z = 0; z < 2; ++z)
   {
@@ -110,7 +113,7 @@ IndexedMesh UPrism()
   }
   for (const auto& t : triangles)
   {
-    mesh.Triangles.push_back({ t[0], t[2], t[1] });         // bottom, facing -z
+    mesh.Triangles.push_back({ t[0], t[2], t[1] });             // bottom, facing -z
     mesh.Triangles.push_back({ 8 + t[0], 8 + t[1], 8 + t[2] }); // top, facing +z
   }
   for (int i = 0; i < 8; ++i)
@@ -170,7 +173,7 @@ IndexedMesh ReadPLY(const std::string& path)
     for (vtkIdType k = 1; k + 1 < ids->GetNumberOfIds(); ++k)
     {
       mesh.Triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(k)),
-        static_cast<int>(ids->GetId(k + 1)) });
+                                 static_cast<int>(ids->GetId(k + 1)) });
     }
   }
   return mesh;
@@ -180,7 +183,9 @@ int CapComponents(const IndexedMesh& mesh)
 {
   std::vector<int> parent(mesh.Triangles.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+  std::function<int(int)> find = [&](int x) {
+    return parent[x] == x ? x : parent[x] = find(parent[x]);
+  };
   std::map<std::pair<int, int>, int> edgeOwner;
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
@@ -205,7 +210,8 @@ int CapComponents(const IndexedMesh& mesh)
   int components = 0;
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
-    components += (mesh.Patches[t] == CapPatch && find(static_cast<int>(t)) == static_cast<int>(t)) ? 1 : 0;
+    components +=
+      (mesh.Patches[t] == CapPatch && find(static_cast<int>(t)) == static_cast<int>(t)) ? 1 : 0;
   }
   return components;
 }
@@ -220,7 +226,7 @@ double CapArea(const IndexedMesh& mesh)
       const auto& tri = mesh.Triangles[t];
       area += 0.5 *
         Norm(Cross(Sub(mesh.Points[tri[1]], mesh.Points[tri[0]]),
-          Sub(mesh.Points[tri[2]], mesh.Points[tri[0]])));
+                   Sub(mesh.Points[tri[2]], mesh.Points[tri[0]])));
     }
   }
   return area;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Closed test meshes made here (cube, UV sphere, torus, U-shaped prism), cameras and strokes,
 // and measurements of cut pieces, for the PVG::Cutting tests and benchmark.
 #ifndef pvgCuttingTestMeshes_h
@@ -22,7 +24,8 @@ IndexedMesh UPrism();
 /// A parallel camera looking down -z at `centre`, `scale` world units half height, 600x600.
 Camera TopCamera(const Vec3& centre, double scale);
 /// The stroke from world (x0, y0) to (x1, y1) on the plane z = 0, seen by `camera`, n points.
-Stroke WorldLineStroke(const Camera& camera, double x0, double y0, double x1, double y1, int n = 20);
+Stroke WorldLineStroke(const Camera& camera, double x0, double y0, double x1, double y1,
+                       int n = 20);
 /// Reads a PLY file's triangles; empty mesh when the file cannot be read.
 IndexedMesh ReadPLY(const std::string& path);
 

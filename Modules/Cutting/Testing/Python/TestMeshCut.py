@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """PVG::Cutting from Python: a sphere and a nested inner sphere cut by a stroke with
 vtkPVGMeshCut, the left part thrown away with vtkPVGPieceSelection, checked with vtkmodules
 filters (vtkFeatureEdges: no open edge; vtkMassProperties: the volumes add up), a chained cut of

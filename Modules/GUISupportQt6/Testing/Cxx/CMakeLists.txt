@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Draws a known scene through pvg::QVTKOpenGLWidget and checks the grabbed pixels, the
 # resize, wheel, mouse and timer forwarding (label "image": it renders, under Xvfb).
 add_executable(PVGGUISupportQt6Tests TestQVTKOpenGLWidget.cxx)

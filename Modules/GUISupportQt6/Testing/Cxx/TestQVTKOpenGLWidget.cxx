@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg::QVTKOpenGLWidget in a real window: the VTK frame reaches Qt's framebuffer with alpha 1,
 // resizes follow the widget, and mouse, wheel and timers reach the interactor.
 #include "pvgQVTKOpenGLWidget.h"
@@ -9,11 +11,11 @@
 
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkConeSource.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
-#include <vtkCamera.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
 #include <vtkPolyDataMapper.h>
@@ -94,7 +96,7 @@ int main(int argc, char* argv[])
     QImage frame = widget.grabFrame().convertToFormat(QImage::Format_ARGB32);
     const qreal ratio = widget.devicePixelRatioF();
     Check(frame.width() == qRound(320 * ratio) && frame.height() == qRound(240 * ratio),
-      "the grabbed frame has the widget's device size");
+          "the grabbed frame has the widget's device size");
     const QRgb centre = frame.pixel(frame.width() / 2, frame.height() / 2);
     const QRgb corner = frame.pixel(2, 2);
     std::cout << "centre #" << std::hex << centre << ", corner #" << corner << std::dec
@@ -109,19 +111,19 @@ int main(int argc, char* argv[])
     Check(WaitFor([&]() { return widget.framesRendered() > before; }), "a frame after resize");
     const int* size = widget.renderWindow()->GetSize();
     Check(size[0] == qRound(400 * ratio) && size[1] == qRound(300 * ratio),
-      "the render window has the widget's device size");
+          "the render window has the widget's device size");
 
     // A render from outside paintGL, as interactor styles do, reaches the screen too.
     renderer->SetBackground(0.0, 1.0, 0.0);
     const int beforeDirect = widget.framesRendered();
     widget.renderWindow()->Render();
     Check(WaitFor([&]() { return widget.framesRendered() > beforeDirect; }),
-      "a frame after a direct Render()");
+          "a frame after a direct Render()");
     frame = widget.grabFrame().convertToFormat(QImage::Format_ARGB32);
     const QRgb greenCorner = frame.pixel(2, 2);
     const QRgb redCentre = frame.pixel(frame.width() / 2, frame.height() / 2);
     Check(qGreen(greenCorner) > 200 && qBlue(greenCorner) < 60 && qAlpha(greenCorner) == 255,
-      "the direct render's new background (green) is shown");
+          "the direct render's new background (green) is shown");
     Check(qRed(redCentre) > 200 && qGreen(redCentre) < 60, "the cone is still in the centre");
 
     // Wheel: three deltas of 40 make exactly one VTK wheel event.
@@ -130,7 +132,7 @@ int main(int argc, char* argv[])
     for (int i = 0; i < 3; ++i)
     {
       QWheelEvent event(QPointF(50, 50), widget.mapToGlobal(QPointF(50, 50)), QPoint(),
-        QPoint(0, 40), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+                        QPoint(0, 40), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
       QApplication::sendEvent(&widget, &event);
     }
     Check(wheel.Count == 1, "wheel deltas accumulate to one event per 120");
@@ -139,15 +141,15 @@ int main(int argc, char* argv[])
     Counter press;
     press.Observe(widget.interactor(), vtkCommand::LeftButtonPressEvent);
     QMouseEvent down(QEvent::MouseButtonPress, QPointF(10, 20), widget.mapToGlobal(QPointF(10, 20)),
-      Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+                     Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&widget, &down);
     QMouseEvent up(QEvent::MouseButtonRelease, QPointF(10, 20), widget.mapToGlobal(QPointF(10, 20)),
-      Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+                   Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(&widget, &up);
     const int* position = widget.interactor()->GetEventPosition();
     Check(press.Count == 1, "a left press reaches the interactor");
     Check(position[0] == qRound(10 * ratio) && position[1] == size[1] - qRound(20 * ratio) - 1,
-      "event positions are flipped in y and scaled by the device pixel ratio");
+          "event positions are flipped in y and scaled by the device pixel ratio");
 
     // A drag with the trackball style turns the camera and renders a new frame.
     vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -157,19 +159,19 @@ int main(int argc, char* argv[])
     const int framesBeforeDrag = widget.framesRendered();
     const QPointF from(200, 150), to(260, 150);
     QMouseEvent grab(QEvent::MouseButtonPress, from, widget.mapToGlobal(from), Qt::LeftButton,
-      Qt::LeftButton, Qt::NoModifier);
+                     Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&widget, &grab);
-    QMouseEvent drag(
-      QEvent::MouseMove, to, widget.mapToGlobal(to), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent drag(QEvent::MouseMove, to, widget.mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
     QApplication::sendEvent(&widget, &drag);
     QMouseEvent drop(QEvent::MouseButtonRelease, to, widget.mapToGlobal(to), Qt::LeftButton,
-      Qt::NoButton, Qt::NoModifier);
+                     Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(&widget, &drop);
     double after3[3];
     renderer->GetActiveCamera()->GetPosition(after3);
     Check(before3[0] != after3[0] || before3[2] != after3[2], "a drag rotates the camera");
     Check(WaitFor([&]() { return widget.framesRendered() > framesBeforeDrag; }),
-      "the drag's render reaches the widget");
+          "the drag's render reaches the widget");
 
     // Timers: a one-shot VTK timer fires once through a QTimer.
     Counter timer;

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Interaction: the stroke style replayed from recorded events (no baseline), and a
 # regression image of the hatched stroke overlay (../Data/Baseline/TestStrokeOverlay.png).
 # Both render in a window: label "image" (run under an X server, xvfb-run).

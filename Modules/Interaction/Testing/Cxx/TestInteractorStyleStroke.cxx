@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPVGInteractorStyleStroke driven by recorded events (vtkInteractorEventRecorder) in a
 // 300x300 window: a left drag around a circle fires StrokeCompletedEvent once with the stroke,
 // closed and clockwise, with the renderer's camera and the window's size; a right drag rotates
@@ -75,7 +77,7 @@ void Check(bool ok, const char* what)
 double Distance(const double a[3], const double b[3])
 {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-    (a[2] - b[2]) * (a[2] - b[2]));
+                   (a[2] - b[2]) * (a[2] - b[2]));
 }
 }
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image of the stroke overlay over a simple scene (a shaded sphere, 300x300):
 //  - yellow: a closed stroke drawn clockwise through vtkPVGInteractorStyleStroke (recorded
 //    events), hatched on the inside of the loop;
@@ -86,7 +88,7 @@ int TestStrokeOverlay(int argc, char* argv[])
   line->GetBounds(lineBounds);
   hatch->GetBounds(hatchBounds);
   if (hatch->GetNumberOfCells() < 10 || hatchBounds[2] >= lineBounds[2] ||
-    hatchBounds[3] >= lineBounds[3])
+      hatchBounds[3] >= lineBounds[3])
   {
     std::cerr << "the open stroke's ticks are not below it" << std::endl;
     return EXIT_FAILURE;
@@ -95,8 +97,8 @@ int TestStrokeOverlay(int argc, char* argv[])
   line->GetBounds(lineBounds);
   hatch->GetBounds(hatchBounds);
   if (hatch->GetNumberOfCells() < 10 || hatchBounds[0] <= lineBounds[0] ||
-    hatchBounds[1] >= lineBounds[1] || hatchBounds[2] <= lineBounds[2] ||
-    hatchBounds[3] >= lineBounds[3])
+      hatchBounds[1] >= lineBounds[1] || hatchBounds[2] <= lineBounds[2] ||
+      hatchBounds[3] >= lineBounds[3])
   {
     std::cerr << "the loop's ticks are not inside it" << std::endl;
     return EXIT_FAILURE;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Strokes in PVG's stroke JSON, drawn in a 600x600 window (shown at 300x300: scaled by 1/2).
 #ifndef pvgStrokeJSON_h
 #define pvgStrokeJSON_h

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkPVGInteractorStyleStroke and vtkPVGStrokeRepresentation from Python.
 
 The event tests drive the style through vtkInteractorEventRecorder and need no display (the

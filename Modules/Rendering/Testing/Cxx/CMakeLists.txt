@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Rendering: unit tests (GoogleTest, label "unit") and regression image tests
 # (vtkRegressionTestImage against ../Data/Baseline/<Test>.png, label "image").
 add_executable(PVGRenderingUnitTests

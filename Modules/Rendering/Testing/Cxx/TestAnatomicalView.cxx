@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Anatomical views follow the volume's patient orientation (LPS direction cosines).
 #include "pvgAnatomicalView.h"
 #include "pvgError.h"
@@ -17,7 +19,8 @@ pvg::Vec3 ViewDirection(const pvg::Camera& c)
 
 TEST(AnatomicalView, IdentityOrientationUsesLPSAxes)
 {
-  const pvg::Camera left = pvg::AnatomicalCamera(pvg::AnatomicalView::Left, Bounds, Identity, 800, 600);
+  const pvg::Camera left =
+    pvg::AnatomicalCamera(pvg::AnatomicalView::Left, Bounds, Identity, 800, 600);
   // The camera stands on the patient's left (+x in LPS) and looks right, head up.
   EXPECT_NEAR(ViewDirection(left)[0], -1.0, 1e-12);
   EXPECT_NEAR(left.ViewUp[2], 1.0, 1e-12);
@@ -38,7 +41,8 @@ TEST(AnatomicalView, FlippedOrientationFlipsTheCamera)
   // A NIfTI stored RAS-wise reads into ITK with direction diag(-1, -1, 1).
   const pvg::Direction3 ras{ -1, 0, 0, 0, -1, 0, 0, 0, 1 };
   const pvg::Camera left = pvg::AnatomicalCamera(pvg::AnatomicalView::Left, Bounds, ras, 800, 600);
-  EXPECT_NEAR(ViewDirection(left)[0], 1.0, 1e-12) << "patient left is -x in this volume's index space";
+  EXPECT_NEAR(ViewDirection(left)[0], 1.0, 1e-12)
+    << "patient left is -x in this volume's index space";
 }
 
 TEST(AnatomicalView, WholeVolumeIsInView)
@@ -50,7 +54,8 @@ TEST(AnatomicalView, WholeVolumeIsInView)
     const pvg::CameraFrame frame(camera);
     for (int c = 0; c < 8; ++c)
     {
-      const pvg::Vec3 corner{ Bounds[c & 1], Bounds[2 + ((c >> 1) & 1)], Bounds[4 + ((c >> 2) & 1)] };
+      const pvg::Vec3 corner{ Bounds[c & 1], Bounds[2 + ((c >> 1) & 1)],
+                              Bounds[4 + ((c >> 2) & 1)] };
       const auto p = frame.Project(corner);
       EXPECT_GE(p[0], 0.0) << name;
       EXPECT_LE(p[0], 300.0) << name;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // ParaView preset JSON: parsing, stretching over the data range, shipped presets, errors.
 #include "pvgError.h"
 #include "pvgTransferFunctionPresetFile.h"
@@ -97,7 +99,7 @@ TEST(TransferFunctionPreset, MalformedPresetsAreRefused)
   EXPECT_NE(message(R"({"RGBPoints":[1,0,0,0,0,1,1,1]})").find("increasing"), std::string::npos);
   EXPECT_NE(message(R"({"RGBPoints":[0,0,0,2,1,1,1,1]})").find("[0, 1]"), std::string::npos);
   EXPECT_NE(message(R"([{"RGBPoints":[0,0,0,0,1,1,1,1]},{"RGBPoints":"x"}])").find("preset 1"),
-    std::string::npos);
+            std::string::npos);
 
   vtkNew<vtkPVGTransferFunctionPreset> preset;
   const std::string before = preset->GetName();

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the ITK example T1 head MRI (insighttoolkit5-examples) from the left with
 // the mri-head preset, as `pvg render --view left` shows it. Skips (125) without the data.
 #include "pvgDataLocator.h"

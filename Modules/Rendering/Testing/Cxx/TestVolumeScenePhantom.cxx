@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: vtkPVGVolumeScene renders an analytic phantom with a shipped preset.
 // Needs no data; the phantom is made here (a shell with a dense core), seen from the left.
 #include "vtkPVGTransferFunctionPreset.h"

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Segmentation tests (GoogleTest): algorithm cores ("unit") and the catcher on real heads.
 add_library(PVGSegmentationTestSupport STATIC pvgOutlineStroke.cxx pvgEvaluationViews.cxx)
 target_link_libraries(PVGSegmentationTestSupport PUBLIC PVG::Core PVG::Rendering

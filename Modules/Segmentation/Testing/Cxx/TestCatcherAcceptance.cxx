@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Issue 14's acceptance, checked on a subset of what pvg-catcher-evaluation reports: the ITK
 // example head from the six anatomical and four oblique views, one held-out (reporting) stroke
 // per view, default settings; and the default result is solid.
@@ -41,7 +43,8 @@ Head LoadHead()
   return { pvg::ReadVolume(t1), pvg::ReadVolume(brain) };
 }
 
-vtkSmartPointer<vtkPVGVolumeCatcher> Catcher(const Head& head, const pvg::Camera& camera, unsigned seed)
+vtkSmartPointer<vtkPVGVolumeCatcher> Catcher(const Head& head, const pvg::Camera& camera,
+                                             unsigned seed)
 {
   auto stroke = vtkSmartPointer<vtkPVGStroke>::New();
   stroke->SetStroke(pvg::testing::OutlineStroke(head.Brain, camera, 3.0, seed, seed % 2 == 1));
@@ -115,7 +118,8 @@ TEST(VolumeCatcherAcceptance, TheDefaultResultHasNoEnclosedHole)
   int dims[3];
   head.T1->GetDimensions(dims);
   std::size_t rawHoles = 0;
-  for (const std::size_t k : { std::size_t(0), std::size_t(4), std::size_t(7) }) // left, superior, an oblique one
+  for (const std::size_t k :
+       { std::size_t(0), std::size_t(4), std::size_t(7) }) // left, superior, an oblique one
   {
     auto catcher = Catcher(head, views[k].View, 1);
     catcher->Update();
@@ -133,8 +137,8 @@ TEST(VolumeCatcherAcceptance, TheDefaultResultHasNoEnclosedHole)
     std::vector<std::uint8_t> raw = Bytes(catcher->GetMask());
     const std::size_t rawVoxels = std::count(raw.begin(), raw.end(), 1);
     const std::size_t holes = pvg::FillEnclosedHoles(raw, { dims[0], dims[1], dims[2] });
-    std::cout << views[k].Name << ": " << before << " voxels, raw " << rawVoxels << " with " << holes
-              << " voxels in enclosed holes\n";
+    std::cout << views[k].Name << ": " << before << " voxels, raw " << rawVoxels << " with "
+              << holes << " voxels in enclosed holes\n";
     rawHoles += holes;
     EXPECT_LT(rawVoxels, before) << views[k].Name;
   }
@@ -178,7 +182,7 @@ TEST(VolumeCatcherAcceptance, ReportsEachStageAsProgressText)
   EXPECT_TRUE(monotonic);
   EXPECT_DOUBLE_EQ(last, 1.0);
   for (const char* stage : { "silhouette coefficients", "stroke depth", "sorting voxel pairs",
-         "region merging", "filling holes", "surface" })
+                             "region merging", "filling holes", "surface" })
   {
     EXPECT_EQ(stages.count(stage), 1u) << stage;
   }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The stroke's depth by dynamic programming equals exhaustive search (dissertation 6.3.1, 5).
 #include "pvgDepthPath.h"
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Masks made solid (pvgMaskMorphology): enclosed holes, exact Euclidean distances, closing.
 #include "pvgMaskMorphology.h"
 
@@ -24,7 +26,7 @@ std::size_t Count(const std::vector<std::uint8_t>& m)
 
 // A box [lo, hi] (inclusive) set to `value`.
 void Box(std::vector<std::uint8_t>& m, const std::array<int, 3>& d, std::array<int, 3> lo,
-  std::array<int, 3> hi, std::uint8_t value)
+         std::array<int, 3> hi, std::uint8_t value)
 {
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)
@@ -78,9 +80,12 @@ TEST(MaskMorphology, DistancesEqualBruteForceWithAnisotropicSpacing)
             for (int b = 0; b < d[1]; ++b)
               for (int a = 0; a < d[0]; ++a)
                 if (mask[Index(d, a, b, c)])
-                  best = std::min(best, std::pow((x - a) * spacing[0], 2) + std::pow((y - b) * spacing[1], 2) +
-                      std::pow((z - c) * spacing[2], 2));
-          ASSERT_NEAR(distance[Index(d, x, y, z)], best, 1e-3 * (1 + best)) << x << " " << y << " " << z;
+                  best =
+                    std::min(best,
+                             std::pow((x - a) * spacing[0], 2) + std::pow((y - b) * spacing[1], 2) +
+                               std::pow((z - c) * spacing[2], 2));
+          ASSERT_NEAR(distance[Index(d, x, y, z)], best, 1e-3 * (1 + best))
+            << x << " " << y << " " << z;
         }
   }
 }
@@ -105,5 +110,6 @@ TEST(MaskMorphology, ClosingBridgesANarrowGapOnly)
   EXPECT_FALSE(narrow[Index(d, 13, 0, 5)]) << "nothing grows beyond the blocks' hull";
   EXPECT_EQ(pvg::CloseByBall(wide, d, spacing, 2.0), 0u) << "a 6-voxel gap stays open";
   std::vector<std::uint8_t> untouched = twoBlocks(2);
-  EXPECT_EQ(pvg::CloseByBall(untouched, d, spacing, 0.5), 0u) << "a radius under a voxel does nothing";
+  EXPECT_EQ(pvg::CloseByBall(untouched, d, spacing, 0.5), 0u)
+    << "a radius under a voxel does nothing";
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Constrained Statistical Region Merging (Nock & Nielsen 2004): behaviour and properties.
 #include "pvgError.h"
 #include "pvgRegionMerging.h"
@@ -39,7 +41,8 @@ TEST(RegionMerging, PairsAreSortedByDifferenceAndCoverTheSixNeighbourhood)
   int previous = -1;
   for (const std::uint32_t pair : graph.SortedPairs())
   {
-    const int diff = std::abs(int(graph.Intensities()[pair / 3]) - int(graph.Intensities()[graph.Neighbour(pair)]));
+    const int diff = std::abs(int(graph.Intensities()[pair / 3]) -
+                              int(graph.Intensities()[graph.Neighbour(pair)]));
     ASSERT_GE(diff, previous);
     previous = diff;
   }
@@ -178,7 +181,8 @@ std::vector<std::uint8_t> ThreeSlabs(const std::array<int, 3>& d, std::mt19937& 
       for (int x = 0; x < d[0]; ++x)
       {
         const double base = x < d[0] / 3 ? 200.0 : x < 2 * d[0] / 3 ? middle : 20.0;
-        v[Index(d, x, y, z)] = static_cast<std::uint8_t>(std::clamp(base + gauss(random), 0.0, 255.0));
+        v[Index(d, x, y, z)] =
+          static_cast<std::uint8_t>(std::clamp(base + gauss(random), 0.0, 255.0));
       }
   return v;
 }
@@ -212,7 +216,8 @@ TEST(RegionMerging, CompletionAssignsUnseededRegionsByTheirMeans)
           darkCompleted += slab == 2 && completed.Foreground[v];
         }
     const std::size_t slabVoxels = std::size_t(d[0] / 3) * d[1] * d[2];
-    EXPECT_LT(middlePlain, slabVoxels / 2) << "plain SRM leaves the middle slab (" << middle << ") unseeded";
+    EXPECT_LT(middlePlain, slabVoxels / 2)
+      << "plain SRM leaves the middle slab (" << middle << ") unseeded";
     EXPECT_EQ(brightCompleted, slabVoxels);
     EXPECT_EQ(darkCompleted, 0u) << "the background seed's slab never joins the foreground";
     if (middle == 150)
@@ -235,7 +240,8 @@ TEST(RegionMerging, CompletionNeverJoinsForegroundAndBackground)
   for (int trial = 0; trial < 20; ++trial)
   {
     const std::array<int, 3> d{ 9, 8, 7 };
-    std::vector<std::uint8_t> levels(std::size_t(d[0]) * d[1] * d[2]), seeds(levels.size(), pvg::NoSeed);
+    std::vector<std::uint8_t> levels(std::size_t(d[0]) * d[1] * d[2]),
+      seeds(levels.size(), pvg::NoSeed);
     for (std::size_t v = 0; v < levels.size(); ++v)
     {
       levels[v] = static_cast<std::uint8_t>(value(random) / 32 * 32);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Constraints offset from the 3D path (dissertation 6.3.2) and the inside of a closed stroke.
 #include "pvgStrokeConstraints.h"
 
@@ -124,7 +126,7 @@ TEST(StrokeConstraints, OpenStrokesHaveABackgroundBandOnTheirLeft)
   grid.Values = values.data();
   grid.Dims = { 81, 81, 3 };
   grid.Origin = { -40, -40, -1 };
-  pvg::Stroke stroke = Circle(true, true); // 300 px over 120 world units: 2.5 px per unit
+  pvg::Stroke stroke = Circle(true, true);        // 300 px over 120 world units: 2.5 px per unit
   stroke.Points = { { 100, 150 }, { 200, 150 } }; // left to right along y = 0, x in [-20, 20]
   stroke.Closed = false;
   const auto band = pvg::OutsideBandMask(grid, stroke, 5.0, 10.0); // 2 to 6 units above

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The volume catcher on real data: the ITK example head, with a stroke made from the
 // projected outline of its skull-stripped brain, as the acceptance asks; the iron
 // protein; an RGB volume; and bad input.
@@ -45,12 +47,13 @@ Head LoadHead()
 }
 
 // Catches the brain with the filter's default Q, or with `q` when it is given (0: per stroke).
-double CatchBrain(const Head& head, const std::string& view, unsigned seed, bool clockwise, double q = -1.0)
+double CatchBrain(const Head& head, const std::string& view, unsigned seed, bool clockwise,
+                  double q = -1.0)
 {
   double bounds[6];
   head.T1->GetBounds(bounds);
-  const pvg::Camera camera = pvg::AnatomicalCamera(
-    pvg::ParseAnatomicalView(view), bounds, pvg::PatientDirection(head.T1), 800, 600);
+  const pvg::Camera camera = pvg::AnatomicalCamera(pvg::ParseAnatomicalView(view), bounds,
+                                                   pvg::PatientDirection(head.T1), 800, 600);
   vtkNew<vtkPVGStroke> stroke;
   stroke->SetStroke(pvg::testing::OutlineStroke(head.Brain, camera, 3.0, seed, clockwise));
   vtkNew<vtkPVGTransferFunctionPreset> preset;
@@ -114,8 +117,8 @@ TEST(VolumeCatcher, AnOpenStrokeAlongPartOfTheOutlineCatchesTheBrain)
   }
   double bounds[6];
   head.T1->GetBounds(bounds);
-  const pvg::Camera camera = pvg::AnatomicalCamera(
-    pvg::AnatomicalView::Left, bounds, pvg::PatientDirection(head.T1), 800, 600);
+  const pvg::Camera camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Left, bounds,
+                                                   pvg::PatientDirection(head.T1), 800, 600);
   pvg::Stroke open = pvg::testing::OutlineStroke(head.Brain, camera, 3.0, 1, true);
   open.Points.resize(open.Points.size() * 3 / 4);
   open.Closed = false;
@@ -146,7 +149,8 @@ TEST(VolumeCatcher, CounterClockwiseStrokesWorkToo)
 
 namespace
 {
-// The two large lobes of the iron protein at iso-value 120 (at 100 they interleave), as masks (largest first).
+// The two large lobes of the iron protein at iso-value 120 (at 100 they interleave), as masks
+// (largest first).
 std::pair<vtkSmartPointer<vtkImageData>, vtkSmartPointer<vtkImageData>> Lobes(vtkImageData* protein)
 {
   vtkNew<vtkImageConnectivityFilter> components;
@@ -194,7 +198,8 @@ bool ProjectionsApart(vtkImageData* a, vtkImageData* b, const pvg::Camera& camer
         double p[3];
         m->GetPoint(i, p);
         const auto d = frame.Project({ p[0], p[1], p[2] });
-        r = { std::min(r[0], d[0]), std::max(r[1], d[0]), std::min(r[2], d[1]), std::max(r[3], d[1]) };
+        r = { std::min(r[0], d[0]), std::max(r[1], d[0]), std::min(r[2], d[1]),
+              std::max(r[3], d[1]) };
       }
     }
     return r;
@@ -219,8 +224,8 @@ TEST(VolumeCatcher, SelectsOneLobeOfTheIronProtein)
   // the two lobes are apart on screen.
   for (int step = 0; step < 36; ++step)
   {
-    pvg::Camera camera = pvg::AnatomicalCamera(
-      pvg::AnatomicalView::Left, bounds, pvg::PatientDirection(protein), 600, 600);
+    pvg::Camera camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Left, bounds,
+                                               pvg::PatientDirection(protein), 600, 600);
     vtkNew<vtkCamera> turn;
     pvg::ApplyCamera(camera, turn);
     turn->Azimuth(30.0 * (step % 12));
@@ -267,8 +272,8 @@ TEST(VolumeCatcher, RunsOnAnRGBVolume)
   ASSERT_EQ(rgb->GetNumberOfScalarComponents(), 3);
   double bounds[6];
   rgb->GetBounds(bounds);
-  const pvg::Camera camera = pvg::AnatomicalCamera(
-    pvg::AnatomicalView::Superior, bounds, pvg::PatientDirection(rgb), 600, 600);
+  const pvg::Camera camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Superior, bounds,
+                                                   pvg::PatientDirection(rgb), 600, 600);
   pvg::Stroke circle;
   circle.Camera = camera;
   for (int k = 0; k < 120; ++k)
@@ -319,7 +324,8 @@ TEST(VolumeCatcher, BadInputGivesAMessageAndEmptyOutputs)
   double bounds[6];
   volume->GetBounds(bounds);
   pvg::Stroke s;
-  s.Camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Anterior, bounds, { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, 200, 200);
+  s.Camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Anterior, bounds,
+                                   { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, 200, 200);
   for (int k = 0; k < 40; ++k)
   {
     s.Points.push_back({ 100 + 30 * std::cos(-k * 0.157), 100 + 30 * std::sin(-k * 0.157) });

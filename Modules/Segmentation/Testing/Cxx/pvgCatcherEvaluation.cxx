@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg-catcher-evaluation: the evaluation tables of Documentation/volume-catcher.md.
 //
 // On every head with a truth mask available here -- only the ITK example head
@@ -62,7 +64,7 @@ struct Summary
     const double n = std::max<std::size_t>(1, this->Runs.size());
     char cells[128];
     std::snprintf(cells, sizeof cells, " %.3f | %.3f | %.3f | %.3f |", dice / n, worst,
-      precision / n, recall / n);
+                  precision / n, recall / n);
     return cells;
   }
   double MeanDice() const
@@ -93,7 +95,8 @@ std::string QName(double q)
   return q == 0 ? std::string("auto") : std::to_string(int(q));
 }
 
-const char* Header = "| tuning: mean Dice | worst | precision | recall | reporting: mean Dice | worst | precision | recall |";
+const char* Header = "| tuning: mean Dice | worst | precision | recall | reporting: mean Dice | "
+                     "worst | precision | recall |";
 const char* Rule = "|---|---|---|---|---|---|---|---|---|";
 }
 
@@ -134,7 +137,8 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::cerr << "pvg-catcher-evaluation: unknown argument " << a << " (see the source's header)\n";
+      std::cerr << "pvg-catcher-evaluation: unknown argument " << a
+                << " (see the source's header)\n";
       return 2;
     }
   }
@@ -142,7 +146,8 @@ int main(int argc, char* argv[])
   const std::string brainPath = pvg::FindDataFile("KmeansTest_T1RawSkullStrip.nii.gz");
   if (t1.empty() || brainPath.empty())
   {
-    std::cerr << "pvg-catcher-evaluation: the ITK example head is not installed (insighttoolkit5-examples)\n";
+    std::cerr << "pvg-catcher-evaluation: the ITK example head is not installed "
+                 "(insighttoolkit5-examples)\n";
     return 2;
   }
   auto head = pvg::ReadVolume(t1);
@@ -168,7 +173,8 @@ int main(int argc, char* argv[])
     for (int seed = 1; seed <= 2 * seeds; ++seed)
     {
       const int half = seed <= seeds ? 0 : 1;
-      pvg::Stroke drawn = pvg::testing::OutlineStroke(brain, view.View, 3.0, seed, open || seed % 2 == 1);
+      pvg::Stroke drawn =
+        pvg::testing::OutlineStroke(brain, view.View, 3.0, seed, open || seed % 2 == 1);
       if (open)
       {
         drawn.Points.resize(drawn.Points.size() * 3 / 4);
@@ -198,34 +204,40 @@ int main(int argc, char* argv[])
       }
     }
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::cout << "Head: KmeansTest_T1UCharRaw.nii.gz against KmeansTest_T1RawSkullStrip.nii.gz (the only head"
-               " with truth here). Strokes per view: "
-            << seeds << " tuning (jitter seeds 1-" << seeds << ") and " << seeds << " reporting (seeds "
-            << seeds + 1 << "-" << 2 * seeds << ")" << (open ? ", open (three quarters)" : "")
-            << (faithful ? ", the dissertation's method" : "") << (keepHoles ? ", holes kept" : "")
-            << (rawSRM ? ", unseeded regions dropped" : "") << (allSeeds ? ", invisible seeds kept" : "")
-            << ".\n\n";
+  std::cout
+    << "Head: KmeansTest_T1UCharRaw.nii.gz against KmeansTest_T1RawSkullStrip.nii.gz (the only head"
+       " with truth here). Strokes per view: "
+    << seeds << " tuning (jitter seeds 1-" << seeds << ") and " << seeds << " reporting (seeds "
+    << seeds + 1 << "-" << 2 * seeds << ")" << (open ? ", open (three quarters)" : "")
+    << (faithful ? ", the dissertation's method" : "") << (keepHoles ? ", holes kept" : "")
+    << (rawSRM ? ", unseeded regions dropped" : "") << (allSeeds ? ", invisible seeds kept" : "")
+    << ".\n\n";
   const bool haveDefault = std::find(ladder.begin(), ladder.end(), defaultQ) != ladder.end();
   const double tableQ = haveDefault ? defaultQ : ladder.front();
-  std::cout << "Per view, Q = " << QName(tableQ) << (haveDefault ? " (the default)" : "") << ":\n\n| view " << Header
-            << "\n" << Rule << "\n";
+  std::cout << "Per view, Q = " << QName(tableQ) << (haveDefault ? " (the default)" : "")
+            << ":\n\n| view " << Header << "\n"
+            << Rule << "\n";
   for (const auto& view : chosen)
   {
     const auto& c = cells[view.Name][tableQ];
     std::cout << "| " << view.Name << " |" << c[0].Cells() << c[1].Cells() << "\n";
   }
   std::cout << "| all views |" << perQ[tableQ][0].Cells() << perQ[tableQ][1].Cells() << "\n";
-  std::cout << "\nPer Q, all " << chosen.size() << " views:\n\n| Q " << Header << "\n" << Rule << "\n";
+  std::cout << "\nPer Q, all " << chosen.size() << " views:\n\n| Q " << Header << "\n"
+            << Rule << "\n";
   for (double q : ladder)
   {
     std::cout << "| " << QName(q) << " |" << perQ[q][0].Cells() << perQ[q][1].Cells() << "\n";
   }
   const Summary& report = perQ[tableQ][1];
-  const bool accepted = report.MeanDice() >= 0.92 && report.WorstDice() >= 0.88 && report.MeanRecall() >= 0.90;
-  std::printf("\nReporting strokes at Q = %s: mean Dice %.3f (>= 0.92), worst %.3f (>= 0.88), recall %.3f "
-              "(>= 0.90): %s. %d catches in %.1f s.\n",
+  const bool accepted =
+    report.MeanDice() >= 0.92 && report.WorstDice() >= 0.88 && report.MeanRecall() >= 0.90;
+  std::printf(
+    "\nReporting strokes at Q = %s: mean Dice %.3f (>= 0.92), worst %.3f (>= 0.88), recall %.3f "
+    "(>= 0.90): %s. %d catches in %.1f s.\n",
     QName(tableQ).c_str(), report.MeanDice(), report.WorstDice(), report.MeanRecall(),
     accepted ? "met" : "NOT met", catches, seconds);
   return 0;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgEvaluationViews.h"
 
 #include "pvgAnatomicalView.h"
@@ -31,7 +33,7 @@ Vec3 RotateInPlane(const Vec3& v, const Vec3& a, const Vec3& b, double angle)
 }
 
 Camera ObliqueCamera(vtkImageData* volume, const std::string& from, const std::string& to,
-  double degrees, int width, int height)
+                     double degrees, int width, int height)
 {
   double bounds[6];
   volume->GetBounds(bounds);
@@ -53,7 +55,8 @@ Camera ObliqueCamera(vtkImageData* volume, const std::string& from, const std::s
   camera.Position = Add(a.FocalPoint, Scale(RotateInPlane(da, da, db, angle), distance));
   camera.ViewUp = Normalized(RotateInPlane(a.ViewUp, da, db, angle));
   const double radius = a.ParallelScale;
-  camera.ClippingRange = { std::max(distance - 1.5 * radius, 1e-3 * distance), distance + 1.5 * radius };
+  camera.ClippingRange = { std::max(distance - 1.5 * radius, 1e-3 * distance),
+                           distance + 1.5 * radius };
   return camera;
 }
 
@@ -65,19 +68,22 @@ std::vector<EvaluationView> EvaluationViews(vtkImageData* volume, int width, int
   for (const std::string& name : AnatomicalViewNames())
   {
     views.push_back({ name,
-      AnatomicalCamera(ParseAnatomicalView(name), bounds, PatientDirection(volume), width, height) });
+                      AnatomicalCamera(ParseAnatomicalView(name), bounds, PatientDirection(volume),
+                                       width, height) });
   }
   const struct
   {
     const char* From;
     const char* To;
     double Degrees;
-  } oblique[] = { { "left", "anterior", 30 }, { "anterior", "superior", 60 },
-    { "right", "posterior", 30 }, { "posterior", "inferior", 60 } };
+  } oblique[] = { { "left", "anterior", 30 },
+                  { "anterior", "superior", 60 },
+                  { "right", "posterior", 30 },
+                  { "posterior", "inferior", 60 } };
   for (const auto& o : oblique)
   {
     views.push_back({ std::string(o.From) + ">" + o.To + " " + std::to_string(int(o.Degrees)),
-      ObliqueCamera(volume, o.From, o.To, o.Degrees, width, height) });
+                      ObliqueCamera(volume, o.From, o.To, o.Degrees, width, height) });
   }
   return views;
 }

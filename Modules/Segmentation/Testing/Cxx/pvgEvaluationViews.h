@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgEvaluationViews.h
  * @brief The views the catcher is evaluated from: six anatomical and four oblique ones, and
@@ -31,11 +33,12 @@ struct EvaluationView
 /// The camera of anatomical view `from` turned by `degrees` towards view `to` (which must not
 /// be opposite to `from`), at a distance that shows the volume from either.
 Camera ObliqueCamera(vtkImageData* volume, const std::string& from, const std::string& to,
-  double degrees, int width = 800, int height = 600);
+                     double degrees, int width = 800, int height = 600);
 
 /// The six anatomical views, then left>anterior 30, anterior>superior 60, right>posterior 30
 /// and posterior>inferior 60.
-std::vector<EvaluationView> EvaluationViews(vtkImageData* volume, int width = 800, int height = 600);
+std::vector<EvaluationView> EvaluationViews(vtkImageData* volume, int width = 800,
+                                            int height = 600);
 
 struct Overlap
 {

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgOutlineStroke.h"
 
 #include "pvgError.h"
@@ -20,7 +22,7 @@ namespace pvg
 namespace testing
 {
 Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, unsigned seed,
-  bool clockwise, double spacing)
+                     bool clockwise, double spacing)
 {
   const CameraFrame frame(camera);
   const int w = camera.WindowSize[0], h = camera.WindowSize[1];
@@ -43,7 +45,10 @@ Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, un
     centre[a] = origin[a] + 0.5 * spacingV[a] * (dims[a] - 1);
   }
   const double voxel = *std::max_element(spacingV, spacingV + 3);
-  const int half = std::max(1, static_cast<int>(std::ceil(0.5 * voxel / frame.WorldPerPixel(frame.Depth({ centre[0], centre[1], centre[2] })))));
+  const int half = std::max(
+    1,
+    static_cast<int>(std::ceil(
+      0.5 * voxel / frame.WorldPerPixel(frame.Depth({ centre[0], centre[1], centre[2] })))));
   bool any = false;
   for (vtkIdType id = 0, n = values->GetNumberOfTuples(); id < n; ++id)
   {
@@ -54,7 +59,8 @@ Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, un
     const int i = static_cast<int>(id % dims[0]);
     const int j = static_cast<int>((id / dims[0]) % dims[1]);
     const int k = static_cast<int>(id / (vtkIdType(dims[0]) * dims[1]));
-    const auto d = frame.Project({ origin[0] + spacingV[0] * i, origin[1] + spacingV[1] * j, origin[2] + spacingV[2] * k });
+    const auto d = frame.Project(
+      { origin[0] + spacingV[0] * i, origin[1] + spacingV[1] * j, origin[2] + spacingV[2] * k });
     const int px = static_cast<int>(std::floor(d[0])), py = static_cast<int>(std::floor(d[1]));
     for (int y = std::max(0, py - half); y <= std::min(h - 1, py + half); ++y)
     {
@@ -139,7 +145,8 @@ Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, un
     const Point2& b = points[(i + 1) % n];
     const double tx = b[0] - a[0], ty = b[1] - a[1], tl = std::hypot(tx, ty);
     const double s = double(i) / n * 6.283185307179586;
-    const double offset = jitter * (0.55 * std::sin(f1 * s + p1) + 0.3 * std::sin(f2 * s + p2) + 0.15 * unit(random));
+    const double offset =
+      jitter * (0.55 * std::sin(f1 * s + p1) + 0.3 * std::sin(f2 * s + p2) + 0.15 * unit(random));
     jittered[i] = { points[i][0] + offset * ty / tl, points[i][1] - offset * tx / tl };
   }
   Stroke stroke;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgOutlineStroke.h
  * @brief Test strokes: the projected outline of a region, drawn as a hand would; and Dice.
@@ -20,7 +22,7 @@ namespace testing
 /// The outline of the projection of the non-zero voxels of `mask` seen through `camera`.
 /// Throws pvg::Error if the mask projects to nothing in the window.
 Stroke OutlineStroke(vtkImageData* mask, const Camera& camera, double jitter, unsigned seed,
-  bool clockwise = true, double spacing = 3.0);
+                     bool clockwise = true, double spacing = 3.0);
 
 /// Dice overlap 2|A n B| / (|A| + |B|) of the non-zero voxels of two masks (0 if `a` has no
 /// scalars, as an empty result does).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg-outline-stroke: writes the stroke a hand would draw around a mask's projected outline.
 //
 //   pvg-outline-stroke MASK VOLUME --view VIEW [--jitter PX] [--seed N] [--counter-clockwise]
@@ -61,9 +63,10 @@ int main(int argc, char* argv[])
     auto volumeImage = pvg::ReadVolume(volume);
     double bounds[6];
     volumeImage->GetBounds(bounds);
-    const pvg::Camera camera = pvg::AnatomicalCamera(pvg::ParseAnatomicalView(view), bounds,
-      pvg::PatientDirection(volumeImage), width, height);
-    pvg::WriteStrokeFile(out, pvg::testing::OutlineStroke(maskImage, camera, jitter, seed, clockwise));
+    const pvg::Camera camera = pvg::AnatomicalCamera(
+      pvg::ParseAnatomicalView(view), bounds, pvg::PatientDirection(volumeImage), width, height);
+    pvg::WriteStrokeFile(out,
+                         pvg::testing::OutlineStroke(maskImage, camera, jitter, seed, clockwise));
   }
   catch (const std::exception& e)
   {

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The volume catcher's filters one by one from Python, chained with vtkmodules filters:
 sweep -> silhouette coefficient -> stroke depth -> constraints -> constrained SRM, on the ITK
 example head with the stroke shipped in Data/Strokes; then the convenience filter. Exits 125

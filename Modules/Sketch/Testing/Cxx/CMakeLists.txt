@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Sketch: unit tests (GoogleTest, label "unit").
 add_library(PVGSketchTestSupport STATIC pvgSketchStrokes.cxx)
 target_link_libraries(PVGSketchTestSupport PUBLIC PVG::Sketch PVG::Core)

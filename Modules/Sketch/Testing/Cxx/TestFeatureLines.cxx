@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg::BuildMeshEdges, ClassifyEdges, ChainEdges and SplitIntoDashes (the NPR display's lines).
 #include "pvgFeatureLines.h"
 
@@ -10,8 +12,8 @@ namespace
 // The octahedron with corners on the axes; its equator (±x, ±y) is the silhouette seen along z.
 std::vector<pvg::Point3> OctahedronPoints()
 {
-  return { { { 1, 0, 0 } }, { { 0, 1, 0 } }, { { -1, 0, 0 } }, { { 0, -1, 0 } }, { { 0, 0, 1 } },
-    { { 0, 0, -1 } } };
+  return { { { 1, 0, 0 } },  { { 0, 1, 0 } }, { { -1, 0, 0 } },
+           { { 0, -1, 0 } }, { { 0, 0, 1 } }, { { 0, 0, -1 } } };
 }
 
 std::vector<std::array<std::int64_t, 3>> OctahedronTriangles()

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Sketch gestures as hands draw them (issue 15) and bounded work on wild strokes (issue 9).
 #include "pvgError.h"
 #include "pvgMeshTopology.h"

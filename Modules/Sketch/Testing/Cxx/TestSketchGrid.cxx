@@ -1,8 +1,10 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The voxel grid's diffs, undo and dirty bricks, and the brick-local surface.
+#include "pvgError.h"
 #include "pvgMeshTopology.h"
 #include "pvgSketchGrid.h"
 #include "pvgSketchSurface.h"
-#include "pvgError.h"
 
 #include <vtkPolyData.h>
 
@@ -12,7 +14,8 @@
 
 namespace
 {
-std::size_t Ball(pvg::SketchGrid& grid, const pvg::Vec3& c, double r, std::uint8_t state = pvg::VoxelActive)
+std::size_t Ball(pvg::SketchGrid& grid, const pvg::Vec3& c, double r,
+                 std::uint8_t state = pvg::VoxelActive)
 {
   return grid.Modify(grid.All(), [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
     const pvg::Vec3 p = grid.World(i, j, k);
@@ -90,7 +93,8 @@ TEST(SketchGrid, CancelRollsBackAndDirtyBricksIncludeNeighbours)
   EXPECT_FALSE(grid.CanUndo());
   grid.TakeDirtyBricks();
   // One voxel on the low face of brick (1, 1, 1): that brick and its low neighbours.
-  grid.Modify({ { 16, 20, 20 }, { 16, 20, 20 } }, [](int, int, int, std::uint8_t) -> std::uint8_t { return 1; });
+  grid.Modify({ { 16, 20, 20 }, { 16, 20, 20 } },
+              [](int, int, int, std::uint8_t) -> std::uint8_t { return 1; });
   const auto dirty = grid.TakeDirtyBricks();
   const int b = grid.BricksPerAxis();
   EXPECT_EQ(dirty.size(), 2u);
@@ -116,7 +120,8 @@ TEST(SketchSurface, BallIsOneClosedSphereAcrossBricks)
   {
     double x[3];
     mesh->GetPoint(p, x);
-    const double r = std::sqrt((x[0] - 0.05) * (x[0] - 0.05) + (x[1] + 0.1) * (x[1] + 0.1) + (x[2] - 0.02) * (x[2] - 0.02));
+    const double r = std::sqrt((x[0] - 0.05) * (x[0] - 0.05) + (x[1] + 0.1) * (x[1] + 0.1) +
+                               (x[2] - 0.02) * (x[2] - 0.02));
     worst = std::max(worst, std::abs(r - 0.55));
   }
   EXPECT_LT(worst, grid.Spacing());
@@ -125,7 +130,8 @@ TEST(SketchSurface, BallIsOneClosedSphereAcrossBricks)
 TEST(SketchSurface, TouchesTheGridBorderAndStaysClosed)
 {
   pvg::SketchGrid grid(40);
-  grid.Modify(grid.All(), [](int i, int, int, std::uint8_t) -> std::uint8_t { return i < 20 ? 1 : 0; });
+  grid.Modify(grid.All(),
+              [](int i, int, int, std::uint8_t) -> std::uint8_t { return i < 20 ? 1 : 0; });
   pvg::SketchSurface surface;
   surface.Update(grid, grid.TakeDirtyBricks());
   const pvg::MeshTopology topology = pvg::MeasureTopology(surface.Mesh());

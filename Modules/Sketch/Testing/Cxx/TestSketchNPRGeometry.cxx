@@ -1,14 +1,16 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: vtkPVGSketchNPRScene on plain geometry. A torus seen at an angle (its
 // inner silhouette partly hidden behind the tube: dashed there) with a box in front of it
 // (creases), and a sphere as the deactivated surface behind them (lighter dashes only).
 #include "vtkPVGSketchNPRScene.h"
 
+#include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
+#include <vtkCleanPolyData.h>
 #include <vtkCubeSource.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkAppendPolyData.h>
-#include <vtkCleanPolyData.h>
 #include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -75,9 +77,9 @@ int TestSketchNPRGeometry(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
   window->Render();
   if (scene->GetVisibleLines()->GetNumberOfCells() == 0 ||
-    scene->GetHiddenLines()->GetNumberOfCells() == 0 ||
-    scene->GetDeactivatedLines()->GetNumberOfCells() == 0 ||
-    scene->GetVisibleLines()->GetNumberOfPoints() == before)
+      scene->GetHiddenLines()->GetNumberOfCells() == 0 ||
+      scene->GetDeactivatedLines()->GetNumberOfCells() == 0 ||
+      scene->GetVisibleLines()->GetNumberOfPoints() == before)
   {
     std::cerr << "lines did not follow the camera\n";
     return EXIT_FAILURE;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: vtkPVGSketchNPRScene on a sketch model. Data/Sketch/hollow-sphere.json
 // replayed without its last reactivate: a sphere deactivated in half (lighter dashes only)
 // with a loop extrusion dug into its cut face, seen obliquely; silhouettes solid, hidden
@@ -62,7 +64,7 @@ int TestSketchNPRModel(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
   window->Render();
   if (scene->GetVisibleLines()->GetNumberOfCells() == 0 ||
-    scene->GetDeactivatedLines()->GetNumberOfCells() == 0)
+      scene->GetDeactivatedLines()->GetNumberOfCells() == 0)
   {
     std::cerr << "no lines\n";
     return EXIT_FAILURE;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The sketch operations on their acceptance scenarios (dissertation, chapter 3).
 #include "pvgError.h"
 #include "pvgMeshTopology.h"
@@ -71,8 +73,8 @@ TEST(SketchCreate, TwoNestedCirclesGiveATorus)
     const pvg::MeshTopology topology = pvg::MeasureTopology(model.Surface());
     EXPECT_EQ(topology.Components, 1u) << "perspective " << perspective;
     EXPECT_TRUE(topology.Closed);
-    EXPECT_EQ(topology.Euler, 0); // genus 1
-    EXPECT_EQ(At(model, 0, 0, 0), pvg::VoxelEmpty);   // the hole
+    EXPECT_EQ(topology.Euler, 0);                      // genus 1
+    EXPECT_EQ(At(model, 0, 0, 0), pvg::VoxelEmpty);    // the hole
     EXPECT_EQ(At(model, 0.5, 0, 0), pvg::VoxelActive); // the tube's centre
   }
 }
@@ -84,8 +86,8 @@ TEST(SketchCreate, RejectsOpenAndSelfCrossingContours)
   open.Points.resize(open.Points.size() / 2);
   open.Closed = false;
   EXPECT_THROW(model.Create({ open }), pvg::InputError);
-  const pvg::Stroke eight = Project(Front(),
-    { { -0.5, -0.5, 0 }, { 0.5, 0.5, 0 }, { 0.5, -0.5, 0 }, { -0.5, 0.5, 0 } }, true);
+  const pvg::Stroke eight = Project(
+    Front(), { { -0.5, -0.5, 0 }, { 0.5, 0.5, 0 }, { 0.5, -0.5, 0 }, { -0.5, 0.5, 0 } }, true);
   EXPECT_THROW(model.Create({ eight }), pvg::InputError);
   EXPECT_EQ(model.Grid().Count(pvg::VoxelActive), 0u);
   EXPECT_FALSE(model.Grid().CanUndo());
@@ -152,7 +154,8 @@ TEST(SketchExtrude, OutwardAddsAndInwardDigs)
   EXPECT_EQ(topology.Euler, 2);
   const std::size_t added = model.Grid().UndoHistory().back().ChangedVoxels();
 
-  Replay(model, ExtrudeScript(256, true)); // at 256 the cap above the contour is thicker than 2 voxels
+  Replay(model,
+         ExtrudeScript(256, true)); // at 256 the cap above the contour is thicker than 2 voxels
   EXPECT_EQ(At(model, 0, 0, 0.3), pvg::VoxelEmpty);
   EXPECT_EQ(At(model, 0, 0.3, 0.3), pvg::VoxelActive);
   topology = pvg::MeasureTopology(model.Surface());
@@ -211,8 +214,8 @@ TEST(SketchSweep, DoubleContourAlongAPathGivesATube)
 {
   pvg::SketchModel model;
   Replay(model, TubeScript(128));
-  EXPECT_EQ(At(model, 0, 0, 0), pvg::VoxelEmpty);      // hollow along the path
-  EXPECT_EQ(At(model, 0, 0, -0.8), pvg::VoxelEmpty);   // still hollow beyond the sphere
+  EXPECT_EQ(At(model, 0, 0, 0), pvg::VoxelEmpty);       // hollow along the path
+  EXPECT_EQ(At(model, 0, 0, -0.8), pvg::VoxelEmpty);    // still hollow beyond the sphere
   EXPECT_EQ(At(model, 0.2, 0, -0.8), pvg::VoxelActive); // the tube's wall out there
   EXPECT_EQ(At(model, 0.4, 0, 0), pvg::VoxelActive);    // the sphere
   const pvg::MeshTopology topology = pvg::MeasureTopology(model.Surface());

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPVGSketchPendingStrokes: strokes drawn but not yet used stay where they were drawn.
 #include "pvgSketchModel.h"
 #include "pvgSketchStrokes.h"
@@ -24,7 +26,8 @@ TEST(SketchPending, StrokesLieOnTheModelOrTheFocalPlane)
   model->GetModel().Create({ Circle(Front(), { 0, 0, 0 }, 0.6) });
   vtkNew<vtkPVGStroke> contour, path;
   contour->SetStroke(Circle(Front(), { 0, 0, 0 }, 0.3, 48)); // a contour on the ball's front
-  path->SetStroke(Project(Side(), { { 0, 0, 0.9 }, { 0, 0.2, 0.9 }, { 0, 0.4, 0.9 } }, false)); // beside it
+  path->SetStroke(
+    Project(Side(), { { 0, 0, 0.9 }, { 0, 0.2, 0.9 }, { 0, 0.4, 0.9 } }, false)); // beside it
 
   vtkNew<vtkPVGSketchPendingStrokes> pending;
   EXPECT_EQ(pending->GetOutput()->GetNumberOfCells(), 0);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Sketch scripts: parse, format, errors.
 #include "pvgError.h"
 #include "pvgSketchScript.h"
@@ -30,9 +32,11 @@ TEST(SketchScript, BadScriptsNameTheField)
     return std::string();
   };
   EXPECT_NE(message("[1]").find("s.json"), std::string::npos);
-  EXPECT_NE(message("{\"operations\":[{\"op\":\"melt\"}]}").find("unknown op 'melt'"), std::string::npos);
+  EXPECT_NE(message("{\"operations\":[{\"op\":\"melt\"}]}").find("unknown op 'melt'"),
+            std::string::npos);
   EXPECT_NE(message("{\"operations\":[{\"op\":\"cut\"}]}").find("'stroke'"), std::string::npos);
   EXPECT_NE(message("{\"size\":9999,\"operations\":[]}").find("'size'"), std::string::npos);
-  EXPECT_NE(message("{\"operations\":[{\"op\":\"create\",\"strokes\":[{\"points\":[]}]}]}").find("operations[0].strokes[0]"),
-    std::string::npos);
+  EXPECT_NE(message("{\"operations\":[{\"op\":\"create\",\"strokes\":[{\"points\":[]}]}]}")
+              .find("operations[0].strokes[0]"),
+            std::string::npos);
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Smooth shading of the sketch model's surface (issue 15): no voxel terraces in the normals
 // or the vertices of a created sphere, while staying within one voxel of the model.
 #include "pvgSketchModel.h"
@@ -23,8 +25,8 @@ namespace
 {
 struct SphereErrors
 {
-  double RadialMax = 0.0;    ///< largest |r - R| of a vertex, in voxels
-  double NormalRms = 0.0;    ///< degrees between the vertex normals and the radial direction
+  double RadialMax = 0.0; ///< largest |r - R| of a vertex, in voxels
+  double NormalRms = 0.0; ///< degrees between the vertex normals and the radial direction
   double NormalMax = 0.0;
   double FacetRms = 0.0;     ///< degrees between the triangles' own normals and the radial one
   double RadialRipple = 0.0; ///< RMS of r - mean r, in voxels: the terraces in the geometry
@@ -72,10 +74,13 @@ SphereErrors Measure(vtkPolyData* mesh, double radius, double voxel)
     mesh->GetPoint(ids[0], a);
     mesh->GetPoint(ids[1], b);
     mesh->GetPoint(ids[2], c);
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double f[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] },
+                 v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double f[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                    u[0] * v[1] - u[1] * v[0] };
     const double fn = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-    const double m[3] = { (a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3, (a[2] + b[2] + c[2]) / 3 };
+    const double m[3] = { (a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3,
+                          (a[2] + b[2] + c[2]) / 3 };
     const double mn = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
     if (fn <= 0.0)
     {
@@ -105,11 +110,12 @@ TEST(SketchShading, CreatedSphereIsSmoothWithinOneVoxel)
   plain.Update(grid, {});
   const SphereErrors terraced = Measure(plain.Mesh(), 0.6, voxel);
 
-  std::cout << "smooth: normals " << smooth.NormalRms << " deg RMS (max " << smooth.NormalMax << "), facets "
-            << smooth.FacetRms << " deg, ripple " << smooth.RadialRipple << " voxels, |r - R| <= " << smooth.RadialMax
-            << "\nplain: normals " << terraced.NormalRms << " deg RMS (max " << terraced.NormalMax << "), facets "
-            << terraced.FacetRms << " deg, ripple " << terraced.RadialRipple << " voxels, |r - R| <= "
-            << terraced.RadialMax << "\n";
+  std::cout << "smooth: normals " << smooth.NormalRms << " deg RMS (max " << smooth.NormalMax
+            << "), facets " << smooth.FacetRms << " deg, ripple " << smooth.RadialRipple
+            << " voxels, |r - R| <= " << smooth.RadialMax << "\nplain: normals "
+            << terraced.NormalRms << " deg RMS (max " << terraced.NormalMax << "), facets "
+            << terraced.FacetRms << " deg, ripple " << terraced.RadialRipple
+            << " voxels, |r - R| <= " << terraced.RadialMax << "\n";
   // Within one voxel of the model (the ball's voxels lie within half a voxel of the sphere).
   EXPECT_LT(smooth.RadialMax, 1.0);
   // The normals follow the sphere, not the voxel steps.
@@ -149,7 +155,8 @@ TEST(SketchShading, DisplayPiecesFollowTheChangedBricks)
   pieces = model.SurfacePieces();
   EXPECT_GT(model.LastPiecesRebuilt(), 0u);
   EXPECT_LE(model.LastPiecesRebuilt(), dirty);
-  EXPECT_LT(model.LastPiecesRebuilt() * 5, std::size_t(withSurface)) << "a small edit rebuilds few blocks";
+  EXPECT_LT(model.LastPiecesRebuilt() * 5, std::size_t(withSurface))
+    << "a small edit rebuilds few blocks";
   vtkIdType after = 0;
   for (unsigned b = 0; b < pieces->GetNumberOfBlocks(); ++b)
   {

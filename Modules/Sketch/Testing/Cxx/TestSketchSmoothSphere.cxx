@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: the sphere created from a circle at the default 256^3, drawn from the
 // model's display pieces (one block per brick, vtkCompositePolyDataMapper2) with the normals of
 // its smoothed field, under a light from the upper left: no voxel terraces (issue 15).
@@ -22,7 +24,8 @@ int TestSketchSmoothSphere(int argc, char* argv[])
 {
   vtkNew<vtkPVGSketchModel> model;
   model->Initialize(256);
-  model->GetModel().Create({ pvg::sketchtest::Circle(pvg::sketchtest::Front(), { 0, 0, 0 }, 0.8, 192) });
+  model->GetModel().Create(
+    { pvg::sketchtest::Circle(pvg::sketchtest::Front(), { 0, 0, 0 }, 0.8, 192) });
   vtkMultiBlockDataSet* pieces = model->GetSurfacePieces();
   if (!pieces || pieces->GetNumberOfBlocks() == 0)
   {

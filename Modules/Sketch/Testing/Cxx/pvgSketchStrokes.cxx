@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchStrokes.h"
 
 #include <cmath>
@@ -20,8 +22,14 @@ Camera ViewFrom(const Vec3& eye, const Vec3& up, bool perspective)
   return camera;
 }
 
-Camera Front() { return ViewFrom({ 0.0, 0.0, 1.0 }); }
-Camera Side() { return ViewFrom({ 1.0, 0.0, 0.0 }); }
+Camera Front()
+{
+  return ViewFrom({ 0.0, 0.0, 1.0 });
+}
+Camera Side()
+{
+  return ViewFrom({ 1.0, 0.0, 0.0 });
+}
 
 Stroke Project(const Camera& camera, const std::vector<Vec3>& points, bool closed)
 {
@@ -32,7 +40,8 @@ Stroke Project(const Camera& camera, const std::vector<Vec3>& points, bool close
   for (const Vec3& p : points)
   {
     const auto screen = frame.Project(p);
-    stroke.Points.push_back({ std::round(screen[0] * 10.0) / 10.0, std::round(screen[1] * 10.0) / 10.0 });
+    stroke.Points.push_back(
+      { std::round(screen[0] * 10.0) / 10.0, std::round(screen[1] * 10.0) / 10.0 });
   }
   return stroke;
 }
@@ -44,7 +53,8 @@ Stroke Ellipse(const Camera& camera, const Vec3& centre, double right, double up
   for (int i = 0; i < points; ++i)
   {
     const double a = 2.0 * M_PI * i / points;
-    world.push_back(Add(centre, Add(Scale(frame.Right(), right * std::cos(a)), Scale(frame.Up(), up * std::sin(a)))));
+    world.push_back(Add(
+      centre, Add(Scale(frame.Right(), right * std::cos(a)), Scale(frame.Up(), up * std::sin(a)))));
   }
   return Project(camera, world, true);
 }
@@ -98,7 +108,8 @@ SketchScript HollowSphereScript(int size, double radius, double cornerDegrees)
   const double turn = cornerDegrees * M_PI / 180.0, tail = 64.0 / 250.0;
   for (int i = 1; i <= 8; ++i)
   {
-    line.push_back({ std::sin(turn) * tail * i / 8.0, -1.1 - std::cos(turn) * tail * i / 8.0, 0.0 });
+    line.push_back(
+      { std::sin(turn) * tail * i / 8.0, -1.1 - std::cos(turn) * tail * i / 8.0, 0.0 });
   }
   deactivate.First = Project(Front(), line, false);
   script.Operations.push_back(deactivate);

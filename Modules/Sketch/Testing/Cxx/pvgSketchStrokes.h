@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgSketchStrokes.h
  * @brief Strokes and scripts for the sketch modeler's tests, benchmarks and example scripts.
@@ -39,7 +41,8 @@ SketchScript TorusScript(int size = 256, bool perspective = false);
 /// ends in a 64 px tail turning by `cornerDegrees`, a loop extrusion on the cut face, reactivate.
 SketchScript HollowSphereScript(int size = 256, double radius = 0.6, double cornerDegrees = 90.0);
 SketchScript TubeScript(int size = 256);
-SketchScript ExtrudeScript(int size = 256, bool dig = false, double depth = 0.35, bool pierce = false);
+SketchScript ExtrudeScript(int size = 256, bool dig = false, double depth = 0.35,
+                           bool pierce = false);
 SketchScript CutScript(int size = 256);
 }
 }

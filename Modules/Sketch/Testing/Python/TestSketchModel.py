@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The sketch modeler from Python: a torus from two nested circles with vtkPVGSketchCreate,
 a cut with vtkPVGSketchCut, undo bit for bit, and the surface chained into vtkmodules filters.
 """

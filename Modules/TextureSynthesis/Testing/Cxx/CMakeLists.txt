@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::TextureSynthesis tests (GoogleTest): the cores on synthetic images ("unit"), and the
 # acceptance measures on real textures (gimp-data patterns, the ITK example cryosection).
 add_library(PVGTextureSynthesisTestSupport STATIC pvgSynthesisTestImages.cxx)

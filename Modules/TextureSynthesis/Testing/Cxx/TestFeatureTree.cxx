@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The k-d tree of the k-coherence sets against brute force, and the exemplar's sets.
 #include "pvgFeatureTree.h"
 #include "pvgSynthesisTestImages.h"
@@ -88,7 +90,8 @@ TEST(TextureExemplar, SimilarSetsLieOutsideTheExclusionAndFindRepeats)
 TEST(TextureExemplar, RefusesBadInput)
 {
   EXPECT_THROW(pvg::TextureExemplar(pvg::SynthesisImage()), pvg::InputError);
-  EXPECT_THROW(pvg::TextureExemplar(pvg::synthtest::Noise(10, 40, 1)), pvg::InputError); // < 12 px for 3 levels
+  EXPECT_THROW(pvg::TextureExemplar(pvg::synthtest::Noise(10, 40, 1)),
+               pvg::InputError); // < 12 px for 3 levels
   const pvg::SynthesisImage ok = pvg::synthtest::Noise(32, 32, 1);
   pvg::ExemplarOptions bad;
   bad.CoherenceK = 0;

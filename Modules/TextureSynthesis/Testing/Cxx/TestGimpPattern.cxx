@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // GIMP patterns: the format on made-up bytes, and the installed patterns when present.
 #include "pvgError.h"
 #include "pvgGimpPattern.h"
@@ -23,8 +25,9 @@ void Put(std::vector<unsigned char>& b, std::uint32_t v)
   }
 }
 
-std::vector<unsigned char> Pattern(std::uint32_t w, std::uint32_t h, std::uint32_t bytes, const std::string& name,
-  std::uint32_t version = 1, const char* magic = "GPAT")
+std::vector<unsigned char> Pattern(std::uint32_t w, std::uint32_t h, std::uint32_t bytes,
+                                   const std::string& name, std::uint32_t version = 1,
+                                   const char* magic = "GPAT")
 {
   std::vector<unsigned char> b;
   Put(b, static_cast<std::uint32_t>(24 + name.size() + 1));
@@ -97,7 +100,8 @@ TEST(GimpPattern, ReaderGivesVTKRowOrder)
   ASSERT_NE(pixels, nullptr);
   EXPECT_EQ(pixels->GetNumberOfComponents(), p.Bytes);
   // VTK's row 0 is the pattern's last row.
-  EXPECT_EQ(pixels->GetValue(0), p.Pixels[static_cast<std::size_t>(p.Height - 1) * p.Width * p.Bytes]);
+  EXPECT_EQ(pixels->GetValue(0),
+            p.Pixels[static_cast<std::size_t>(p.Height - 1) * p.Width * p.Bytes]);
   EXPECT_STREQ(reader->GetErrorMessage(), "");
 
   vtkNew<vtkPVGGimpPatternReader> bad;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The quality measures on images whose answers are known.
 #include "pvgError.h"
 #include "pvgSynthesisQuality.h"
@@ -16,7 +18,8 @@ SynthesisImage Crop(const SynthesisImage& image, int x0, int y0, int w, int h)
   {
     for (int x = 0; x < w; ++x)
     {
-      std::copy(image.Pixel(x0 + x, y0 + y), image.Pixel(x0 + x, y0 + y) + image.Channels, out.Pixel(x, y));
+      std::copy(image.Pixel(x0 + x, y0 + y), image.Pixel(x0 + x, y0 + y) + image.Channels,
+                out.Pixel(x, y));
     }
   }
   return out;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The synthesis core on synthetic exemplars: exact copies and source maps, determinism with 1
 // and 2 threads, the coarse level first, masks, layered faithfulness, bad input.
 #include "pvgError.h"
@@ -204,7 +206,8 @@ TEST(TextureSynthesis, LayeredFollowsTheTargetDepth)
   for (int i = 0; i < w * h; ++i)
   {
     const int band = std::min(9, static_cast<int>(target.Values[i] * 10));
-    byColour += std::abs(pvg::synthtest::NearestBand(r.Output.Image.Values.data() + i * 3) - band) <= 1;
+    byColour +=
+      std::abs(pvg::synthtest::NearestBand(r.Output.Image.Values.data() + i * 3) - band) <= 1;
     const int s = r.Output.Source[i];
     bySource += std::abs(std::min(9, static_cast<int>(refControl.Values[s] * 10)) - band) <= 1;
   }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkPVGTextureSynthesis in a pipeline: arrays, exact copies, the coarse preview, errors.
 #include "pvgSynthesisTestImages.h"
 #include "vtkPVGTextureSynthesis.h"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Not a test: synthesizes 300x300 from every installed GIMP pattern (and the ITK cryosection)
 // and prints a Markdown table of energy, leave-one-out energy, largest copy and time, the
 // table of Documentation/texture-synthesis.md. Usage: pvg-synthesis-evaluation [K] [STRIDE]
@@ -32,7 +34,8 @@ int main(int argc, char* argv[])
   }
   std::sort(files.begin(), files.end());
   files.push_back("VisibleWomanHeadSlice.png");
-  std::printf("| texture | size | energy | leave-one-out | ratio | largest copy (%% of reference) | analysis s | synthesis s |\n");
+  std::printf("| texture | size | energy | leave-one-out | ratio | largest copy (%% of reference) "
+              "| analysis s | synthesis s |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   int pass = 0, total = 0;
   for (const std::string& file : files)
@@ -41,7 +44,8 @@ int main(int argc, char* argv[])
     std::string name = file;
     try
     {
-      ref = file == "VisibleWomanHeadSlice.png" ? pvg::synthtest::HeadSlice() : pvg::synthtest::ImageFile(file);
+      ref = file == "VisibleWomanHeadSlice.png" ? pvg::synthtest::HeadSlice()
+                                                : pvg::synthtest::ImageFile(file);
       if (!folder.empty() && name.rfind(folder, 0) == 0)
       {
         name = name.substr(folder.size() + 1);
@@ -66,9 +70,11 @@ int main(int argc, char* argv[])
       const bool ok = energy <= loo && share <= 25.0;
       pass += ok;
       ++total;
-      std::printf("| %s%s | %dx%d | %.0f | %.0f | %.2f | %.1f | %.3f | %.3f |\n", name.c_str(), ok ? "" : " (fails)",
-        ref.Width, ref.Height, energy, loo, loo > 0 ? energy / loo : 0.0, share,
-        std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
+      std::printf("| %s%s | %dx%d | %.0f | %.0f | %.2f | %.1f | %.3f | %.3f |\n", name.c_str(),
+                  ok ? "" : " (fails)", ref.Width, ref.Height, energy, loo,
+                  loo > 0 ? energy / loo : 0.0, share,
+                  std::chrono::duration<double>(t1 - t0).count(),
+                  std::chrono::duration<double>(t2 - t1).count());
       std::fflush(stdout);
     }
     catch (const std::exception& e)
@@ -76,6 +82,7 @@ int main(int argc, char* argv[])
       std::printf("| %s | error: %s |\n", name.c_str(), e.what());
     }
   }
-  std::printf("\n%d of %d textures meet both bounds (K = %d, energy stride %d)\n", pass, total, k, stride);
+  std::printf("\n%d of %d textures meet both bounds (K = %d, energy stride %d)\n", pass, total, k,
+              stride);
   return 0;
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSynthesisTestImages.h"
 
 #include "pvgDataLocator.h"
@@ -47,9 +49,10 @@ SynthesisImage Noise(int width, int height, std::uint32_t seed)
 
 const std::vector<std::vector<float>>& BandColours()
 {
-  static const std::vector<std::vector<float>> colours = { { 230, 25, 75 }, { 60, 180, 75 }, { 255, 225, 25 },
-    { 0, 130, 200 }, { 245, 130, 48 }, { 145, 30, 180 }, { 70, 240, 240 }, { 240, 50, 230 }, { 128, 128, 0 },
-    { 0, 0, 128 } };
+  static const std::vector<std::vector<float>> colours = {
+    { 230, 25, 75 },  { 60, 180, 75 },  { 255, 225, 25 }, { 0, 130, 200 }, { 245, 130, 48 },
+    { 145, 30, 180 }, { 70, 240, 240 }, { 240, 50, 230 }, { 128, 128, 0 }, { 0, 0, 128 }
+  };
   return colours;
 }
 
@@ -61,7 +64,8 @@ int NearestBand(const float* rgb)
   {
     // Compare chromaticity-scaled colours: the texture modulates brightness by 0.6 .. 1.0.
     const std::vector<float>& c = BandColours()[b];
-    float scale = (rgb[0] * c[0] + rgb[1] * c[1] + rgb[2] * c[2]) / (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    float scale =
+      (rgb[0] * c[0] + rgb[1] * c[1] + rgb[2] * c[2]) / (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
     scale = std::clamp(scale, 0.5f, 1.1f);
     float d = 0.0f;
     for (int j = 0; j < 3; ++j)

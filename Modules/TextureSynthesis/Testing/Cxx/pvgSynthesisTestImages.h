@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Test images for PVG::TextureSynthesis: real textures found where installed, synthetic ones.
 #ifndef pvgSynthesisTestImages_h
 #define pvgSynthesisTestImages_h
@@ -12,7 +14,8 @@ namespace pvg
 {
 namespace synthtest
 {
-/// A GIMP pattern below GimpPatternDirectory() ("Stone/granite1.pat"), or an empty image when absent.
+/// A GIMP pattern below GimpPatternDirectory() ("Stone/granite1.pat"), or an empty image when
+/// absent.
 SynthesisImage Pattern(const std::string& relativePath);
 
 /// An image file (.png or .pat) read through pvg::ReadExemplarImage, or empty when absent.

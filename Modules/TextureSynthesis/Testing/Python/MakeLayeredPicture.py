@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """Not a test: makes Documentation/images/texture-synthesis-layered.png, layered synthesis with
 vtkPVGTextureSynthesis from Python. The reference is gimp-data's Stone/granite1 tinted in 10
 depth bands (depth 0 at the top to 1 at the bottom, its control map a linear ramp); the target's

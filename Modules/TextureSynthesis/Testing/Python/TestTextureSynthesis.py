@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """PVG::TextureSynthesis from Python: a GIMP pattern read by vtkPVGGimpPatternReader, synthesized
 by vtkPVGTextureSynthesis, chained with a vtkmodules filter; every output pixel is a copy of the
 reference pixel its source map names; same seed, same bytes; bad input gets an error message.

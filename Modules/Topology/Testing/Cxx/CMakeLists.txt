@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # PVG::Topology tests (GoogleTest): enumerator counts and a brute-force cross-check, meshes of
 # random stacks, formats and bad input ("unit"); the CGAL liver stack (skipped when absent).
 add_executable(PVGTopologyUnitTests

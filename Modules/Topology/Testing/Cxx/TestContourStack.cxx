@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Contour stack JSON, bad input naming the slice and contour, contours cut from labels, INR.
 #include "pvgContourStack.h"
 #include "pvgContourTree.h"
@@ -53,27 +55,37 @@ TEST(ContourStack, ParsesSortsAndRoundTrips)
 
 TEST(ContourStack, BadInputNamesSliceAndContour)
 {
-  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[1,1]]]}]}").find("slice 0 (z 0), contour 0: fewer than 3"),
-    std::string::npos);
+  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[1,1]]]}]}")
+              .find("slice 0 (z 0), contour 0: fewer than 3"),
+            std::string::npos);
   // A bow tie crosses itself.
-  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[10,10],[10,0],[0,10]]]}]}").find("contour 0: self-intersecting"),
-    std::string::npos);
+  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[10,10],[10,0],[0,10]]]}]}")
+              .find("contour 0: self-intersecting"),
+            std::string::npos);
   // Touching itself at a vertex.
-  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[10,0],[5,5],[10,10],[0,10],[5,5]]]}]}").find("self-intersecting"),
+  EXPECT_NE(
+    ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[10,0],[5,5],[10,10],[0,10],[5,5]]]}]}")
+      .find("self-intersecting"),
     std::string::npos);
   // Two contours crossing, two touching.
-  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":0,\"contours\":[") + Square + ",[[5,5],[15,5],[15,15],[5,15]]]}]}")
+  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":0,\"contours\":[") + Square +
+                    ",[[5,5],[15,5],[15,15],[5,15]]]}]}")
               .find("contours 0 and 1 cross or touch"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":0,\"contours\":[") + Square + ",[[10,0],[20,0],[20,10]]]}]}")
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":0,\"contours\":[") + Square +
+                    ",[[10,0],[20,0],[20,10]]]}]}")
               .find("cross or touch"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":3,\"contours\":[") + Square + "]},{\"z\":3,\"contours\":[]}]}")
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string("{\"slices\":[{\"z\":3,\"contours\":[") + Square +
+                    "]},{\"z\":3,\"contours\":[]}]}")
               .find("slices 0 and 1 are both at z 3"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":\"a\"}]}").find("slices[0]: field 'z'"), std::string::npos);
+            std::string::npos);
+  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":\"a\"}]}").find("slices[0]: field 'z'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("not json").find("not JSON"), std::string::npos);
-  EXPECT_NE(ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[1,0],[2,0]]]}]}").find("contour 0"), std::string::npos);
+  EXPECT_NE(
+    ErrorOf("{\"slices\":[{\"z\":0,\"contours\":[[[0,0],[1,0],[2,0]]]}]}").find("contour 0"),
+    std::string::npos);
 }
 
 TEST(ContourStack, ContoursFromLabels)
@@ -106,7 +118,8 @@ TEST(ContourStack, ContoursFromLabels)
   EXPECT_DOUBLE_EQ(stack.Slices[1].Z, 34.0);
   EXPECT_EQ(stack.Slices[0].Contours.size(), 2u);
   EXPECT_EQ(stack.Slices[2].Contours.size(), 3u);
-  EXPECT_EQ(pvg::ContourTree::FromContours(stack.Slices[0].Contours).Describe().size(), std::string("(0 (1))").size());
+  EXPECT_EQ(pvg::ContourTree::FromContours(stack.Slices[0].Contours).Describe().size(),
+            std::string("(0 (1))").size());
   for (const auto& contour : stack.Slices[2].Contours)
   {
     EXPECT_LT(contour.size(), 80u);
@@ -123,8 +136,9 @@ TEST(ContourStack, ReadsINR)
 {
   const std::string path = std::string(::testing::TempDir()) + "/pvg-test.inr";
   {
-    std::string header = "#INRIMAGE-4#{\nXDIM=3\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=unsigned fixed\nPIXSIZE=16 bits\n"
-                         "SCALE=2**0\nCPU=sun\nVX=0.5\nVY=0.25\nVZ=2\n";
+    std::string header =
+      "#INRIMAGE-4#{\nXDIM=3\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=unsigned fixed\nPIXSIZE=16 bits\n"
+      "SCALE=2**0\nCPU=sun\nVX=0.5\nVY=0.25\nVZ=2\n";
     header += std::string(256 - header.size() - 4, '\n') + "##}\n";
     ASSERT_EQ(header.size(), 256u);
     std::ofstream file(path, std::ios::binary);

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Contours from real data: the liver label map of libcgal-demo (liver.inr.gz), cut every 8 mm,
 // meshes to a closed surface. Located at PVG_CGAL_DEMO_DATA or build/ExternalData/cgal-demo
 // (Utilities/pvg-environment.sh: pvg_fetch_cgal_demo_data); skipped when absent.
@@ -27,7 +29,8 @@ std::string LiverPath()
   folders.push_back(PVG_CGAL_DEMO_DEFAULT);
   for (const std::string& folder : folders)
   {
-    for (const char* name : { "/liver.inr.gz", "/data/images/liver.inr.gz", "/images/liver.inr.gz" })
+    for (const char* name :
+         { "/liver.inr.gz", "/data/images/liver.inr.gz", "/images/liver.inr.gz" })
     {
       if (std::ifstream(folder + name).good())
       {
@@ -44,7 +47,8 @@ TEST(LiverStack, EveryEightMillimetresMeshesClosed)
   const std::string path = LiverPath();
   if (path.empty())
   {
-    GTEST_SKIP() << "liver.inr.gz not found: set PVG_CGAL_DEMO_DATA or run pvg_fetch_cgal_demo_data";
+    GTEST_SKIP()
+      << "liver.inr.gz not found: set PVG_CGAL_DEMO_DATA or run pvg_fetch_cgal_demo_data";
   }
   auto labels = pvg::ReadINRImage(path);
   const int step = int(std::lround(8.0 / labels->GetSpacing()[2]));
@@ -71,6 +75,7 @@ TEST(LiverStack, EveryEightMillimetresMeshesClosed)
   EXPECT_TRUE(check.Manifold);
   EXPECT_TRUE(check.Oriented);
   EXPECT_EQ(check.EulerCharacteristic, pvg::ExpectedEulerCharacteristic(stack, chosen));
-  std::cout << "liver: " << stack.Slices.size() << " slices, up to " << most << " contours, " << check.Faces
-            << " triangles, " << check.Components << " component(s), Euler " << check.EulerCharacteristic << "\n";
+  std::cout << "liver: " << stack.Slices.size() << " slices, up to " << most << " contours, "
+            << check.Faces << " triangles, " << check.Components << " component(s), Euler "
+            << check.EulerCharacteristic << "\n";
 }

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Meshes of enumerated candidates: closed, manifold, consistently oriented, with the Euler
 // characteristic the topology implies, over many random stacks; the smoothers keep that.
 #include "pvgRandomStacks.h"
@@ -47,7 +49,8 @@ double SignedVolume(const pvg::TriangleMesh& mesh)
     const auto& b = mesh.Points[t[1]];
     const auto& c = mesh.Points[t[2]];
     volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+               a[2] * (b[0] * c[1] - b[1] * c[0])) /
+      6.0;
   }
   return volume;
 }
@@ -76,7 +79,9 @@ TEST(StackMesher, BranchAndHoleHaveTheirGenus)
   // Two slices of one contour with two between, joined at both ends: a handle (genus 1).
   pvg::ContourStack stack;
   stack.Slices.push_back({ 0.0, { pvgtest::Blob(0, 0, 20, 40, random, false) } });
-  stack.Slices.push_back({ 10.0, { pvgtest::Blob(-10, 0, 7, 20, random, false), pvgtest::Blob(10, 0, 7, 20, random, false) } });
+  stack.Slices.push_back({ 10.0,
+                           { pvgtest::Blob(-10, 0, 7, 20, random, false),
+                             pvgtest::Blob(10, 0, 7, 20, random, false) } });
   stack.Slices.push_back({ 20.0, { pvgtest::Blob(0, 0, 20, 40, random, false) } });
   pvg::ValidateContourStack(stack, "handle");
   const auto results = pvg::EnumerateStack(stack, {});
@@ -86,7 +91,7 @@ TEST(StackMesher, BranchAndHoleHaveTheirGenus)
   {
     ASSERT_EQ(c.SingularPoints, 1);
     EXPECT_NE(c.Lower.Operators.empty() ? c.Upper.Operators[0].Type : c.Lower.Operators[0].Type,
-      pvg::MorseOperatorType::E0)
+              pvg::MorseOperatorType::E0)
       << "the obvious candidate joins the two contours";
   }
   const auto mesh = pvg::MeshContourStack(stack, chosen);
@@ -126,7 +131,8 @@ TEST(StackMesher, RandomStacksMeshClosedWithExpectedEuler)
         const auto a = pvg::ContourTree::FromContours(stack.Slices[s].Contours);
         const auto b = pvg::ContourTree::FromContours(stack.Slices[s + 1].Contours);
         const int least = pvg::MinimumSingularPoints(a, b);
-        options.SingularPoints.push_back(pvg::CountCandidates(a, b, least + 2) > 0 ? least + 2 : least);
+        options.SingularPoints.push_back(pvg::CountCandidates(a, b, least + 2) > 0 ? least + 2
+                                                                                   : least);
       }
     }
     const auto results = pvg::EnumerateStack(stack, options);
@@ -154,7 +160,8 @@ TEST(StackMesher, RandomStacksMeshClosedWithExpectedEuler)
     EXPECT_TRUE(check.Closed) << "trial " << trial;
     EXPECT_TRUE(check.Manifold) << "trial " << trial;
     EXPECT_TRUE(check.Oriented) << "trial " << trial;
-    EXPECT_EQ(check.EulerCharacteristic, pvg::ExpectedEulerCharacteristic(stack, chosen)) << "trial " << trial;
+    EXPECT_EQ(check.EulerCharacteristic, pvg::ExpectedEulerCharacteristic(stack, chosen))
+      << "trial " << trial;
   }
   EXPECT_GT(meshes, 100);
   EXPECT_GT(nestedSlices, 30);
@@ -167,7 +174,8 @@ TEST(StackMesher, SmoothingKeepsTheSurfaceClosed)
   std::mt19937 random(3);
   pvg::ContourStack stack;
   stack.Slices.push_back({ 0.0, { pvgtest::Blob(0, 0, 20, 30, random) } });
-  stack.Slices.push_back({ 10.0, { pvgtest::Blob(-12, 0, 8, 16, random), pvgtest::Blob(12, 0, 8, 16, random) } });
+  stack.Slices.push_back(
+    { 10.0, { pvgtest::Blob(-12, 0, 8, 16, random), pvgtest::Blob(12, 0, 8, 16, random) } });
   pvg::ValidateContourStack(stack, "branch");
   const auto results = pvg::EnumerateStack(stack, {});
   const auto mesh = pvg::MeshContourStack(stack, { results[0].Top[0] });

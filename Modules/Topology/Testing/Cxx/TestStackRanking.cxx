@@ -1,10 +1,12 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The evidence ranking (overlap, cap costs, components), the stack-wide entry point, the
 // encoded choice the mesher reads from the topology filter, and the limits that keep bad or
 // huge input from crashing or running away.
 #include "pvgContourOverlap.h"
 #include "pvgError.h"
-#include "pvgMeshSubdivision.h"
 #include "pvgMeshSelfIntersection.h"
+#include "pvgMeshSubdivision.h"
 #include "pvgRandomStacks.h"
 #include "pvgStackRanking.h"
 #include "pvgStackSurface.h"
@@ -56,8 +58,8 @@ pvg::TriangleMesh Octahedron(double cx)
   m.AddPoint(cx, -1, 0);
   m.AddPoint(cx, 0, 1);
   m.AddPoint(cx, 0, -1);
-  m.Triangles = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 },
-    { 0, 3, 5 } };
+  m.Triangles = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 },
+                  { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 }, { 0, 3, 5 } };
   return m;
 }
 }
@@ -69,7 +71,8 @@ TEST(ContourOverlap, SquaresAndNestedCircles)
   EXPECT_NEAR(o.Overlap[0][0], 2.0, 0.01); // rows of 11/512 over the common extent
   EXPECT_EQ(o.Overlap[0][1], 0.0);
   const auto c = pvg::ComputeOverlap({ Circle(0, 0, 5, 200) }, { Circle(1, 0, 2, 100) });
-  EXPECT_NEAR(c.Overlap[0][0], c.UpperAreas[0], 1e-3 * c.UpperAreas[0]); // the small one lies inside
+  EXPECT_NEAR(c.Overlap[0][0], c.UpperAreas[0],
+              1e-3 * c.UpperAreas[0]); // the small one lies inside
 }
 
 TEST(StackRanking, EvidenceJoinsWhatOverlapsWhereTheDissertationCaps)
@@ -101,7 +104,8 @@ TEST(StackRanking, EvidenceJoinsWhatOverlapsWhereTheDissertationCaps)
     EXPECT_LE(top[k - 1].Cost, top[k].Cost);
   }
   const auto o = pvg::ComputeOverlap(stack.Slices[0].Contours, stack.Slices[1].Contours);
-  const double capSmall = 3.0 * (o.LowerAreas[1] + o.LowerAreas[0] + o.UpperAreas[0] - 2.0 * o.Overlap[0][0]);
+  const double capSmall =
+    3.0 * (o.LowerAreas[1] + o.LowerAreas[0] + o.UpperAreas[0] - 2.0 * o.Overlap[0][0]);
   bool found = false;
   for (const auto& c : top)
   {
@@ -134,7 +138,8 @@ TEST(StackRanking, ComponentsMatchTheMeshOnRandomStacks)
       const auto chosen = pvg::ChosenCandidates(topology, k);
       const pvg::TriangleMesh mesh = pvg::MeshContourStack(stack, chosen);
       const int components = pvg::CheckMesh(mesh).Components;
-      EXPECT_EQ(topology.Candidates[k].Components, components) << "trial " << trial << " candidate " << k;
+      EXPECT_EQ(topology.Candidates[k].Components, components)
+        << "trial " << trial << " candidate " << k;
       if (k > 0)
       {
         EXPECT_LE(topology.Candidates[k - 1].Components, topology.Candidates[k].Components);
@@ -144,7 +149,8 @@ TEST(StackRanking, ComponentsMatchTheMeshOnRandomStacks)
       const pvg::MeshCheck again = pvg::CheckMesh(pvg::MeshContourStack(stack, decoded));
       EXPECT_EQ(again.EulerCharacteristic, pvg::CheckMesh(mesh).EulerCharacteristic);
       EXPECT_EQ(again.Faces, int(mesh.Triangles.size()));
-      EXPECT_EQ(pvg::ExpectedEulerCharacteristic(stack, decoded), pvg::ExpectedEulerCharacteristic(stack, chosen));
+      EXPECT_EQ(pvg::ExpectedEulerCharacteristic(stack, decoded),
+                pvg::ExpectedEulerCharacteristic(stack, chosen));
     }
   }
 }
@@ -266,7 +272,8 @@ TEST(ContourStackLimits, DevicesAndHugeContoursAreRefusedQuickly)
   }
   catch (const pvg::InputError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("at most 2000 per contour"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 2000 per contour"), std::string::npos)
+      << e.what();
   }
   pvg::ContourStack many;
   many.Slices.push_back({ 0.0, {} });

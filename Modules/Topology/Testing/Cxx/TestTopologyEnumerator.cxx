@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // The enumerator: the sibling counts of the issue, an independent brute-force enumerator
 // (operator sequences applied and deduplicated) on random nested trees, ranking, the guard.
 #include "pvgContourTree.h"
@@ -247,7 +249,8 @@ TEST(Enumerator, IndexingEqualsBruteForceOnRandomNestedTrees)
   EXPECT_GT(nested, 100); // the trees nest
   for (int trial = 0; trial < 60; ++trial)
   {
-    const ContourTree a = RandomTree(random, 1 + trial % 4), b = RandomTree(random, 1 + (trial / 4) % 5);
+    const ContourTree a = RandomTree(random, 1 + trial % 4),
+                      b = RandomTree(random, 1 + (trial / 4) % 5);
     for (int s = 0; s <= a.Size() + b.Size(); ++s)
     {
       EXPECT_EQ(pvg::CountCandidates(a, b, s), CountBruteForce(a, b, s))
@@ -261,14 +264,16 @@ TEST(Enumerator, StreamedCountMatchesClosedForm)
   std::mt19937 random(7);
   for (int trial = 0; trial < 30; ++trial)
   {
-    const ContourTree a = RandomTree(random, 2 + trial % 4), b = RandomTree(random, 2 + (trial / 3) % 4);
+    const ContourTree a = RandomTree(random, 2 + trial % 4),
+                      b = RandomTree(random, 2 + (trial / 3) % 4);
     const int s = pvg::MinimumSingularPoints(a, b) + (trial % 2) * 2;
     std::uint64_t visited = 0;
-    pvg::VisitCandidates(a, b, pvg::SliceGeometry::Neutral(a.Size()), pvg::SliceGeometry::Neutral(b.Size()), s,
-      [&](const pvg::TopologyCandidate& c) {
-        EXPECT_EQ(c.SingularPoints, s);
-        ++visited;
-      });
+    pvg::VisitCandidates(a, b, pvg::SliceGeometry::Neutral(a.Size()),
+                         pvg::SliceGeometry::Neutral(b.Size()), s,
+                         [&](const pvg::TopologyCandidate& c) {
+                           EXPECT_EQ(c.SingularPoints, s);
+                           ++visited;
+                         });
     EXPECT_EQ(visited, pvg::CountCandidates(a, b, s));
   }
 }
@@ -300,7 +305,7 @@ TEST(Enumerator, TopKIsTheBestOfAllCandidates)
     const auto result = pvg::EnumerateInterspace(a, b, ga, gb, options);
     std::vector<double> all;
     pvg::VisitCandidates(a, b, ga, gb, result.SingularPoints,
-      [&](const pvg::TopologyCandidate& c) { all.push_back(c.Objective); });
+                         [&](const pvg::TopologyCandidate& c) { all.push_back(c.Objective); });
     std::sort(all.begin(), all.end());
     ASSERT_EQ(result.Top.size(), std::min<std::size_t>(7, all.size()));
     for (std::size_t k = 0; k < result.Top.size(); ++k)
@@ -338,8 +343,8 @@ TEST(Enumerator, GuardRefusesWithTheCount)
   options.MaximumCandidates = 1000;
   try
   {
-    pvg::EnumerateInterspace(Siblings(3), Siblings(6), pvg::SliceGeometry::Neutral(3), pvg::SliceGeometry::Neutral(6),
-      options);
+    pvg::EnumerateInterspace(Siblings(3), Siblings(6), pvg::SliceGeometry::Neutral(3),
+                             pvg::SliceGeometry::Neutral(6), options);
     FAIL() << "no refusal";
   }
   catch (const pvg::InputError& e)
@@ -349,9 +354,9 @@ TEST(Enumerator, GuardRefusesWithTheCount)
   }
   options.CountOnly = true;
   EXPECT_EQ(pvg::EnumerateInterspace(Siblings(3), Siblings(6), pvg::SliceGeometry::Neutral(3),
-              pvg::SliceGeometry::Neutral(6), options)
+                                     pvg::SliceGeometry::Neutral(6), options)
               .Count,
-    2100u);
+            2100u);
 }
 
 TEST(Enumerator, SevenAndEightSiblingsCount)

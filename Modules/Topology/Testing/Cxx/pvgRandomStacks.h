@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // Random contour stacks for tests: perturbed circles on a grid, some with holes and islands.
 #ifndef pvgRandomStacks_h
 #define pvgRandomStacks_h
@@ -10,7 +12,8 @@
 
 namespace pvgtest
 {
-inline pvg::Polygon2 Blob(double cx, double cy, double r, int n, std::mt19937& random, bool wobble = true)
+inline pvg::Polygon2 Blob(double cx, double cy, double r, int n, std::mt19937& random,
+                          bool wobble = true)
 {
   std::uniform_real_distribution<double> jitter(0.92, 1.08);
   pvg::Polygon2 p;

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pvgTopologyEvaluation.h"
 
 #include "pvgLabelContours.h"
@@ -60,7 +62,8 @@ void DistanceTransform1D(std::vector<double>& f, double spacing)
 }
 
 /// Euclidean distance from every pixel to the nearest pixel where `target` holds.
-std::vector<double> Distance2D(const std::vector<char>& target, int nx, int ny, double sx, double sy)
+std::vector<double> Distance2D(const std::vector<char>& target, int nx, int ny, double sx,
+                               double sy)
 {
   const double far = 1e12; // finite, so that the parabolas' meeting points stay exact enough
   std::vector<double> g(target.size());
@@ -103,7 +106,9 @@ vtkSmartPointer<vtkImageData> BinaryAlongZ(vtkImageData* labels, int axis)
   labels->GetDimensions(dims);
   labels->GetSpacing(spacing);
   labels->GetOrigin(origin);
-  const int perm[3][3] = { { 1, 2, 0 }, { 0, 2, 1 }, { 0, 1, 2 } }; // new axis i is old axis perm[i]
+  const int perm[3][3] = { { 1, 2, 0 },
+                           { 0, 2, 1 },
+                           { 0, 1, 2 } }; // new axis i is old axis perm[i]
   const int* p = perm[axis];
   auto out = vtkSmartPointer<vtkImageData>::New();
   out->SetDimensions(dims[p[0]], dims[p[1]], dims[p[2]]);
@@ -118,7 +123,8 @@ vtkSmartPointer<vtkImageData> BinaryAlongZ(vtkImageData* labels, int axis)
       for (o[0] = 0; o[0] < dims[0]; ++o[0])
       {
         const vtkIdType from = o[0] + vtkIdType(dims[0]) * (o[1] + vtkIdType(dims[1]) * o[2]);
-        const vtkIdType to = o[p[0]] + vtkIdType(dims[p[0]]) * (o[p[1]] + vtkIdType(dims[p[1]]) * o[p[2]]);
+        const vtkIdType to =
+          o[p[0]] + vtkIdType(dims[p[0]]) * (o[p[1]] + vtkIdType(dims[p[1]]) * o[p[2]]);
         dst[to] = src->GetComponent(from, 0) != 0.0 ? 1 : 0;
       }
   return out;
@@ -145,7 +151,8 @@ Overlap Compare(vtkImageData* truth, vtkImageData* result, int z0, int z1)
   return o;
 }
 
-vtkSmartPointer<vtkImageData> ShapeBasedInterpolation(vtkImageData* truth, const std::vector<int>& slices)
+vtkSmartPointer<vtkImageData> ShapeBasedInterpolation(vtkImageData* truth,
+                                                      const std::vector<int>& slices)
 {
   int dims[3];
   double spacing[3];
@@ -264,7 +271,8 @@ vtkSmartPointer<vtkImageData> Voxelise(vtkPolyData* surface, vtkImageData* refer
   return out;
 }
 
-Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres, TopologyRanking ranking)
+Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres,
+             TopologyRanking ranking)
 {
   const auto start = std::chrono::steady_clock::now();
   Row row;

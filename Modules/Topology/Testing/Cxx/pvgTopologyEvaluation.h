@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file pvgTopologyEvaluation.h
  * @brief Evaluation of contour topology on label volumes (Testing only): a stack cut from the
@@ -36,7 +38,8 @@ struct Overlap
 Overlap Compare(vtkImageData* truth, vtkImageData* result, int z0, int z1);
 
 /// Shape-based interpolation of `truth`'s slices `slices` (sorted z indices).
-vtkSmartPointer<vtkImageData> ShapeBasedInterpolation(vtkImageData* truth, const std::vector<int>& slices);
+vtkSmartPointer<vtkImageData> ShapeBasedInterpolation(vtkImageData* truth,
+                                                      const std::vector<int>& slices);
 /// The voxel centres inside a closed surface on `reference`'s grid (parity along z).
 vtkSmartPointer<vtkImageData> Voxelise(vtkPolyData* surface, vtkImageData* reference);
 
@@ -49,12 +52,13 @@ struct Row
   bool SelfIntersecting = false;
   std::size_t IntersectingPairs = 0;
   std::size_t InitialIntersectingPairs = 0; ///< of the initial mesh
-  std::string InitialPairHeights;            ///< z of the first intersecting pairs there
+  std::string InitialPairHeights;           ///< z of the first intersecting pairs there
   Overlap Topology, Baseline;
   double Seconds = 0.0;
 };
 /// The whole evaluation of one case and ranking.
-Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres, TopologyRanking ranking);
+Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres,
+             TopologyRanking ranking);
 }
 }
 

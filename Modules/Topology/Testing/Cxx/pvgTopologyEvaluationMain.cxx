@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
 // pvg-topology-evaluation: contour topology on whole organs against shape-based
 // interpolation (Documentation/contour-topology.md). Cases: CGAL's liver every 8 mm (axial);
 // the ITK example head's skull strip every 9 mm axial and every 8 mm coronal. Each with the
@@ -45,28 +47,35 @@ int main(int argc, char* argv[])
     if (!head.empty())
     {
       auto labels = pvg::ReadVolume(head);
-      cases.push_back({ "skull strip, axial every 9 mm", pvg::evaluation::BinaryAlongZ(labels, 2), 9.0 });
-      cases.push_back({ "skull strip, coronal every 8 mm", pvg::evaluation::BinaryAlongZ(labels, 1), 8.0 });
+      cases.push_back(
+        { "skull strip, axial every 9 mm", pvg::evaluation::BinaryAlongZ(labels, 2), 9.0 });
+      cases.push_back(
+        { "skull strip, coronal every 8 mm", pvg::evaluation::BinaryAlongZ(labels, 1), 8.0 });
     }
     else
     {
-      std::cout << "skipped: KmeansTest_T1RawSkullStrip.nii.gz not found (insighttoolkit5-examples)\n";
+      std::cout
+        << "skipped: KmeansTest_T1RawSkullStrip.nii.gz not found (insighttoolkit5-examples)\n";
     }
-    std::cout << "| case | ranking | slices | components | self-intersecting | Dice | precision | recall | "
-                 "shape-based Dice | precision | recall | s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::cout
+      << "| case | ranking | slices | components | self-intersecting | Dice | precision | recall | "
+         "shape-based Dice | precision | recall | s "
+         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Case& c : cases)
     {
       for (auto ranking : { pvg::TopologyRanking::Evidence, pvg::TopologyRanking::Dissertation })
       {
         const auto row = pvg::evaluation::Evaluate(c.Name, c.Binary, c.Every, ranking);
-        std::printf("| %s | %s | %d | %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.1f |\n", row.Case.c_str(),
-          row.Ranking.c_str(), row.Slices, row.Components,
-          row.SelfIntersecting ? ("yes (" + std::to_string(row.IntersectingPairs) + " pairs)").c_str() : "no",
-          row.Topology.Dice, row.Topology.Precision, row.Topology.Recall, row.Baseline.Dice, row.Baseline.Precision,
-          row.Baseline.Recall, row.Seconds);
+        std::printf("| %s | %s | %d | %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.1f |\n",
+                    row.Case.c_str(), row.Ranking.c_str(), row.Slices, row.Components,
+                    row.SelfIntersecting
+                      ? ("yes (" + std::to_string(row.IntersectingPairs) + " pairs)").c_str()
+                      : "no",
+                    row.Topology.Dice, row.Topology.Precision, row.Topology.Recall,
+                    row.Baseline.Dice, row.Baseline.Precision, row.Baseline.Recall, row.Seconds);
         std::fflush(stdout);
-        std::cerr << "  initial mesh: " << row.InitialIntersectingPairs << " intersecting pairs, at z "
-                  << row.InitialPairHeights << "\n";
+        std::cerr << "  initial mesh: " << row.InitialIntersectingPairs
+                  << " intersecting pairs, at z " << row.InitialPairHeights << "\n";
       }
     }
   }

@@ -1,2 +1,4 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests of PVG::Topology (label python).
 pvg_add_python_test(Topology TestContourTopology.py)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
 """The contour topology filters from Python: read a shipped contour stack, rank the
 candidates of each interspace into a vtkTable, mesh the best and another candidate, and
 check the surfaces are closed; bad input is an error, not a crash.
