@@ -221,13 +221,15 @@ int Synthesize(const pvg::cli::Arguments& args)
   const auto pngPath = parsed.Value("png");
   const auto reportPath = parsed.Value("report");
   const auto comparePath = parsed.Value("compare");
-  // Check where the outputs go before the work (a missing folder is refused here).
+  // Check where the outputs go before the work (a wrong extension, a missing folder or an
+  // output that is an input is refused here); pvg's transaction commits them all or none.
+  parsed.CheckOutputs({ { "png", pvg::cli::OutputKind::Png },
+                        { "compare", pvg::cli::OutputKind::Png },
+                        { "report", pvg::cli::OutputKind::Json } });
   std::unique_ptr<pvg::AtomicFile> png =
     pngPath ? std::make_unique<pvg::AtomicFile>(*pngPath) : nullptr;
   std::unique_ptr<pvg::AtomicFile> compare =
     comparePath ? std::make_unique<pvg::AtomicFile>(*comparePath) : nullptr;
-  std::unique_ptr<pvg::AtomicFile> report =
-    reportPath ? std::make_unique<pvg::AtomicFile>(*reportPath) : nullptr;
 
   const vtkSmartPointer<vtkImageData> exemplar = pvg::ReadExemplarImage(exemplarPath);
   vtkNew<vtkPVGTextureSynthesis> synthesis;
@@ -306,9 +308,9 @@ int Synthesize(const pvg::cli::Arguments& args)
   {
     WritePNG(SideBySide(PictureOf(exemplar, sixteenBit), picture), *compare);
   }
-  if (report)
+  if (reportPath)
   {
-    pvg::WriteTextFile(report->TemporaryPath(), figures.dump(2) + "\n");
+    pvg::WriteTextFile(*reportPath, figures.dump(2) + "\n"); // atomic, in the transaction
   }
   if (png)
   {
@@ -317,10 +319,6 @@ int Synthesize(const pvg::cli::Arguments& args)
   if (compare)
   {
     compare->Commit();
-  }
-  if (report)
-  {
-    report->Commit();
   }
   std::cout << figures.dump(2) << "\n";
   return pvg::cli::ExitSuccess;

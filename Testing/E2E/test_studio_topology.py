@@ -82,14 +82,16 @@ class StudioTopologyTest(StudioTestCase):
             self.assertGreater(mesh_mask(thumb).mean(), 0.03, f"no preview in thumbnail {i}")
         picked = [near(t, PICKED_BACKGROUND).mean() > 0.2 for t in thumbs]
         self.assertEqual(picked, [True] + [False] * (CANDIDATES - 1))
-        # Distinct previews: every pair differs in a good share of its mesh pixels.
+        # Distinct previews: every pair differs in its mesh pixels (identical previews give 0;
+        # the evidence ranking lists candidates 4 and 5, which differ only in which small
+        # section of the last interspace is capped, about 1.5 % apart at thumbnail size).
         masks = [mesh_mask(t) for t in thumbs]
         columns = min(m.shape[1] for m in masks)
         masks = [m[:, :columns] for m in masks]
         for i in range(CANDIDATES):
             for j in range(i + 1, CANDIDATES):
                 differ = (masks[i] ^ masks[j]).sum() / max(1, (masks[i] | masks[j]).sum())
-                self.assertGreater(differ, 0.03, f"thumbnails {i} and {j} look alike")
+                self.assertGreater(differ, 0.01, f"thumbnails {i} and {j} look alike")
 
     def test_choose_shows_another_candidate(self):
         best_main, _ = self.split(self.screenshot("best.png"))
@@ -121,7 +123,12 @@ class StudioTopologyTest(StudioTestCase):
                       self.assert_fails("--contours", os.path.join(self.folder, "missing.json")))
 
     def test_studio_ranks_as_the_cli(self):
-        """Same ranks, components and singular points, in the same order, for several stacks."""
+        """The same candidates in the same order for several stacks.
+
+        Compared by components, singular points and objective: the studio's contours pass
+        through vtkPolyData (float32), so among per-interspace candidates of exactly equal cost
+        the index of a candidate in its interspace's list may differ from the CLI's.
+        """
         for name in ("vessel-branch.json", "siblings-3-6.json", "ring-closing.json"):
             stack = os.path.join(SOURCE, "Data", "Contours", name)
             listed = os.path.join(self.folder, "listed-" + name)
@@ -140,9 +147,10 @@ class StudioTopologyTest(StudioTestCase):
             self.assertGreater(len(studio), 0, name)
             self.assertEqual(len(studio), min(CANDIDATES, len(expected)), name)
             for a, b in zip(studio, expected):
-                self.assertEqual(a["ranks"], b["ranks"], name)
                 self.assertEqual(a["components"], b["components"], name)
                 self.assertEqual(a["singular_points"], b["singular_points"], name)
+                self.assertAlmostEqual(a["objective"], b["objective"], 3, name)
+                self.assertEqual(len(a["ranks"]), len(b["ranks"]), name)
 
     def test_choose_past_the_candidates_exits_2(self):
         self.assertIn("candidate", self.assert_fails("--contours", STACK, "--choose", "99"))
