@@ -3,6 +3,7 @@
 #include "vtkPVGCloseHoles.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgSolidMesh.h"
 
@@ -30,10 +31,7 @@ int vtkPVGCloseHoles::RequestData(vtkInformation*, vtkInformationVector** inputV
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
-    return 0;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

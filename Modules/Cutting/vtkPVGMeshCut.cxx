@@ -3,6 +3,7 @@
 #include "vtkPVGMeshCut.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgMeshCut.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgStrokeCutSurface.h"
@@ -135,10 +136,7 @@ int vtkPVGMeshCut::RequestData(vtkInformation*, vtkInformationVector** inputVect
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
-    return 0;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

@@ -3,6 +3,7 @@
 #include "vtkPVGGimpPatternReader.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgGimpPattern.h"
 #include "pvgSynthesisVTK.h"
 
@@ -56,10 +57,7 @@ int vtkPVGGimpPatternReader::RequestData(vtkInformation*, vtkInformationVector**
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
-    return 0;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }

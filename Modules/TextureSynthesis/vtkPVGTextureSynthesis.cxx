@@ -3,6 +3,7 @@
 #include "vtkPVGTextureSynthesis.h"
 
 #include "pvgError.h"
+#include "pvgFilterError.h"
 #include "pvgSynthesisVTK.h"
 #include "pvgTextureSynthesis.h"
 
@@ -238,10 +239,7 @@ int vtkPVGTextureSynthesis::RequestData(vtkInformation*, vtkInformationVector** 
   }
   catch (const pvg::Error& e)
   {
-    this->ErrorMessage = pvg::OneLine(e.what());
-    vtkErrorMacro(<< this->ErrorMessage);
-    output->Initialize();
-    return 0;
+    return pvg::FailRequest(this, outputVector, this->ErrorMessage, e.what());
   }
   return 1;
 }
