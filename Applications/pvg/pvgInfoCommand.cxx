@@ -27,14 +27,17 @@ namespace fs = std::filesystem;
 
 namespace
 {
-const char* Usage =
+// The mesh formats come from Core (pvg::MeshExtensionList): written once, there.
+const std::string Usage = std::string() +
   "usage: pvg info FILE\n\n"
   "Prints what FILE holds as JSON on stdout.\n\n"
   "A volume (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti, .vtk, .slc, or a DICOM folder):\n"
   "  {\"file\", \"kind\": \"volume\", \"format\", \"dimensions\", \"spacing\", \"origin\",\n"
   "   \"direction\" (9 numbers, row-major, LPS), \"components\", \"scalar_type\" (uint8, int16,\n"
   "   float32, ...), \"range\" ([min, max] per component), \"voxels\", \"bounds\"}\n"
-  "A mesh (.vtp, .stl, .obj, .ply, .off):\n"
+  "A mesh (" +
+  pvg::MeshExtensionList() +
+  "):\n"
   "  {\"file\", \"kind\": \"mesh\", \"format\", \"points\", \"cells\", \"polys\", \"lines\",\n"
   "   \"strips\", \"verts\", \"bounds\", \"point_arrays\" ([{\"name\", \"components\", "
   "\"type\"}])}\n\n"
@@ -160,7 +163,8 @@ int Info(const pvg::cli::Arguments& args)
     throw pvg::InputError(
       path +
       ": unknown format (volumes: .nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti, .vtk, .slc or a "
-      "DICOM folder; meshes: .vtp, .stl, .obj, .ply, .off)");
+      "DICOM folder; meshes: " +
+      pvg::MeshExtensionList() + ")");
   }
   std::cout << info.dump(2) << "\n";
   return pvg::cli::ExitSuccess;

@@ -35,8 +35,9 @@
 
 namespace
 {
-const char* Usage =
-  "usage: pvg sketch SCRIPT.json [--surface OUT.vtp|.stl|.obj|.ply|.off] [--volume OUT.vti]\n"
+// The mesh formats come from Core (pvg::MeshExtensionList): written once, there.
+const std::string Usage = std::string() +
+  "usage: pvg sketch SCRIPT.json [--surface OUT.MESH] [--volume OUT.vti]\n"
   "                  [--report REPORT.json] [--png OUT.png [--camera CAMERA.json]] [--smooth N]\n\n"
   "Replays a sketch script on a voxel model spanning [-1, 1]^3 (Owada's volumetric sketch\n"
   "modeler): {\"size\":256, \"operations\":[{\"op\":\"create\",\"strokes\":[STROKE,...]},\n"
@@ -47,7 +48,9 @@ const char* Usage =
   "{\"op\":\"reactivate\"}, {\"op\":\"undo\"}, {\"op\":\"redo\"}, {\"op\":\"new\"}]}; every stroke "
   "carries\n"
   "its camera. An extrude whose silhouette is closed around the contour is a loop extrusion.\n\n"
-  "  --surface FILE   the surface of the active voxels\n"
+  "  --surface FILE   the surface of the active voxels (" +
+  pvg::MeshExtensionList() +
+  ")\n"
   "  --volume FILE    the voxels (0 empty, 1 active, 2 deactivated; .vti, .nii.gz, .mha, ...)\n"
   "  --report FILE    JSON: per operation its time (including the surface update) and voxels\n"
   "                   changed; the final surface's components, Euler characteristic, closed\n"
@@ -148,8 +151,8 @@ int Sketch(const pvg::cli::Arguments& args)
   }
   if (surfacePath && !pvg::IsMeshPath(*surfacePath))
   {
-    throw pvg::InputError(*surfacePath +
-                          ": not a mesh format PVG writes (.vtp, .stl, .obj, .ply, .off)");
+    throw pvg::InputError(*surfacePath + ": not a mesh format PVG writes (" +
+                          pvg::MeshExtensionList() + ")");
   }
   if (volumePath && !pvg::IsVolumePath(*volumePath))
   {
