@@ -50,6 +50,18 @@ pvg::StudioOptions Parse(std::vector<QString> words)
   return pvg::ParseStudioOptions(arguments);
 }
 
+// Sets `window` up as the window tests use (batch mode, 900x700), opens `file` when one is
+// given, and shows it. False when the file did not open.
+bool ShowBatchWindow(pvg::StudioMainWindow& window, const std::string& file = {})
+{
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  const bool opened = file.empty() || window.openFile(QString::fromStdString(file));
+  window.show();
+  QApplication::processEvents();
+  return opened;
+}
+
 /// A filter that reports two stages and then fails as VTK's convention says: vtkErrorMacro
 /// and RequestData returning 0.
 class FailingStages : public vtkImageAlgorithm
@@ -223,12 +235,8 @@ TEST(StudioWindow, ARegionDoesNotSurviveAnotherVolume)
                     "Data/Strokes/head-brain-left.json";
   }
   pvg::StudioMainWindow window;
-  window.setBatchMode(true);
-  window.resize(900, 700);
-  ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
+  ASSERT_TRUE(ShowBatchWindow(window, head));
   EXPECT_EQ(window.activeWorkflowId().toStdString(), "catcher"); // volumes open there
-  window.show();
-  QApplication::processEvents();
   QString error;
   ASSERT_TRUE(window.runWorkflowArguments(
     { { QStringLiteral("--stroke"), { QString::fromStdString(stroke) } } }, &error))
@@ -343,11 +351,7 @@ TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
     GTEST_SKIP() << "needs the ITK example head and Data/Strokes/head-brain-left.json";
   }
   pvg::StudioMainWindow window;
-  window.setBatchMode(true);
-  window.resize(900, 700);
-  ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
-  window.show();
-  QApplication::processEvents();
+  ASSERT_TRUE(ShowBatchWindow(window, head));
   EXPECT_TRUE(window.sessionJson().isEmpty()) << "nothing caught: nothing to keep";
   QString error;
   ASSERT_TRUE(window.runWorkflowArguments(
@@ -364,11 +368,7 @@ TEST(StudioWindow, SessionHoldsTheCatchersStrokes)
 
   // Restored on a fresh window over the same head: the same region, still unsaved.
   pvg::StudioMainWindow again;
-  again.setBatchMode(true);
-  again.resize(900, 700);
-  ASSERT_TRUE(again.openFile(QString::fromStdString(head)));
-  again.show();
-  QApplication::processEvents();
+  ASSERT_TRUE(ShowBatchWindow(again, head));
   ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
   EXPECT_TRUE(again.hasUnsavedResults());
   EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
@@ -410,10 +410,7 @@ TEST(StudioWindow, SessionHoldsTheTopologyContours)
             -1);
 
   pvg::StudioMainWindow again;
-  again.setBatchMode(true);
-  again.resize(900, 700);
-  again.show();
-  QApplication::processEvents();
+  ShowBatchWindow(again);
   ASSERT_TRUE(again.restoreWorkflows(session, &error)) << error.toStdString();
   EXPECT_EQ(again.activeWorkflowId().toStdString(), "topology");
   EXPECT_EQ(QJsonDocument(again.sessionJson().value(QStringLiteral("workflows")).toObject()),
