@@ -1,8 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) the PVG developers
 # SPDX-License-Identifier: BSD-3-Clause
 # PVG::Cutting: closed meshes split by cutting surfaces (dissertation, chapters 4 and 7).
-# CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx, pvgMeshCut.cxx and
-# pvgMeshBand.cxx (through the private pvgCGALTypes.h).
+# CGAL (header-only, slow to compile) is included only by pvgSolidMesh.cxx, pvgMeshCut.cxx,
+# pvgMeshBand.cxx and pvgSolidRelations.cxx (through the private pvgCGALTypes.h).
 set(classes
   vtkPVGMeshCut
   vtkPVGPieceSelection
@@ -14,11 +14,13 @@ set(sources
   pvgMeshCut.cxx
   pvgPolyDataMesh.cxx
   pvgSolidMesh.cxx
+  pvgSolidRelations.cxx
   pvgStrokeCutSurface.cxx)
 set(headers
   pvgMeshCut.h
   pvgPolyDataMesh.h
   pvgSolidMesh.h
+  pvgSolidRelations.h
   pvgStrokeCutSurface.h)
 # Shared by the CGAL .cxx files only; not installed.
 set(private_headers

@@ -197,7 +197,8 @@ void SimilarSets(ExemplarLevel& level, int k)
   });
 }
 
-void ControlLevel(ExemplarLevel& level, const SynthesisImage& control, int depthLevels)
+void ControlLevel(ExemplarLevel& level, const SynthesisImage& control, int depthLevels,
+                  const std::vector<unsigned char>* admissible)
 {
   const int w = control.Width;
   const int h = control.Height;
@@ -219,6 +220,11 @@ void ControlLevel(ExemplarLevel& level, const SynthesisImage& control, int depth
         level.GradientX[i] = gx / norm;
         level.GradientY[i] = gy / norm;
       }
+      if (admissible && !(*admissible)[i])
+      {
+        level.Depth[i] = -1; // never a source
+        continue;
+      }
       level.Depth[i] = DepthLevelOf(control.Values[i], depthLevels);
       level.Buckets[level.Depth[i]].push_back(static_cast<int>(i));
     }
@@ -233,7 +239,8 @@ int DepthLevelOf(float value, int levels)
 }
 
 TextureExemplar::TextureExemplar(const SynthesisImage& reference, const ExemplarOptions& options,
-                                 const SynthesisImage* control)
+                                 const SynthesisImage* control,
+                                 const std::vector<unsigned char>* admissible)
   : Settings(options)
 {
   if (options.Levels < 1 || options.Levels > 6)
@@ -294,6 +301,33 @@ TextureExemplar::TextureExemplar(const SynthesisImage& reference, const Exemplar
     }
     controls = GaussianPyramid(*control, options.Levels);
   }
+  std::vector<std::vector<unsigned char>> masks;
+  if (admissible)
+  {
+    if (!control)
+    {
+      throw InputError("admissible reference pixels are for layered synthesis (a control map)");
+    }
+    if (admissible->size() != reference.PixelCount())
+    {
+      throw InputError("the admissible pixels must cover the reference (" +
+                       std::to_string(reference.Width) + "x" + std::to_string(reference.Height) +
+                       ")");
+    }
+    masks.push_back(*admissible);
+    int w = reference.Width, h = reference.Height;
+    for (int l = 1; l < options.Levels; ++l)
+    {
+      masks.push_back(DownsampleMask(masks.back(), w, h));
+      w = (w + 1) / 2;
+      h = (h + 1) / 2;
+    }
+    if (std::count(masks.back().begin(), masks.back().end(), 0) ==
+        static_cast<std::ptrdiff_t>(masks.back().size()))
+    {
+      throw InputError("no reference pixel is admissible");
+    }
+  }
   const std::vector<SynthesisImage> colours = GaussianPyramid(reference, options.Levels);
   this->Pyramid.resize(options.Levels);
   for (int l = 0; l < options.Levels; ++l)
@@ -303,7 +337,7 @@ TextureExemplar::TextureExemplar(const SynthesisImage& reference, const Exemplar
     SimilarSets(level, options.CoherenceK);
     if (control)
     {
-      ControlLevel(level, controls[l], options.DepthLevels);
+      ControlLevel(level, controls[l], options.DepthLevels, masks.empty() ? nullptr : &masks[l]);
     }
   }
 }

@@ -43,7 +43,7 @@ struct PVGTEXTURESYNTHESIS_EXPORT ExemplarLevel
   std::vector<float> Control;   ///< control map (depth, 0 at the upper bound, 1 at the lower)
   std::vector<float> GradientX; ///< unit gradient direction of the control map ((1, 0) where flat)
   std::vector<float> GradientY;
-  std::vector<int> Depth;                ///< quantised control value, 0 .. DepthLevels-1
+  std::vector<int> Depth; ///< quantised control value, 0 .. DepthLevels-1; -1 not admissible
   std::vector<std::vector<int>> Buckets; ///< the pixels of each depth level, by index
 };
 
@@ -59,9 +59,15 @@ public:
    * pvg::InputError for an empty or too small reference (the coarsest level needs 3x3
    * pixels), a control map of another size or with non-finite values, or options out of range.
    * Uses vtkSMPTools; the result does not depend on the number of threads.
+   *
+   * `admissible` (layered only; one value per reference pixel, non-zero = may be copied) keeps
+   * pixels out of every depth level: the part of a reference image outside the two strokes of
+   * a layered texture (dissertation, section 4.3.6). A coarser level's pixel is admissible when
+   * any of its children is. Such pixels still serve as neighbours.
    */
   explicit TextureExemplar(const SynthesisImage& reference, const ExemplarOptions& options = {},
-                           const SynthesisImage* control = nullptr);
+                           const SynthesisImage* control = nullptr,
+                           const std::vector<unsigned char>* admissible = nullptr);
 
   int Levels() const { return static_cast<int>(this->Pyramid.size()); }
   bool Layered() const { return !this->Pyramid.front().Control.empty(); }

@@ -1,0 +1,32 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
+# PVG::Illustration: volumetric illustration (dissertation, chapter 4): the model file, thin-plate
+# guidance fields (Eigen), the section of a cut and its per-region synthesis, the reference cube.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+set(classes
+  vtkPVGIllustrationSection)
+
+# Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
+set(sources
+  pvgIllustrationModel.cxx
+  pvgIllustrationSection.cxx
+  pvgLayeredGuidance.cxx
+  pvgPointInMesh.cxx
+  pvgReferenceCube.cxx
+  pvgSectionGrid.cxx
+  pvgThinPlate.cxx)
+set(headers
+  pvgIllustrationModel.h
+  pvgIllustrationSection.h
+  pvgLayeredGuidance.h
+  pvgPointInMesh.h
+  pvgReferenceCube.h
+  pvgSectionGrid.h
+  pvgThinPlate.h)
+
+vtk_module_add_module(PVG::Illustration
+  CLASSES ${classes}
+  SOURCES ${sources}
+  NOWRAP_HEADERS ${headers})
+vtk_module_link(PVG::Illustration PRIVATE Eigen3::Eigen)

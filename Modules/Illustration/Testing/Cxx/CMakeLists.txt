@@ -1,0 +1,26 @@
+# SPDX-FileCopyrightText: Copyright (c) the PVG developers
+# SPDX-License-Identifier: BSD-3-Clause
+# PVG::Illustration: unit tests of the cores (GoogleTest, label "unit"): thin-plate fields, the
+# model file and its errors, the section grid against a point-in-mesh test, synthesis of nested
+# models (determinism, source maps, labels, layered faithfulness, isotropic quality).
+# Test models written on the fly (nested spheres, images); also used by the benchmark.
+add_library(PVGIllustrationTestSupport STATIC pvgIllustrationTestModels.cxx)
+target_link_libraries(PVGIllustrationTestSupport PUBLIC PVG::Illustration PVG::Cutting PVG::Core
+  PVG::TextureSynthesis PVGCuttingTestSupport VTK::CommonDataModel VTK::IOImage)
+target_include_directories(PVGIllustrationTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(PVGIllustrationUnitTests
+  TestThinPlate.cxx
+  TestIllustrationModel.cxx
+  TestSectionGrid.cxx
+  TestIllustrationSection.cxx)
+target_link_libraries(PVGIllustrationUnitTests PRIVATE PVGIllustrationTestSupport
+  VTK::FiltersModeling VTK::CommonCore GTest::gtest GTest::gtest_main)
+gtest_discover_tests(PVGIllustrationUnitTests
+  TEST_PREFIX "Illustration."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit TIMEOUT 300)
+
+# Not a test: makes the meshes and strokes of Data/Illustration (they were made with it).
+add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx)
+target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport)
