@@ -12,12 +12,14 @@ add_executable(pvg
   pvgSketchCommand.cxx
   pvgCutCommand.cxx
   pvgSynthesizeCommand.cxx
+  pvgIllustrateCommand.cxx
+  pvgIllustrateOutputs.cxx
   pvgOffscreenPicture.cxx
   pvgProgressBar.cxx)
 target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch
-  PVG::Cutting PVG::TextureSynthesis VTK::FiltersCore
+  PVG::Cutting PVG::TextureSynthesis PVG::Illustration VTK::FiltersCore
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
-  VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
+  VTK::IOImage VTK::IOXML VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
 target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS pvg MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

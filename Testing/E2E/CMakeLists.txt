@@ -66,3 +66,6 @@ pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
 pvg_add_e2e_test(e2e.cli.synthesize test_cli_synthesize.py)
 # pvg cut: the shared pepper and bunny (holes closed) cut by a stroke; bad input.
 pvg_add_e2e_test(e2e.cli.cut test_cli_cut.py)
+# pvg illustrate: the shipped egg model cut (section, pieces, source map, report agree; same bytes
+# twice; coarse preview; opened model and reference cube pictures); bad input exits 2.
+pvg_add_e2e_test(e2e.cli.illustrate test_cli_illustrate.py)
