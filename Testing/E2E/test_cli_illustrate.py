@@ -34,7 +34,7 @@ def installed(*names):
 
 class CliIllustrate(unittest.TestCase):
     def setUp(self):
-        if not os.path.exists("/usr/share/gimp/2.0/patterns/Paper/paper.pat") or not installed(
+        if not os.path.exists("/usr/share/gimp/2.0/patterns/Paper/crinklepaper.pat") or not installed(
                 "VisibleWomanHeadSlice.png"):
             self.skipTest("gimp-data or insighttoolkit5-examples is not installed")
         os.makedirs(TMP, exist_ok=True)

@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 
 namespace
 {
@@ -96,6 +97,8 @@ TEST(IllustrationSection, PiecesSourcesAndLayeredDepth)
   EXPECT_EQ(copies, region);
   EXPECT_GT(yolk, 3000u);
   EXPECT_GE(static_cast<double>(within), 0.95 * yolk) << within << " of " << yolk;
+  std::cout << "layered faithfulness: " << within << " of " << yolk
+            << " yolk pixels within one band of their depth\n"; // quoted in the documentation
   EXPECT_EQ(s.Reports.size(), 2u);
   EXPECT_EQ(s.Reports[1].Pixels, yolk);
   EXPECT_NE(s.Reports[0].Seed, s.Reports[1].Seed);
