@@ -11,6 +11,7 @@ set(classes
 set(sources
   pvgIllustrationModel.cxx
   pvgIllustrationSection.cxx
+  pvgIllustrationTexture.cxx
   pvgLayeredGuidance.cxx
   pvgPointInMesh.cxx
   pvgReferenceCube.cxx
@@ -25,8 +26,13 @@ set(headers
   pvgSectionGrid.h
   pvgThinPlate.h)
 
+# Shared by the model file's two readers only; not installed.
+set(private_headers
+  pvgIllustrationModelParsing.h)
+
 vtk_module_add_module(PVG::Illustration
   CLASSES ${classes}
   SOURCES ${sources}
-  NOWRAP_HEADERS ${headers})
+  NOWRAP_HEADERS ${headers}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(PVG::Illustration PRIVATE Eigen3::Eigen)

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgIllustrationModel.h"
+#include "pvgIllustrationModelParsing.h"
 
 #include "pvgAtomicFile.h"
 #include "pvgDataLocator.h"
@@ -29,16 +30,8 @@ using nlohmann::json;
 
 namespace pvg
 {
-namespace
+namespace modelfile
 {
-// Limits (Documentation/formats.md, "Illustration model"): a model of hundreds of regions is
-// not what the method is for; guidance of a million points is not drawn by hand.
-constexpr std::size_t MaximumRegions = 256;
-constexpr std::size_t MaximumGuidancePoints = 100000;
-constexpr double CoordinateLimit = 1e15;
-// Three pyramid levels need a 12x12 reference at least (3 pixels at the coarsest level).
-constexpr int MinimumRectangle = 12;
-
 [[noreturn]] void Fail(const std::string& source, const std::string& what)
 {
   throw InputError(source + ": " + what);
@@ -51,7 +44,7 @@ const json* Find(const json& object, const char* key)
 }
 
 std::string String(const json& object, const char* key, const std::string& source,
-                   const std::string& field, bool required = true)
+                   const std::string& field, bool required)
 {
   const json* value = Find(object, key);
   if (!value)
@@ -69,39 +62,13 @@ std::string String(const json& object, const char* key, const std::string& sourc
   return value->get<std::string>();
 }
 
-Polyline2 Points2(const json& value, const std::string& source, const std::string& field,
-                  std::size_t minimum)
-{
-  if (!value.is_array() || value.size() < minimum || value.size() > MaximumGuidancePoints)
-  {
-    Fail(source,
-         "field '" + field + "' must be an array of " + std::to_string(minimum) + " to " +
-           std::to_string(MaximumGuidancePoints) + " [x, y] points");
-  }
-  Polyline2 points;
-  for (std::size_t i = 0; i < value.size(); ++i)
-  {
-    const std::string f = field + "[" + std::to_string(i) + "]";
-    if (!value[i].is_array() || value[i].size() != 2)
-    {
-      Fail(source, "field '" + f + "' must be an [x, y] point");
-    }
-    points.push_back({ JsonReal(value[i][0], source, f + "[0]", CoordinateLimit),
-                       JsonReal(value[i][1], source, f + "[1]", CoordinateLimit) });
-  }
-  return points;
 }
 
-Vec3 Point3(const json& value, const std::string& source, const std::string& field)
+namespace
 {
-  if (!value.is_array() || value.size() != 3)
-  {
-    Fail(source, "field '" + field + "' must be an [x, y, z] point");
-  }
-  return { JsonReal(value[0], source, field + "[0]", CoordinateLimit),
-           JsonReal(value[1], source, field + "[1]", CoordinateLimit),
-           JsonReal(value[2], source, field + "[2]", CoordinateLimit) };
-}
+using modelfile::Fail;
+using modelfile::Find;
+using modelfile::String;
 
 std::uint64_t Fnv(std::uint64_t hash, const void* data, std::size_t bytes)
 {
@@ -129,223 +96,6 @@ std::uintmax_t FileBytes(const std::string& path)
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
   return error ? 0 : size;
-}
-
-// The rectangle [x0, y0, x1, y1] of an image (integers, inside it, at least 12x12).
-std::array<int, 4> Rectangle(const json& value, const SynthesisImage& image,
-                             const std::string& source, const std::string& field)
-{
-  if (!value.is_array() || value.size() != 4)
-  {
-    Fail(source, "field '" + field + "' must be [x0, y0, x1, y1] in pixels");
-  }
-  std::array<int, 4> r{};
-  for (int k = 0; k < 4; ++k)
-  {
-    r[k] = static_cast<int>(JsonInteger(value[k], source, field + "[" + std::to_string(k) + "]",
-                                        -2147483647LL, 2147483647LL));
-  }
-  if (r[0] < 0 || r[1] < 0 || r[2] > image.Width || r[3] > image.Height || r[0] >= r[2] ||
-      r[1] >= r[3])
-  {
-    Fail(source,
-         "field '" + field + "' [" + std::to_string(r[0]) + ", " + std::to_string(r[1]) + ", " +
-           std::to_string(r[2]) + ", " + std::to_string(r[3]) + "] lies outside its image (" +
-           std::to_string(image.Width) + "x" + std::to_string(image.Height) + ") or is empty");
-  }
-  if (r[2] - r[0] < MinimumRectangle || r[3] - r[1] < MinimumRectangle)
-  {
-    Fail(source,
-         "field '" + field + "' is smaller than " + std::to_string(MinimumRectangle) + "x" +
-           std::to_string(MinimumRectangle) + " pixels (three pyramid levels need it)");
-  }
-  return r;
-}
-
-void InsideImage(const Polyline2& points, const SynthesisImage& image, const std::string& source,
-                 const std::string& field)
-{
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    if (points[i][0] < 0 || points[i][1] < 0 || points[i][0] > image.Width ||
-        points[i][1] > image.Height)
-    {
-      Fail(source,
-           "field '" + field + "[" + std::to_string(i) + "]' lies outside its image (" +
-             std::to_string(image.Width) + "x" + std::to_string(image.Height) + ")");
-    }
-  }
-}
-
-ModelBound Bound(const json& value, const std::string& source, const std::string& field)
-{
-  if (!value.is_object())
-  {
-    Fail(source, "field '" + field + "' must be {\"surface\": REGION} or {\"polyline\": [...]}");
-  }
-  ModelBound bound;
-  const json* surface = Find(value, "surface");
-  const json* polyline = Find(value, "polyline");
-  if ((surface != nullptr) == (polyline != nullptr))
-  {
-    Fail(source, "field '" + field + "' needs exactly one of 'surface' and 'polyline'");
-  }
-  if (surface)
-  {
-    bound.Surface = String(value, "surface", source, field + ".surface");
-    return bound;
-  }
-  if (!polyline->is_array() || polyline->size() < 2 || polyline->size() > MaximumGuidancePoints)
-  {
-    Fail(source,
-         "field '" + field + ".polyline' must be an array of 2 to " +
-           std::to_string(MaximumGuidancePoints) + " [x, y, z] points");
-  }
-  for (std::size_t i = 0; i < polyline->size(); ++i)
-  {
-    bound.Points.push_back(
-      Point3((*polyline)[i], source, field + ".polyline[" + std::to_string(i) + "]"));
-  }
-  return bound;
-}
-
-RegionTexture Texture(const json& value, const std::string& source, const std::string& field,
-                      const std::string& base)
-{
-  if (!value.is_object())
-  {
-    Fail(source, "field '" + field + "' must be an object");
-  }
-  RegionTexture t;
-  const std::string type = String(value, "type", source, field + ".type");
-  if (type == "isotropic")
-  {
-    t.Type = TextureType::Isotropic;
-  }
-  else if (type == "layered")
-  {
-    t.Type = TextureType::Layered;
-  }
-  else if (type == "oriented")
-  {
-    t.Type = TextureType::Oriented;
-  }
-  else
-  {
-    Fail(source,
-         "field '" + field + ".type': unknown texture type '" + type +
-           "' (isotropic, layered or oriented)");
-  }
-  t.Image = String(value, "image", source, field + ".image");
-  t.ImagePath = ResolveModelPath(t.Image, base, source, field + ".image");
-  try
-  {
-    t.Reference = ReadModelImage(t.ImagePath);
-  }
-  catch (const InputError& e)
-  {
-    Fail(source, "field '" + field + ".image': " + e.what());
-  }
-  if (const json* scale = Find(value, "scale"))
-  {
-    t.Scale = JsonReal(*scale, source, field + ".scale", 1e3);
-    if (t.Scale < 0.125 || t.Scale > 8)
-    {
-      Fail(source, "field '" + field + ".scale' must lie in [0.125, 8]");
-    }
-  }
-  if (t.Type != TextureType::Layered)
-  {
-    const json* rect = Find(value, "rect");
-    if (!rect)
-    {
-      Fail(source, "field '" + field + ".rect' is missing");
-    }
-    t.Rect = Rectangle(*rect, t.Reference, source, field + ".rect");
-  }
-  if (t.Type == TextureType::Layered)
-  {
-    for (const char* key : { "image_upper", "image_lower", "upper", "lower" })
-    {
-      if (!Find(value, key))
-      {
-        Fail(source, "field '" + field + "." + key + "' is missing (a layered texture needs it)");
-      }
-    }
-    t.ImageUpper = Points2(value["image_upper"], source, field + ".image_upper", 2);
-    t.ImageLower = Points2(value["image_lower"], source, field + ".image_lower", 2);
-    InsideImage(t.ImageUpper, t.Reference, source, field + ".image_upper");
-    InsideImage(t.ImageLower, t.Reference, source, field + ".image_lower");
-    Polyline2 carved = t.ImageUpper;
-    carved.insert(carved.end(), t.ImageLower.rbegin(), t.ImageLower.rend());
-    double lo[2] = { carved[0][0], carved[0][1] }, hi[2] = { lo[0], lo[1] };
-    for (const Point2& p : carved)
-    {
-      for (int k = 0; k < 2; ++k)
-      {
-        lo[k] = std::min(lo[k], p[k]);
-        hi[k] = std::max(hi[k], p[k]);
-      }
-    }
-    if (hi[0] - lo[0] < MinimumRectangle || hi[1] - lo[1] < MinimumRectangle ||
-        std::abs(SignedArea(carved)) < MinimumRectangle * MinimumRectangle / 2.0)
-    {
-      Fail(source,
-           "field '" + field +
-             "': the part of the image between 'image_upper' and "
-             "'image_lower' is smaller than " +
-             std::to_string(MinimumRectangle) + "x" + std::to_string(MinimumRectangle) + " pixels");
-    }
-    t.Upper = Bound(value["upper"], source, field + ".upper");
-    t.Lower = Bound(value["lower"], source, field + ".lower");
-  }
-  if (t.Type == TextureType::Oriented)
-  {
-    const json* arrows = Find(value, "arrows");
-    if (!arrows || !arrows->is_array() || arrows->empty() || arrows->size() > MaximumGuidancePoints)
-    {
-      Fail(source,
-           "field '" + field + ".arrows' must be an array of 1 to " +
-             std::to_string(MaximumGuidancePoints) + " {\"at\", \"direction\"} arrows");
-    }
-    for (std::size_t i = 0; i < arrows->size(); ++i)
-    {
-      const std::string f = field + ".arrows[" + std::to_string(i) + "]";
-      const json& a = (*arrows)[i];
-      if (!a.is_object() || !Find(a, "at") || !Find(a, "direction"))
-      {
-        Fail(source, "field '" + f + "' must be {\"at\": [x, y, z], \"direction\": [dx, dy, dz]}");
-      }
-      FlowArrow arrow;
-      arrow.At = Point3(a["at"], source, f + ".at");
-      arrow.Direction = Point3(a["direction"], source, f + ".direction");
-      if (Norm(arrow.Direction) == 0.0)
-      {
-        Fail(source, "field '" + f + ".direction' must not be zero");
-      }
-      t.Arrows.push_back(arrow);
-    }
-  }
-  t.Labels = String(value, "labels", source, field + ".labels", false);
-  if (!t.Labels.empty())
-  {
-    t.LabelsPath = ResolveModelPath(t.Labels, base, source, field + ".labels");
-    try
-    {
-      t.LabelImage = ReadModelImage(t.LabelsPath);
-    }
-    catch (const InputError& e)
-    {
-      Fail(source, "field '" + field + ".labels': " + e.what());
-    }
-    if (t.LabelImage.Width != t.Reference.Width || t.LabelImage.Height != t.Reference.Height)
-    {
-      Fail(source,
-           "field '" + field + ".labels': the label image must have its image's size (" +
-             std::to_string(t.Reference.Width) + "x" + std::to_string(t.Reference.Height) + ")");
-    }
-  }
-  return t;
 }
 
 bool IsAncestor(const std::vector<IllustrationRegion>& regions, int ancestor, int region)
@@ -525,10 +275,12 @@ IllustrationModel ParseIllustrationModel(const std::string& text, const std::str
     Fail(source, "field 'version' must be 1");
   }
   const json* regions = Find(document, "regions");
-  if (!regions || !regions->is_array() || regions->empty() || regions->size() > MaximumRegions)
+  if (!regions || !regions->is_array() || regions->empty() ||
+      regions->size() > modelfile::MaximumRegions)
   {
     Fail(source,
-         "field 'regions' must be an array of 1 to " + std::to_string(MaximumRegions) + " regions");
+         "field 'regions' must be an array of 1 to " + std::to_string(modelfile::MaximumRegions) +
+           " regions");
   }
   IllustrationModel model;
   std::uint64_t digest = Fnv(0xcbf29ce484222325ULL, text.data(), text.size());
@@ -569,7 +321,7 @@ IllustrationModel ParseIllustrationModel(const std::string& text, const std::str
       Fail(source, where + ": " + e.what());
     }
     region.Surface = region.Solid.ToIndexedMesh();
-    region.Texture = Texture(*texture, source, field + ".texture", baseDirectory);
+    region.Texture = modelfile::ParseTexture(*texture, source, field + ".texture", baseDirectory);
     for (const std::string* file :
          { &region.MeshPath, &region.Texture.ImagePath, &region.Texture.LabelsPath })
     {
