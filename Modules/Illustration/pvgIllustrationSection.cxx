@@ -257,7 +257,8 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
       // The depth field on a lattice of every FieldStep-th pixel (clamped to the grid), then
       // bilinear in between; pixels of other regions get 0 (synthesis ignores them).
       const auto fieldStart = std::chrono::steady_clock::now();
-      const int step = std::max(1, options.FieldStep);
+      // The coarse preview samples it no finer than its own pixels.
+      const int step = std::max({ 1, options.FieldStep, 1 << level });
       const int lw = (W - 1) / step + 2, lh = (H - 1) / step + 2;
       std::vector<double> lattice(static_cast<std::size_t>(lw) * lh, 0.0);
       std::vector<unsigned char> needed(lattice.size(), 0);

@@ -54,7 +54,8 @@ struct IllustrationOptions
   /// Stop at the coarsest level: the progressive display's first frame (a quarter size).
   bool Coarse = false;
   /// The depth field is evaluated every FieldStep pixels each way and interpolated
-  /// bilinearly between (the field is smooth on that scale); 1 evaluates every pixel.
+  /// bilinearly between (the field is smooth on that scale); 1 evaluates every pixel. The
+  /// coarse preview uses a step of at least its own pixel (4).
   int FieldStep = 2;
   /// Called now and then with the fraction of synthesis done; return false to stop.
   std::function<bool(double)> Progress;
