@@ -242,6 +242,10 @@ int Illustrate(const pvg::cli::Arguments& args)
   }
   start = std::chrono::steady_clock::now();
   pvg::cli::ProgressBar progress("illustrate");
+  options.Progress = [&progress](double fraction) {
+    progress.Update(fraction);
+    return true;
+  };
   const pvg::PreparedIllustration prepared(model, options);
   const double prepareSeconds = Since(start);
   const pvg::IllustrationCut cut = pvg::CutIllustration(prepared, stroke, *strokePath);

@@ -168,6 +168,10 @@ class CliIllustrate(unittest.TestCase):
         self.assert_bad([self.model, "--cut", beside], "misses")
         os.remove(beside)
         self.assert_bad([self.model], "--cut STROKE.json is required")
+        self.assert_bad([self.model, "--cut", self.stroke, "--labels", self.out("l.png")],
+                        "--labels needs a region")
+        self.assert_bad([self.model, "--cut", self.stroke, "--source-map", self.out("s.nii")],
+                        ".vti")
         self.assert_bad([self.model, "--cut", self.stroke, "--level", "medium"], "coarse or fine")
 
 
