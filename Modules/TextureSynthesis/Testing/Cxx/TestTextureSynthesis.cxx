@@ -214,4 +214,59 @@ TEST(TextureSynthesis, LayeredFollowsTheTargetDepth)
   EXPECT_GE(byColour, 0.95 * w * h);
   EXPECT_GE(bySource, 0.95 * w * h);
 }
+
+// Admissible reference pixels (a layered texture's carved part, dissertation section 4.3.6):
+// pixels outside it are never copied, at any level, and a mask without any is refused.
+TEST(TextureSynthesis, LayeredCopiesOnlyAdmissiblePixels)
+{
+  const SynthesisImage ref = Blobs(64, 64, 5);
+  SynthesisImage control(64, 64, 1);
+  std::vector<unsigned char> admissible(64 * 64, 0);
+  for (int y = 0; y < 64; ++y)
+  {
+    for (int x = 0; x < 64; ++x)
+    {
+      control.Pixel(x, y)[0] = (y + 0.5f) / 64.0f;
+      admissible[y * 64 + x] = x >= 16 && x < 48 ? 1 : 0; // a vertical strip
+    }
+  }
+  const pvg::TextureExemplar exemplar(ref, {}, &control, &admissible);
+  SynthesisImage target(80, 80, 1);
+  for (int i = 0; i < 80 * 80; ++i)
+  {
+    target.Values[i] = (i / 80 + 0.5f) / 80.0f;
+  }
+  pvg::SynthesisOptions options;
+  options.Width = 80;
+  options.Height = 80;
+  options.TargetControl = &target;
+  for (int finest : { 2, 0 })
+  {
+    options.FinestLevel = finest;
+    const pvg::SynthesisResult r = pvg::SynthesizeTexture(exemplar, options);
+    const int rw = exemplar.Level(finest).Colour.Width;
+    const std::vector<unsigned char>* mask = &admissible;
+    std::vector<unsigned char> coarse = admissible;
+    int w = 64, h = 64;
+    for (int l = 0; l < finest; ++l)
+    {
+      coarse = pvg::DownsampleMask(coarse, w, h);
+      w = (w + 1) / 2;
+      h = (h + 1) / 2;
+      mask = &coarse;
+    }
+    int outside = 0;
+    for (int s : r.Output.Source)
+    {
+      ASSERT_GE(s, 0);
+      outside += (*mask)[s] == 0;
+    }
+    EXPECT_EQ(outside, 0) << "level " << finest << " (" << rw << " wide)";
+  }
+  // Unlayered use and wrong sizes are refused; so is a mask admitting nothing.
+  EXPECT_THROW(pvg::TextureExemplar(ref, {}, nullptr, &admissible), pvg::InputError);
+  const std::vector<unsigned char> small(10, 1), none(64 * 64, 0);
+  EXPECT_THROW(pvg::TextureExemplar(ref, {}, &control, &small), pvg::InputError);
+  EXPECT_THROW(pvg::TextureExemplar(ref, {}, &control, &none), pvg::InputError);
+}
 }
