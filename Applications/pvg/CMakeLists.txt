@@ -11,11 +11,12 @@ add_executable(pvg
   pvgTopologyCommand.cxx
   pvgSketchCommand.cxx
   pvgCutCommand.cxx
+  pvgKnifeCommand.cxx
   pvgSynthesizeCommand.cxx
   pvgOffscreenPicture.cxx
   pvgProgressBar.cxx)
 target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch
-  PVG::Cutting PVG::TextureSynthesis VTK::FiltersCore
+  PVG::Cutting PVG::Knife PVG::TextureSynthesis VTK::FiltersCore
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::IOImage VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
 target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

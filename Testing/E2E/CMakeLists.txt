@@ -66,3 +66,6 @@ pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
 pvg_add_e2e_test(e2e.cli.synthesize test_cli_synthesize.py)
 # pvg cut: the shared pepper and bunny (holes closed) cut by a stroke; bad input.
 pvg_add_e2e_test(e2e.cli.cut test_cli_cut.py)
+# pvg knife: the Data/Knife scripts replayed (the shared pepper peeled; the sphere sliced,
+# peeled, flapped, cut by a stroke); bad input (open, non-manifold, never touching, malformed).
+pvg_add_e2e_test(e2e.cli.knife test_cli_knife.py)

@@ -1,0 +1,310 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
+// pvg knife: cut, peel and deform a closed mesh by a freeform stroke or by replayed knife
+// gestures (PVG::Knife).
+#include "pvgCommand.h"
+#include "pvgCommandLine.h"
+#include "pvgOffscreenPicture.h"
+
+#include "pvgAtomicFile.h"
+#include "pvgError.h"
+#include "pvgJsonFormats.h"
+#include "pvgKnifeScript.h"
+#include "pvgKnifeSession.h"
+#include "pvgMeshCut.h"
+#include "pvgMeshIO.h"
+#include "pvgPolyDataMesh.h"
+#include "pvgSolidMesh.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <optional>
+
+namespace
+{
+const char* Usage =
+  "usage: pvg knife MODEL (--stroke STROKE.json | --script KNIFE.json) [--out OUT.vtp|.ply|.stl]\n"
+  "                 [--discarded OUT] [--png OUT.png [--camera CAMERA.json]] [--report R.json]\n"
+  "\n"
+  "Cuts a closed triangle mesh the way the dissertation's knife does (chapter 7). --stroke: the\n"
+  "stroke swept along its view splits the model and the part on its left is thrown away.\n"
+  "--script: the knife's gestures (put by a click or press-wait-drag, right drag turns the view,\n"
+  "left drag moves the blade in normal or skin-peel mode, a pause snicks and later motion\n"
+  "deforms, release finishes the cut; Documentation/knife.md) are replayed; skin peel throws the\n"
+  "peeled layer away, normal mode the smaller side, a deformation nothing. --out gets the kept\n"
+  "pieces (cell array Cap: 1 on cut faces), --discarded the others (not written when there are\n"
+  "none), --png a picture (kept pieces with orange caps, the thrown-away part translucent and\n"
+  "lifted off; seen from the view after the gestures, or from the direction of --camera, fitted\n"
+  "to the pieces), --report the mode, r, path length, volumes, pieces and timings.\n";
+
+double Since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
+}
+
+/// Pieces (kept or not) as one polydata with the Cap and PieceId cell arrays.
+vtkSmartPointer<vtkPolyData> Pieces(const pvg::KnifeOutcome& outcome, bool kept)
+{
+  pvg::IndexedMesh all;
+  std::vector<int> ids;
+  for (std::size_t p = 0; p < outcome.Pieces.size(); ++p)
+  {
+    const pvg::KnifePiece& piece = outcome.Pieces[p];
+    if (piece.Kept != kept)
+    {
+      continue;
+    }
+    const int offset = static_cast<int>(all.Points.size());
+    all.Points.insert(all.Points.end(), piece.Mesh.Points.begin(), piece.Mesh.Points.end());
+    for (std::size_t t = 0; t < piece.Mesh.Triangles.size(); ++t)
+    {
+      const auto& tri = piece.Mesh.Triangles[t];
+      all.Triangles.push_back({ tri[0] + offset, tri[1] + offset, tri[2] + offset });
+      all.Patches.push_back(piece.Mesh.Patches.empty() ? pvg::SurfacePatch : piece.Mesh.Patches[t]);
+    }
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  pvg::IndexedMeshToPolyData(all, data);
+  return data;
+}
+
+void AddPieces(vtkRenderer* renderer, vtkPolyData* data, double opacity, const double offset[3])
+{
+  if (data->GetNumberOfCells() == 0)
+  {
+    return;
+  }
+  // Caps and surface in two colours: one actor each, picked by the Cap array.
+  for (int cap = 0; cap <= 1; ++cap)
+  {
+    vtkNew<vtkPolyData> part;
+    vtkNew<vtkCellArray> polys;
+    vtkDataArray* labels = data->GetCellData()->GetArray(pvg::arrays::Cap);
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    data->GetPolys()->InitTraversal();
+    for (vtkIdType c = 0; data->GetPolys()->GetNextCell(n, ids); ++c)
+    {
+      if ((labels && labels->GetTuple1(c) > 0.5) == (cap == 1))
+      {
+        polys->InsertNextCell(n, ids);
+      }
+    }
+    if (polys->GetNumberOfCells() == 0)
+    {
+      continue;
+    }
+    part->SetPoints(data->GetPoints());
+    part->SetPolys(polys);
+    vtkNew<vtkPolyDataNormals> partNormals;
+    partNormals->SetInputData(part);
+    partNormals->SetFeatureAngle(cap ? 89.0 : 40.0);
+    vtkNew<vtkPolyDataMapper> partMapper;
+    partMapper->SetInputConnection(partNormals->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(partMapper);
+    if (cap)
+    {
+      actor->GetProperty()->SetColor(0.96, 0.55, 0.2);
+    }
+    else
+    {
+      actor->GetProperty()->SetColor(0.55, 0.75, 0.35);
+    }
+    actor->GetProperty()->SetOpacity(opacity);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->SetPosition(offset[0], offset[1], offset[2]);
+    renderer->AddActor(actor);
+  }
+}
+
+void WriteKnifePicture(vtkPolyData* kept, vtkPolyData* discarded, const pvg::Camera& camera,
+                       const std::string& path)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  const double none[3] = { 0, 0, 0 };
+  AddPieces(renderer, kept, 1.0, none);
+  // The thrown-away part lifted off the kept one, away from its centre, by a fifth of the size.
+  double offset[3] = { 0, 0, 0 };
+  if (discarded->GetNumberOfPoints() > 0)
+  {
+    double bk[6], bd[6];
+    kept->GetBounds(bk);
+    discarded->GetBounds(bd);
+    double away[3], size = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      away[k] = 0.5 * (bd[2 * k] + bd[2 * k + 1]) - 0.5 * (bk[2 * k] + bk[2 * k + 1]);
+      size = std::max(size, bk[2 * k + 1] - bk[2 * k]);
+    }
+    const double length = std::sqrt(away[0] * away[0] + away[1] * away[1] + away[2] * away[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      offset[k] = length > 0 ? 0.2 * size * away[k] / length : 0.0;
+    }
+  }
+  AddPieces(renderer, discarded, 0.35, offset);
+  pvg::ApplyCamera(camera, renderer->GetActiveCamera());
+  renderer->ResetCamera();
+  pvg::cli::WritePicture(renderer, camera.WindowSize[0], camera.WindowSize[1], path);
+}
+
+int Knife(const pvg::cli::Arguments& args)
+{
+  const pvg::cli::ParsedArguments parsed(
+    args, { "stroke", "script", "out", "discarded", "png", "report", "camera" }, {});
+  parsed.ExpectPositionals(1, 1, "MODEL (see 'pvg knife --help')");
+  const auto strokePath = parsed.Value("stroke");
+  const auto scriptPath = parsed.Value("script");
+  if (strokePath.has_value() == scriptPath.has_value())
+  {
+    throw pvg::InputError("give either --stroke STROKE.json or --script KNIFE.json");
+  }
+  // Outputs checked before any work: kinds, folders, and never an input.
+  parsed.CheckOutputs({ { "out", pvg::cli::OutputKind::Mesh },
+                        { "discarded", pvg::cli::OutputKind::Mesh },
+                        { "png", pvg::cli::OutputKind::Png },
+                        { "report", pvg::cli::OutputKind::Json } });
+  const auto pngPath = parsed.Value("png");
+  if (pngPath)
+  {
+    pvg::cli::RequireDisplay(); // before the work, not after it
+  }
+  std::optional<pvg::Camera> pictureCamera;
+  if (const auto cameraPath = parsed.Value("camera"))
+  {
+    pictureCamera = pvg::ReadCameraFile(*cameraPath);
+  }
+  const std::string modelPath = parsed.Positionals()[0];
+  const auto totalStart = std::chrono::steady_clock::now();
+
+  // Inputs first, all checked: the script or stroke, then the model.
+  std::optional<pvg::KnifeScript> script;
+  std::optional<pvg::Stroke> stroke;
+  if (scriptPath)
+  {
+    script = pvg::ReadKnifeScript(*scriptPath);
+  }
+  else
+  {
+    stroke = pvg::ReadStrokeFile(*strokePath);
+  }
+  const auto loadStart = std::chrono::steady_clock::now();
+  vtkSmartPointer<vtkPolyData> data = pvg::ReadMesh(modelPath);
+  const pvg::SolidMesh model =
+    pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(data, modelPath), modelPath);
+  const double loadMs = Since(loadStart);
+
+  const pvg::KnifeOutcome outcome = script ? pvg::ReplayKnifeScript(model, *script, *scriptPath)
+                                           : pvg::StrokeKnifeCut(model, *stroke, *strokePath);
+  const pvg::KnifeCutRecord& last = outcome.Cuts.back();
+
+  nlohmann::json report;
+  report["model"] = modelPath;
+  report[script ? "script" : "stroke"] = script ? *scriptPath : *strokePath;
+  report["mode"] = last.Mode;
+  report["r"] = last.R;
+  report["path_length"] = last.PathLength;
+  report["original_volume"] = outcome.OriginalVolume;
+  report["pieces"] = nlohmann::json::array();
+  double keptVolume = 0.0, discardedVolume = 0.0;
+  for (const pvg::KnifePiece& piece : outcome.Pieces)
+  {
+    std::size_t caps = 0;
+    for (int label : piece.Mesh.Patches)
+    {
+      caps += label == pvg::CapPatch;
+    }
+    report["pieces"].push_back({ { "kept", piece.Kept },
+                                 { "volume", piece.Volume },
+                                 { "closed", piece.Closed },
+                                 { "triangles", piece.Mesh.Triangles.size() },
+                                 { "cap_triangles", caps },
+                                 { "side", piece.Side },
+                                 { "deformed", piece.Deformed } });
+    (piece.Kept ? keptVolume : discardedVolume) += piece.Volume;
+  }
+  report["kept_volume"] = keptVolume;
+  report["discarded_volume"] = discardedVolume;
+  nlohmann::json cuts = nlohmann::json::array();
+  double path = 0.0, cut = 0.0, deformation = 0.0;
+  for (const pvg::KnifeCutRecord& record : outcome.Cuts)
+  {
+    nlohmann::json entry{ { "mode", record.Mode },
+                          { "r", record.R },
+                          { "path_length", record.PathLength },
+                          { "finished", record.FinishedStraight ? "straight" : "arc" },
+                          { "deformed", record.Deformed } };
+    if (record.Mode != "stroke")
+    {
+      entry["knife_origin"] = record.Frame.Origin;
+      entry["knife_x"] = record.Frame.X;
+      entry["knife_y"] = record.Frame.Y;
+    }
+    if (record.Deformed)
+    {
+      entry["deformation_angle"] = record.DeformationAngle;
+    }
+    cuts.push_back(entry);
+    path += record.PathMs;
+    cut += record.CutMs;
+    deformation += record.DeformationMs;
+  }
+  report["cuts"] = cuts;
+
+  const vtkSmartPointer<vtkPolyData> kept = Pieces(outcome, true);
+  const vtkSmartPointer<vtkPolyData> discarded = Pieces(outcome, false);
+  // Everything checked and computed: only now is anything written (all or nothing).
+  if (const auto out = parsed.Value("out"))
+  {
+    pvg::WriteMesh(*out, kept);
+  }
+  if (const auto out = parsed.Value("discarded"))
+  {
+    if (discarded->GetNumberOfCells() > 0)
+    {
+      pvg::WriteMesh(*out, discarded);
+    }
+    else
+    {
+      std::cout << "nothing was thrown away (a deformation keeps both parts): " << *out
+                << " not written\n";
+    }
+  }
+  double pictureMs = 0.0;
+  if (pngPath)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    WriteKnifePicture(kept, discarded, pictureCamera.value_or(outcome.Camera), *pngPath);
+    pictureMs = Since(start);
+  }
+  report["timings_ms"] = { { "load", loadMs },       { "path", path },
+                           { "cut", cut },           { "deformation", deformation },
+                           { "picture", pictureMs }, { "total", Since(totalStart) } };
+  if (const auto reportPath = parsed.Value("report"))
+  {
+    pvg::WriteTextFile(*reportPath, report.dump(2) + "\n");
+  }
+  std::cout << last.Mode << " cut: " << outcome.Pieces.size() << " piece(s), kept volume "
+            << keptVolume << " of " << outcome.OriginalVolume << ", cut in " << cut << " ms\n";
+  return pvg::cli::ExitSuccess;
+}
+
+const pvg::cli::Registration KnifeRegistration(
+  { "knife", "cut, peel and deform a closed mesh by a stroke or replayed knife gestures", Usage,
+    Knife });
+}
