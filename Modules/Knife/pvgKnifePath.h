@@ -59,8 +59,12 @@ struct KnifePathOptions
   double FinishReach = 4.0;
   /// Spacing of the path's points in the cutting surface, in pixels of the knife image.
   double SurfacePixels = 4.0;
-  /// Segments of the cutting surface along x (smaller triangles meet fewer of the model's).
-  int XSegments = 8;
+  /// Segments of the cutting surface along x. Fewer, larger triangles mean fewer intersections
+  /// to corefine; smaller ones have tighter boxes, so that fewer of the model's triangles enter
+  /// the corefined band when x runs oblique to the world's axes. Measured on the 100k-triangle
+  /// sphere (benchmarks.md, "Knife"): 4 is within 10 % of the best of 1, 2, 4, 8 for a normal
+  /// cut, a skin peel and an oblique knife alike.
+  int XSegments = 4;
 };
 
 class PVGKNIFE_EXPORT KnifePath
