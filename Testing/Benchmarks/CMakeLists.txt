@@ -10,8 +10,9 @@ add_executable(pvg-benchmarks
   BenchmarkSketch.cxx
   BenchmarkTextureSynthesis.cxx
   BenchmarkCutting.cxx
+  BenchmarkKnife.cxx
   BenchmarkVolumeIO.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
-  PVG::TextureSynthesis PVG::Cutting
+  PVG::TextureSynthesis PVG::Cutting PVG::Knife
   PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore VTK::ImagingGeneral
   VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)
