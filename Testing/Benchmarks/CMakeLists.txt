@@ -11,8 +11,9 @@ add_executable(pvg-benchmarks
   BenchmarkTextureSynthesis.cxx
   BenchmarkCutting.cxx
   BenchmarkIllustration.cxx
+  BenchmarkKnife.cxx
   BenchmarkVolumeIO.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
-  PVG::TextureSynthesis PVG::Cutting PVG::Illustration
+  PVG::TextureSynthesis PVG::Cutting PVG::Illustration PVG::Knife
   PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore VTK::ImagingGeneral
   VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)

@@ -69,3 +69,6 @@ pvg_add_e2e_test(e2e.cli.cut test_cli_cut.py)
 # pvg illustrate: the shipped egg model cut (section, pieces, source map, report agree; same bytes
 # twice; coarse preview; opened model and reference cube pictures); bad input exits 2.
 pvg_add_e2e_test(e2e.cli.illustrate test_cli_illustrate.py)
+# pvg knife: the Data/Knife scripts replayed (the shared pepper peeled; the sphere sliced,
+# peeled, flapped, cut by a stroke); bad input (open, non-manifold, never touching, malformed).
+pvg_add_e2e_test(e2e.cli.knife test_cli_knife.py)
