@@ -132,8 +132,8 @@ std::optional<Vec3> PickMesh(const IndexedMesh& mesh, const Camera& camera, doub
 std::array<double, 2> ScreenVector(const Camera& camera, const Vec3& point, const Vec3& direction)
 {
   const CameraFrame view(camera);
-  // A small step keeps the perspective projection's derivative accurate.
-  const double step = 1e-3 * std::max(view.WorldPerPixel(view.Depth(point)), 1e-12) * 1000.0;
+  // A step of one pixel's worth keeps the perspective projection's derivative accurate.
+  const double step = std::max(view.WorldPerPixel(view.Depth(point)), 1e-12);
   const auto a = view.Project(point);
   const auto b = view.Project(Add(point, Scale(direction, step)));
   return { (b[0] - a[0]) / step, (b[1] - a[1]) / step };

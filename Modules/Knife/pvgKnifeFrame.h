@@ -72,7 +72,8 @@ PVGKNIFE_EXPORT std::array<double, 2> ScreenVector(const Camera& camera, const V
 
 /// World units the knife moves along `direction` for a mouse motion of (dx, dy) pixels: the
 /// motion's component along the direction's screen image, divided by that image's length;
-/// zero when the direction's image is shorter than a thousandth of a pixel per world unit.
+/// zero when that image is foreshortened below a thousandth of a direction across the screen
+/// (the direction runs along the viewing ray: the knife must be turned into view first).
 PVGKNIFE_EXPORT double MotionAlong(const Camera& camera, const Vec3& point, const Vec3& direction,
                                    double dx, double dy);
 }

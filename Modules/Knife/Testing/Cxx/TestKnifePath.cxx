@@ -268,4 +268,30 @@ TEST(KnifePath, PreviewIsTheCurveTheCutMakes)
   EXPECT_NEAR(length, 2 * Pi * std::sqrt(0.84), 0.01 * length);
   EXPECT_NEAR(length, CapBorderLength(outcome.Pieces[0].Mesh), 1e-9 * length);
 }
+
+TEST(KnifePath, ASliceThroughATorusGetsEveryCap)
+{
+  // A torus about z (tube 0.3 around a circle of 1), the knife put on the top of its tube at
+  // (0, 1, 0.3) from above: its plane x = 0 crosses both arms, so each half has two caps.
+  const SolidMesh torus = SolidMesh::FromIndexedMesh(test::Torus(1.0, 0.3, 96, 32), "torus");
+  const Camera camera = test::ScenarioCamera();
+  test::Gestures g(camera);
+  const Vec3 top{ 0.0, 1.0, 0.3 };
+  const Point2 click = test::Display(camera, top);
+  g.Click(click[0], click[1]);
+  g.Drag(KnifeButton::Right, 300, 300, 30, 300, 10.0);
+  const Point2 start = test::Display(RotateView(camera, -270.0, 0.0), top);
+  g.Drag(KnifeButton::Left, start[0], start[1], start[0] + 200, start[1]);
+  const KnifeOutcome outcome = ReplayKnifeScript(torus, g.Script, "torus");
+  EXPECT_EQ(outcome.Cuts.back().Mode, "normal");
+  ASSERT_EQ(outcome.Pieces.size(), 2u);
+  ExpectClosedAndAddingUp(outcome);
+  for (const KnifePiece& piece : outcome.Pieces)
+  {
+    EXPECT_EQ(test::CapComponents(piece.Mesh), 2);
+    // Two discs of radius 0.3 (to the polygon's resolution).
+    EXPECT_NEAR(test::CapArea(piece.Mesh), 2 * Pi * 0.09, 0.01 * 2 * Pi * 0.09);
+  }
 }
+}
+
