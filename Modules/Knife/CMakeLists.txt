@@ -4,7 +4,8 @@
 # recorded mouse gestures), on top of PVG::Cutting's exact cuts. No CGAL include here: every
 # cut goes through pvg::CutSolids.
 set(classes
-  vtkPVGKnifeCut)
+  vtkPVGKnifeCut
+  vtkPVGInteractorStyleKnife)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources

@@ -2,16 +2,19 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # PVG::Knife: unit tests of the cores (GoogleTest, label "unit"): the script format, the knife
 # frame and view, the depth image and its distance transform, knife paths (normal, skin peel,
-# finishing), stroke and knife cuts of a sphere and the shared pepper, deformation, bad input.
+# finishing), stroke and knife cuts of a sphere and the shared pepper, deformation, bad input,
+# the interactor style's recording (an offscreen window: run under Xvfb).
 # Test meshes come from PVG::Cutting's test support (cube, sphere, torus, PLY reader).
 add_executable(PVGKnifeUnitTests
   TestKnifeScript.cxx
   TestKnifeImage.cxx
   TestKnifePath.cxx
   TestKnifeSession.cxx
+  TestInteractorStyleKnife.cxx
   pvgKnifeTestSupport.cxx)
 target_link_libraries(PVGKnifeUnitTests PRIVATE PVG::Knife PVGCuttingTestSupport
-  GTest::gtest GTest::gtest_main)
+  VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PVGKnifeUnitTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_include_directories(PVGKnifeUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(PVGKnifeUnitTests
   TEST_PREFIX "Knife."

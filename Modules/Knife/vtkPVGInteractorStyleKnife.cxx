@@ -1,0 +1,140 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPVGInteractorStyleKnife.h"
+
+#include "pvgCamera.h"
+#include "pvgKnifeFrame.h"
+#include "pvgKnifeScript.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkObjectFactory.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+
+vtkStandardNewMacro(vtkPVGInteractorStyleKnife);
+
+struct vtkPVGInteractorStyleKnife::Recording
+{
+  pvg::KnifeScript Script;
+  bool Started = false;
+  std::chrono::steady_clock::time_point Start;
+  pvg::Camera View; ///< the view now (turned by right drags exactly as the replay turns it)
+  bool RightDown = false;
+  int Last[2] = { 0, 0 };
+};
+
+vtkPVGInteractorStyleKnife::vtkPVGInteractorStyleKnife()
+  : Data(new Recording)
+{
+}
+
+vtkPVGInteractorStyleKnife::~vtkPVGInteractorStyleKnife() = default;
+
+void vtkPVGInteractorStyleKnife::Record(int type, int button)
+{
+  if (!this->Interactor)
+  {
+    return;
+  }
+  const int* position = this->Interactor->GetEventPosition();
+  this->FindPokedRenderer(position[0], position[1]);
+  Recording& r = *this->Data;
+  if (!r.Started)
+  {
+    if (!this->CurrentRenderer || !this->Interactor->GetRenderWindow())
+    {
+      return;
+    }
+    const int* size = this->Interactor->GetRenderWindow()->GetSize();
+    r.View = pvg::CameraFromVTK(this->CurrentRenderer->GetActiveCamera(), size[0], size[1]);
+    r.Script.Camera = r.View;
+    r.Start = std::chrono::steady_clock::now();
+    r.Started = true;
+  }
+  pvg::KnifeEvent e;
+  e.T = this->EventTime >= 0.0
+    ? this->EventTime
+    : std::chrono::duration<double>(std::chrono::steady_clock::now() - r.Start).count();
+  if (!r.Script.Events.empty())
+  {
+    e.T = std::max(e.T, r.Script.Events.back().T);
+  }
+  e.Type = static_cast<pvg::KnifeEventType>(type);
+  e.Button = static_cast<pvg::KnifeButton>(button);
+  e.X = position[0];
+  e.Y = position[1];
+  e.Shift = this->Interactor->GetShiftKey() != 0;
+  e.Ctrl = this->Interactor->GetControlKey() != 0;
+  r.Script.Events.push_back(e);
+}
+
+void vtkPVGInteractorStyleKnife::OnLeftButtonDown()
+{
+  this->Record(static_cast<int>(pvg::KnifeEventType::Press),
+               static_cast<int>(pvg::KnifeButton::Left));
+}
+
+void vtkPVGInteractorStyleKnife::OnLeftButtonUp()
+{
+  this->Record(static_cast<int>(pvg::KnifeEventType::Release),
+               static_cast<int>(pvg::KnifeButton::Left));
+}
+
+void vtkPVGInteractorStyleKnife::OnRightButtonDown()
+{
+  this->Record(static_cast<int>(pvg::KnifeEventType::Press),
+               static_cast<int>(pvg::KnifeButton::Right));
+  this->Data->RightDown = true;
+  const int* position = this->Interactor->GetEventPosition();
+  this->Data->Last[0] = position[0];
+  this->Data->Last[1] = position[1];
+}
+
+void vtkPVGInteractorStyleKnife::OnRightButtonUp()
+{
+  this->Record(static_cast<int>(pvg::KnifeEventType::Release),
+               static_cast<int>(pvg::KnifeButton::Right));
+  this->Data->RightDown = false;
+}
+
+void vtkPVGInteractorStyleKnife::OnMouseMove()
+{
+  this->Record(static_cast<int>(pvg::KnifeEventType::Move),
+               static_cast<int>(pvg::KnifeButton::None));
+  Recording& r = *this->Data;
+  if (r.RightDown && r.Started && this->CurrentRenderer)
+  {
+    const int* position = this->Interactor->GetEventPosition();
+    // The replay's rotation, so that the view shown is the view replayed.
+    r.View = pvg::RotateView(r.View, position[0] - r.Last[0], position[1] - r.Last[1]);
+    r.Last[0] = position[0];
+    r.Last[1] = position[1];
+    pvg::ApplyCamera(r.View, this->CurrentRenderer->GetActiveCamera());
+    this->CurrentRenderer->ResetCameraClippingRange();
+    this->Interactor->Render();
+  }
+}
+
+std::string vtkPVGInteractorStyleKnife::GetScriptText()
+{
+  return this->Data->Started ? pvg::FormatKnifeScript(this->Data->Script) : std::string();
+}
+
+int vtkPVGInteractorStyleKnife::GetNumberOfEvents()
+{
+  return static_cast<int>(this->Data->Script.Events.size());
+}
+
+void vtkPVGInteractorStyleKnife::ClearScript()
+{
+  this->Data.reset(new Recording);
+}
+
+void vtkPVGInteractorStyleKnife::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "EventTime: " << this->EventTime << "\n";
+  os << indent << "NumberOfEvents: " << this->Data->Script.Events.size() << "\n";
+}
