@@ -8,8 +8,10 @@
 #include <vtkObjectFactory.h>
 #include <vtkXMLReader.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <mutex>
 
@@ -63,8 +65,36 @@ std::string CleanVTKMessage(const std::string& message)
   return text;
 }
 
+// The sanitizer runtimes (ASan, UBSan) write their reports to descriptor 2 by default: while
+// stderr is captured, a report would land in the capture file and vanish with the process
+// (the sanitized suite once halted inside a PLY test with no report). Where a runtime is
+// linked, its reports go to the real stderr while stderr is quiet. Weak: absent otherwise.
+extern "C" void __sanitizer_set_report_fd(void* fd) __attribute__((weak));
+
 namespace
 {
+bool SanitizerLogsToFile()
+{
+  for (const char* name : { "ASAN_OPTIONS", "UBSAN_OPTIONS" })
+  {
+    const char* options = std::getenv(name);
+    if (options && std::strstr(options, "log_path"))
+    {
+      return true; // reports go to a file of the user's choosing already
+    }
+  }
+  return false;
+}
+
+void ReportSanitizerTo(int fd)
+{
+  static const bool toFile = SanitizerLogsToFile();
+  if (__sanitizer_set_report_fd && !toFile)
+  {
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
+  }
+}
+
 std::mutex QuietMutex;
 int QuietDepth = 0;
 int SavedStderr = -1;
@@ -84,6 +114,7 @@ QuietStderr::QuietStderr()
   if (Capture)
   {
     SavedStderr = ::dup(2);
+    ReportSanitizerTo(SavedStderr);
     ::dup2(::fileno(Capture), 2);
   }
 }
@@ -98,6 +129,7 @@ QuietStderr::~QuietStderr()
   std::cerr.flush();
   std::fflush(stderr);
   ::dup2(SavedStderr, 2);
+  ReportSanitizerTo(2);
   ::close(SavedStderr);
   SavedStderr = -1;
   std::fclose(Capture);

@@ -5,6 +5,7 @@
 // mesh that reads has only valid cells, so nothing downstream can crash on it.
 #include "pvgError.h"
 #include "pvgMeshIO.h"
+#include "pvgVTKErrorCatcher.h"
 
 #include "pvgCoreTestSupport.h"
 
@@ -186,4 +187,31 @@ TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
       }
     }
   }
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define PVG_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PVG_TEST_ASAN 1
+#endif
+#endif
+
+TEST(MeshIOLimitsDeathTest, SanitizerReportsAreNotSwallowedByQuietStderr)
+{
+  // The first sanitized run halted inside PlyCountsBeyondTheFile with no report: the readers'
+  // stderr capture (QuietStderr) had taken AddressSanitizer's report with it. A report made
+  // while stderr is quiet must still reach the real stderr.
+#ifndef PVG_TEST_ASAN
+  GTEST_SKIP() << "only meaningful in the sanitized build (Utilities/test.sh --sanitize)";
+#else
+  EXPECT_DEATH(
+    {
+      pvg::QuietStderr quiet;
+      volatile char* bytes = new char[4];
+      bytes[4] = 1; // one past the end: a heap-buffer-overflow report
+      delete[] bytes;
+    },
+    "heap-buffer-overflow");
+#endif
 }
