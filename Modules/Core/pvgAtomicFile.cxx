@@ -148,6 +148,10 @@ void CleanFolderOnce(const fs::path& folder)
 }
 
 // --- AtomicFile ------------------------------------------------------------------------------
+// The temporary may also be a folder the caller creates and fills (a DICOM series, the pieces
+// of `pvg cut`): it is committed, staged and removed whole, like a file. A signal handler can
+// only unlink files: a staged folder a killed process left is removed as stale on the next
+// write into its folder (RemoveStaleTemporaries).
 
 AtomicFile::AtomicFile(const std::string& destination)
   : Target(destination)
@@ -179,7 +183,7 @@ AtomicFile::~AtomicFile()
   if (!this->Committed)
   {
     std::error_code ec;
-    fs::remove(this->Temporary, ec);
+    fs::remove_all(this->Temporary, ec); // a file, or a folder staged whole (a DICOM series)
     ReleaseSlot(this->Slot);
   }
 }
@@ -187,7 +191,9 @@ AtomicFile::~AtomicFile()
 void AtomicFile::Commit()
 {
   std::error_code ec;
-  if (!fs::exists(this->Temporary, ec) || fs::file_size(this->Temporary, ec) == 0)
+  const bool folder = fs::is_directory(this->Temporary, ec);
+  if (folder ? fs::is_empty(this->Temporary, ec)
+             : !fs::exists(this->Temporary, ec) || fs::file_size(this->Temporary, ec) == 0)
   {
     throw Error(this->Target + ": nothing was written");
   }
@@ -241,7 +247,7 @@ OutputTransaction::~OutputTransaction()
     for (const auto& entry : this->Entries)
     {
       std::error_code ec;
-      fs::remove(entry->Temporary, ec);
+      fs::remove_all(entry->Temporary, ec);
       ReleaseSlot(entry->Slot);
     }
   }
@@ -272,7 +278,7 @@ void OutputTransaction::Stage(const std::string& temporary, const std::string& d
     if (entry->Destination == destination)
     {
       std::error_code ec;
-      fs::remove(entry->Temporary, ec);
+      fs::remove_all(entry->Temporary, ec);
       ReleaseSlot(entry->Slot);
       entry->Temporary = temporary;
       entry->Slot = slot;
@@ -332,12 +338,12 @@ void OutputTransaction::Commit()
         }
         else
         {
-          fs::remove(entry->Destination, ignored);
+          fs::remove_all(entry->Destination, ignored); // new here: a file or a staged folder
         }
       }
       else
       {
-        fs::remove(entry->Temporary, ignored);
+        fs::remove_all(entry->Temporary, ignored);
       }
     }
     if (!entry->Backup.empty())

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // NIfTI, NRRD, MetaImage and DICOM through ITK: the only file with ITK's image IO, which is
 // slow to compile. Headers are checked (pvgVolumeIOChecks.cxx) before ITK reads voxels.
+#include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgVTKErrorCatcher.h"
 #include "pvgVolumeIO.h"
@@ -620,8 +621,11 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   InitializeITK();
   std::random_device seed;
   std::mt19937_64 random(seed());
-  const fs::path temporary =
-    parent / ("." + name.string() + ".pvg-tmp-" + NewUID(random).substr(5, 12));
+  // The series is written into a temporary folder beside its destination and committed like
+  // any other output (pvgAtomicFile.h): renamed at once, or, inside a command's
+  // OutputTransaction, only when every output of the command was written.
+  AtomicFile staged((parent / name).string());
+  const fs::path temporary = staged.TemporaryPath();
   fs::create_directory(temporary, ec);
   if (ec)
   {
@@ -651,15 +655,9 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   }
   catch (const itk::ExceptionObject& e)
   {
-    fs::remove_all(temporary, ec);
     throw Error(folder + ": cannot write the DICOM series (" + Reason(e) + ")");
   }
-  fs::rename(temporary, target, ec);
-  if (ec)
-  {
-    fs::remove_all(temporary, ec);
-    throw Error(folder + ": cannot write (" + ec.message() + ")");
-  }
+  staged.Commit();
 }
 
 }

@@ -11,6 +11,7 @@
 #include "pvgCoreTestSupport.h"
 
 #include <vtkImageData.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSphereSource.h>
 
@@ -219,4 +220,47 @@ TEST(OutputTransactionDeathTest, FullDiskIsAnErrorForEveryWriter)
   const fs::path folder = TestFolder("OutputTransactionFull");
   EXPECT_EXIT(WriteEverythingOnAFullDisk(folder), ::testing::ExitedWithCode(0), "");
   EXPECT_EQ(FileCount(folder), 0u) << "nothing committed, no temporary left";
+}
+
+TEST(OutputTransaction, DicomSeriesIsStagedWhole)
+{
+  // A DICOM series is a folder of slices: inside a transaction it must appear only when the
+  // command commits, and a command that fails must leave no series and no temporary folder
+  // (it used to be renamed into place at once, whatever became of the command).
+  const fs::path folder = TestFolder("OutputTransactionDicom");
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(6, 5, 3);
+  image->AllocateScalars(VTK_SHORT, 1);
+  auto* voxels = static_cast<short*>(image->GetScalarPointer());
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    voxels[i] = static_cast<short>(i % 97);
+  }
+  const fs::path series = folder / "series";
+  {
+    pvg::OutputTransaction outputs;
+    pvg::WriteDicomSeries(series.string(), image);
+    EXPECT_FALSE(fs::exists(series)) << "staged, not yet committed";
+    EXPECT_EQ(FileCount(folder), 1u) << "one temporary folder";
+  }
+  EXPECT_EQ(FileCount(folder), 0u) << "an uncommitted series leaves nothing";
+  {
+    pvg::OutputTransaction outputs;
+    pvg::WriteDicomSeries(series.string(), image);
+    outputs.Commit();
+  }
+  ASSERT_TRUE(fs::is_directory(series));
+  EXPECT_EQ(FileCount(series), 3u) << "one file per slice";
+  EXPECT_EQ(FileCount(folder), 1u) << "no temporary left";
+  EXPECT_EQ(pvg::ReadVolume(series.string())->GetNumberOfPoints(), 90);
+}
+
+TEST(OutputTransaction, StaleSeriesFolderOfADeadProcessIsRemoved)
+{
+  const fs::path folder = TestFolder("OutputTransactionDicomStale");
+  const fs::path stale = folder / (".series.pvg-tmp-" + std::to_string(DeadPid()) + "-0");
+  fs::create_directory(stale);
+  std::ofstream(stale / "IM0001.dcm") << "x";
+  EXPECT_EQ(pvg::RemoveStaleTemporaries(folder.string()), 1);
+  EXPECT_FALSE(fs::exists(stale));
 }
