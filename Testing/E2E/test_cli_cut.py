@@ -2,12 +2,18 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """End to end: `pvg cut` splits the shared pepper by a stroke (every piece closed, volumes adding
 up to the mesh's, caps labelled), the bunny after --close-holes, and refuses bad input (an open
-mesh, a stroke that misses) with exit 2 and one line on stderr, writing nothing.
+mesh, a stroke that misses) with exit 2 and one line on stderr, writing nothing. Outputs are
+checked before work (a report that is no .json, --out naming a file or a folder holding an
+input, pieces of an earlier cut that would stay) and written all or nothing (a full disk leaves
+no folder, no piece and no report).
 
 Run by CTest (e2e.cli.cut) with PVG_BIN and PVG_TEST_TMP set; skips without ../shared/data.
 """
+import hashlib
 import json
 import os
+import resource
+import signal
 import subprocess
 import tempfile
 import unittest
@@ -19,8 +25,18 @@ PVG = os.environ.get("PVG_BIN", "pvg")
 TMP = os.environ.get("PVG_TEST_TMP", tempfile.gettempdir())
 
 
-def run(*args):
-    return subprocess.run([PVG, *args], capture_output=True, text=True, timeout=300)
+def run(*args, file_limit=None):
+    def limit():
+        if file_limit is not None:  # a full disk: writes beyond file_limit bytes fail
+            resource.setrlimit(resource.RLIMIT_FSIZE, (file_limit, file_limit))
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    return subprocess.run([PVG, *args], capture_output=True, text=True, timeout=300,
+                          preexec_fn=limit)
+
+
+def digest(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def locate(name):
@@ -102,6 +118,52 @@ class CliCut(unittest.TestCase):
         self.assertEqual(len(result.stderr.strip().splitlines()), 1)
         self.assertIn("misses the model", result.stderr)
         self.assertFalse(os.path.exists(out))
+
+    def assert_refused(self, result, needle):
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn(needle, result.stderr)
+
+    def test_outputs_checked_before_work(self):
+        stroke = os.path.join(self.work, "stroke.json")
+        top_stroke(stroke, 10.0, (-40, 40), [0, 6, 23], 80)
+        out = os.path.join(self.work, "pieces")
+        self.assert_refused(run("cut", self.pepper, "--stroke", stroke, "--out", out,
+                                "--report", os.path.join(self.work, "r.txt")), "not a JSON file name")
+        self.assert_refused(run("cut", self.pepper, "--stroke", stroke, "--out", stroke), "is a file")
+        self.assert_refused(run("cut", self.pepper, "--stroke", stroke, "--out",
+                                os.path.join(self.work, "missing", "pieces")), "does not exist")
+        self.assertFalse(os.path.exists(out))
+        # A piece of a first cut, cut again into the same folder, would be overwritten.
+        first = run("cut", self.pepper, "--stroke", stroke, "--out", out)
+        self.assertEqual(first.returncode, 0, first.stderr)
+        inside = os.path.join(out, "piece-0.vtp")
+        before = digest(inside)
+        self.assert_refused(run("cut", inside, "--stroke", stroke, "--out", out + "/"), "holds the input")
+        self.assertEqual(digest(inside), before)
+
+    def test_earlier_pieces_that_would_stay_are_refused(self):
+        stroke = os.path.join(self.work, "stroke.json")
+        top_stroke(stroke, 10.0, (-40, 40), [0, 6, 23], 80)
+        out = os.path.join(self.work, "pieces")
+        os.mkdir(out)
+        stale = os.path.join(out, "piece-99.vtp")
+        with open(stale, "w") as f:
+            f.write("an earlier cut")
+        self.assert_refused(run("cut", self.pepper, "--stroke", stroke, "--out", out), "earlier cut")
+        self.assertEqual(sorted(os.listdir(out)), ["piece-99.vtp"])
+
+    def test_full_disk_writes_nothing(self):
+        stroke = os.path.join(self.work, "stroke.json")
+        top_stroke(stroke, 10.0, (-40, 40), [0, 6, 23], 80)
+        out, report = os.path.join(self.work, "pieces"), os.path.join(self.work, "r.json")
+        # Room for the report, not for a piece of the pepper (hundreds of kB).
+        result = run("cut", self.pepper, "--stroke", stroke, "--out", out, "--report", report,
+                     file_limit=16384)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertEqual(sorted(os.listdir(self.work)), ["stroke.json"],
+                         "no folder, no piece, no report and no temporary")
 
 
 if __name__ == "__main__":
