@@ -406,6 +406,15 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
   {
     CheckMetaImageDataFile(path, io, bytes);
   }
+  if (format == Format::Nifti)
+  {
+    // Again after ITK read the header: CheckNiftiFile leaves headers it cannot decode
+    // (sizeof_hdr not 348) to ITK, which still took a 379-byte file claiming 6 x 24576 x 64
+    // voxels (fuzz-volume-nii; up to 4 GiB allocated before "truncated"). A .nii or .nii.gz
+    // holds its voxels: raw 1:1, deflate at most 1032:1.
+    CheckPayloadFits(path, bytes, FileSize(path),
+                     EndsWith(Lower(path), ".gz") ? DeflateMaximumRatio : 1.0, "the file");
+  }
   const std::size_t voxels = static_cast<std::size_t>(g.Dimensions[0]) * g.Dimensions[1] *
     static_cast<std::size_t>(g.Dimensions[2]);
   auto image = vtkSmartPointer<vtkImageData>::New();

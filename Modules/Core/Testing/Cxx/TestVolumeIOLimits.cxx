@@ -273,3 +273,53 @@ TEST(VolumeIOLimits, VtkFormatsExtentsAndShortArrays)
   EXPECT_LT(Seconds([&] { message = ReadError(huge); }), 2.0);
   ExpectOneLineNaming(message, huge);
 }
+
+TEST(VolumeIOLimits, NiftiHeaderPvgCannotDecodeIsCheckedAfterITK)
+{
+  // Found by fuzz-volume-nii: sizeof_hdr 0xff00015c (not 348), so CheckNiftiFile left the
+  // header to ITK, which read 6 x 24576 x 64 voxels from a 379-byte file; PVG allocated 38 MB
+  // (up to 4 GiB for other dimensions) before ITK said the data was short. The claim must be
+  // refused against the file before anything of its size exists.
+  const fs::path folder = TestFolder("VolumeIOLimitsUndecoded");
+  std::string bytes(379, '\0');
+  const std::pair<std::size_t, const char*> runs[] = {
+    { 0, "\x5c\x01" },
+    { 3, "\xff\xff" },
+    { 40, "\x03" },
+    { 42, "\x06" },
+    { 45, "\x60\x40" },
+    { 48, "\x15\x1c\x50" },
+    { 52, "\x01" },
+    { 54, "\x01" },
+    { 70, "\x02" },
+    { 72, "\x08" },
+    { 82, "\x80\x3f" },
+    { 86, "\x80\x3f" },
+    { 90, "\x80\x3f" },
+    { 94, "\x80\x3f" },
+    { 98, "\x80\x3f" },
+    { 102, "\x80\x3f" },
+    { 106, "\x80\x85" },
+    { 110, "\xb0\x43\x01" },
+    { 114, "\x80\xc0" },
+    { 148, "\x56\x54\x4b\x39\x2e\x31\x2e\x30" },
+    { 278, "\x3f" },
+    { 342, "\xff" },
+    { 344, "\x6e\x2b\x31" },
+    { 352,
+      "\x05\x05\x05\x05\x05\x05\xc8\xc8\x05\x05\x05\xc8\xc8\xc8\x05\x05\x05\xc8\xc8\xc8\x05\x05\x05"
+      "\x05\x05\x05\x05" },
+  };
+  for (const auto& run : runs)
+  {
+    bytes.replace(run.first, std::strlen(run.second), run.second);
+  }
+  const std::string path = (folder / "undecoded.nii").string();
+  Write(path, bytes);
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  // ITK takes the voxels as 4-byte values: 6 x 24576 x 64 x 4 bytes claimed.
+  EXPECT_NE(message.find("header claims 37748736 bytes of voxel data; the file holds 379 bytes"),
+            std::string::npos)
+    << message;
+}
