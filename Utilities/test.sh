@@ -6,7 +6,7 @@
 # Arguments go to ctest, e.g. `Utilities/test.sh -L unit` or `-R Stroke`.
 # Labels: unit, image, python, e2e.
 #
-# Utilities/test.sh --sanitize [ctest arguments]: the same suite built with AddressSanitizer
+# Utilities/test.sh --sanitize [--configure-only] [ctest arguments]: the same suite built with AddressSanitizer
 # and UndefinedBehaviorSanitizer in its own folder (build-sanitize/, or
 # $PVG_SANITIZE_BUILD_DIR); the first report fails the test that made it. Leak checking is
 # off (VTK, ITK and Qt keep singletons to exit). Python tests run with the sanitizer
@@ -21,12 +21,24 @@ if [ "${1:-}" = "--sanitize" ]; then
   PVG_BUILD_DIR=${PVG_SANITIZE_BUILD_DIR:-$PVG_SOURCE_DIR/build-sanitize}
 fi
 
+configure_only=0
+if [ $sanitize -eq 1 ] && [ "${1:-}" = "--configure-only" ]; then
+  configure_only=1 # .ci/run: configure build-sanitize/ to count its steps, build nothing
+  shift
+fi
+
 pvg_install_packages
 if [ $sanitize -eq 1 ]; then
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-  pvg_configure_and_build -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DPVG_BUILD_BENCHMARKS=OFF
+  options=(-DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags"
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DPVG_BUILD_BENCHMARKS=OFF)
+  if [ $configure_only -eq 1 ]; then
+    [ -f "$PVG_BUILD_DIR/build.ninja" ] && exit 0
+    exec cmake -S "$PVG_SOURCE_DIR" -B "$PVG_BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DPython3_EXECUTABLE=/usr/bin/python3 "${options[@]}"
+  fi
+  pvg_configure_and_build "${options[@]}"
   export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
