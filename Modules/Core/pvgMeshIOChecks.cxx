@@ -83,6 +83,17 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
     {
       line.pop_back();
     }
+    // A PLY header is text. VTK's PLY code reads it with C strings, so a NUL or other control
+    // byte inside a line makes it see another header than this check does (fuzz-mesh-ply:
+    // "element fac\0..." made vtkPLY::ply_close free memory it never allocated).
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          const auto u = static_cast<unsigned char>(c);
+          return (u < 0x20 && c != '\t') || u == 0x7f;
+        }))
+    {
+      throw InputError(path + ": bad PLY header (line " + std::to_string(number) +
+                       " holds a byte that is not text)");
+    }
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;

@@ -17,9 +17,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -189,6 +192,29 @@ TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
   }
 }
 
+TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
+{
+  // Found by fuzz-mesh-ply: VTK's PLY code reads the header as C strings, so a NUL inside
+  // "element fac..." made it see another header than PVG's check, and vtkPLY::ply_close freed
+  // memory it never allocated (SEGV). A header is text: a control byte in it is refused.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyNul");
+  const std::string path = (folder / "nul.ply").string();
+  const std::string garbled(
+    "\x00\x00\x00\x00\x00\x03\x08\x00\x00\x00\x0b\x00\x00\x00\x00\x00\x00\x00\x03\x0b\x00\x00\x00"
+    "\x0e\x00\x00\x00\x00\x00\x00\x00\x03\x0e\x00\x00\x00\x11\x00\x00\x00\x00\x00\x00\x00\x03\x11"
+    "\x00\x00\x00\x02\x65\x70",
+    52);
+  Write(path,
+        std::string("ply\nformat binary_little_endian 1.0\ncomment VTK generated PLY "
+                    "File\nobj_info vtkPolyData points and polygons: vtk4.0\nelement vertex "
+                    "20\nproperty float x\nproperty float y\nproperty float z\nelement fac") +
+          garbled + "\n6 3roperty list uchar int vertex_indices\nend_header\n" +
+          std::string(540, '\0'));
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("not text"), std::string::npos) << message;
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 #define PVG_TEST_ASAN 1
 #elif defined(__has_feature)
@@ -200,18 +226,27 @@ TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
 TEST(MeshIOLimitsDeathTest, SanitizerReportsAreNotSwallowedByQuietStderr)
 {
   // The first sanitized run halted inside PlyCountsBeyondTheFile with no report: the readers'
-  // stderr capture (QuietStderr) had taken AddressSanitizer's report with it. A report made
-  // while stderr is quiet must still reach the real stderr.
+  // stderr capture (QuietStderr) had taken the sanitizer's report with it. Reports made while
+  // stderr is quiet must reach the real stderr, AddressSanitizer's and (a runtime of its own
+  // under GCC) UndefinedBehaviorSanitizer's.
 #ifndef PVG_TEST_ASAN
   GTEST_SKIP() << "only meaningful in the sanitized build (Utilities/test.sh --sanitize)";
 #else
   EXPECT_DEATH(
     {
       pvg::QuietStderr quiet;
-      volatile char* bytes = new char[4];
-      bytes[4] = 1; // one past the end: a heap-buffer-overflow report
+      char* bytes = new char[4];
+      volatile std::size_t n = 5;
+      std::memset(bytes, 1, n); // one past the end, through ASan's memset interceptor
       delete[] bytes;
     },
     "heap-buffer-overflow");
+  EXPECT_DEATH(
+    {
+      pvg::QuietStderr quiet;
+      volatile int big = std::numeric_limits<int>::max();
+      std::printf("%d\n", big + 1); // signed overflow: UBSan, fatal with -fno-sanitize-recover
+    },
+    "runtime error: signed integer overflow");
 #endif
 }
