@@ -8,13 +8,16 @@
 #include <vtkObjectFactory.h>
 #include <vtkXMLReader.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <mutex>
+#include <vector>
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -86,12 +89,42 @@ bool SanitizerLogsToFile()
   return false;
 }
 
+// Every runtime's own setter: GCC links ASan and UBSan as two libraries, each with its own
+// report file, and the weak symbol above reaches only the first (UBSan's reports, which come
+// first for an out-of-bounds store, still went to the capture). Clang's runtimes are one.
+std::vector<void (*)(void*)> ReportFdSetters()
+{
+  std::vector<void (*)(void*)> setters;
+  if (__sanitizer_set_report_fd)
+  {
+    setters.push_back(__sanitizer_set_report_fd);
+  }
+  for (const char* name : { "libasan.so.8", "libubsan.so.1", "libasan.so.6", "libasan.so.5" })
+  {
+    if (void* library = ::dlopen(name, RTLD_LAZY | RTLD_NOLOAD))
+    {
+      auto* setter =
+        reinterpret_cast<void (*)(void*)>(::dlsym(library, "__sanitizer_set_report_fd"));
+      if (setter && std::find(setters.begin(), setters.end(), setter) == setters.end())
+      {
+        setters.push_back(setter);
+      }
+    }
+  }
+  return setters;
+}
+
 void ReportSanitizerTo(int fd)
 {
   static const bool toFile = SanitizerLogsToFile();
-  if (__sanitizer_set_report_fd && !toFile)
+  static const std::vector<void (*)(void*)> setters = ReportFdSetters();
+  if (toFile)
   {
-    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
+    return;
+  }
+  for (auto* setter : setters)
+  {
+    setter(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
   }
 }
 
