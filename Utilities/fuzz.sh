@@ -60,11 +60,11 @@ if [ "${1:-}" = "campaign" ]; then
     log="$FUZZ_DIR/logs/$target.log"
     status=0
     PVG_FUZZ_BUILT=1 "$0" "$target" "$seconds" -runs="$runs" >"$log" 2>&1 || status=$?
-    stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -1; }
+    stat() { sed -n "s/^stat::$1: *//p" "$log" | tail -1 || true; }
     if [ $status -eq 0 ]; then
       result=clean
     else
-      artifact=$(grep -o "Test unit written to [^ ]*" "$log" | tail -1 | sed 's/Test unit written to //')
+      artifact=$(grep -o "Test unit written to [^ ]*" "$log" | tail -1 | sed "s/Test unit written to //" || true)
       result="**exit $status** ${artifact:-see $log}"
     fi
     echo "| \`$target\` | $(stat number_of_executed_units) | $(stat average_exec_per_sec) | $(stat peak_rss_mb) MB | $result |"
