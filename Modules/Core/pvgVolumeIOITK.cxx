@@ -214,10 +214,19 @@ void CheckMetaImageDataFile(const std::string& path, itk::ImageIOBase* io, std::
     CheckPayloadFits(path, bytes, FileSize(path), ratio, "the file");
     return;
   }
-  if (name.find(' ') != std::string::npos || name.find('%') != std::string::npos ||
-      name.compare(0, 4, "LIST") == 0)
+  // One data file only. A list (LIST) or a pattern ("slice%03d.raw 1 40 1") names several,
+  // and MetaIO's own parsing of them reads past its word array on a malformed name
+  // (fuzz-volume-mha: heap-buffer-overflow in MetaImage::ReadStream); a name is text.
+  if (std::any_of(name.begin(), name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
   {
-    return;
+    throw InputError(path + ": bad MetaImage header (ElementDataFile is not a file name)");
+  }
+  if (name.find('%') != std::string::npos || name.compare(0, 4, "LIST") == 0)
+  {
+    throw InputError(path + ": its data files (ElementDataFile " +
+                     name.substr(0, std::min<std::size_t>(name.size(), 40)) +
+                     ") are a list or pattern of files: PVG reads MetaImage data from one file");
   }
   const fs::path file =
     fs::path(name).is_absolute() ? fs::path(name) : fs::path(path).parent_path() / name;

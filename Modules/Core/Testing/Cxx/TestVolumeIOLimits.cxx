@@ -210,6 +210,25 @@ TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
         "MET_SHORT\nElementDataFile = short.raw\n");
   Write((folder / "short.raw").string(), std::string(1000, '\0'));
   EXPECT_NE(ReadError(mhd).find("truncated"), std::string::npos);
+  // Found by fuzz-volume-mha: a garbled "%" pattern as ElementDataFile made MetaIO read past
+  // its word array (heap-buffer-overflow). Only one data file is read; a name is text.
+  const auto header = [&](const std::string& name, const std::string& dataFile) {
+    const std::string path = (folder / name).string();
+    Write(path,
+          "ObjectType = Image\nNDims = 3\nDimSize = 6 5 4\nElementType = MET_UCHAR\n"
+          "ElementDataFile = " +
+            dataFile + "\n");
+    return path;
+  };
+  for (const auto& [path, needle] :
+       { std::make_pair(header("pattern.mhd", "slice%03d.raw 1 4 1"), "one file"),
+         std::make_pair(header("list.mhd", "LIST"), "one file"),
+         std::make_pair(header("garbled.mhd", "LPosi\x06\x06\x06itone%\x1c"), "not a file name") })
+  {
+    const std::string error = ReadError(path);
+    ExpectOneLineNaming(error, path);
+    EXPECT_NE(error.find(needle), std::string::npos) << error;
+  }
 }
 
 TEST(VolumeIOLimits, NrrdClaimingMoreThanItHolds)
