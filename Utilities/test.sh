@@ -40,7 +40,11 @@ if [ $sanitize -eq 1 ]; then
   fi
   pvg_configure_and_build "${options[@]}"
   export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:detect_stack_use_after_return=0
-  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # GCC's UBSan writes to descriptor 2, which PVG's readers capture while they run
+  # (QuietStderr): its reports go to files instead, printed (and failing the run) at the end.
+  ubsan_logs="$PVG_BUILD_DIR/Testing/sanitizer-logs"
+  rm -rf "$ubsan_logs" && mkdir -p "$ubsan_logs"
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:log_path=$ubsan_logs/ubsan
 else
   pvg_configure_and_build
 fi
@@ -57,6 +61,12 @@ fi
 preload="$(gcc -print-file-name=libasan.so):$(gcc -print-file-name=libubsan.so)"
 exec xvfb-run -a -s "-screen 0 1280x1024x24" bash -c '
   status=0
-  ctest --output-on-failure --timeout 900 -j "$1" -LE python "${@:3}" || status=$?
-  LD_PRELOAD="$2" ctest --output-on-failure --timeout 900 -j "$1" -L python "${@:3}" || status=$?
-  exit $status' sanitize "$PVG_JOBS" "$preload" "$@"
+  ctest --output-on-failure --timeout 900 -j "$2" -LE python "${@:4}" || status=$?
+  LD_PRELOAD="$3" ctest --output-on-failure --timeout 900 -j "$2" -L python "${@:4}" || status=$?
+  for log in "$1"/ubsan.*; do
+    [ -e "$log" ] || continue
+    echo "[pvg] UndefinedBehaviorSanitizer report ($log):" >&2
+    cat "$log" >&2
+    status=1
+  done
+  exit $status' sanitize "$ubsan_logs" "$PVG_JOBS" "$preload" "$@"

@@ -15,9 +15,7 @@
 #include <cstring>
 #include <iostream>
 #include <mutex>
-#include <vector>
 
-#include <dlfcn.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -68,63 +66,28 @@ std::string CleanVTKMessage(const std::string& message)
   return text;
 }
 
-// The sanitizer runtimes (ASan, UBSan) write their reports to descriptor 2 by default: while
-// stderr is captured, a report would land in the capture file and vanish with the process
-// (the sanitized suite once halted inside a PLY test with no report). Where a runtime is
-// linked, its reports go to the real stderr while stderr is quiet. Weak: absent otherwise.
+// The sanitizer runtimes write their reports to descriptor 2 by default: while stderr is
+// captured, a report would land in the capture file and vanish with the process (the sanitized
+// suite once halted inside a PLY test with no report). Where ASan is linked, its reports go to
+// the real stderr while stderr is quiet (weak: absent otherwise). GCC's UBSan is a runtime of
+// its own whose report file cannot be pointed elsewhere this way (it closes a descriptor set
+// for it); Utilities/test.sh --sanitize gives UBSan a log_path instead.
 extern "C" void __sanitizer_set_report_fd(void* fd) __attribute__((weak));
 
 namespace
 {
 bool SanitizerLogsToFile()
 {
-  for (const char* name : { "ASAN_OPTIONS", "UBSAN_OPTIONS" })
-  {
-    const char* options = std::getenv(name);
-    if (options && std::strstr(options, "log_path"))
-    {
-      return true; // reports go to a file of the user's choosing already
-    }
-  }
-  return false;
-}
-
-// Every runtime's own setter: GCC links ASan and UBSan as two libraries, each with its own
-// report file, and the weak symbol above reaches only the first (UBSan's reports, which come
-// first for an out-of-bounds store, still went to the capture). Clang's runtimes are one.
-std::vector<void (*)(void*)> ReportFdSetters()
-{
-  std::vector<void (*)(void*)> setters;
-  if (__sanitizer_set_report_fd)
-  {
-    setters.push_back(__sanitizer_set_report_fd);
-  }
-  for (const char* name : { "libasan.so.8", "libubsan.so.1", "libasan.so.6", "libasan.so.5" })
-  {
-    if (void* library = ::dlopen(name, RTLD_LAZY | RTLD_NOLOAD))
-    {
-      auto* setter =
-        reinterpret_cast<void (*)(void*)>(::dlsym(library, "__sanitizer_set_report_fd"));
-      if (setter && std::find(setters.begin(), setters.end(), setter) == setters.end())
-      {
-        setters.push_back(setter);
-      }
-    }
-  }
-  return setters;
+  const char* options = std::getenv("ASAN_OPTIONS");
+  return options && std::strstr(options, "log_path"); // reports go to a file chosen already
 }
 
 void ReportSanitizerTo(int fd)
 {
   static const bool toFile = SanitizerLogsToFile();
-  static const std::vector<void (*)(void*)> setters = ReportFdSetters();
-  if (toFile)
+  if (__sanitizer_set_report_fd && !toFile)
   {
-    return;
-  }
-  for (auto* setter : setters)
-  {
-    setter(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
   }
 }
 

@@ -226,9 +226,9 @@ TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
 TEST(MeshIOLimitsDeathTest, SanitizerReportsAreNotSwallowedByQuietStderr)
 {
   // The first sanitized run halted inside PlyCountsBeyondTheFile with no report: the readers'
-  // stderr capture (QuietStderr) had taken the sanitizer's report with it. Reports made while
-  // stderr is quiet must reach the real stderr, AddressSanitizer's and (a runtime of its own
-  // under GCC) UndefinedBehaviorSanitizer's.
+  // stderr capture (QuietStderr) had taken the sanitizer's report with it. AddressSanitizer's
+  // reports made while stderr is quiet must reach the real stderr. (GCC's UBSan writes to the
+  // log_path Utilities/test.sh --sanitize gives it.)
 #ifndef PVG_TEST_ASAN
   GTEST_SKIP() << "only meaningful in the sanitized build (Utilities/test.sh --sanitize)";
 #else
@@ -241,12 +241,5 @@ TEST(MeshIOLimitsDeathTest, SanitizerReportsAreNotSwallowedByQuietStderr)
       delete[] bytes;
     },
     "heap-buffer-overflow");
-  EXPECT_DEATH(
-    {
-      pvg::QuietStderr quiet;
-      volatile int big = std::numeric_limits<int>::max();
-      std::printf("%d\n", big + 1); // signed overflow: UBSan, fatal with -fno-sanitize-recover
-    },
-    "runtime error: signed integer overflow");
 #endif
 }
