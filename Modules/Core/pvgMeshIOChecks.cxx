@@ -188,6 +188,23 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       // In ASCII every value takes at least a digit and a separator.
       elements.back().MinimumBytes += ascii ? 2 : static_cast<std::uint64_t>(bytes);
     }
+    else if (!keyword.empty() && keyword != "comment" && keyword != "obj_info")
+    {
+      // The header has these keywords only. VTK's code skips other lines, so a garbled
+      // "property" line left an element without properties (below).
+      throw InputError(At(path, number) + "unknown PLY header line '" + keyword.substr(0, 32) +
+                       "'");
+    }
+  }
+  // An element without properties made vtkPLY::ply_close free memory it never allocated
+  // (fuzz-mesh-ply: "element fac\\ 36" followed by no property line).
+  for (const Element& element : elements)
+  {
+    if (element.Properties.empty())
+    {
+      throw InputError(path + ": bad PLY header (element '" + element.Name.substr(0, 32) +
+                       "' has no properties)");
+    }
   }
   // VTK's reader needs a vertex element (without one it dereferences null), x, y, z on
   // vertices and vertex_indices on faces (without them it frees memory it never allocated).

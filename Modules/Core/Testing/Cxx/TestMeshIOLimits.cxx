@@ -125,7 +125,15 @@ TEST(MeshIOLimits, PlyCountsBeyondTheFile)
         "float z\n"
         "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
         "0\n\n");
-  EXPECT_NE(ReadError(noIndices).find("vertex_indices"), std::string::npos) << ReadError(noIndices);
+  // Refused at the broken line now (unknown header lines are), before VTK's reader.
+  EXPECT_NE(ReadError(noIndices).find(":8: unknown PLY header line 'prope'"), std::string::npos)
+    << ReadError(noIndices);
+  const std::string noIndexList = (folder / "no-index-list.ply").string();
+  Write(noIndexList,
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+        "float z\nelement face 1\nproperty uchar flags\nend_header\n0 0 0\n1 0 0\n0 1 0\n1\n");
+  EXPECT_NE(ReadError(noIndexList).find("vertex_indices"), std::string::npos)
+    << ReadError(noIndexList);
   // Also found by fuzz-mesh-ply: no vertex element at all (a null dereference in vtkPLY).
   const std::string noVertex = (folder / "no-vertex.ply").string();
   Write(noVertex, "ply\nformat ascii 1.0\nelement vertmx 1\nproperty float x\nend_header\n0\n");
@@ -213,6 +221,28 @@ TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
   const std::string message = ReadError(path);
   ExpectOneLineNaming(message, path);
   EXPECT_NE(message.find("not text"), std::string::npos) << message;
+}
+
+TEST(MeshIOLimits, PlyElementWithoutPropertiesAndUnknownLines)
+{
+  // Found by fuzz-mesh-ply: "element fac\\ 36" followed by a garbled property line (which VTK's
+  // code skips) left an element without properties, and vtkPLY::ply_close freed memory it
+  // never allocated (SEGV). Unknown header lines and elements without properties are refused.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyElement");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                           "property float y\nproperty float z\n";
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string garbled = (folder / "garbled.ply").string();
+  Write(garbled, head + "element fac\\ 36\nforperty list uchar int vertex_ply\n" + body);
+  const std::string message = ReadError(garbled);
+  ExpectOneLineNaming(message, garbled);
+  EXPECT_NE(message.find("unknown PLY header line 'forperty'"), std::string::npos) << message;
+  const std::string bare = (folder / "bare.ply").string();
+  Write(bare, head + "element fac\\ 36\n" + body);
+  EXPECT_NE(ReadError(bare).find("has no properties"), std::string::npos) << ReadError(bare);
+  const std::string fine = (folder / "fine.ply").string();
+  Write(fine, head + "comment fine\nobj_info ok\n" + body);
+  EXPECT_EQ(pvg::ReadMesh(fine)->GetNumberOfPoints(), 3);
 }
 
 #if defined(__SANITIZE_ADDRESS__)
