@@ -209,7 +209,13 @@ void CheckMetaImageDataFile(const std::string& path, itk::ImageIOBase* io, std::
   const char* data = meta->GetMetaImagePointer()->ElementDataFileName();
   const std::string name = data ? data : "";
   const double ratio = meta->GetMetaImagePointer()->CompressedData() ? DeflateMaximumRatio : 1.0;
-  if (name.empty() || name == "LOCAL")
+  if (name.empty())
+  {
+    // MetaIO keeps the name as a C string: "\0...LOCAL" is empty here, and MetaIO then asked
+    // for an allocation of -1 bytes (fuzz-volume-mha).
+    throw InputError(path + ": bad MetaImage header (ElementDataFile is empty or not text)");
+  }
+  if (name == "LOCAL")
   {
     CheckPayloadFits(path, bytes, FileSize(path), ratio, "the file");
     return;

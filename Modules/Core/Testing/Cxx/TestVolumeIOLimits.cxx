@@ -223,6 +223,7 @@ TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
   for (const auto& [path, needle] :
        { std::make_pair(header("pattern.mhd", "slice%03d.raw 1 4 1"), "one file"),
          std::make_pair(header("list.mhd", "LIST"), "one file"),
+         std::make_pair(header("nul.mhd", std::string(8, '\0') + "LOCAL"), "not text"),
          std::make_pair(header("garbled.mhd", "LPosi\x06\x06\x06itone%\x1c"), "not a file name") })
   {
     const std::string error = ReadError(path);
