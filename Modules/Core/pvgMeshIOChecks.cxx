@@ -484,7 +484,15 @@ void CheckStlFile(const std::string& path)
   std::string head(1024, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
+  // VTK's reader takes a file as binary when its first 256 bytes hold a byte above 127, even
+  // after "solid" (fuzz-mesh-stl: such a file had its text read as a triangle count, and VTK
+  // allocated that many cells before reading any). Only a file VTK reads as ASCII skips the
+  // binary size check.
+  const auto first =
+    head.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(256, head.size()));
+  const bool text =
+    std::none_of(head.begin(), first, [](char c) { return static_cast<unsigned char>(c) > 127; });
+  if (text && head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
   {
     return; // ASCII
   }

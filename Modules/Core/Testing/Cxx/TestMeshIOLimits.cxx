@@ -245,6 +245,22 @@ TEST(MeshIOLimits, PlyElementWithoutPropertiesAndUnknownLines)
   EXPECT_EQ(pvg::ReadMesh(fine)->GetNumberOfPoints(), 3);
 }
 
+TEST(MeshIOLimits, StlThatVtkReadsAsBinaryIsCheckedAsBinary)
+{
+  // Found by fuzz-mesh-stl (a timeout): "solid ... facet" text with a byte above 127 in its
+  // first 256 bytes is binary to VTK, which allocated the triangle count bytes 80-83 spell
+  // ("0.21" here: 825372206 triangles) before reading; PVG's check had taken it as ASCII.
+  const fs::path folder = TestFolder("MeshIOLimitsStl");
+  const std::string path = (folder / "solid-binary.stl").string();
+  std::string text = "solid Visualization Toolkit generated SLA File\n facet normal 0.3736716 "
+                     "0.21573940 0.9\n  outer loop\n   vertex 0 0 0\n";
+  text[60] = static_cast<char>(0xe9);
+  Write(path, text + "   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid\n");
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("truncated STL file"), std::string::npos) << message;
+}
+
 #if defined(__SANITIZE_ADDRESS__)
 #define PVG_TEST_ASAN 1
 #elif defined(__has_feature)
