@@ -83,6 +83,17 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
     {
       line.pop_back();
     }
+    // A PLY header is text. VTK's PLY code reads it with C strings, so a NUL or other control
+    // byte inside a line makes it see another header than this check does (fuzz-mesh-ply:
+    // "element fac\0..." made vtkPLY::ply_close free memory it never allocated).
+    if (std::any_of(line.begin(), line.end(), [](char c) {
+          const auto u = static_cast<unsigned char>(c);
+          return (u < 0x20 && c != '\t') || u == 0x7f;
+        }))
+    {
+      throw InputError(path + ": bad PLY header (line " + std::to_string(number) +
+                       " holds a byte that is not text)");
+    }
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
@@ -176,6 +187,23 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
       elements.back().Properties.push_back(property);
       // In ASCII every value takes at least a digit and a separator.
       elements.back().MinimumBytes += ascii ? 2 : static_cast<std::uint64_t>(bytes);
+    }
+    else if (!keyword.empty() && keyword != "comment" && keyword != "obj_info")
+    {
+      // The header has these keywords only. VTK's code skips other lines, so a garbled
+      // "property" line left an element without properties (below).
+      throw InputError(At(path, number) + "unknown PLY header line '" + keyword.substr(0, 32) +
+                       "'");
+    }
+  }
+  // An element without properties made vtkPLY::ply_close free memory it never allocated
+  // (fuzz-mesh-ply: "element fac\\ 36" followed by no property line).
+  for (const Element& element : elements)
+  {
+    if (element.Properties.empty())
+    {
+      throw InputError(path + ": bad PLY header (element '" + element.Name.substr(0, 32) +
+                       "' has no properties)");
     }
   }
   // VTK's reader needs a vertex element (without one it dereferences null), x, y, z on
@@ -456,7 +484,15 @@ void CheckStlFile(const std::string& path)
   std::string head(1024, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
+  // VTK's reader takes a file as binary when its first 256 bytes hold a byte above 127, even
+  // after "solid" (fuzz-mesh-stl: such a file had its text read as a triangle count, and VTK
+  // allocated that many cells before reading any). Only a file VTK reads as ASCII skips the
+  // binary size check.
+  const auto first =
+    head.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(256, head.size()));
+  const bool text =
+    std::none_of(head.begin(), first, [](char c) { return static_cast<unsigned char>(c) > 127; });
+  if (text && head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
   {
     return; // ASCII
   }

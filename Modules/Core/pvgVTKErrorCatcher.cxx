@@ -8,8 +8,11 @@
 #include <vtkObjectFactory.h>
 #include <vtkXMLReader.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <mutex>
 
@@ -63,8 +66,31 @@ std::string CleanVTKMessage(const std::string& message)
   return text;
 }
 
+// The sanitizer runtimes write their reports to descriptor 2 by default: while stderr is
+// captured, a report would land in the capture file and vanish with the process (the sanitized
+// suite once halted inside a PLY test with no report). Where ASan is linked, its reports go to
+// the real stderr while stderr is quiet (weak: absent otherwise). GCC's UBSan is a runtime of
+// its own whose report file cannot be pointed elsewhere this way (it closes a descriptor set
+// for it); Utilities/test.sh --sanitize gives UBSan a log_path instead.
+extern "C" void __sanitizer_set_report_fd(void* fd) __attribute__((weak));
+
 namespace
 {
+bool SanitizerLogsToFile()
+{
+  const char* options = std::getenv("ASAN_OPTIONS");
+  return options && std::strstr(options, "log_path"); // reports go to a file chosen already
+}
+
+void ReportSanitizerTo(int fd)
+{
+  static const bool toFile = SanitizerLogsToFile();
+  if (__sanitizer_set_report_fd && !toFile)
+  {
+    __sanitizer_set_report_fd(reinterpret_cast<void*>(static_cast<std::intptr_t>(fd)));
+  }
+}
+
 std::mutex QuietMutex;
 int QuietDepth = 0;
 int SavedStderr = -1;
@@ -84,6 +110,7 @@ QuietStderr::QuietStderr()
   if (Capture)
   {
     SavedStderr = ::dup(2);
+    ReportSanitizerTo(SavedStderr);
     ::dup2(::fileno(Capture), 2);
   }
 }
@@ -98,6 +125,7 @@ QuietStderr::~QuietStderr()
   std::cerr.flush();
   std::fflush(stderr);
   ::dup2(SavedStderr, 2);
+  ReportSanitizerTo(2);
   ::close(SavedStderr);
   SavedStderr = -1;
   std::fclose(Capture);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // NIfTI, NRRD, MetaImage and DICOM through ITK: the only file with ITK's image IO, which is
 // slow to compile. Headers are checked (pvgVolumeIOChecks.cxx) before ITK reads voxels.
+#include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgVTKErrorCatcher.h"
 #include "pvgVolumeIO.h"
@@ -208,15 +209,30 @@ void CheckMetaImageDataFile(const std::string& path, itk::ImageIOBase* io, std::
   const char* data = meta->GetMetaImagePointer()->ElementDataFileName();
   const std::string name = data ? data : "";
   const double ratio = meta->GetMetaImagePointer()->CompressedData() ? DeflateMaximumRatio : 1.0;
-  if (name.empty() || name == "LOCAL")
+  if (name.empty())
+  {
+    // MetaIO keeps the name as a C string: "\0...LOCAL" is empty here, and MetaIO then asked
+    // for an allocation of -1 bytes (fuzz-volume-mha).
+    throw InputError(path + ": bad MetaImage header (ElementDataFile is empty or not text)");
+  }
+  if (name == "LOCAL")
   {
     CheckPayloadFits(path, bytes, FileSize(path), ratio, "the file");
     return;
   }
-  if (name.find(' ') != std::string::npos || name.find('%') != std::string::npos ||
-      name.compare(0, 4, "LIST") == 0)
+  // One data file only. A list (LIST) or a pattern ("slice%03d.raw 1 40 1") names several,
+  // and MetaIO's own parsing of them reads past its word array on a malformed name
+  // (fuzz-volume-mha: heap-buffer-overflow in MetaImage::ReadStream); a name is text.
+  if (std::any_of(name.begin(), name.end(),
+                  [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
   {
-    return;
+    throw InputError(path + ": bad MetaImage header (ElementDataFile is not a file name)");
+  }
+  if (name.find('%') != std::string::npos || name.compare(0, 4, "LIST") == 0)
+  {
+    throw InputError(path + ": its data files (ElementDataFile " +
+                     name.substr(0, std::min<std::size_t>(name.size(), 40)) +
+                     ") are a list or pattern of files: PVG reads MetaImage data from one file");
   }
   const fs::path file =
     fs::path(name).is_absolute() ? fs::path(name) : fs::path(path).parent_path() / name;
@@ -404,6 +420,15 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
   if (format == Format::MetaImage)
   {
     CheckMetaImageDataFile(path, io, bytes);
+  }
+  if (format == Format::Nifti)
+  {
+    // Again after ITK read the header: CheckNiftiFile leaves headers it cannot decode
+    // (sizeof_hdr not 348) to ITK, which still took a 379-byte file claiming 6 x 24576 x 64
+    // voxels (fuzz-volume-nii; up to 4 GiB allocated before "truncated"). A .nii or .nii.gz
+    // holds its voxels: raw 1:1, deflate at most 1032:1.
+    CheckPayloadFits(path, bytes, FileSize(path),
+                     EndsWith(Lower(path), ".gz") ? DeflateMaximumRatio : 1.0, "the file");
   }
   const std::size_t voxels = static_cast<std::size_t>(g.Dimensions[0]) * g.Dimensions[1] *
     static_cast<std::size_t>(g.Dimensions[2]);
@@ -620,8 +645,11 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   InitializeITK();
   std::random_device seed;
   std::mt19937_64 random(seed());
-  const fs::path temporary =
-    parent / ("." + name.string() + ".pvg-tmp-" + NewUID(random).substr(5, 12));
+  // The series is written into a temporary folder beside its destination and committed like
+  // any other output (pvgAtomicFile.h): renamed at once, or, inside a command's
+  // OutputTransaction, only when every output of the command was written.
+  AtomicFile staged((parent / name).string());
+  const fs::path temporary = staged.TemporaryPath();
   fs::create_directory(temporary, ec);
   if (ec)
   {
@@ -651,15 +679,9 @@ void WriteDicomSeries(const std::string& folder, vtkImageData* image, vtkImageDa
   }
   catch (const itk::ExceptionObject& e)
   {
-    fs::remove_all(temporary, ec);
     throw Error(folder + ": cannot write the DICOM series (" + Reason(e) + ")");
   }
-  fs::rename(temporary, target, ec);
-  if (ec)
-  {
-    fs::remove_all(temporary, ec);
-    throw Error(folder + ": cannot write (" + ec.message() + ")");
-  }
+  staged.Commit();
 }
 
 }

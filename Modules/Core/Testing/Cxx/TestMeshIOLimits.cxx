@@ -5,6 +5,7 @@
 // mesh that reads has only valid cells, so nothing downstream can crash on it.
 #include "pvgError.h"
 #include "pvgMeshIO.h"
+#include "pvgVTKErrorCatcher.h"
 
 #include "pvgCoreTestSupport.h"
 
@@ -16,9 +17,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -121,7 +125,15 @@ TEST(MeshIOLimits, PlyCountsBeyondTheFile)
         "float z\n"
         "element face 1\nprope\nrty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 "
         "0\n\n");
-  EXPECT_NE(ReadError(noIndices).find("vertex_indices"), std::string::npos) << ReadError(noIndices);
+  // Refused at the broken line now (unknown header lines are), before VTK's reader.
+  EXPECT_NE(ReadError(noIndices).find(":8: unknown PLY header line 'prope'"), std::string::npos)
+    << ReadError(noIndices);
+  const std::string noIndexList = (folder / "no-index-list.ply").string();
+  Write(noIndexList,
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty "
+        "float z\nelement face 1\nproperty uchar flags\nend_header\n0 0 0\n1 0 0\n0 1 0\n1\n");
+  EXPECT_NE(ReadError(noIndexList).find("vertex_indices"), std::string::npos)
+    << ReadError(noIndexList);
   // Also found by fuzz-mesh-ply: no vertex element at all (a null dereference in vtkPLY).
   const std::string noVertex = (folder / "no-vertex.ply").string();
   Write(noVertex, "ply\nformat ascii 1.0\nelement vertmx 1\nproperty float x\nend_header\n0\n");
@@ -186,4 +198,94 @@ TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
       }
     }
   }
+}
+
+TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
+{
+  // Found by fuzz-mesh-ply: VTK's PLY code reads the header as C strings, so a NUL inside
+  // "element fac..." made it see another header than PVG's check, and vtkPLY::ply_close freed
+  // memory it never allocated (SEGV). A header is text: a control byte in it is refused.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyNul");
+  const std::string path = (folder / "nul.ply").string();
+  const std::string garbled(
+    "\x00\x00\x00\x00\x00\x03\x08\x00\x00\x00\x0b\x00\x00\x00\x00\x00\x00\x00\x03\x0b\x00\x00\x00"
+    "\x0e\x00\x00\x00\x00\x00\x00\x00\x03\x0e\x00\x00\x00\x11\x00\x00\x00\x00\x00\x00\x00\x03\x11"
+    "\x00\x00\x00\x02\x65\x70",
+    52);
+  Write(path,
+        std::string("ply\nformat binary_little_endian 1.0\ncomment VTK generated PLY "
+                    "File\nobj_info vtkPolyData points and polygons: vtk4.0\nelement vertex "
+                    "20\nproperty float x\nproperty float y\nproperty float z\nelement fac") +
+          garbled + "\n6 3roperty list uchar int vertex_indices\nend_header\n" +
+          std::string(540, '\0'));
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("not text"), std::string::npos) << message;
+}
+
+TEST(MeshIOLimits, PlyElementWithoutPropertiesAndUnknownLines)
+{
+  // Found by fuzz-mesh-ply: "element fac\\ 36" followed by a garbled property line (which VTK's
+  // code skips) left an element without properties, and vtkPLY::ply_close freed memory it
+  // never allocated (SEGV). Unknown header lines and elements without properties are refused.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyElement");
+  const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                           "property float y\nproperty float z\n";
+  const std::string body = "end_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string garbled = (folder / "garbled.ply").string();
+  Write(garbled, head + "element fac\\ 36\nforperty list uchar int vertex_ply\n" + body);
+  const std::string message = ReadError(garbled);
+  ExpectOneLineNaming(message, garbled);
+  EXPECT_NE(message.find("unknown PLY header line 'forperty'"), std::string::npos) << message;
+  const std::string bare = (folder / "bare.ply").string();
+  Write(bare, head + "element fac\\ 36\n" + body);
+  EXPECT_NE(ReadError(bare).find("has no properties"), std::string::npos) << ReadError(bare);
+  const std::string fine = (folder / "fine.ply").string();
+  Write(fine, head + "comment fine\nobj_info ok\n" + body);
+  EXPECT_EQ(pvg::ReadMesh(fine)->GetNumberOfPoints(), 3);
+}
+
+TEST(MeshIOLimits, StlThatVtkReadsAsBinaryIsCheckedAsBinary)
+{
+  // Found by fuzz-mesh-stl (a timeout): "solid ... facet" text with a byte above 127 in its
+  // first 256 bytes is binary to VTK, which allocated the triangle count bytes 80-83 spell
+  // ("0.21" here: 825372206 triangles) before reading; PVG's check had taken it as ASCII.
+  const fs::path folder = TestFolder("MeshIOLimitsStl");
+  const std::string path = (folder / "solid-binary.stl").string();
+  std::string text = "solid Visualization Toolkit generated SLA File\n facet normal 0.3736716 "
+                     "0.21573940 0.9\n  outer loop\n   vertex 0 0 0\n";
+  text[60] = static_cast<char>(0xe9);
+  Write(path, text + "   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid\n");
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("truncated STL file"), std::string::npos) << message;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+#define PVG_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PVG_TEST_ASAN 1
+#endif
+#endif
+
+TEST(MeshIOLimitsDeathTest, SanitizerReportsAreNotSwallowedByQuietStderr)
+{
+  // The first sanitized run halted inside PlyCountsBeyondTheFile with no report: the readers'
+  // stderr capture (QuietStderr) had taken the sanitizer's report with it. AddressSanitizer's
+  // reports made while stderr is quiet must reach the real stderr. (GCC's UBSan writes to the
+  // log_path Utilities/test.sh --sanitize gives it.)
+#ifndef PVG_TEST_ASAN
+  GTEST_SKIP() << "only meaningful in the sanitized build (Utilities/test.sh --sanitize)";
+#else
+  EXPECT_DEATH(
+    {
+      pvg::QuietStderr quiet;
+      char* bytes = new char[4];
+      volatile std::size_t n = 5;
+      std::memset(bytes, 1, n); // one past the end, through ASan's memset interceptor
+      delete[] bytes;
+    },
+    "heap-buffer-overflow");
+#endif
 }
