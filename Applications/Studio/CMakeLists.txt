@@ -19,6 +19,8 @@ set(PVG_STUDIO_KIT
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
   pvgStudioMainWindowMenus.cxx
+  pvgStudioMeasure.cxx
+  pvgStudioMeasure.h
   pvgStudioOptions.cxx
   pvgStudioOptions.h
   pvgStudioRegistry.cxx

@@ -7,6 +7,8 @@
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioMainWindow.h"
+#include "pvgStudioMeasure.h"
+#include "pvgStudioScene.h"
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScreenshot.h"
@@ -19,7 +21,13 @@
 #include <QMessageBox>
 #include <QPushButton>
 
+#include "vtkPVGStroke.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkSmartPointer.h>
 
 #include <iostream>
 #include <memory>
@@ -46,6 +54,8 @@ void QuietMessages(QtMsgType type, const QMessageLogContext&, const QString& mes
 
 int main(int argc, char* argv[])
 {
+  pvg::StartStudioClock(); // --measure-responsiveness times the start-up from here
+  const double beforeMain = pvg::MillisecondsSinceProcessStart();
   for (int i = 1; i < argc; ++i)
   {
     if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
@@ -53,8 +63,9 @@ int main(int argc, char* argv[])
       std::cout << pvg::StudioUsage().toStdString(); // before QApplication: needs no display
       return 0;
     }
-    const bool screenshot = std::string(argv[i]).rfind("--screenshot", 0) == 0;
-    if (screenshot && !qEnvironmentVariableIsSet("PVG_STUDIO_VERBOSE"))
+    const bool quiet = std::string(argv[i]).rfind("--screenshot", 0) == 0 ||
+      std::string(argv[i]).rfind("--measure-responsiveness", 0) == 0;
+    if (quiet && !qEnvironmentVariableIsSet("PVG_STUDIO_VERBOSE"))
     {
       qInstallMessageHandler(QuietMessages); // before QApplication, which emits most of them
     }
@@ -80,7 +91,10 @@ int main(int argc, char* argv[])
     std::cout << pvg::StudioUsage().toStdString();
     return 0;
   }
-  const bool batch = !options.Screenshot.isEmpty();
+  // --measure-responsiveness runs the interactive path (open after show) but asks nothing.
+  const bool measure = !options.Measure.isEmpty();
+  const bool screenshot = !options.Screenshot.isEmpty();
+  const bool batch = screenshot || measure;
   if (batch)
   {
     // VTK's messages would add lines to the one line a batch run prints for bad input. The
@@ -88,12 +102,37 @@ int main(int argc, char* argv[])
     // ErrorEvent that the workflows observe on their filters.
     vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
   }
+  vtkSmartPointer<vtkPVGStroke> measureStroke;
+  if (measure)
+  {
+    // The --stroke given is replayed as mouse events, not run as a stroke file.
+    const auto strokes = options.Arguments.find(QStringLiteral("--stroke"));
+    if (strokes != options.Arguments.end())
+    {
+      measureStroke = vtkSmartPointer<vtkPVGStroke>::New();
+      // An observer takes the error from VTK's log: the one line below says it.
+      measureStroke->AddObserver(vtkCommand::ErrorEvent, vtkNew<vtkCallbackCommand>());
+      if (!measureStroke->Load(strokes->second.first().toUtf8().constData()))
+      {
+        return Fail(measureStroke->GetErrorMessage());
+      }
+      options.Arguments.erase(strokes);
+    }
+    try
+    {
+      pvg::AtomicFile probe(options.Measure.toStdString()); // the folder, before any work
+    }
+    catch (const std::exception& e)
+    {
+      return Fail(e.what());
+    }
+  }
 
   // The autosave of a studio that did not quit cleanly (pvgStudioSession.h): restored with
   // --restore, offered otherwise (never in --screenshot mode, which asks nothing).
   QJsonObject session;
   QString orphan;
-  const QStringList orphans = pvg::OrphanStudioSessions();
+  const QStringList orphans = measure ? QStringList() : pvg::OrphanStudioSessions();
   if (options.Restore && orphans.isEmpty())
   {
     return Fail("--restore: no session to restore in " + pvg::StudioSessionFolder().toStdString());
@@ -172,7 +211,14 @@ int main(int argc, char* argv[])
   {
     window.activateWorkflow(chosen->Id);
   }
-  if (batch)
+  std::unique_ptr<pvg::ResponsivenessProbe> probe;
+  if (measure)
+  {
+    probe = std::make_unique<pvg::ResponsivenessProbe>(window, options.Measure, measureStroke);
+    probe->mark(QStringLiteral("before_main"), beforeMain);
+    probe->mark(QStringLiteral("qt_and_window"), pvg::StudioClock().nsecsElapsed() / 1e6);
+  }
+  if (screenshot)
   {
     // Check the output folder before any rendering.
     try
@@ -194,11 +240,24 @@ int main(int argc, char* argv[])
   }
 
   window.show(); // lays the window out: the view has its final size from here on
-  if (!batch)
+  if (probe)
+  {
+    probe->mark(QStringLiteral("shown"), pvg::StudioClock().nsecsElapsed() / 1e6);
+  }
+  if (!screenshot)
   {
     if (!file.isEmpty())
     {
-      window.openFile(file);
+      if (!window.openFile(file) && measure)
+      {
+        return Fail(window.errorMessage().toStdString());
+      }
+      if (probe)
+      {
+        probe->mark(QStringLiteral("read"), window.scene().lastReadMilliseconds());
+        probe->mark(QStringLiteral("volume_setup"), window.scene().lastSetupMilliseconds());
+        probe->mark(QStringLiteral("opened"), pvg::StudioClock().nsecsElapsed() / 1e6);
+      }
     }
     else if (start != pvg::StudioStartData::Nothing)
     {
@@ -242,7 +301,7 @@ int main(int argc, char* argv[])
   }
 
   std::unique_ptr<pvg::ScreenshotTaker> taker;
-  if (batch)
+  if (screenshot)
   {
     taker = std::make_unique<pvg::ScreenshotTaker>(window, options.Screenshot);
   }

@@ -73,7 +73,8 @@ QString StudioUsage()
 {
   QString usage = QStringLiteral(
     "usage: pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow ID]\n"
-    "                  [--size WxH] [--screenshot OUT.png] [--restore] [WORKFLOW OPTIONS]\n"
+    "                  [--size WxH] [--screenshot OUT.png] [--restore]\n"
+    "                  [--measure-responsiveness OUT.json] [WORKFLOW OPTIONS]\n"
     "\n"
     "Shows a volume (volume rendered) or a surface mesh. With no FILE it opens the default\n"
     "head MRI (KmeansTest_T1UCharRaw.nii.gz) seen from the left. Volumes open in the volume\n"
@@ -101,6 +102,10 @@ QString StudioUsage()
     UsageRow(QStringLiteral("--restore"),
              QStringLiteral("restore the newest autosaved session of a studio that did not quit\n"
                             "cleanly, without asking (its FILE; give no other FILE)"));
+  usage += UsageRow(
+    QStringLiteral("--measure-responsiveness OUT"),
+    QStringLiteral("a benchmark: replay a stroke (--stroke FILE, else an ellipse) as mouse\n"
+                   "events 20 ms apart, then a rotation; write the times to OUT (JSON)"));
   usage += UsageRow(QStringLiteral("--help"), QStringLiteral("this text"));
   for (const StudioWorkflowInfo& info : StudioWorkflows())
   {
@@ -162,6 +167,15 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
     {
       options.Restore = true;
     }
+    else if (name == "--measure-responsiveness")
+    {
+      options.Measure = ValueOf(arguments, i, name);
+      if (!options.Measure.endsWith(".json", Qt::CaseInsensitive))
+      {
+        throw InputError("--measure-responsiveness: '" + options.Measure.toStdString() +
+                         "' must name a .json file");
+      }
+    }
     else if (name == "--screenshot")
     {
       options.Screenshot = ValueOf(arguments, i, name);
@@ -215,6 +229,11 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       options.File = argument;
       fileSeen = true;
     }
+  }
+  if (!options.Measure.isEmpty() && (!options.Screenshot.isEmpty() || options.Restore))
+  {
+    throw InputError("--measure-responsiveness runs the studio by itself: not with " +
+                     std::string(options.Restore ? "--restore" : "--screenshot"));
   }
   if (options.Restore && fileSeen)
   {

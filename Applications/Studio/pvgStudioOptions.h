@@ -5,7 +5,8 @@
  * @brief The command line of pvg-studio.
  *
  *   pvg-studio [FILE] [--preset NAME|FILE] [--view VIEW] [--workflow ID] [--size WxH]
- *              [--screenshot OUT.png] [--restore] [the options of the registered workflows]
+ *              [--screenshot OUT.png] [--restore] [--measure-responsiveness OUT.json]
+ *              [the options of the registered workflows]
  *
  * The studio's own options are parsed here; every other option belongs to a registered
  * workflow (pvgStudioRegistry.h), which lists it, checks its values and runs it. Giving a
@@ -32,6 +33,7 @@ struct StudioOptions
   QString Workflow;            ///< a registered id, or "" (the data chooses)
   WorkflowArguments Arguments; ///< the workflow's own options as given
   bool Restore = false;        ///< restore the newest orphaned session without asking
+  QString Measure;             ///< --measure-responsiveness OUT.json ("" runs normally)
   bool Help = false;
 };
 

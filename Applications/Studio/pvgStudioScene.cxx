@@ -23,6 +23,7 @@
 #include <vtkRenderer.h>
 #include <vtkVolume.h>
 
+#include <chrono>
 #include <sstream>
 
 namespace pvg
@@ -60,6 +61,10 @@ vtkPolyData* StudioScene::mesh() const
 
 void StudioScene::open(const std::string& path)
 {
+  const auto started = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
   if (IsMeshPath(path))
   {
     // A mesh written for the volume shown (in its patient frame) is drawn in its data frame.
@@ -69,7 +74,10 @@ void StudioScene::open(const std::string& path)
     {
       throw InputError(path + ": the mesh has no points");
     }
+    this->ReadMs = since(started);
+    const auto shown = std::chrono::steady_clock::now();
     this->showMesh(mesh);
+    this->SetupMs = since(shown);
   }
   else
   {
@@ -78,7 +86,10 @@ void StudioScene::open(const std::string& path)
     {
       throw InputError(path + ": the volume has no scalars");
     }
+    this->ReadMs = since(started);
+    const auto shown = std::chrono::steady_clock::now();
     this->showVolume(image);
+    this->SetupMs = since(shown);
   }
   this->Current.Path = path;
 }

@@ -77,6 +77,9 @@ public:
   void resetView(int width, int height);
 
   const Info& info() const { return this->Current; }
+  /// How long the last open() took to read the file and to set up its rendering (ms).
+  double lastReadMilliseconds() const { return this->ReadMs; }
+  double lastSetupMilliseconds() const { return this->SetupMs; }
   vtkImageData* volume() const;
   vtkPolyData* mesh() const;
 
@@ -91,6 +94,8 @@ private:
   vtkSmartPointer<vtkPolyData> Mesh;
   Info Current;
   std::string View = "left";
+  double ReadMs = 0.0;
+  double SetupMs = 0.0;
 };
 
 /// A one-line summary of the data for the status bar and the window title.

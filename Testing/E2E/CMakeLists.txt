@@ -58,6 +58,9 @@ pvg_add_e2e_test(e2e.studio.topology test_studio_topology.py STUDIO)
 pvg_add_e2e_test(e2e.studio.registry test_studio_registry.py STUDIO)
 # Autosave and recovery: a catch autosaved, the studio killed with SIGKILL, --restore shows it.
 pvg_add_e2e_test(e2e.studio.session test_studio_session.py STUDIO TIMEOUT 400)
+# Responsiveness (a benchmark, not a timed assertion): a stroke replayed as mouse events on the
+# default head, every move kept, the result shown, the times written as JSON.
+pvg_add_e2e_test(e2e.studio.responsiveness test_studio_responsiveness.py STUDIO TIMEOUT 300)
 # Sketch: a shipped script replays into the view (the torus with its hole); the script it
 # records replays with pvg sketch to the same surface; a bad script exits 2.
 pvg_add_e2e_test(e2e.studio.sketch test_studio_sketch.py STUDIO)
