@@ -12,6 +12,8 @@ set(PVG_STUDIO_KIT
   pvgFilterRun.h
   pvgStrokeInput.cxx
   pvgStrokeInput.h
+  pvgStrokeOverlay.cxx
+  pvgStrokeOverlay.h
   pvgStudioDocument.cxx
   pvgStudioDocument.h
   pvgStudioKit.cxx

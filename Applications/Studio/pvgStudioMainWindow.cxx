@@ -6,6 +6,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgStrokeOverlay.h"
 #include "pvgStudioDocument.h"
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
@@ -77,6 +78,8 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
   this->View->renderWindow()->AddRenderer(this->Scene->renderer());
   this->View->interactor()->SetInteractorStyle(this->Internals->CameraStyle);
   this->setCentralWidget(this->View);
+  // Strokes are painted above the last frame while they are drawn (pvgStrokeOverlay.h).
+  new StrokeOverlay(this->View);
 
   this->Dock = new QDockWidget(this);
   this->Dock->setObjectName(QStringLiteral("WorkflowDock"));

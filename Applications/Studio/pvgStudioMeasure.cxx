@@ -6,6 +6,7 @@
 #include "pvgCamera.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgStrokeOverlay.h"
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioScene.h"
 #include "vtkPVGInteractorStyleStroke.h"
@@ -126,6 +127,17 @@ ResponsivenessProbe::ResponsivenessProbe(StudioMainWindow& window, QString path,
   QObject::connect(window.view(), &QVTKOpenGLWidget::frameRendered, this,
                    [this](const QSize&) { this->onFrame(); });
   window.view()->installEventFilter(this);
+  // The stroke drawn by Qt over the last frame (pvgStrokeOverlay.h) counts as shown when the
+  // overlay has painted its point.
+  if (StrokeOverlay* overlay = StrokeOverlay::forInteractor(window.view()->interactor()))
+  {
+    QObject::connect(overlay, &StrokeOverlay::painted, this, [this](int points) {
+      if (this->Phase == 1)
+      {
+        this->strokeShown(points);
+      }
+    });
+  }
   this->Ticker = new QTimer(this);
   this->Ticker->setTimerType(Qt::PreciseTimer);
   this->Ticker->setInterval(1);

@@ -159,7 +159,8 @@ void vtkPVGInteractorStyleStroke::OnMouseMove()
       this->Representation->SetStroke(this->Stroke);
       this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
       const double waited = SecondsNow() - this->LastRenderEnd;
-      if (waited >= std::max(this->MinimumRenderInterval, this->LastRenderSeconds))
+      if (this->RenderWhileDrawing &&
+          waited >= std::max(this->MinimumRenderInterval, this->LastRenderSeconds))
       {
         this->RenderNow();
       }
@@ -190,7 +191,10 @@ void vtkPVGInteractorStyleStroke::OnLeftButtonUp()
   }
   this->Representation->SetStroke(this->Stroke);
   this->Representation->SetCompleted(true);
-  this->RenderNow();
+  if (this->RenderWhileDrawing)
+  {
+    this->RenderNow();
+  }
   this->InvokeEvent(StrokeCompletedEvent, this->Stroke);
 }
 
@@ -307,6 +311,7 @@ void vtkPVGInteractorStyleStroke::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Subtract: " << (this->Subtract ? "On" : "Off") << "\n";
   os << indent << "ClearStrokeOnCameraMove: " << (this->ClearStrokeOnCameraMove ? "On" : "Off")
      << "\n";
+  os << indent << "RenderWhileDrawing: " << (this->RenderWhileDrawing ? "On" : "Off") << "\n";
   os << indent << "MinimumPointDistance: " << this->MinimumPointDistance << "\n";
   os << indent << "MinimumRenderInterval: " << this->MinimumRenderInterval << "\n";
   os << indent << "Stroke: " << this->Stroke->GetNumberOfPoints() << " points\n";

@@ -16,6 +16,8 @@
  * Keys of vtkInteractorStyle (wireframe, quit, pick, stereo, ...) are not bound: the style
  * lives inside applications.
  *
+ * InteractionEvent is fired for every point added while drawing (StartInteractionEvent at the
+ * press, EndInteractionEvent at the release), so an application can draw the stroke itself.
  * At release the style fires StrokeCompletedEvent (call data: the vtkPVGStroke) with the
  * stroke in display pixels (origin bottom-left) and the camera and render-window size at the
  * time the drawing started (vtkPVGStroke::SetCamera), so the stroke replays anywhere. A stroke
@@ -89,6 +91,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether the view is rendered while a stroke is drawn (for new points, throttled by
+   * MinimumRenderInterval, and at the release). Turn it off where the application draws the
+   * stroke itself above the last rendered image (the studio's 2D overlay, issue 10): then no
+   * volume is rendered between the press and the release, every mouse move only adds a point
+   * and fires InteractionEvent, and the completed stroke appears with the next render the
+   * application asks for (after a click, which drops the stroke, the style still renders).
+   * Default on.
+   */
+  vtkSetMacro(RenderWhileDrawing, bool);
+  vtkGetMacro(RenderWhileDrawing, bool);
+  vtkBooleanMacro(RenderWhileDrawing, bool);
+  ///@}
+
+  ///@{
   /// A mouse position closer than this (pixels) to the last point is not added. Default 1.
   vtkSetClampMacro(MinimumPointDistance, double, 0.0, 100.0);
   vtkGetMacro(MinimumPointDistance, double);
@@ -126,6 +143,7 @@ protected:
   bool Drawing = false;
   bool Subtract = false;
   bool ClearStrokeOnCameraMove = true;
+  bool RenderWhileDrawing = true;
   double MinimumPointDistance = 1.0;
   double MinimumRenderInterval = 0.03;
   double LastRenderEnd = 0.0;     // seconds, steady clock

@@ -109,9 +109,21 @@ int TestInteractorStyleStroke(int, char*[])
 
   double before[3];
   renderer->GetActiveCamera()->GetPosition(before);
+  int renders = 0, interactions = 0;
+  vtkNew<vtkCallbackCommand> countRenders;
+  auto count = [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); };
+  countRenders->SetCallback(count);
+  countRenders->SetClientData(&renders);
+  window->AddObserver(vtkCommand::StartEvent, countRenders);
+  vtkNew<vtkCallbackCommand> countInteractions;
+  countInteractions->SetCallback(count);
+  countInteractions->SetClientData(&interactions);
+  style->AddObserver(vtkCommand::InteractionEvent, countInteractions);
 
   // 1. The circle.
   Play(interactor, StrokeCircleLog);
+  Check(renders > 1, "by default the view renders while a stroke is drawn");
+  Check(interactions == 70, "InteractionEvent for each of the 70 points after the press");
   Check(fired.Count == 1, "the circle fires StrokeCompletedEvent once");
   Check(fired.CallDataIsStroke, "the call data is the style's stroke");
   Check(fired.Points == 71, "the stroke has the 71 recorded points");
@@ -163,6 +175,19 @@ int TestInteractorStyleStroke(int, char*[])
   renderer->GetActiveCamera()->GetFocalPoint(focus);
   Check(Distance(after, focus) < Distance(before, focus), "the wheel dollies in");
   Check(fired.Count == 2, "the wheel fires nothing");
+
+  // 6. RenderWhileDrawing off (the studio draws the stroke itself): the circle again renders
+  // nothing from the press to the release, and still keeps and reports every point.
+  style->RenderWhileDrawingOff();
+  renders = 0;
+  interactions = 0;
+  Play(interactor, StrokeCircleLog);
+  Check(renders == 0, "RenderWhileDrawing off: no render while drawing nor at the release");
+  Check(interactions == 70, "RenderWhileDrawing off: every point still fires InteractionEvent");
+  Check(fired.Count == 3 && fired.Points == 71, "RenderWhileDrawing off: the stroke completes");
+  Check(renderer->HasViewProp(style->GetRepresentation()) &&
+          style->GetRepresentation()->IsHatched(),
+        "RenderWhileDrawing off: the completed stroke is in the scene for the next render");
 
   style->ClearStroke();
   Check(style->GetStroke()->GetNumberOfPoints() == 0, "ClearStroke empties the stroke");
