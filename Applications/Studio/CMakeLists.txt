@@ -34,10 +34,14 @@ set(PVG_STUDIO_KIT
   pvgStudioSession.cxx
   pvgStudioSession.h
   pvgStudioWorkflow.h
+  pvgVolumeFrameCache.cxx
+  pvgVolumeFrameCache.h
   pvgWorkflowPanel.cxx
   pvgWorkflowPanel.h)
 set(PVG_STUDIO_WORKFLOWS
   pvgInspectWorkflow.cxx
+  pvgCatcherCoverage.cxx
+  pvgCatcherCoverage.h
   pvgCatcherPanel.cxx
   pvgCatcherPanel.h
   pvgCatcherWorkflow.cxx

@@ -41,13 +41,14 @@ StrokeOverlay::StrokeOverlay(QVTKOpenGLWidget* view)
       this->clear(); // the new frame has the completed stroke (or what replaced it)
     }
   });
-  Overlays()[view->interactor()] = this;
+  this->Interactor = view->interactor();
+  Overlays()[this->Interactor] = this;
   this->hide();
 }
 
 StrokeOverlay::~StrokeOverlay()
 {
-  Overlays().erase(this->View->interactor());
+  Overlays().erase(this->Interactor); // the view's members may be gone already
 }
 
 StrokeOverlay* StrokeOverlay::forInteractor(vtkRenderWindowInteractor* interactor)

@@ -69,6 +69,7 @@ private:
   QPointF toWidget(double x, double y) const;
 
   QVTKOpenGLWidget* View;
+  vtkRenderWindowInteractor* Interactor; // the key of forInteractor
   QVector<QPointF> Points; // widget coordinates
   QColor Colour;
   bool Completed = false;

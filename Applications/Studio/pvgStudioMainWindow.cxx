@@ -7,6 +7,7 @@
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStrokeOverlay.h"
+#include "pvgVolumeFrameCache.h"
 #include "pvgStudioDocument.h"
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
@@ -80,6 +81,11 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
   this->setCentralWidget(this->View);
   // Strokes are painted above the last frame while they are drawn (pvgStrokeOverlay.h).
   new StrokeOverlay(this->View);
+  // Quick renders while the view changes, full quality when idle, frames reused
+  // (pvgVolumeFrameCache.h).
+  new VolumeFrameCache(this->View, this->Scene->renderer(),
+                       [this]() { return this->Scene->volumeProp(); },
+                       [this](bool interactive) { this->Scene->setInteractive(interactive); });
 
   this->Dock = new QDockWidget(this);
   this->Dock->setObjectName(QStringLiteral("WorkflowDock"));

@@ -7,6 +7,7 @@
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStrokeOverlay.h"
+#include "pvgVolumeFrameCache.h"
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioScene.h"
 #include "vtkPVGInteractorStyleStroke.h"
@@ -190,6 +191,7 @@ void ResponsivenessProbe::onRenderEvent(vtkObject*, unsigned long event, void*)
     render.Start = this->now();
     render.StrokePoints = this->shownStrokePoints();
     render.HasData = this->Window.scene().info().What != StudioScene::Kind::None;
+    render.Full = this->Window.view()->renderWindow()->GetDesiredUpdateRate() < 1.0;
     this->Renders.push_back(render);
   }
   else if (!this->Renders.isEmpty())
@@ -198,6 +200,8 @@ void ResponsivenessProbe::onRenderEvent(vtkObject*, unsigned long event, void*)
     // as the copy to the screen that follows would, so the time is the whole frame's.
     this->Window.view()->renderWindow()->WaitForCompletion();
     this->Renders.back().End = this->now();
+    VolumeFrameCache* cache = this->Window.view()->findChild<VolumeFrameCache*>();
+    this->Renders.back().Reused = cache && cache->lastRenderReused();
   }
 }
 
@@ -229,7 +233,15 @@ void ResponsivenessProbe::onFrame()
     {
       return; // the layout is still settling, or the data is not open yet
     }
-    this->FirstFrame = t;
+    if (this->FirstFrame < 0.0)
+    {
+      this->FirstFrame = t;
+    }
+    if (!this->Renders.back().Full)
+    {
+      return; // a quick frame: the full-quality one follows when the view is idle
+    }
+    this->FirstFullFrame = t;
     this->Phase = 1;
     QTimer::singleShot(static_cast<int>(Settle), this, [this]() { this->startStroke(); });
     return;
@@ -400,6 +412,7 @@ void ResponsivenessProbe::rotationTick()
   this->RotationReleased = this->now();
   this->sendMouse(QEvent::MouseButtonRelease, centre + QPointF(8.0 * RotationSteps, 0.0),
                   Qt::RightButton, Qt::NoButton);
+  // The full-quality render comes once the view is idle (pvgVolumeFrameCache.h).
   QTimer::singleShot(static_cast<int>(2 * Settle), this, [this]() { this->finish(); });
 }
 
@@ -417,12 +430,20 @@ void ResponsivenessProbe::finish()
 
   QJsonObject startup = this->Startup;
   startup.insert(QStringLiteral("first_frame_ms"), this->FirstFrame);
+  startup.insert(QStringLiteral("first_full_frame_ms"), this->FirstFullFrame);
   const Render* first = nullptr;
   for (const Render& render : this->Renders)
   {
     if (render.End > 0.0 && render.End <= this->FirstFrame)
     {
       first = &render; // the render that made the first frame at the final size
+    }
+  }
+  for (const Render& render : this->Renders)
+  {
+    if (render.Full && render.End > 0.0 && render.End <= this->FirstFullFrame)
+    {
+      startup.insert(QStringLiteral("first_full_render_ms"), render.End - render.Start);
     }
   }
   startup.insert(QStringLiteral("first_render_ms"), first ? first->End - first->Start : -1.0);
@@ -503,7 +524,8 @@ void ResponsivenessProbe::finish()
   double still = -1.0;
   for (int i = this->RendersAfterRotation; i < this->Renders.size(); ++i)
   {
-    if (this->Renders[i].Start >= this->RotationReleased && this->Renders[i].End > 0.0)
+    if (this->Renders[i].Start >= this->RotationReleased && this->Renders[i].End > 0.0 &&
+        this->Renders[i].Full)
     {
       still = this->Renders[i].End - this->Renders[i].Start; // the last one: full quality
     }
@@ -513,18 +535,37 @@ void ResponsivenessProbe::finish()
   rotation.insert(QStringLiteral("still_render_ms"), still);
   out.insert(QStringLiteral("rotation"), rotation);
 
-  // The reference: plain renders of the same scene, at full quality, in this run.
+  // The reference: full-quality renders of the same scene (no kept frame reused), in this run.
   QVector<double> plain;
-  for (int i = 0; i < 3; ++i)
+  VolumeFrameCache* cache = view->findChild<VolumeFrameCache*>();
+  for (int i = 0; i < 1; ++i) // one: a full render takes seconds on a loaded llvmpipe
   {
     const double start = this->now();
-    renderWindow->Render();
-    renderWindow->WaitForCompletion();
+    if (cache)
+    {
+      cache->renderFull();
+    }
+    else
+    {
+      renderWindow->Render();
+      renderWindow->WaitForCompletion();
+    }
     plain.push_back(this->now() - start);
   }
-  std::sort(plain.begin(), plain.end());
-  out.insert(QStringLiteral("reference_render_ms"), plain[1]);
+  out.insert(QStringLiteral("reference_render_ms"), plain[0]);
   view->render();
+
+  // Every render of the run: [start, milliseconds, full quality, kept frame reused].
+  QJsonArray renders;
+  for (const Render& r : this->Renders)
+  {
+    if (r.End > 0.0)
+    {
+      renders.append(QJsonArray{ qRound(r.Start), qRound(r.End - r.Start), QJsonValue(r.Full),
+                                 QJsonValue(r.Reused) });
+    }
+  }
+  out.insert(QStringLiteral("renders"), renders);
 
   int code = 0;
   try

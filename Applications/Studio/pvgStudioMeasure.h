@@ -74,6 +74,8 @@ private:
     double End = 0.0;
     int StrokePoints = -1; ///< points of the stroke the frame drew (-1: no stroke drawn)
     bool HasData = false;  ///< the scene held the opened data
+    bool Full = false;     ///< rendered at the still (full-quality) update rate
+    bool Reused = false;   ///< showed the kept frame of the volume (pvgVolumeFrameCache.h)
   };
   struct Move
   {
@@ -108,6 +110,7 @@ private:
   unsigned long Observers[2] = { 0, 0 };
   int Phase = 0; // 0 waiting for the first frame, 1 stroke, 2 release, 3 rotation, 4 done
   double FirstFrame = -1.0;
+  double FirstFullFrame = -1.0;
   double PressAt = 0.0;
   int MovesReceived = 0;
   int PointsRecorded = 0;

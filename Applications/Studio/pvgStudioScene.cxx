@@ -54,6 +54,16 @@ vtkImageData* StudioScene::volume() const
   return this->Volume;
 }
 
+void StudioScene::setInteractive(bool interactive)
+{
+  this->VolumeScene->SetInteractive(interactive);
+}
+
+vtkVolume* StudioScene::volumeProp() const
+{
+  return this->Volume ? this->VolumeScene->GetVolume() : nullptr;
+}
+
 vtkPolyData* StudioScene::mesh() const
 {
   return this->Mesh;

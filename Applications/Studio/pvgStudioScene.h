@@ -21,6 +21,7 @@ class vtkPVGTransferFunctionPreset;
 class vtkPVGVolumeScene;
 class vtkPolyData;
 class vtkRenderer;
+class vtkVolume;
 
 namespace pvg
 {
@@ -81,6 +82,10 @@ public:
   double lastReadMilliseconds() const { return this->ReadMs; }
   double lastSetupMilliseconds() const { return this->SetupMs; }
   vtkImageData* volume() const;
+  /// Interactive (quick) or full quality of the volume rendering (vtkPVGVolumeScene).
+  void setInteractive(bool interactive);
+  /// The volume prop in the renderer (nullptr when no volume is shown).
+  vtkVolume* volumeProp() const;
   vtkPolyData* mesh() const;
 
 private:

@@ -15,6 +15,7 @@
 #include <vtkPiecewiseFunction.h>
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
+#include <vtkGPUVolumeRayCastMapper.h>
 #include <vtkSmartVolumeMapper.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkVolume.h>
@@ -25,9 +26,31 @@
 
 vtkStandardNewMacro(vtkPVGVolumeScene);
 
+namespace
+{
+// vtkSmartVolumeMapper keeps its GPU ray caster protected; the image sample distance of the
+// interactive quality is set on it (the smart mapper forwards only the ray sample distance).
+class SmartMapper : public vtkSmartVolumeMapper
+{
+public:
+  static SmartMapper* New();
+  vtkTypeMacro(SmartMapper, vtkSmartVolumeMapper);
+  vtkGPUVolumeRayCastMapper* GetGPU() { return this->GPUMapper; }
+
+protected:
+  SmartMapper() = default;
+  ~SmartMapper() override = default;
+
+private:
+  SmartMapper(const SmartMapper&) = delete;
+  void operator=(const SmartMapper&) = delete;
+};
+vtkStandardNewMacro(SmartMapper);
+}
+
 vtkPVGVolumeScene::vtkPVGVolumeScene()
   : Preset(vtkSmartPointer<vtkPVGTransferFunctionPreset>::New())
-  , Mapper(vtkSmartPointer<vtkSmartVolumeMapper>::New())
+  , Mapper(vtkSmartPointer<SmartMapper>::New())
   , Volume(vtkSmartPointer<vtkVolume>::New())
 {
   this->Volume->SetMapper(this->Mapper);
@@ -195,11 +218,37 @@ void vtkPVGVolumeScene::Update()
   this->Mapper->SetInputData(this->RenderedImage);
   this->Mapper->SetBlendModeToComposite();
   // Fixed sampling at a third of the finest spacing: reproducible images, and fine enough that
-  // steep opacity ramps do not show as wood-grain rings.
+  // steep opacity ramps do not show as wood-grain rings. Interactive quality: see SetInteractive.
   this->Mapper->SetAutoAdjustSampleDistances(0);
-  this->Mapper->SetSampleDistance(finest / 3.0);
-  this->Mapper->SetInteractiveAdjustSampleDistances(1);
+  this->Mapper->SetInteractiveAdjustSampleDistances(0);
+  this->FinestSpacing = finest;
+  this->ApplyQuality();
   this->Volume->Modified();
+}
+
+void vtkPVGVolumeScene::SetInteractive(bool interactive)
+{
+  if (interactive != this->Interactive)
+  {
+    this->Interactive = interactive;
+    this->ApplyQuality();
+  }
+}
+
+void vtkPVGVolumeScene::ApplyQuality()
+{
+  if (this->FinestSpacing <= 0.0)
+  {
+    return;
+  }
+  // Interactive: rays every InteractiveImageSampleDistance pixels (VTK interpolates the image)
+  // sampled at the finest spacing; still: every pixel, a third of the finest spacing.
+  this->Mapper->SetSampleDistance(this->FinestSpacing / (this->Interactive ? 1.0 : 3.0));
+  if (vtkGPUVolumeRayCastMapper* gpu = static_cast<SmartMapper*>(this->Mapper.Get())->GetGPU())
+  {
+    gpu->SetAutoAdjustSampleDistances(0);
+    gpu->SetImageSampleDistance(this->Interactive ? this->InteractiveImageSampleDistance : 1.0);
+  }
 }
 
 void vtkPVGVolumeScene::GetPatientDirection(vtkImageData* image, double direction[9])
@@ -249,4 +298,7 @@ void vtkPVGVolumeScene::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Input: " << this->Input.Get() << "\n";
   os << indent << "Preset: " << (this->Preset ? this->Preset->GetName() : "(none)") << "\n";
+  os << indent << "Interactive: " << (this->Interactive ? "On" : "Off") << "\n";
+  os << indent << "InteractiveImageSampleDistance: " << this->InteractiveImageSampleDistance
+     << "\n";
 }

@@ -69,6 +69,24 @@ public:
   /// Scalar range of the first component over which presets are stretched.
   void GetScalarRange(double range[2]);
 
+  ///@{
+  /**
+   * Interactive quality, for the frames drawn while the view changes (a level of detail in the
+   * sense of VTK's interactive and still update rates): rays every
+   * InteractiveImageSampleDistance pixels, sampled at the finest voxel spacing, instead of every
+   * pixel at a third of it; InteractiveImageSampleDistance² × 3 fewer samples. Default off
+   * (full quality). Takes effect at the next render; no Update() needed.
+   */
+  void SetInteractive(bool interactive);
+  bool GetInteractive() { return this->Interactive; }
+  ///@}
+
+  ///@{
+  /// Pixels between rays at interactive quality. Default 3.
+  vtkSetClampMacro(InteractiveImageSampleDistance, double, 1.0, 10.0);
+  vtkGetMacro(InteractiveImageSampleDistance, double);
+  ///@}
+
 protected:
   vtkPVGVolumeScene();
   ~vtkPVGVolumeScene() override;
@@ -83,6 +101,11 @@ private:
   bool PresetChosen = false;
   vtkSmartPointer<vtkSmartVolumeMapper> Mapper;
   vtkSmartPointer<vtkVolume> Volume;
+  bool Interactive = false;
+  double InteractiveImageSampleDistance = 3.0;
+  double FinestSpacing = 0.0; ///< of the input, set by Update()
+
+  void ApplyQuality();
 };
 
 #endif
