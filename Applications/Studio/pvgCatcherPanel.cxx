@@ -72,6 +72,12 @@ CatcherPanel::CatcherPanel(QWidget* parent, double defaultQ)
     grid->addRow(QString::fromUtf8(name), *label);
   }
   layout->addWidget(figures);
+  this->Warning = new QLabel(this);
+  this->Warning->setObjectName(QStringLiteral("CatcherWarning"));
+  this->Warning->setWordWrap(true);
+  this->Warning->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold"));
+  this->Warning->hide();
+  layout->addWidget(this->Warning);
 
   auto* edit = new QHBoxLayout();
   this->UndoButton = new QPushButton(QStringLiteral("Undo"), this);
@@ -119,5 +125,7 @@ void CatcherPanel::showFigures(const CatcherFigures& f)
   this->SaveMask->setEnabled(f.Region);
   this->SaveSurface->setEnabled(f.Region);
   this->SaveStroke->setEnabled(f.CanSaveStroke);
+  this->Warning->setText(f.Warning);
+  this->Warning->setVisible(!f.Warning.isEmpty());
 }
 }

@@ -29,6 +29,7 @@ struct CatcherFigures
   double QUsed = 0.0;
   QString Stroke;  ///< "24 points, closed, add" or ""
   QString Timings; ///< the catcher's JSON ("" when none)
+  QString Warning; ///< why the region looks wrong and what to do ("" when it looks right)
   bool CanUndo = false;
   bool CanRedo = false;
   bool CanSaveStroke = false;
@@ -64,6 +65,9 @@ private:
   QLabel* QUsed = nullptr;
   QLabel* Stroke = nullptr;
   QLabel* Timings = nullptr;
+
+public:
+  QLabel* Warning = nullptr; ///< shown only while there is a warning
 };
 }
 

@@ -30,6 +30,7 @@
 #include "pvgCatcherWorkflow.h"
 
 #include "pvgCamera.h"
+#include "pvgCatcherCoverage.h"
 #include "pvgCatcherPanel.h"
 #include "pvgError.h"
 #include "pvgFilterRun.h"
@@ -197,6 +198,19 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   {
     state.Steps = this->current().Steps;
   }
+  if (mode != vtkPVGVolumeCatcher::SUBTRACT)
+  {
+    // A traced outline should be filled by the region's projection (pvgCatcherCoverage.h).
+    state.Coverage = StrokeCoverage(state.Mask, this->LastStroke);
+    if (state.Coverage >= 0.0 && state.Coverage < LowCoverage)
+    {
+      state.Warning =
+        QStringLiteral("The region covers only %1 % of the stroke's inside: the catch may have "
+                       "missed part of the structure. Draw an add stroke around what is "
+                       "missing, or Undo and raise Q.")
+          .arg(qRound(100.0 * state.Coverage));
+    }
+  }
   QJsonObject step;
   step.insert(
     QStringLiteral("stroke"),
@@ -208,11 +222,12 @@ bool CatcherWorkflow::run(vtkPVGStroke* stroke, bool subtract, QString* error)
   this->push(std::move(state));
 
   const RegionState& now = this->current();
-  this->status(QStringLiteral("Caught %1 voxels, %2 mL (%3, Q %4)")
-                 .arg(now.Voxels)
-                 .arg(now.MM3 / 1000.0, 0, 'f', 1)
-                 .arg(now.What)
-                 .arg(now.QUsed, 0, 'g', 4));
+  const QString caught = QStringLiteral("Caught %1 voxels, %2 mL (%3, Q %4)")
+                           .arg(now.Voxels)
+                           .arg(now.MM3 / 1000.0, 0, 'f', 1)
+                           .arg(now.What)
+                           .arg(now.QUsed, 0, 'g', 4);
+  this->status(now.Warning.isEmpty() ? caught : caught + ". " + now.Warning);
   return true;
 }
 
@@ -253,7 +268,13 @@ void CatcherWorkflow::show()
     figures.QUsed = state.QUsed;
     // The stroke and mode of this state (after Undo: of the state undone to, not the last drawn).
     figures.Stroke = state.Stroke.isEmpty() ? QString() : state.Stroke + ", " + state.What;
+    if (!figures.Stroke.isEmpty() && state.Coverage >= 0.0)
+    {
+      figures.Stroke += QStringLiteral(", region covers %1 % of its inside")
+                          .arg(qRound(100.0 * state.Coverage));
+    }
     figures.Timings = state.Timings;
+    figures.Warning = state.Warning;
     figures.CanUndo = this->Current > 0;
     figures.CanRedo = this->Current + 1 < this->History.size();
     figures.CanSaveStroke = this->LastStroke->GetNumberOfPoints() >= 2;

@@ -46,6 +46,8 @@ struct RegionState
   QString Timings; ///< the catcher's JSON
   QString What;    ///< "replace", "add", "subtract", "clear"
   QString Stroke;  ///< the stroke that made this state ("24 points, closed"), "" for none
+  double Coverage = -1.0; ///< share of the stroke's inside the region covers (pvgCatcherCoverage.h)
+  QString Warning;        ///< set when the region looks wrong for its stroke
   unsigned long Revision = 0; ///< the document revision (the volume) the mask was caught on
   /// The strokes that made this state from no region, in order (the session's replay list):
   /// {"stroke": the stroke JSON with its camera, "subtract": bool, "q": the Q asked, 0 auto}.

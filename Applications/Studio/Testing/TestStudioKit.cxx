@@ -4,6 +4,7 @@
 // error and progress events, and the document that every workflow follows (a region caught on
 // one volume does not survive another workflow opening another volume). Runs under Xvfb with
 // the xcb platform (label "image": the last test renders the studio window).
+#include "pvgCatcherCoverage.h"
 #include "pvgDataLocator.h"
 #include "pvgError.h"
 #include "pvgFilterRun.h"
@@ -12,9 +13,11 @@
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
+#include "vtkPVGStroke.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -27,15 +30,20 @@
 #include <QTimer>
 
 #include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkImageAlgorithm.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
+#include <vtkSmartPointer.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdio>
+#include <iostream>
 #include <vector>
 
 namespace
@@ -468,4 +476,107 @@ int main(int argc, char* argv[])
   QApplication app(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+namespace
+{
+/// The stroke of `path` moved `shift` pixels to the right, as a file in the temporary folder.
+std::string ShiftedStroke(const std::string& path, double shift, const std::string& name)
+{
+  vtkNew<vtkPVGStroke> stroke;
+  EXPECT_TRUE(stroke->Load(path.c_str())) << stroke->GetErrorMessage();
+  const int n = stroke->GetNumberOfPoints();
+  std::vector<std::array<double, 2>> points(n);
+  for (int i = 0; i < n; ++i)
+  {
+    stroke->GetPoint(i, points[i].data());
+  }
+  stroke->Initialize();
+  for (const auto& p : points)
+  {
+    stroke->AddPoint(p[0] + shift, p[1]);
+  }
+  const std::string out = QDir::temp().filePath(QString::fromStdString(name)).toStdString();
+  EXPECT_TRUE(stroke->Save(out.c_str())) << stroke->GetErrorMessage();
+  return out;
+}
+}
+
+// The coverage of a stroke's inside by the mask's projection (pvgCatcherCoverage.h) on a
+// synthetic case: a 20-voxel cube seen along z through a parallel camera.
+TEST(CatcherCoverage, ShareOfTheStrokedPolygon)
+{
+  vtkNew<vtkImageData> mask;
+  mask->SetDimensions(64, 64, 64);
+  mask->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  auto* labels = static_cast<unsigned char*>(mask->GetScalarPointer());
+  for (int k = 0; k < 64; ++k)
+    for (int j = 0; j < 64; ++j)
+      for (int i = 0; i < 64; ++i)
+        labels[(k * 64 + j) * 64 + i] = (i >= 22 && i < 42 && j >= 22 && j < 42 && k >= 22 && k < 42);
+  vtkNew<vtkCamera> camera;
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(31.5, 31.5, 31.5);
+  camera->SetPosition(31.5, 31.5, 300.0);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelScale(32.0); // 64 world units over 400 pixels: 6.25 px per voxel
+  camera->SetClippingRange(1, 1000);
+  auto square = [&camera](double halfWidth) {
+    vtkNew<vtkPVGStroke> stroke;
+    stroke->SetCamera(camera, 400, 400);
+    const double c = 200.0;
+    for (int side = 0; side < 4; ++side)
+      for (int t = 0; t < 20; ++t)
+      {
+        const double u = -halfWidth + 2 * halfWidth * t / 20.0;
+        const double x[4] = { u, halfWidth, -u, -halfWidth }, y[4] = { -halfWidth, u, halfWidth, -u };
+        stroke->AddPoint(c + x[side], c + y[side]);
+      }
+    return vtkSmartPointer<vtkPVGStroke>(stroke.GetPointer());
+  };
+  // The cube covers 20 voxels = 125 px square about the centre.
+  EXPECT_GT(pvg::StrokeCoverage(mask, square(60.0)), 0.95) << "a stroke on the outline";
+  const double loose = pvg::StrokeCoverage(mask, square(125.0)); // 4x the cube's area
+  EXPECT_NEAR(loose, 0.25, 0.05) << "a stroke twice the outline's width";
+  EXPECT_LT(loose, pvg::LowCoverage);
+  vtkSmartPointer<vtkPVGStroke> open = square(60.0);
+  open->SetClosedMode(0);
+  EXPECT_EQ(pvg::StrokeCoverage(mask, open), -1.0) << "an open stroke has no inside to cover";
+  EXPECT_EQ(pvg::StrokeCoverage(nullptr, square(60.0)), -1.0);
+}
+
+// Issue 10: "a poor result gives no hint". A loop around the brain is covered by the caught
+// brain and nothing is said; the same loop moved 200 px back (its inside half over the back of
+// the head, half over air) catches 88 mL covering a quarter of it, and the panel and the status
+// bar say so and suggest a correction stroke.
+TEST(StudioWindow, WarnsWhenTheRegionCoversLittleOfItsStroke)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  const std::string stroke = pvg::FindDataFile("Strokes/head-brain-left.json");
+  if (head.empty() || stroke.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head and Data/Strokes/head-brain-left.json";
+  }
+  pvg::StudioMainWindow window;
+  ASSERT_TRUE(ShowBatchWindow(window, head));
+  auto* warning = window.findChild<QLabel*>(QStringLiteral("CatcherWarning"));
+  ASSERT_NE(warning, nullptr);
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--stroke"), { QString::fromStdString(stroke) } } }, &error))
+    << error.toStdString();
+  EXPECT_TRUE(warning->isHidden()) << warning->text().toStdString();
+  EXPECT_FALSE(window.statusBar()->currentMessage().contains("covers only"));
+
+  const std::string loose = ShiftedStroke(stroke, 200.0, "pvg-kit-shifted-stroke.json");
+  window.openFile(QString::fromStdString(head)); // a new volume: the next stroke replaces
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--stroke"), { QString::fromStdString(loose) } } }, &error))
+    << error.toStdString();
+  std::remove(loose.c_str());
+  EXPECT_FALSE(warning->isHidden()) << window.statusBar()->currentMessage().toStdString();
+  EXPECT_TRUE(warning->text().contains("covers only")) << warning->text().toStdString();
+  EXPECT_TRUE(warning->text().contains("add stroke")) << warning->text().toStdString();
+  EXPECT_TRUE(window.statusBar()->currentMessage().contains("covers only"));
+  std::cout << "shifted stroke: " << warning->text().toStdString() << std::endl;
 }
