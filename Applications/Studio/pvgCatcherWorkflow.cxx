@@ -105,6 +105,8 @@ CatcherWorkflow::CatcherWorkflow()
   this->Overlay->InteractiveOff(); // strokes are drawn over the scene's renderer
   this->Overlay->AddActor(this->RegionActor);
   this->Overlay->AddActor(this->PathActor);
+  // Strokes (the subtract stroke above all) are drawn above the region, not hidden under it.
+  this->Style->SetStrokeRenderer(this->Overlay);
 }
 
 CatcherWorkflow::~CatcherWorkflow()
@@ -365,7 +367,7 @@ bool CatcherWorkflow::catchStroke(vtkPVGStroke* stroke, bool subtract, QString* 
     vtkRenderer* renderer = this->Host->scene().renderer();
     ApplyCamera(stroke->GetStroke().Camera, renderer->GetActiveCamera());
     renderer->ResetCameraClippingRange();
-    this->Style->ShowStroke(stroke, renderer, subtract);
+    this->Style->ShowStroke(stroke, this->Overlay, subtract); // above the region
   }
   const bool ok = this->run(stroke, subtract, error);
   if (!ok && this->Host)

@@ -64,6 +64,12 @@ SketchPanel::SketchPanel(QWidget* parent)
   this->Next->setWordWrap(true);
   form->addWidget(this->Figures);
   form->addWidget(this->Next);
+  // Which operation a stroke ran (a closed stroke is a contour, an open one a cut, a corner at
+  // its end a deactivation): said here, not only in the status bar.
+  this->Last = new QLabel(state);
+  this->Last->setObjectName(QStringLiteral("SketchLastOperation"));
+  this->Last->setWordWrap(true);
+  form->addWidget(this->Last);
   layout->addWidget(state);
 
   this->ExportButton = new QPushButton(QStringLiteral("Export surface..."), this);
@@ -92,6 +98,7 @@ void SketchPanel::showState(const SketchPanelState& s)
       .arg(s.UndoSteps)
       .arg(s.Operations));
   this->Next->setText(s.Next);
+  this->Last->setText(s.Last.isEmpty() ? QString() : QStringLiteral("Last: ") + s.Last);
   this->CreateButton->setEnabled(s.CanCreate);
   this->ExtrudeButton->setEnabled(s.CanExtrude);
   this->ExtrudeButton->setText(s.WaitingSecond ? QStringLiteral("Cancel extrude/sweep")

@@ -29,6 +29,7 @@ struct SketchPanelState
   int UndoSteps = 0;
   std::size_t Operations = 0;
   QString Next;
+  QString Last; ///< what the last operation did ("cut: 1234 voxels changed"), "" before any
   bool CanCreate = false;
   bool CanExtrude = false;
   bool WaitingSecond = false;
@@ -59,6 +60,7 @@ private:
   QComboBox* SizeBox = nullptr;
   QLabel* Figures = nullptr;
   QLabel* Next = nullptr;
+  QLabel* Last = nullptr;
 };
 }
 

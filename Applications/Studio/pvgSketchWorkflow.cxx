@@ -168,13 +168,14 @@ bool SketchWorkflow::run(const SketchOperation& operation, QString* error)
   this->Record.Operations.push_back(operation);
   this->Contours.clear();
   this->Style->ClearStroke();
-  this->show();
   QString what = QString::fromStdString(operation.Op);
   if (!outcome.Detail.empty() && outcome.Detail != operation.Op)
   {
     what += QStringLiteral(" (%1)").arg(QString::fromStdString(outcome.Detail));
   }
-  this->status(QStringLiteral("%1: %2 voxels changed").arg(what).arg(outcome.Changed));
+  this->LastOperation = QStringLiteral("%1: %2 voxels changed").arg(what).arg(outcome.Changed);
+  this->show();
+  this->status(this->LastOperation);
   return true;
 }
 
@@ -229,6 +230,7 @@ void SketchWorkflow::updatePanel()
   state.WaitingSecond = this->WaitingSecond;
   state.CanUndo = this->Model->CanUndo();
   state.CanRedo = this->Model->CanRedo();
+  state.Last = this->LastOperation;
   this->Panel->showState(state);
 }
 

@@ -122,6 +122,7 @@ private:
   QPointer<SketchPanel> Panel; // the dock owns it
 
   SketchScript Record;             // what the person did, replayable by `pvg sketch`
+  QString LastOperation;           // what the last operation did, for the panel
   std::size_t SavedOperations = 0; // Record.Operations.size() when the script was last saved
   std::vector<Stroke> Contours;    // closed strokes drawn since the last operation
   std::vector<Stroke> Taken; // the contours taken by Extrude/Sweep, waiting for the 2nd stroke

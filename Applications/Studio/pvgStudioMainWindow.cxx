@@ -25,6 +25,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
@@ -429,7 +430,37 @@ void StudioMainWindow::requestRender()
 
 void StudioMainWindow::showStatus(const QString& message)
 {
-  this->statusBar()->showMessage(message, 10000);
+  // Qt clips a message wider than the room beside the permanent labels in the middle of a word
+  // (issue 10: "...none of its points lies ·"). Show whole words and an ellipsis instead; the
+  // whole message is the status bar's tooltip.
+  int room = this->statusBar()->width() - 24;
+  for (QLabel* label : { this->FileLabel, this->DimensionsLabel, this->SpacingLabel,
+                         this->RangeLabel, this->PresetLabel })
+  {
+    if (label->isVisible())
+    {
+      room -= label->width();
+    }
+  }
+  const QFontMetrics metrics(this->statusBar()->font());
+  QString shown = message;
+  if (this->statusBar()->isVisible() && metrics.horizontalAdvance(message) > room)
+  {
+    const QString ellipsis = QStringLiteral(" \u2026");
+    shown.clear();
+    for (const QString& word : message.split(' ', Qt::SkipEmptyParts))
+    {
+      const QString longer = shown.isEmpty() ? word : shown + ' ' + word;
+      if (metrics.horizontalAdvance(longer + ellipsis) > room)
+      {
+        break;
+      }
+      shown = longer;
+    }
+    shown += ellipsis;
+  }
+  this->statusBar()->setToolTip(shown == message ? QString() : message);
+  this->statusBar()->showMessage(shown, 10000);
 }
 
 void StudioMainWindow::showProgress(const QString& stage, double fraction)

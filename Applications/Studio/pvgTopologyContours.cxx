@@ -19,6 +19,7 @@
 #include <QCheckBox>
 #include <QFileInfo>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
 
@@ -231,6 +232,18 @@ void TopologyWorkflow::extractFromLabels()
       return;
     }
     const std::size_t replaced = this->State.contourCount();
+    // Traced contours are work: replacing them asks first (never in batch mode).
+    if (replaced > 0 && this->Host && !this->Host->batchMode() &&
+        QMessageBox::question(
+          this->Host->dialogParent(), QStringLiteral("Contour topology"),
+          QStringLiteral("Replace the %1 traced contours with the %2 extracted from the labels?")
+            .arg(replaced)
+            .arg(contours),
+          QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Yes)
+    {
+      this->status(QStringLiteral("Kept the %1 traced contours").arg(replaced));
+      return;
+    }
     this->setStack(std::move(stack));
     this->Unsaved = true;
     this->status(

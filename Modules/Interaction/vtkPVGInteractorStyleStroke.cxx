@@ -73,6 +73,20 @@ void vtkPVGInteractorStyleStroke::ClearStroke()
   this->Stroke->Initialize();
 }
 
+void vtkPVGInteractorStyleStroke::SetStrokeRenderer(vtkRenderer* renderer)
+{
+  if (this->ShowIn != renderer)
+  {
+    this->ShowIn = renderer;
+    this->Modified();
+  }
+}
+
+vtkRenderer* vtkPVGInteractorStyleStroke::GetStrokeRenderer()
+{
+  return this->ShowIn;
+}
+
 void vtkPVGInteractorStyleStroke::ShowStroke(vtkPVGStroke* stroke, vtkRenderer* renderer,
                                              bool subtract)
 {
@@ -141,8 +155,9 @@ void vtkPVGInteractorStyleStroke::OnLeftButtonDown()
   this->Representation->SetSubtract(this->Subtract);
   this->Representation->SetCompleted(false);
   this->Representation->SetStroke(this->Stroke);
-  this->CurrentRenderer->AddViewProp(this->Representation);
-  this->StrokeRenderer = this->CurrentRenderer;
+  vtkRenderer* showIn = this->ShowIn ? this->ShowIn.GetPointer() : this->CurrentRenderer;
+  showIn->AddViewProp(this->Representation);
+  this->StrokeRenderer = showIn;
   this->Drawing = true;
   this->GrabFocus(this->EventCallbackCommand);
   this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
@@ -311,6 +326,7 @@ void vtkPVGInteractorStyleStroke::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Subtract: " << (this->Subtract ? "On" : "Off") << "\n";
   os << indent << "ClearStrokeOnCameraMove: " << (this->ClearStrokeOnCameraMove ? "On" : "Off")
      << "\n";
+  os << indent << "StrokeRenderer: " << this->ShowIn.GetPointer() << "\n";
   os << indent << "RenderWhileDrawing: " << (this->RenderWhileDrawing ? "On" : "Off") << "\n";
   os << indent << "MinimumPointDistance: " << this->MinimumPointDistance << "\n";
   os << indent << "MinimumRenderInterval: " << this->MinimumRenderInterval << "\n";

@@ -73,6 +73,17 @@ public:
   void ShowStroke(vtkPVGStroke* stroke, vtkRenderer* renderer, bool subtract);
 
   ///@{
+  /**
+   * The renderer the stroke is shown in while and after it is drawn; nullptr (the default)
+   * shows it in the renderer under the mouse, whose camera the stroke takes either way. Give
+   * a renderer of a higher layer to draw the stroke above what that layer shows (the studio's
+   * catcher: above the red region, issue 10).
+   */
+  void SetStrokeRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetStrokeRenderer();
+  ///@}
+
+  ///@{
   /// Clear the shown stroke when the camera starts to move. Default on.
   vtkSetMacro(ClearStrokeOnCameraMove, bool);
   vtkGetMacro(ClearStrokeOnCameraMove, bool);
@@ -140,6 +151,7 @@ protected:
   vtkPVGStroke* Stroke;
   vtkPVGStrokeRepresentation* Representation;
   vtkWeakPointer<vtkRenderer> StrokeRenderer; // where the representation was added
+  vtkWeakPointer<vtkRenderer> ShowIn;         // SetStrokeRenderer
   bool Drawing = false;
   bool Subtract = false;
   bool ClearStrokeOnCameraMove = true;

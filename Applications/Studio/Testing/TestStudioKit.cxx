@@ -13,30 +13,42 @@
 #include "pvgStudioMainWindow.h"
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
+#include "pvgStudioScene.h"
+#include "vtkPVGInteractorStyleStroke.h"
 #include "vtkPVGStroke.h"
+#include "vtkPVGStrokeRepresentation.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QFontMetrics>
 #include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSlider>
 #include <QStatusBar>
 #include <QTimer>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
 #include <vtkImageAlgorithm.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
+#include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 
 #include <gtest/gtest.h>
@@ -579,4 +591,244 @@ TEST(StudioWindow, WarnsWhenTheRegionCoversLittleOfItsStroke)
   EXPECT_TRUE(warning->text().contains("add stroke")) << warning->text().toStdString();
   EXPECT_TRUE(window.statusBar()->currentMessage().contains("covers only"));
   std::cout << "shifted stroke: " << warning->text().toStdString() << std::endl;
+}
+
+// Issue 10's details in the volume catcher: strokes are drawn in the layer above the red region
+// (a subtract stroke is not hidden under it), and after Undo the "Last stroke" line describes
+// the stroke of the state now shown (its mode), not the one undone.
+TEST(StudioWindow, CatcherStrokeAboveTheRegionAndUndoneLastStroke)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  const std::string stroke = pvg::FindDataFile("Strokes/head-brain-left.json");
+  if (head.empty() || stroke.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head and Data/Strokes/head-brain-left.json";
+  }
+  pvg::StudioMainWindow window;
+  ASSERT_TRUE(ShowBatchWindow(window, head));
+  const QString path = QString::fromStdString(stroke);
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments({ { QStringLiteral("--stroke"), { path, path } } }, &error))
+    << error.toStdString(); // the second one adds
+  auto* style = vtkPVGInteractorStyleStroke::SafeDownCast(
+    window.view()->interactor()->GetInteractorStyle());
+  ASSERT_NE(style, nullptr);
+  int layer = -1;
+  vtkRendererCollection* renderers = window.view()->renderWindow()->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* renderer = renderers->GetNextItem())
+  {
+    if (renderer->HasViewProp(style->GetRepresentation()))
+    {
+      layer = renderer->GetLayer();
+    }
+  }
+  EXPECT_EQ(layer, 1) << "the stroke is drawn in the region's layer, above it";
+
+  auto lastStroke = [&window]() {
+    for (QLabel* label : window.findChildren<QLabel*>())
+    {
+      if (label->text().contains(QStringLiteral("points, ")))
+      {
+        return label->text();
+      }
+    }
+    return QString();
+  };
+  EXPECT_TRUE(lastStroke().contains(QStringLiteral(", add"))) << lastStroke().toStdString();
+  QPushButton* undo = nullptr;
+  for (QPushButton* button : window.findChildren<QPushButton*>())
+  {
+    if (button->text() == QStringLiteral("Undo"))
+    {
+      undo = button;
+    }
+  }
+  ASSERT_NE(undo, nullptr);
+  undo->click();
+  EXPECT_TRUE(lastStroke().contains(QStringLiteral(", replace"))) << lastStroke().toStdString();
+  EXPECT_FALSE(lastStroke().contains(QStringLiteral(", add"))) << lastStroke().toStdString();
+}
+
+// A status message wider than the room beside the permanent labels shows whole words and an
+// ellipsis, never a word cut in two; the whole message is the status bar's tooltip.
+TEST(StudioWindow, StatusShowsWholeWords)
+{
+  pvg::StudioMainWindow window;
+  ShowBatchWindow(window);
+  const QString shortMessage = QStringLiteral("Caught 131260 voxels");
+  window.showStatus(shortMessage);
+  EXPECT_EQ(window.statusBar()->currentMessage(), shortMessage);
+  EXPECT_TRUE(window.statusBar()->toolTip().isEmpty());
+  QString longMessage = QStringLiteral("Volume catcher: the stroke misses the volume:");
+  for (int i = 0; i < 12; ++i)
+  {
+    longMessage += QStringLiteral(" none of its points lies over the data, draw it over the head");
+  }
+  window.showStatus(longMessage);
+  const QString shown = window.statusBar()->currentMessage();
+  ASSERT_TRUE(shown.endsWith(QStringLiteral(" \u2026"))) << shown.toStdString();
+  const QString words = shown.chopped(2);
+  EXPECT_TRUE(longMessage.startsWith(words)) << shown.toStdString();
+  EXPECT_EQ(longMessage.at(words.size()), QChar(' ')) << "the last word shown is whole";
+  EXPECT_LT(QFontMetrics(window.statusBar()->font()).horizontalAdvance(shown),
+            window.statusBar()->width());
+  EXPECT_EQ(window.statusBar()->toolTip(), longMessage);
+}
+
+// File > Open: typing an absolute path into the dialog's file name and accepting opens it.
+TEST(StudioWindow, OpenDialogTakesATypedAbsolutePath)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  if (head.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head";
+  }
+  pvg::StudioMainWindow window; // not batch mode: the dialog is shown
+  window.resize(900, 700);
+  window.show();
+  QApplication::processEvents();
+  QAction* open = nullptr;
+  for (QAction* action : window.findChildren<QAction*>())
+  {
+    if (action->shortcut() == QKeySequence(QKeySequence::Open))
+    {
+      open = action;
+    }
+  }
+  ASSERT_NE(open, nullptr);
+  bool typed = false;
+  QTimer::singleShot(300, [&typed, &head]() {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog)
+    {
+      return;
+    }
+    auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+    if (name)
+    {
+      name->setText(QString::fromStdString(head)); // as typed, from another folder
+      typed = true;
+    }
+    QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+  });
+  open->trigger();
+  Drain();
+  ASSERT_TRUE(typed) << "no Qt file dialog with a file name field was shown";
+  EXPECT_EQ(window.document().path().toStdString(), head);
+  EXPECT_EQ(window.scene().info().What, pvg::StudioScene::Kind::Volume);
+}
+
+// Contour topology: Extract from labels asks before it replaces traced contours (Cancel keeps
+// them, Yes replaces them); the sketch panel says which operation the last stroke ran.
+TEST(StudioWindow, ExtractFromLabelsAsksBeforeReplacingContours)
+{
+  const std::string labels = pvg::FindDataFile("KmeansTest_T1RawSkullStrip.nii.gz");
+  const std::string stack = pvg::FindDataFile("Contours/handle.json");
+  if (labels.empty() || stack.empty())
+  {
+    GTEST_SKIP() << "needs ITK's KmeansTest_T1RawSkullStrip.nii.gz and Data/Contours/handle.json";
+  }
+  pvg::StudioMainWindow window; // not batch mode: it may ask
+  window.resize(900, 700);
+  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
+  ASSERT_TRUE(window.openFile(QString::fromStdString(labels)));
+  window.show();
+  QApplication::processEvents();
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--contours"), { QString::fromStdString(stack) } } }, &error))
+    << error.toStdString();
+  auto contours = [&window]() {
+    return window.sessionJson()
+      .value(QStringLiteral("workflows"))
+      .toObject()
+      .value(QStringLiteral("topology"))
+      .toObject()
+      .value(QStringLiteral("contours"))
+      .toString();
+  };
+  const QString traced = contours();
+  ASSERT_FALSE(traced.isEmpty());
+  QPushButton* extract = nullptr;
+  for (QPushButton* button : window.findChildren<QPushButton*>())
+  {
+    if (button->text() == QStringLiteral("Extract from labels"))
+    {
+      extract = button;
+    }
+  }
+  ASSERT_NE(extract, nullptr);
+  bool asked = false;
+  AnswerNextQuestion(QMessageBox::Cancel, &asked);
+  extract->click();
+  Drain();
+  EXPECT_TRUE(asked) << "traced contours: Extract asks";
+  EXPECT_EQ(contours(), traced) << "Cancel keeps the traced contours";
+  asked = false;
+  AnswerNextQuestion(QMessageBox::Yes, &asked);
+  extract->click();
+  Drain();
+  EXPECT_TRUE(asked);
+  EXPECT_NE(contours(), traced) << "Yes replaces them with the labels' contours";
+}
+
+TEST(StudioWindow, SketchPanelSaysWhichOperationRan)
+{
+  const std::string script = pvg::FindDataFile("Sketch/torus.json");
+  if (script.empty())
+  {
+    GTEST_SKIP() << "needs Data/Sketch/torus.json";
+  }
+  pvg::StudioMainWindow window;
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("sketch")));
+  window.show();
+  QApplication::processEvents();
+  auto* last = window.findChild<QLabel*>(QStringLiteral("SketchLastOperation"));
+  ASSERT_NE(last, nullptr);
+  EXPECT_TRUE(last->text().isEmpty());
+  QString error;
+  ASSERT_TRUE(window.runWorkflowArguments(
+    { { QStringLiteral("--script"), { QString::fromStdString(script) } } }, &error))
+    << error.toStdString();
+  QFile file(QString::fromStdString(script));
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QJsonArray operations =
+    QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("operations")).toArray();
+  ASSERT_FALSE(operations.isEmpty());
+  const QString op = operations.last().toObject().value(QStringLiteral("op")).toString();
+  EXPECT_TRUE(last->text().startsWith(QStringLiteral("Last: ") + op)) << last->text().toStdString();
+  EXPECT_TRUE(last->text().contains(QStringLiteral("voxels changed"))) << last->text().toStdString();
+}
+
+// Contour topology opens on the volume's middle slice (slice 0 of the head is black), whether
+// the volume was opened before or after the workflow was chosen.
+TEST(StudioWindow, TopologyOpensOnTheMiddleSlice)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  if (head.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head";
+  }
+  for (const bool topologyFirst : { false, true })
+  {
+    pvg::StudioMainWindow window;
+    window.setBatchMode(true);
+    window.resize(900, 700);
+    if (topologyFirst)
+    {
+      ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
+    }
+    ASSERT_TRUE(window.openFile(QString::fromStdString(head)));
+    ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
+    window.show();
+    QApplication::processEvents();
+    auto* slider = window.findChild<QSlider*>(QStringLiteral("TopologySlice"));
+    ASSERT_NE(slider, nullptr);
+    const int slices = window.document().volume()->GetDimensions()[2];
+    EXPECT_EQ(slider->maximum(), slices - 1);
+    EXPECT_EQ(slider->value(), slices / 2) << (topologyFirst ? "chosen first" : "opened first");
+  }
 }

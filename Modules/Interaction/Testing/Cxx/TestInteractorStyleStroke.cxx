@@ -189,6 +189,25 @@ int TestInteractorStyleStroke(int, char*[])
           style->GetRepresentation()->IsHatched(),
         "RenderWhileDrawing off: the completed stroke is in the scene for the next render");
 
+  // 7. SetStrokeRenderer: the stroke is shown in a renderer of a higher layer (above what that
+  // layer draws), while it still takes the camera of the renderer under the mouse.
+  vtkNew<vtkRenderer> above;
+  above->SetLayer(1);
+  above->InteractiveOff();
+  above->SetActiveCamera(renderer->GetActiveCamera());
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(above);
+  style->SetStrokeRenderer(above);
+  Play(interactor, StrokeCircleLog);
+  Check(fired.Count == 4, "the circle completes with a stroke renderer");
+  Check(above->HasViewProp(style->GetRepresentation()), "shown in the stroke renderer");
+  Check(!renderer->HasViewProp(style->GetRepresentation()), "not in the renderer below");
+  renderer->GetActiveCamera()->GetPosition(before);
+  Check(Distance(fired.Position, before) < 1e-9, "the stroke holds the poked renderer's camera");
+  style->ClearStroke();
+  Check(!above->HasViewProp(style->GetRepresentation()), "ClearStroke removes it from there");
+  style->SetStrokeRenderer(nullptr);
+
   style->ClearStroke();
   Check(style->GetStroke()->GetNumberOfPoints() == 0, "ClearStroke empties the stroke");
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
