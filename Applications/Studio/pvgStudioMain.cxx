@@ -239,6 +239,22 @@ int main(int argc, char* argv[])
     }
   }
 
+  if (!screenshot && !file.isEmpty())
+  {
+    // Opened before the window is shown, so that its first frame is the data's, not an empty
+    // view (a frame costs hundreds of ms on llvmpipe); setView below places the camera for the
+    // view's final size.
+    if (!window.openFile(file) && measure)
+    {
+      return Fail(window.errorMessage().toStdString());
+    }
+    if (probe)
+    {
+      probe->mark(QStringLiteral("read"), window.scene().lastReadMilliseconds());
+      probe->mark(QStringLiteral("volume_setup"), window.scene().lastSetupMilliseconds());
+      probe->mark(QStringLiteral("opened"), pvg::StudioClock().nsecsElapsed() / 1e6);
+    }
+  }
   window.show(); // lays the window out: the view has its final size from here on
   if (probe)
   {
@@ -246,20 +262,7 @@ int main(int argc, char* argv[])
   }
   if (!screenshot)
   {
-    if (!file.isEmpty())
-    {
-      if (!window.openFile(file) && measure)
-      {
-        return Fail(window.errorMessage().toStdString());
-      }
-      if (probe)
-      {
-        probe->mark(QStringLiteral("read"), window.scene().lastReadMilliseconds());
-        probe->mark(QStringLiteral("volume_setup"), window.scene().lastSetupMilliseconds());
-        probe->mark(QStringLiteral("opened"), pvg::StudioClock().nsecsElapsed() / 1e6);
-      }
-    }
-    else if (start != pvg::StudioStartData::Nothing)
+    if (file.isEmpty() && start != pvg::StudioStartData::Nothing)
     {
       window.showStatus(QStringLiteral("The default head was not found: open a file"));
     }

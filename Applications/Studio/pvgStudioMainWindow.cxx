@@ -469,6 +469,7 @@ void StudioMainWindow::showProgress(const QString& stage, double fraction)
   {
     this->StageLabel->hide();
     this->Progress->hide();
+    this->ProgressPainted.invalidate();
     return;
   }
   const int percent = static_cast<int>(std::lround(100.0 * std::min(fraction, 1.0)));
@@ -484,9 +485,15 @@ void StudioMainWindow::showProgress(const QString& stage, double fraction)
   this->Progress->setValue(percent);
   this->StageLabel->show();
   this->Progress->show();
-  // The operation runs on this thread: paint the two widgets now, not after it returns.
-  this->StageLabel->repaint();
-  this->Progress->repaint();
+  // The operation runs on this thread: paint the two widgets now, not after it returns. At most
+  // every 100 ms: each paint composes the whole window with the GL view, tens of milliseconds
+  // on llvmpipe, and a person reads no faster.
+  if (!this->ProgressPainted.isValid() || this->ProgressPainted.elapsed() >= 100)
+  {
+    this->StageLabel->repaint();
+    this->Progress->repaint();
+    this->ProgressPainted.start();
+  }
 }
 
 bool StudioMainWindow::mayDiscardResults(const QString& question)

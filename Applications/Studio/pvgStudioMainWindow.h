@@ -19,6 +19,7 @@
 
 #include "pvgStudioWorkflow.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <memory>
@@ -144,6 +145,7 @@ private:
   QString LastDirectory;
   QString SessionFile;    // "" until startAutosave
   QByteArray LastSession; // what was last written there
+  QElapsedTimer ProgressPainted; // since the progress widgets were last painted
 };
 }
 

@@ -222,6 +222,14 @@ void ResponsivenessProbe::onFrame()
 {
   const double t = this->now();
   this->FrameTimes.push_back(t);
+  // A frame shows full quality when a full-quality render came since the last frame (a frame
+  // drawn from the kept image of that render shows it too).
+  bool full = false;
+  for (int i = this->RendersAtLastFrame; i < this->Renders.size(); ++i)
+  {
+    full = full || this->Renders[i].Full;
+  }
+  this->RendersAtLastFrame = static_cast<int>(this->Renders.size());
   if (this->Phase == 0)
   {
     QVTKOpenGLWidget* view = this->Window.view();
@@ -237,7 +245,7 @@ void ResponsivenessProbe::onFrame()
     {
       this->FirstFrame = t;
     }
-    if (!this->Renders.back().Full)
+    if (!full)
     {
       return; // a quick frame: the full-quality one follows when the view is idle
     }
@@ -561,8 +569,8 @@ void ResponsivenessProbe::finish()
   {
     if (r.End > 0.0)
     {
-      renders.append(QJsonArray{ qRound(r.Start), qRound(r.End - r.Start), QJsonValue(r.Full),
-                                 QJsonValue(r.Reused) });
+      renders.append(QJsonArray{ qRound(r.Start), qRound(r.End - r.Start), QJsonValue(r.Full ? true : false),
+                                 QJsonValue(r.Reused ? true : false) });
     }
   }
   out.insert(QStringLiteral("renders"), renders);

@@ -115,6 +115,7 @@ private:
   int MovesReceived = 0;
   int PointsRecorded = 0;
   double ReleaseSent = 0.0, ReleaseReturned = 0.0, ResultShown = -1.0;
+  int RendersAtLastFrame = 0;
   int RendersBeforeRelease = 0;
   int FramesBeforeRelease = 0;
   int RotationMoves = 0;
