@@ -206,6 +206,7 @@ int main(int argc, char* argv[])
 
   pvg::StudioMainWindow window;
   window.setBatchMode(batch);
+  window.setFullQualityFrames(screenshot); // a picture is taken of its first frame
   window.resize(options.Size);
   if (chosen)
   {

@@ -143,6 +143,14 @@ QSize StudioMainWindow::viewPixelSize() const
                static_cast<int>(std::lround(this->View->height() * ratio)));
 }
 
+void StudioMainWindow::setFullQualityFrames(bool full)
+{
+  if (auto* cache = this->View->findChild<VolumeFrameCache*>())
+  {
+    cache->setAlwaysFull(full);
+  }
+}
+
 bool StudioMainWindow::openFile(const QString& path)
 {
   try
@@ -439,7 +447,8 @@ void StudioMainWindow::showStatus(const QString& message)
   {
     if (label->isVisible())
     {
-      room -= label->width();
+      // The hint: a label whose text just changed is not laid out to its width yet.
+      room -= std::max(label->width(), label->sizeHint().width()) + 8;
     }
   }
   const QFontMetrics metrics(this->statusBar()->font());

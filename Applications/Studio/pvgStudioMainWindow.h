@@ -49,6 +49,9 @@ public:
   /// In batch mode (--screenshot) errors are not shown in message boxes; the caller reports
   /// errorMessage(). Off by default.
   void setBatchMode(bool batch) { this->Batch = batch; }
+  /// Every frame of the view at full quality, never the quick interactive one nor a kept
+  /// image (pvgVolumeFrameCache.h): for --screenshot. Off by default.
+  void setFullQualityFrames(bool full);
   /// The last error, one line ("" if none).
   const QString& errorMessage() const { return this->LastError; }
 

@@ -69,9 +69,15 @@ VolumeFrameCache::VolumeFrameCache(QVTKOpenGLWidget* view, vtkRenderer* renderer
 VolumeFrameCache::~VolumeFrameCache()
 {
   // The view may be gone already (the cache is its child): its render window is held here.
-  this->Renderer->RemoveObserver(this->Observers[0]);
-  this->Renderer->RemoveObserver(this->Observers[1]);
-  this->Window->RemoveObserver(this->Observers[2]);
+  if (this->Renderer)
+  {
+    this->Renderer->RemoveObserver(this->Observers[0]);
+    this->Renderer->RemoveObserver(this->Observers[1]);
+  }
+  if (this->Window)
+  {
+    this->Window->RemoveObserver(this->Observers[2]);
+  }
 }
 
 VolumeFrameCache::Key VolumeFrameCache::currentKey(vtkVolume* volume) const
@@ -122,10 +128,11 @@ bool VolumeFrameCache::onlyOverlaysBeside(vtkVolume* volume) const
 
 void VolumeFrameCache::onWindowStart(vtkObject*, unsigned long, void*)
 {
-  this->View->renderWindow()->SetDesiredUpdateRate(this->Refining ? StillRate : InteractiveRate);
+  const bool full = this->Refining || this->AlwaysFull;
+  this->View->renderWindow()->SetDesiredUpdateRate(full ? StillRate : InteractiveRate);
   if (this->Quality)
   {
-    this->Quality(!this->Refining);
+    this->Quality(!full);
   }
 }
 
@@ -158,6 +165,10 @@ void VolumeFrameCache::onStart(vtkObject*, unsigned long, void*)
     return;
   }
   const bool overlaysOnly = this->onlyOverlaysBeside(volume);
+  if (this->AlwaysFull)
+  {
+    return; // every frame cast at full quality (pictures), nothing kept
+  }
   if (!this->Refining && this->HaveFrame && overlaysOnly && this->currentKey(volume) == this->FrameKey)
   {
     // The same view of the same volume: its image underneath, no rays cast.

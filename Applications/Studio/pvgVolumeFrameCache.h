@@ -28,7 +28,10 @@
 #include <QObject>
 
 #include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
+#include <vtkWeakPointer.h>
 
 #include <array>
 #include <functional>
@@ -38,8 +41,6 @@ class QTimer;
 class vtkImageData;
 class vtkObject;
 class vtkProp;
-class vtkRenderWindow;
-class vtkRenderer;
 class vtkTexture;
 class vtkVolume;
 
@@ -49,6 +50,8 @@ class QVTKOpenGLWidget;
 
 class VolumeFrameCache : public QObject
 {
+  Q_OBJECT // findChild<VolumeFrameCache*> must not match any QObject
+
 public:
   /// `volume` returns the volume prop shown (nullptr when none); `quality(true)` switches the
   /// volume rendering to its interactive quality (vtkPVGVolumeScene::SetInteractive), false
@@ -65,6 +68,9 @@ public:
   /// Renders now at full quality, never from the kept image; returns the milliseconds it took
   /// (to the end of the GPU's work): the reference of --measure-responsiveness.
   double renderFull();
+
+  /// Every frame at full quality, cast anew (for pictures: --screenshot). Default off.
+  void setAlwaysFull(bool full) { this->AlwaysFull = full; }
 
   /// Whether the last render of the scene reused the cached frame.
   bool lastRenderReused() const { return this->Reused; }
@@ -84,11 +90,14 @@ private:
   void refine();
 
   QVTKOpenGLWidget* View;
-  vtkSmartPointer<vtkRenderer> Renderer;
-  vtkSmartPointer<vtkRenderWindow> Window;
+  // Weak: the view and the scene own them and must release them while the GL context lives
+  // (the cache, a child of the view, may outlive both).
+  vtkWeakPointer<vtkRenderer> Renderer;
+  vtkWeakPointer<vtkRenderWindow> Window;
   std::function<vtkVolume*()> Volume;
   std::function<void(bool)> Quality;
   bool ButtonsDown = false;
+  bool AlwaysFull = false;
   vtkNew<vtkImageData> Frame;
   vtkNew<vtkTexture> Texture;
   Key FrameKey{};

@@ -589,7 +589,11 @@ TEST(StudioWindow, WarnsWhenTheRegionCoversLittleOfItsStroke)
   EXPECT_FALSE(warning->isHidden()) << window.statusBar()->currentMessage().toStdString();
   EXPECT_TRUE(warning->text().contains("covers only")) << warning->text().toStdString();
   EXPECT_TRUE(warning->text().contains("add stroke")) << warning->text().toStdString();
-  EXPECT_TRUE(window.statusBar()->currentMessage().contains("covers only"));
+  // The status bar says it too (whole, or in words up to an ellipsis with all of it as tooltip).
+  const QString status = window.statusBar()->toolTip().isEmpty()
+    ? window.statusBar()->currentMessage()
+    : window.statusBar()->toolTip();
+  EXPECT_TRUE(status.contains("covers only")) << status.toStdString();
   std::cout << "shifted stroke: " << warning->text().toStdString() << std::endl;
 }
 
