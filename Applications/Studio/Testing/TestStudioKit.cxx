@@ -14,6 +14,7 @@
 #include "pvgStudioOptions.h"
 #include "pvgStudioRegistry.h"
 #include "pvgStudioScene.h"
+#include "pvgVolumeFrameCache.h"
 #include "vtkPVGInteractorStyleStroke.h"
 #include "vtkPVGStroke.h"
 #include "vtkPVGStrokeRepresentation.h"
@@ -835,4 +836,47 @@ TEST(StudioWindow, TopologyOpensOnTheMiddleSlice)
     EXPECT_EQ(slider->maximum(), slices - 1);
     EXPECT_EQ(slider->value(), slices / 2) << (topologyFirst ? "chosen first" : "opened first");
   }
+}
+
+// The volume's kept image (pvgVolumeFrameCache.h): after the full-quality frame that follows
+// idle time, a render of the same view reuses it and shows the same picture as a full-quality
+// cast; a camera move casts again, at interactive quality.
+TEST(StudioWindow, KeptVolumeFrameShowsWhatAFullRenderShows)
+{
+  const std::string head = pvg::DefaultHeadVolume();
+  if (head.empty())
+  {
+    GTEST_SKIP() << "needs the ITK example head";
+  }
+  pvg::StudioMainWindow window;
+  ASSERT_TRUE(ShowBatchWindow(window, head));
+  auto* cache = window.view()->findChild<pvg::VolumeFrameCache*>();
+  ASSERT_NE(cache, nullptr);
+  QElapsedTimer clock;
+  clock.start();
+  while (!cache->lastRenderFull() && clock.elapsed() < 60000)
+  {
+    QApplication::processEvents(QEventLoop::AllEvents, 50); // the full frame after idle
+  }
+  ASSERT_TRUE(cache->lastRenderFull()) << "no full-quality frame within 60 s";
+  const QImage full = window.view()->grabFrame();
+  window.requestRender();
+  const QImage kept = window.view()->grabFrame();
+  EXPECT_TRUE(cache->lastRenderReused()) << "the same view: the kept image";
+  ASSERT_EQ(full.size(), kept.size());
+  long differ = 0;
+  for (int y = 0; y < full.height(); ++y)
+  {
+    for (int x = 0; x < full.width(); ++x)
+    {
+      const QRgb a = full.pixel(x, y), b = kept.pixel(x, y);
+      differ += std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+          std::abs(qBlue(a) - qBlue(b)) > 12;
+    }
+  }
+  EXPECT_LT(differ, full.width() * full.height() / 200) << differ << " pixels differ";
+  window.setView(QStringLiteral("anterior"));
+  window.view()->grabFrame();
+  EXPECT_FALSE(cache->lastRenderReused()) << "another view: cast anew";
+  EXPECT_FALSE(cache->lastRenderFull()) << "at interactive quality first";
 }
