@@ -12,6 +12,8 @@ set(PVG_STUDIO_KIT
   pvgFilterRun.h
   pvgStrokeInput.cxx
   pvgStrokeInput.h
+  pvgStrokeOverlay.cxx
+  pvgStrokeOverlay.h
   pvgStudioDocument.cxx
   pvgStudioDocument.h
   pvgStudioKit.cxx
@@ -19,6 +21,8 @@ set(PVG_STUDIO_KIT
   pvgStudioMainWindow.cxx
   pvgStudioMainWindow.h
   pvgStudioMainWindowMenus.cxx
+  pvgStudioMeasure.cxx
+  pvgStudioMeasure.h
   pvgStudioOptions.cxx
   pvgStudioOptions.h
   pvgStudioRegistry.cxx
@@ -30,10 +34,14 @@ set(PVG_STUDIO_KIT
   pvgStudioSession.cxx
   pvgStudioSession.h
   pvgStudioWorkflow.h
+  pvgVolumeFrameCache.cxx
+  pvgVolumeFrameCache.h
   pvgWorkflowPanel.cxx
   pvgWorkflowPanel.h)
 set(PVG_STUDIO_WORKFLOWS
   pvgInspectWorkflow.cxx
+  pvgCatcherCoverage.cxx
+  pvgCatcherCoverage.h
   pvgCatcherPanel.cxx
   pvgCatcherPanel.h
   pvgCatcherWorkflow.cxx

@@ -6,6 +6,8 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgQVTKOpenGLWidget.h"
+#include "pvgStrokeOverlay.h"
+#include "pvgVolumeFrameCache.h"
 #include "pvgStudioDocument.h"
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
@@ -23,6 +25,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontMetrics>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLabel>
@@ -77,6 +80,13 @@ StudioMainWindow::StudioMainWindow(QWidget* parent)
   this->View->renderWindow()->AddRenderer(this->Scene->renderer());
   this->View->interactor()->SetInteractorStyle(this->Internals->CameraStyle);
   this->setCentralWidget(this->View);
+  // Strokes are painted above the last frame while they are drawn (pvgStrokeOverlay.h).
+  new StrokeOverlay(this->View);
+  // Quick renders while the view changes, full quality when idle, frames reused
+  // (pvgVolumeFrameCache.h).
+  new VolumeFrameCache(this->View, this->Scene->renderer(),
+                       [this]() { return this->Scene->volumeProp(); },
+                       [this](bool interactive) { this->Scene->setInteractive(interactive); });
 
   this->Dock = new QDockWidget(this);
   this->Dock->setObjectName(QStringLiteral("WorkflowDock"));
@@ -131,6 +141,14 @@ QSize StudioMainWindow::viewPixelSize() const
   const qreal ratio = this->View->devicePixelRatioF();
   return QSize(static_cast<int>(std::lround(this->View->width() * ratio)),
                static_cast<int>(std::lround(this->View->height() * ratio)));
+}
+
+void StudioMainWindow::setFullQualityFrames(bool full)
+{
+  if (auto* cache = this->View->findChild<VolumeFrameCache*>())
+  {
+    cache->setAlwaysFull(full);
+  }
 }
 
 bool StudioMainWindow::openFile(const QString& path)
@@ -420,7 +438,38 @@ void StudioMainWindow::requestRender()
 
 void StudioMainWindow::showStatus(const QString& message)
 {
-  this->statusBar()->showMessage(message, 10000);
+  // Qt clips a message wider than the room beside the permanent labels in the middle of a word
+  // (issue 10: "...none of its points lies ·"). Show whole words and an ellipsis instead; the
+  // whole message is the status bar's tooltip.
+  int room = this->statusBar()->width() - 24;
+  for (QLabel* label : { this->FileLabel, this->DimensionsLabel, this->SpacingLabel,
+                         this->RangeLabel, this->PresetLabel })
+  {
+    if (label->isVisible())
+    {
+      // The hint: a label whose text just changed is not laid out to its width yet.
+      room -= std::max(label->width(), label->sizeHint().width()) + 8;
+    }
+  }
+  const QFontMetrics metrics(this->statusBar()->font());
+  QString shown = message;
+  if (this->statusBar()->isVisible() && metrics.horizontalAdvance(message) > room)
+  {
+    const QString ellipsis = QStringLiteral(" \u2026");
+    shown.clear();
+    for (const QString& word : message.split(' ', Qt::SkipEmptyParts))
+    {
+      const QString longer = shown.isEmpty() ? word : shown + ' ' + word;
+      if (metrics.horizontalAdvance(longer + ellipsis) > room)
+      {
+        break;
+      }
+      shown = longer;
+    }
+    shown += ellipsis;
+  }
+  this->statusBar()->setToolTip(shown == message ? QString() : message);
+  this->statusBar()->showMessage(shown, 10000);
 }
 
 void StudioMainWindow::showProgress(const QString& stage, double fraction)
@@ -429,6 +478,7 @@ void StudioMainWindow::showProgress(const QString& stage, double fraction)
   {
     this->StageLabel->hide();
     this->Progress->hide();
+    this->ProgressPainted.invalidate();
     return;
   }
   const int percent = static_cast<int>(std::lround(100.0 * std::min(fraction, 1.0)));
@@ -444,9 +494,15 @@ void StudioMainWindow::showProgress(const QString& stage, double fraction)
   this->Progress->setValue(percent);
   this->StageLabel->show();
   this->Progress->show();
-  // The operation runs on this thread: paint the two widgets now, not after it returns.
-  this->StageLabel->repaint();
-  this->Progress->repaint();
+  // The operation runs on this thread: paint the two widgets now, not after it returns. At most
+  // every 100 ms: each paint composes the whole window with the GL view, tens of milliseconds
+  // on llvmpipe, and a person reads no faster.
+  if (!this->ProgressPainted.isValid() || this->ProgressPainted.elapsed() >= 100)
+  {
+    this->StageLabel->repaint();
+    this->Progress->repaint();
+    this->ProgressPainted.start();
+  }
 }
 
 bool StudioMainWindow::mayDiscardResults(const QString& question)

@@ -21,6 +21,7 @@ class vtkPVGTransferFunctionPreset;
 class vtkPVGVolumeScene;
 class vtkPolyData;
 class vtkRenderer;
+class vtkVolume;
 
 namespace pvg
 {
@@ -77,7 +78,14 @@ public:
   void resetView(int width, int height);
 
   const Info& info() const { return this->Current; }
+  /// How long the last open() took to read the file and to set up its rendering (ms).
+  double lastReadMilliseconds() const { return this->ReadMs; }
+  double lastSetupMilliseconds() const { return this->SetupMs; }
   vtkImageData* volume() const;
+  /// Interactive (quick) or full quality of the volume rendering (vtkPVGVolumeScene).
+  void setInteractive(bool interactive);
+  /// The volume prop in the renderer (nullptr when no volume is shown).
+  vtkVolume* volumeProp() const;
   vtkPolyData* mesh() const;
 
 private:
@@ -91,6 +99,8 @@ private:
   vtkSmartPointer<vtkPolyData> Mesh;
   Info Current;
   std::string View = "left";
+  double ReadMs = 0.0;
+  double SetupMs = 0.0;
 };
 
 /// A one-line summary of the data for the status bar and the window title.

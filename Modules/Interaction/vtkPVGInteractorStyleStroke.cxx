@@ -73,6 +73,20 @@ void vtkPVGInteractorStyleStroke::ClearStroke()
   this->Stroke->Initialize();
 }
 
+void vtkPVGInteractorStyleStroke::SetStrokeRenderer(vtkRenderer* renderer)
+{
+  if (this->ShowIn != renderer)
+  {
+    this->ShowIn = renderer;
+    this->Modified();
+  }
+}
+
+vtkRenderer* vtkPVGInteractorStyleStroke::GetStrokeRenderer()
+{
+  return this->ShowIn;
+}
+
 void vtkPVGInteractorStyleStroke::ShowStroke(vtkPVGStroke* stroke, vtkRenderer* renderer,
                                              bool subtract)
 {
@@ -141,8 +155,9 @@ void vtkPVGInteractorStyleStroke::OnLeftButtonDown()
   this->Representation->SetSubtract(this->Subtract);
   this->Representation->SetCompleted(false);
   this->Representation->SetStroke(this->Stroke);
-  this->CurrentRenderer->AddViewProp(this->Representation);
-  this->StrokeRenderer = this->CurrentRenderer;
+  vtkRenderer* showIn = this->ShowIn ? this->ShowIn.GetPointer() : this->CurrentRenderer;
+  showIn->AddViewProp(this->Representation);
+  this->StrokeRenderer = showIn;
   this->Drawing = true;
   this->GrabFocus(this->EventCallbackCommand);
   this->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
@@ -159,7 +174,8 @@ void vtkPVGInteractorStyleStroke::OnMouseMove()
       this->Representation->SetStroke(this->Stroke);
       this->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
       const double waited = SecondsNow() - this->LastRenderEnd;
-      if (waited >= std::max(this->MinimumRenderInterval, this->LastRenderSeconds))
+      if (this->RenderWhileDrawing &&
+          waited >= std::max(this->MinimumRenderInterval, this->LastRenderSeconds))
       {
         this->RenderNow();
       }
@@ -190,7 +206,10 @@ void vtkPVGInteractorStyleStroke::OnLeftButtonUp()
   }
   this->Representation->SetStroke(this->Stroke);
   this->Representation->SetCompleted(true);
-  this->RenderNow();
+  if (this->RenderWhileDrawing)
+  {
+    this->RenderNow();
+  }
   this->InvokeEvent(StrokeCompletedEvent, this->Stroke);
 }
 
@@ -307,6 +326,8 @@ void vtkPVGInteractorStyleStroke::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Subtract: " << (this->Subtract ? "On" : "Off") << "\n";
   os << indent << "ClearStrokeOnCameraMove: " << (this->ClearStrokeOnCameraMove ? "On" : "Off")
      << "\n";
+  os << indent << "StrokeRenderer: " << this->ShowIn.GetPointer() << "\n";
+  os << indent << "RenderWhileDrawing: " << (this->RenderWhileDrawing ? "On" : "Off") << "\n";
   os << indent << "MinimumPointDistance: " << this->MinimumPointDistance << "\n";
   os << indent << "MinimumRenderInterval: " << this->MinimumRenderInterval << "\n";
   os << indent << "Stroke: " << this->Stroke->GetNumberOfPoints() << " points\n";

@@ -16,6 +16,8 @@
  * Keys of vtkInteractorStyle (wireframe, quit, pick, stereo, ...) are not bound: the style
  * lives inside applications.
  *
+ * InteractionEvent is fired for every point added while drawing (StartInteractionEvent at the
+ * press, EndInteractionEvent at the release), so an application can draw the stroke itself.
  * At release the style fires StrokeCompletedEvent (call data: the vtkPVGStroke) with the
  * stroke in display pixels (origin bottom-left) and the camera and render-window size at the
  * time the drawing started (vtkPVGStroke::SetCamera), so the stroke replays anywhere. A stroke
@@ -71,6 +73,17 @@ public:
   void ShowStroke(vtkPVGStroke* stroke, vtkRenderer* renderer, bool subtract);
 
   ///@{
+  /**
+   * The renderer the stroke is shown in while and after it is drawn; nullptr (the default)
+   * shows it in the renderer under the mouse, whose camera the stroke takes either way. Give
+   * a renderer of a higher layer to draw the stroke above what that layer shows (the studio's
+   * catcher: above the red region, issue 10).
+   */
+  void SetStrokeRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetStrokeRenderer();
+  ///@}
+
+  ///@{
   /// Clear the shown stroke when the camera starts to move. Default on.
   vtkSetMacro(ClearStrokeOnCameraMove, bool);
   vtkGetMacro(ClearStrokeOnCameraMove, bool);
@@ -86,6 +99,21 @@ public:
    */
   vtkSetClampMacro(MinimumRenderInterval, double, 0.0, 10.0);
   vtkGetMacro(MinimumRenderInterval, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the view is rendered while a stroke is drawn (for new points, throttled by
+   * MinimumRenderInterval, and at the release). Turn it off where the application draws the
+   * stroke itself above the last rendered image (the studio's 2D overlay, issue 10): then no
+   * volume is rendered between the press and the release, every mouse move only adds a point
+   * and fires InteractionEvent, and the completed stroke appears with the next render the
+   * application asks for (after a click, which drops the stroke, the style still renders).
+   * Default on.
+   */
+  vtkSetMacro(RenderWhileDrawing, bool);
+  vtkGetMacro(RenderWhileDrawing, bool);
+  vtkBooleanMacro(RenderWhileDrawing, bool);
   ///@}
 
   ///@{
@@ -123,9 +151,11 @@ protected:
   vtkPVGStroke* Stroke;
   vtkPVGStrokeRepresentation* Representation;
   vtkWeakPointer<vtkRenderer> StrokeRenderer; // where the representation was added
+  vtkWeakPointer<vtkRenderer> ShowIn;         // SetStrokeRenderer
   bool Drawing = false;
   bool Subtract = false;
   bool ClearStrokeOnCameraMove = true;
+  bool RenderWhileDrawing = true;
   double MinimumPointDistance = 1.0;
   double MinimumRenderInterval = 0.03;
   double LastRenderEnd = 0.0;     // seconds, steady clock

@@ -109,9 +109,21 @@ int TestInteractorStyleStroke(int, char*[])
 
   double before[3];
   renderer->GetActiveCamera()->GetPosition(before);
+  int renders = 0, interactions = 0;
+  vtkNew<vtkCallbackCommand> countRenders;
+  auto count = [](vtkObject*, unsigned long, void* counter, void*) { ++*static_cast<int*>(counter); };
+  countRenders->SetCallback(count);
+  countRenders->SetClientData(&renders);
+  window->AddObserver(vtkCommand::StartEvent, countRenders);
+  vtkNew<vtkCallbackCommand> countInteractions;
+  countInteractions->SetCallback(count);
+  countInteractions->SetClientData(&interactions);
+  style->AddObserver(vtkCommand::InteractionEvent, countInteractions);
 
   // 1. The circle.
   Play(interactor, StrokeCircleLog);
+  Check(renders > 1, "by default the view renders while a stroke is drawn");
+  Check(interactions == 70, "InteractionEvent for each of the 70 points after the press");
   Check(fired.Count == 1, "the circle fires StrokeCompletedEvent once");
   Check(fired.CallDataIsStroke, "the call data is the style's stroke");
   Check(fired.Points == 71, "the stroke has the 71 recorded points");
@@ -163,6 +175,38 @@ int TestInteractorStyleStroke(int, char*[])
   renderer->GetActiveCamera()->GetFocalPoint(focus);
   Check(Distance(after, focus) < Distance(before, focus), "the wheel dollies in");
   Check(fired.Count == 2, "the wheel fires nothing");
+
+  // 6. RenderWhileDrawing off (the studio draws the stroke itself): the circle again renders
+  // nothing from the press to the release, and still keeps and reports every point.
+  style->RenderWhileDrawingOff();
+  renders = 0;
+  interactions = 0;
+  Play(interactor, StrokeCircleLog);
+  Check(renders == 0, "RenderWhileDrawing off: no render while drawing nor at the release");
+  Check(interactions == 70, "RenderWhileDrawing off: every point still fires InteractionEvent");
+  Check(fired.Count == 3 && fired.Points == 71, "RenderWhileDrawing off: the stroke completes");
+  Check(renderer->HasViewProp(style->GetRepresentation()) &&
+          style->GetRepresentation()->IsHatched(),
+        "RenderWhileDrawing off: the completed stroke is in the scene for the next render");
+
+  // 7. SetStrokeRenderer: the stroke is shown in a renderer of a higher layer (above what that
+  // layer draws), while it still takes the camera of the renderer under the mouse.
+  vtkNew<vtkRenderer> above;
+  above->SetLayer(1);
+  above->InteractiveOff();
+  above->SetActiveCamera(renderer->GetActiveCamera());
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(above);
+  style->SetStrokeRenderer(above);
+  Play(interactor, StrokeCircleLog);
+  Check(fired.Count == 4, "the circle completes with a stroke renderer");
+  Check(above->HasViewProp(style->GetRepresentation()), "shown in the stroke renderer");
+  Check(!renderer->HasViewProp(style->GetRepresentation()), "not in the renderer below");
+  renderer->GetActiveCamera()->GetPosition(before);
+  Check(Distance(fired.Position, before) < 1e-9, "the stroke holds the poked renderer's camera");
+  style->ClearStroke();
+  Check(!above->HasViewProp(style->GetRepresentation()), "ClearStroke removes it from there");
+  style->SetStrokeRenderer(nullptr);
 
   style->ClearStroke();
   Check(style->GetStroke()->GetNumberOfPoints() == 0, "ClearStroke empties the stroke");
