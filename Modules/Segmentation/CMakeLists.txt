@@ -23,6 +23,7 @@ set(headers
   pvgCatcherImages.h
   pvgDepthPath.h
   pvgLabelSurface.h
+  pvgLargeBuffer.h
   pvgLatticeGrid.h
   pvgMaskMorphology.h
   pvgRegionMerging.h

@@ -1,12 +1,15 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgCatcherImages.h"
+#include "pvgLargeBuffer.h"
 
 #include "pvgError.h"
 #include "pvgTransferFunctionPresetFile.h"
 #include "vtkPVGTransferFunctionPreset.h"
 
+#include <vtkArrayDispatch.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkDataArrayRange.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -42,32 +45,52 @@ std::vector<float> GreyValues(vtkImageData* image)
   vtkDataArray* scalars = Scalars(image);
   const vtkIdType n = scalars->GetNumberOfTuples();
   const int components = scalars->GetNumberOfComponents();
-  std::vector<float> grey(static_cast<std::size_t>(n));
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double t[4] = { 0, 0, 0, 255 };
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      if (components < 3)
+  std::vector<float> grey = LargeVector<float>(static_cast<std::size_t>(n));
+  // Typed arrays of every VTK scalar type are read through their pointer (a virtual call per
+  // voxel took about a tenth of a catch at 256^3); anything else through the generic API.
+  using Dispatcher = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::AllTypes>;
+  auto typed = [&](auto* array) {
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      const auto range = vtk::DataArrayTupleRange(array, begin, end);
+      vtkIdType i = begin;
+      for (const auto tuple : range)
       {
-        grey[i] = static_cast<float>(scalars->GetComponent(i, 0));
-        continue;
+        if (components < 3)
+        {
+          grey[i++] = static_cast<float>(tuple[0]);
+          continue;
+        }
+        const double alpha = components >= 4 ? double(tuple[3]) / 255.0 : 1.0;
+        grey[i++] = static_cast<float>(
+          alpha * Luminance(double(tuple[0]), double(tuple[1]), double(tuple[2])));
       }
-      scalars->GetTuple(i, t);
-      const double alpha = components >= 4 ? t[3] / 255.0 : 1.0;
-      grey[i] = static_cast<float>(alpha * Luminance(t[0], t[1], t[2]));
-    }
-  });
+    });
+  };
+  if (!Dispatcher::Execute(scalars, typed))
+  {
+    typed(scalars);
+  }
   return grey;
 }
 
 std::vector<float> PerceivedValues(vtkImageData* image, const TransferFunctionPreset* preset)
 {
   std::vector<float> grey = GreyValues(image);
+  return preset ? PerceivedValues(grey, image, preset) : grey;
+}
+
+std::vector<float> PerceivedValues(const std::vector<float>& grey, vtkImageData* image,
+                                   const TransferFunctionPreset* preset)
+{
   if (!preset)
   {
     return grey;
   }
   vtkDataArray* scalars = Scalars(image);
+  if (grey.size() != static_cast<std::size_t>(scalars->GetNumberOfTuples()))
+  {
+    throw Error("perceived values: the grey values do not match the image");
+  }
   const bool colour = scalars->GetNumberOfComponents() >= 3;
   // The view's range (vtkPVGVolumeScene): colour data in 0-255, grey data over its own range.
   double range[2] = { 0.0, 255.0 };
@@ -94,14 +117,17 @@ std::vector<float> PerceivedValues(vtkImageData* image, const TransferFunctionPr
     table[k] = static_cast<float>(opacity->GetValue(v) * seen);
   }
   const double scale = (size - 1) / (range[1] - range[0]);
+  std::vector<float> seen = LargeVector<float>(grey.size());
   vtkSMPTools::For(0, static_cast<vtkIdType>(grey.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const long k = std::lround((grey[i] - range[0]) * scale);
-      grey[i] = table[static_cast<std::size_t>(std::clamp(k, 0L, long(size - 1)))];
+      // Clamped, then rounded half up (as lround then clamp, without the library call).
+      const double t = std::clamp((grey[i] - range[0]) * scale, 0.0, double(size - 1));
+      const std::size_t whole = static_cast<std::size_t>(t);
+      seen[i] = table[whole + (t - double(whole) >= 0.5 ? 1 : 0)];
     }
   });
-  return grey;
+  return seen;
 }
 
 ScalarGrid GridOf(vtkImageData* image, const std::vector<float>& values)

@@ -32,6 +32,11 @@ PVGSEGMENTATION_EXPORT std::vector<float> GreyValues(vtkImageData* image);
 PVGSEGMENTATION_EXPORT std::vector<float> PerceivedValues(vtkImageData* image,
                                                           const TransferFunctionPreset* preset);
 
+/// The same from grey values GreyValues(image) made already (the catcher needs both).
+PVGSEGMENTATION_EXPORT std::vector<float> PerceivedValues(const std::vector<float>& grey,
+                                                          vtkImageData* image,
+                                                          const TransferFunctionPreset* preset);
+
 /// The image's geometry (dimensions, spacing, the first voxel's position) as a ScalarGrid
 /// without values.
 PVGSEGMENTATION_EXPORT ScalarGrid GeometryOf(vtkImageData* image);

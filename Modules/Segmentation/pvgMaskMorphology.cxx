@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgMaskMorphology.h"
+#include "pvgLargeBuffer.h"
 
 #include "pvgError.h"
 
@@ -195,7 +196,7 @@ std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
   {
     throw Error("distance transform: the mask does not match the grid");
   }
-  std::vector<float> distance(count);
+  std::vector<float> distance = LargeVector<float>(count);
   const float infinity = std::numeric_limits<float>::infinity();
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
@@ -208,6 +209,103 @@ std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
     PassAlong(distance, dims, axis, spacing[axis]);
   }
   return distance;
+}
+
+std::vector<std::uint8_t> DilateByBall(const std::vector<std::uint8_t>& mask,
+                                       const std::array<int, 3>& dims,
+                                       const std::array<double, 3>& spacing, double radius)
+{
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2], count = nx * ny * nz;
+  if (mask.size() != count)
+  {
+    throw Error("dilation: the mask does not match the grid");
+  }
+  // The squared distance transform of Felzenszwalb and Huttenlocher is separable: after the
+  // pass along x, the pass along y is d(p) = min_t (h t)^2 + f(p + t), and so on for z. Only
+  // whether d <= r^2 matters here, so t is limited to |h t| <= r: each pass is a min-plus
+  // filter of 2 floor(r / h) + 1 taps, run on whole rows at once (contiguous, vectorised), with
+  // the same double arithmetic as the exact transform (the same values wherever d <= r^2).
+  const double r2 = radius * radius;
+  const double infinity = std::numeric_limits<double>::infinity();
+  int window[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    window[a] = std::max(0, static_cast<int>(std::floor(radius / spacing[a])));
+  }
+  std::vector<double> a = LargeVector<double>(count), b = LargeVector<double>(count);
+  // Along x: the distance to the nearest mask voxel in the row, from two sweeps.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(ny * nz), [&](vtkIdType begin, vtkIdType end) {
+    std::vector<long> left(nx);
+    for (vtkIdType line = begin; line < end; ++line)
+    {
+      const std::uint8_t* in = mask.data() + nx * line;
+      double* out = a.data() + nx * line;
+      long last = -1;
+      for (std::size_t x = 0; x < nx; ++x)
+      {
+        last = in[x] ? long(x) : last;
+        left[x] = last;
+      }
+      long next = -1;
+      for (std::size_t x = nx; x-- > 0;)
+      {
+        next = in[x] ? long(x) : next;
+        long t = -1;
+        if (left[x] >= 0)
+        {
+          t = long(x) - left[x];
+        }
+        if (next >= 0 && (t < 0 || next - long(x) < t))
+        {
+          t = next - long(x);
+        }
+        const double d = spacing[0] * double(t);
+        out[x] = t >= 0 && t <= window[0] ? d * d : infinity;
+      }
+    }
+  });
+  // Along y (a to b) and z (b to a): out row = min over t of (h t)^2 + in row (p + t).
+  auto pass = [&](const std::vector<double>& in, std::vector<double>& out, int axis) {
+    const std::size_t n = dims[axis], stride = axis == 1 ? nx : nx * ny;
+    const std::size_t others = axis == 1 ? nz : ny, otherStride = axis == 1 ? nx * ny : nx;
+    const int w = window[axis];
+    std::vector<double> weight(2 * w + 1);
+    for (int t = -w; t <= w; ++t)
+    {
+      const double d = spacing[axis] * double(t);
+      weight[t + w] = d * d;
+    }
+    vtkSMPTools::For(0, static_cast<vtkIdType>(others * n), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType job = begin; job < end; ++job)
+      {
+        const std::size_t o = job / n, p = job % n, base = o * otherStride;
+        double* dst = out.data() + base + p * stride;
+        std::fill(dst, dst + nx, infinity);
+        const long lo = std::max(0L, long(p) - w), hi = std::min(long(n) - 1, long(p) + w);
+        for (long q = lo; q <= hi; ++q)
+        {
+          const double add = weight[q - long(p) + w];
+          const double* src = in.data() + base + q * stride;
+          for (std::size_t x = 0; x < nx; ++x)
+          {
+            dst[x] = std::min(dst[x], add + src[x]);
+          }
+        }
+      }
+    });
+  };
+  pass(a, b, 1);
+  pass(b, a, 2);
+  std::vector<double>().swap(b);
+  std::vector<std::uint8_t> out = LargeVector<std::uint8_t>(count);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      // The exact transform stores distances as float: compare as it would.
+      out[v] = static_cast<float>(a[v]) <= static_cast<float>(r2);
+    }
+  });
+  return out;
 }
 
 std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
@@ -258,7 +356,7 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
     size[a] = hi[a] - lo[a] + 1 + 2 * pad;
   }
   const std::size_t workCount = std::size_t(size[0]) * size[1] * size[2];
-  std::vector<std::uint8_t> work(workCount, 0);
+  std::vector<std::uint8_t> work = LargeVector<std::uint8_t>(workCount, 0);
   for (int k = 0; k < size[2]; ++k)
   {
     const int z = start[2] + k;
@@ -277,19 +375,17 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
     }
   }
 
-  const float r2 = static_cast<float>(radius * radius);
   // Dilation: within the radius of the mask; then the erosion of the dilation: voxels farther
   // than the radius from everything outside it.
-  std::vector<float> distance = SquaredDistanceToMask(work, size, spacing);
-  std::vector<std::uint8_t> outside(workCount);
+  std::vector<std::uint8_t> outside = DilateByBall(work, size, spacing, radius);
+  std::vector<std::uint8_t>().swap(work);
   vtkSMPTools::For(0, static_cast<vtkIdType>(workCount), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
-      outside[v] = !(distance[v] <= r2);
+      outside[v] = !outside[v];
     }
   });
-  std::vector<float>().swap(distance);
-  distance = SquaredDistanceToMask(outside, size, spacing);
+  const std::vector<std::uint8_t> nearOutsideAll = DilateByBall(outside, size, spacing, radius);
   std::vector<std::uint8_t>().swap(outside);
   std::size_t added = 0;
   // Copy back what the closing added.
@@ -305,11 +401,11 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
       }
       const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
       std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
-      const float* d =
-        distance.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
+      const std::uint8_t* nearOutside =
+        nearOutsideAll.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
       for (int x = x0; x < x1; ++x)
       {
-        if (!row[x] && d[x] > r2)
+        if (!row[x] && !nearOutside[x])
         {
           row[x] = 1;
           ++added;

@@ -14,7 +14,8 @@
  *    that radius close. Both Euclidean distance transforms are exact and separable
  *    (P. F. Felzenszwalb and D. P. Huttenlocher, "Distance Transforms of Sampled Functions",
  *    Theory of Computing 8, 2012: the lower envelope of parabolas, one pass per axis, with the
- *    grid's spacing as the parabolas' scale), each line of a pass in parallel (vtkSMPTools).
+ *    grid's spacing as the parabolas' scale), each line of a pass in parallel (vtkSMPTools);
+ *    the closing needs distances up to its radius only, so its passes are windowed (DilateByBall).
  */
 #ifndef pvgMaskMorphology_h
 #define pvgMaskMorphology_h
@@ -40,6 +41,15 @@ PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& 
 PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(
   const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
   const std::array<double, 3>& spacing);
+
+/**
+ * The dilation of `mask` by a ball of `radius` world units: 1 where the Euclidean distance to
+ * the mask is at most the radius (SquaredDistanceToMask <= radius^2, computed with windows of
+ * the radius only, so its cost grows with the radius instead of with the lines' lengths).
+ */
+PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> DilateByBall(
+  const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+  const std::array<double, 3>& spacing, double radius);
 
 /**
  * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid

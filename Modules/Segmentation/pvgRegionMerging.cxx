@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgRegionMerging.h"
+#include "pvgLargeBuffer.h"
 
 #include "pvgError.h"
 
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 
 namespace pvg
 {
@@ -18,6 +20,7 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
                                        const std::vector<std::uint8_t>* domain)
   : Levels(std::move(levels))
   , Dims(dims)
+  , Strides{ 1, std::size_t(dims[0]), std::size_t(dims[0]) * std::size_t(dims[1]) }
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   const std::size_t count = nx * ny * nz;
@@ -110,7 +113,7 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
   {
     this->InDomain += n;
   }
-  this->Pairs.resize(total);
+  AssignLarge(this->Pairs, total);
   vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
     for (vtkIdType s = s0; s < s1; ++s)
     {
@@ -120,20 +123,6 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
       });
     }
   });
-}
-
-std::size_t RegionMergingGraph::Neighbour(std::uint32_t pair) const
-{
-  const std::size_t v = pair / 3;
-  switch (pair % 3)
-  {
-    case 0:
-      return v + 1;
-    case 1:
-      return v + static_cast<std::size_t>(this->Dims[0]);
-    default:
-      return v + static_cast<std::size_t>(this->Dims[0]) * this->Dims[1];
-  }
 }
 
 namespace
@@ -199,7 +188,7 @@ struct Node
   static constexpr std::uint32_t SizeMask = (1u << 30) - 1;
 };
 
-std::uint32_t Find(std::vector<Node>& nodes, std::uint32_t v)
+std::uint32_t Find(Node* nodes, std::uint32_t v)
 {
   while (nodes[v].Parent != v)
   {
@@ -211,7 +200,7 @@ std::uint32_t Find(std::vector<Node>& nodes, std::uint32_t v)
 
 // Joins roots a and b: the smaller under the larger, the mean and size summed, the seed label
 // kept (at most one of them has one).
-void Union(std::vector<Node>& nodes, std::uint32_t a, std::uint32_t b)
+void Union(Node* nodes, std::uint32_t a, std::uint32_t b)
 {
   Node& na = nodes[a];
   Node& nb = nodes[b];
@@ -262,7 +251,7 @@ void ForEachDomainPair(const RegionMergingGraph& graph, std::size_t z0, std::siz
 // region graph, by a counting sort of the differences in quarter levels), joined unless that
 // would put foreground and background together. Nodes must be flat (each pointing at its
 // root). Returns the number of unseeded regions that joined a seeded one.
-std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& nodes)
+std::size_t CompleteMerging(const RegionMergingGraph& graph, Node* nodes)
 {
   constexpr int buckets = 1024;
   const std::size_t nz = graph.Dimensions()[2];
@@ -304,7 +293,7 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, std::vector<Node>& 
       total += n;
     }
   }
-  std::vector<std::uint32_t> edges(total);
+  std::vector<std::uint32_t> edges = LargeVector<std::uint32_t>(total);
   vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
     for (vtkIdType s = s0; s < s1; ++s)
     {
@@ -357,7 +346,11 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
     throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
                      ")");
   }
-  std::vector<Node> nodes(count);
+  // Left uninitialised and first written by the parallel loop below: the pages are touched by
+  // both threads at once, not zeroed by one and then written again.
+  std::unique_ptr<Node[]> storage(new Node[count]);
+  AdviseHugePages(storage.get(), count * sizeof(Node));
+  Node* nodes = storage.get();
   const std::uint8_t* I = graph.Intensities().data();
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
@@ -417,7 +410,7 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   {
     result.Assigned = CompleteMerging(graph, nodes);
   }
-  result.Foreground.assign(count, 0);
+  AssignLarge<std::uint8_t>(result.Foreground, count, 0);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
@@ -435,13 +428,19 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
 std::vector<std::uint8_t> QuantiseLevels(const float* values, std::size_t count, float low,
                                          float high, int levels)
 {
-  std::vector<std::uint8_t> out(count);
+  std::vector<std::uint8_t> out = LargeVector<std::uint8_t>(count);
   const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;
-  for (std::size_t i = 0; i < count; ++i)
-  {
-    const float t = (values[i] - low) * scale;
-    out[i] = static_cast<std::uint8_t>(std::clamp(std::lround(t), 0L, long(levels - 1)));
-  }
+  const float top = float(levels - 1);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      // Clamped first, then rounded half up (t >= 0, its fraction exact): the same as lround
+      // then clamp, without the library call.
+      const float t = std::clamp((values[i] - low) * scale, 0.0f, top);
+      const int whole = static_cast<int>(t);
+      out[i] = static_cast<std::uint8_t>(whole + (t - float(whole) >= 0.5f ? 1 : 0));
+    }
+  });
   return out;
 }
 }

@@ -72,13 +72,18 @@ public:
 
   /// Pair code p = voxel * 3 + axis (0: +x, 1: +y, 2: +z neighbour), sorted by difference.
   const std::vector<std::uint32_t>& SortedPairs() const { return this->Pairs; }
-  std::size_t Neighbour(std::uint32_t pair) const;
+  std::size_t Neighbour(std::uint32_t pair) const
+  {
+    const std::size_t v = pair / 3, axis = pair - 3 * v;
+    return v + this->Strides[axis];
+  }
   bool InDomainAt(std::size_t voxel) const { return this->Domain.empty() || this->Domain[voxel]; }
 
 private:
   std::vector<std::uint8_t> Levels;
   std::vector<std::uint8_t> Domain; ///< empty: every voxel
   std::array<int, 3> Dims;
+  std::array<std::size_t, 3> Strides; ///< voxel index steps to the +x, +y, +z neighbour
   std::size_t InDomain = 0;
   std::vector<std::uint32_t> Pairs;
 };

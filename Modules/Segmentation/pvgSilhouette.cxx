@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSilhouette.h"
 
+#include "pvgLargeBuffer.h"
+
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -57,8 +59,9 @@ void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::
       {
         const float* src = in.data() + nx * line;
         float* dst = out.data() + nx * line;
-        for (std::size_t x = 0; x < nx; ++x)
-        {
+        // Replicated edges only near the ends; the interior reads without clamping (the same
+        // sums in the same order).
+        auto edge = [&](std::size_t x) {
           float sum = 0.0f;
           for (int k = -radius; k <= radius; ++k)
           {
@@ -66,6 +69,26 @@ void BlurAxis(const std::vector<float>& in, std::vector<float>& out, const std::
             sum += kernel[k + radius] * src[s];
           }
           dst[x] = sum;
+        };
+        const std::size_t r = static_cast<std::size_t>(radius);
+        const std::size_t x0 = std::min(r, nx), x1 = nx > r ? std::max(x0, nx - r) : x0;
+        for (std::size_t x = 0; x < x0; ++x)
+        {
+          edge(x);
+        }
+        for (std::size_t x = x0; x < x1; ++x)
+        {
+          const float* p = src + x - r;
+          float sum = 0.0f;
+          for (int k = 0; k <= 2 * radius; ++k)
+          {
+            sum += kernel[k] * p[k];
+          }
+          dst[x] = sum;
+        }
+        for (std::size_t x = x1; x < nx; ++x)
+        {
+          edge(x);
         }
       }
     });
@@ -127,31 +150,42 @@ BlurredVolume::BlurredVolume(const ScalarGrid& grid, double sigma, const std::ar
   }
   this->Offset = { 0, 0, 0 };
   const std::size_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
-  std::vector<float> a(nx * ny * nz), b(a.size());
+  std::vector<float> a = LargeVector<float>(nx * ny * nz), b = LargeVector<float>(a.size());
+  // Box averages row by row: the (up to) f x f fine rows a coarse row averages are summed
+  // along x in f-wide groups, so the loop carries no per-voxel bounds tests.
   vtkSMPTools::For(0, static_cast<vtkIdType>(nz), [&](vtkIdType k0, vtkIdType k1) {
+    std::vector<float> sum(nx);
     for (vtkIdType k = k0; k < k1; ++k)
     {
       for (std::size_t j = 0; j < ny; ++j)
       {
+        std::fill(sum.begin(), sum.end(), 0.0f);
+        int rows = 0;
+        for (int dk = 0; dk < f; ++dk)
+          for (int dj = 0; dj < f; ++dj)
+          {
+            const std::size_t y = lo[1] + f * j + dj, z = lo[2] + f * k + dk;
+            if (y > std::size_t(hi[1]) || z > std::size_t(hi[2]))
+            {
+              continue;
+            }
+            ++rows;
+            const float* row =
+              grid.Values + std::size_t(grid.Dims[0]) * (y + std::size_t(grid.Dims[1]) * z) + lo[0];
+            for (std::size_t i = 0; i < nx; ++i)
+            {
+              // The same summation order as one voxel after another within a row group.
+              for (int di = 0; di < f && f * i + di < std::size_t(size[0]); ++di)
+              {
+                sum[i] += row[f * i + di];
+              }
+            }
+          }
+        float* out = a.data() + nx * (j + ny * k);
         for (std::size_t i = 0; i < nx; ++i)
         {
-          float sum = 0.0f;
-          int n = 0;
-          for (int dk = 0; dk < f; ++dk)
-            for (int dj = 0; dj < f; ++dj)
-              for (int di = 0; di < f; ++di)
-              {
-                const std::size_t x = lo[0] + f * i + di, y = lo[1] + f * j + dj,
-                                  z = lo[2] + f * k + dk;
-                if (x <= std::size_t(hi[0]) && y <= std::size_t(hi[1]) && z <= std::size_t(hi[2]))
-                {
-                  sum +=
-                    grid
-                      .Values[x + std::size_t(grid.Dims[0]) * (y + std::size_t(grid.Dims[1]) * z)];
-                  ++n;
-                }
-              }
-          a[i + nx * (j + ny * k)] = sum / n;
+          const int columns = std::min<int>(f, size[0] - int(f * i));
+          out[i] = sum[i] / float(rows * columns);
         }
       }
     }

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStrokeConstraints.h"
+#include "pvgLargeBuffer.h"
 
 #include <vtkSMPTools.h>
 
@@ -60,7 +61,7 @@ StrokeConstraints MakeStrokeConstraints(const SweepLattice& lattice, const Depth
 
 std::vector<std::uint8_t> SeedVolume(const ScalarGrid& grid, const StrokeConstraints& constraints)
 {
-  std::vector<std::uint8_t> seeds(grid.Count(), NoSeed);
+  std::vector<std::uint8_t> seeds = LargeVector<std::uint8_t>(grid.Count(), NoSeed);
   auto mark = [&](const std::vector<Vec3>& points, std::uint8_t label) {
     for (const Vec3& p : points)
     {
@@ -168,7 +169,7 @@ namespace
 std::vector<std::uint8_t> ProjectZones(const ScalarGrid& grid, const CameraFrame& frame,
                                        const std::vector<std::uint8_t>& zone, int w, int h)
 {
-  std::vector<std::uint8_t> mask(grid.Count(), OutsideZone);
+  std::vector<std::uint8_t> mask = LargeVector<std::uint8_t>(grid.Count(), OutsideZone);
   const std::size_t nx = grid.Dims[0], ny = grid.Dims[1];
   const Vec3& right = frame.Right();
   const Vec3& up = frame.Up();

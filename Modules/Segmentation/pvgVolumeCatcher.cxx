@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgVolumeCatcher.h"
+#include "pvgLargeBuffer.h"
 
 #include "pvgError.h"
 
@@ -49,22 +50,48 @@ struct Box
   // The box around the non-zero entries of a grid-sized array.
   static Box Around(const std::vector<std::uint8_t>& values, const std::array<int, 3>& dims)
   {
-    Box b{ { dims[0], dims[1], dims[2] }, { -1, -1, -1 } };
-    std::size_t v = 0;
-    for (int k = 0; k < dims[2]; ++k)
-      for (int j = 0; j < dims[1]; ++j)
-        for (int i = 0; i < dims[0]; ++i, ++v)
+    // Each slice's box in parallel, then their union.
+    std::vector<Box> slices(static_cast<std::size_t>(dims[2]));
+    vtkSMPTools::For(0, dims[2], [&](vtkIdType k0, vtkIdType k1) {
+      for (vtkIdType k = k0; k < k1; ++k)
+      {
+        Box& b = slices[k];
+        b = { { dims[0], dims[1], int(k) }, { -1, -1, int(k) } };
+        for (int j = 0; j < dims[1]; ++j)
         {
-          if (values[v])
+          const std::uint8_t* row =
+            values.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
+          const std::uint8_t* first =
+            std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
+          if (first == row + dims[0])
           {
-            const int ijk[3] = { i, j, k };
-            for (int a = 0; a < 3; ++a)
-            {
-              b.Lo[a] = std::min(b.Lo[a], ijk[a]);
-              b.Hi[a] = std::max(b.Hi[a], ijk[a]);
-            }
+            continue;
           }
+          int last = dims[0] - 1;
+          while (!row[last])
+          {
+            --last;
+          }
+          b.Lo[0] = std::min(b.Lo[0], int(first - row));
+          b.Hi[0] = std::max(b.Hi[0], last);
+          b.Lo[1] = std::min(b.Lo[1], j);
+          b.Hi[1] = std::max(b.Hi[1], j);
         }
+      }
+    });
+    Box b{ { dims[0], dims[1], dims[2] }, { -1, -1, -1 } };
+    for (const Box& slice : slices)
+    {
+      if (slice.Hi[0] < 0)
+      {
+        continue;
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        b.Lo[a] = std::min(b.Lo[a], slice.Lo[a]);
+        b.Hi[a] = std::max(b.Hi[a], slice.Hi[a]);
+      }
+    }
     return b;
   }
   bool Empty() const { return this->Hi[0] < this->Lo[0]; }
@@ -79,7 +106,7 @@ template<typename T>
 std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, const Box& box)
 {
   const auto size = box.Size();
-  std::vector<T> out(std::size_t(size[0]) * size[1] * size[2]);
+  std::vector<T> out = LargeVector<T>(std::size_t(size[0]) * size[1] * size[2]);
   for (int k = 0; k < size[2]; ++k)
     for (int j = 0; j < size[1]; ++j)
     {
@@ -103,6 +130,40 @@ void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::arr
                 full.data() + box.Lo[0] +
                   std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
     }
+}
+
+// f(v) for every v in [0, count), in parallel (the per-voxel passes over the whole grid).
+template<typename F>
+void ForEachVoxel(std::size_t count, F&& f)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      f(static_cast<std::size_t>(v));
+    }
+  });
+}
+
+std::size_t CountNonZero(const std::vector<std::uint8_t>& values)
+{
+  constexpr std::size_t chunk = 1 << 20;
+  const std::size_t chunks = (values.size() + chunk - 1) / chunk;
+  std::vector<std::size_t> partial(chunks, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), [&](vtkIdType c0, vtkIdType c1) {
+    for (vtkIdType c = c0; c < c1; ++c)
+    {
+      const auto* begin = values.data() + std::size_t(c) * chunk;
+      const auto* end = values.data() + std::min(values.size(), std::size_t(c + 1) * chunk);
+      partial[c] = static_cast<std::size_t>(
+        std::count_if(begin, end, [](std::uint8_t v) { return v != 0; }));
+    }
+  });
+  std::size_t total = 0;
+  for (std::size_t n : partial)
+  {
+    total += n;
+  }
+  return total;
 }
 
 // Frees a vector's memory (`v = {}` would keep its capacity: it assigns an empty list).
@@ -300,10 +361,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
                               options.ErrorMarginPixels + 6.0);
     if (options.SeedOutsideStroke)
     {
-      for (std::size_t v = 0; v < count; ++v)
-      {
+      ForEachVoxel(count, [&](std::size_t v) {
         seeds[v] = inside[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
-      }
+      });
     }
   }
   else if (options.SeedOutsideStroke)
@@ -311,10 +371,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     // An open stroke's outside is its left: a band there beyond the margin is background.
     const std::vector<std::uint8_t> band =
       OutsideBandMask(grid, input.TheStroke, options.ErrorMarginPixels, 6.0);
-    for (std::size_t v = 0; v < count; ++v)
-    {
+    ForEachVoxel(count, [&](std::size_t v) {
       seeds[v] = band[v] == RingZone ? std::uint8_t(BackgroundSeed) : seeds[v];
-    }
+    });
   }
   // An added stroke's region is caught on its own and united with the current result below.
   // (Seeding the current result as foreground would let the regions its solid filling touches
@@ -357,10 +416,7 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
   if (!subInside.empty())
   {
     domain.resize(subInside.size());
-    for (std::size_t v = 0; v < domain.size(); ++v)
-    {
-      domain[v] = subInside[v] != OutsideZone;
-    }
+    ForEachVoxel(domain.size(), [&](std::size_t v) { domain[v] = subInside[v] != OutsideZone; });
   }
   std::vector<std::uint8_t> levels =
     QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
@@ -378,9 +434,10 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     RegionMergingResult merged = MergeRegions(*graph, subSeeds, srm);
     result.AssignedRegions = merged.Assigned;
     std::vector<std::uint8_t> mask = std::move(merged.Foreground);
-    for (std::size_t v = 0; v < mask.size() && !subInside.empty(); ++v)
+    if (!subInside.empty())
     {
-      mask[v] = mask[v] && subInside[v] == InsideZone;
+      ForEachVoxel(mask.size(),
+                   [&](std::size_t v) { mask[v] = mask[v] && subInside[v] == InsideZone; });
     }
     return mask;
   };
@@ -419,15 +476,17 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     // region then encloses in 3D is filled.
     report(0.85, "filling holes");
     result.ClosedVoxels = CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius);
-    for (std::size_t v = 0; v < subMask.size() && !subInside.empty(); ++v)
+    if (!subInside.empty())
     {
-      result.ClosedVoxels -= subMask[v] && subInside[v] != InsideZone ? 1 : 0;
-      subMask[v] = subMask[v] && subInside[v] == InsideZone;
+      const std::size_t before = CountNonZero(subMask);
+      ForEachVoxel(subMask.size(),
+                   [&](std::size_t v) { subMask[v] = subMask[v] && subInside[v] == InsideZone; });
+      result.ClosedVoxels -= before - CountNonZero(subMask);
     }
     result.FilledVoxels = FillEnclosedHoles(subMask, subDims);
     clock.Lap("solid");
   }
-  result.Mask.assign(count, 0);
+  AssignLarge<std::uint8_t>(result.Mask, count, 0);
   Paste(subMask, box, input.Dims, result.Mask);
 
   // Corrections combine with the current result.
@@ -445,7 +504,7 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
       result.Mask[v] = (*input.CurrentMask)[v] && !result.Mask[v];
     }
   }
-  result.Voxels = static_cast<std::size_t>(std::count(result.Mask.begin(), result.Mask.end(), 1));
+  result.Voxels = CountNonZero(result.Mask);
   report(1.0, "done");
   return result;
 }

@@ -171,7 +171,7 @@ int vtkPVGVolumeCatcher::RequestData(vtkInformation*, vtkInformationVector** inp
     in.Grey = pvg::GreyValues(input);
     if (this->Preset)
     {
-      in.Perceived = pvg::PerceivedValues(input, &this->Preset->GetPreset());
+      in.Perceived = pvg::PerceivedValues(in.Grey, input, &this->Preset->GetPreset());
     }
     in.TheStroke = this->Stroke->GetStroke();
     in.Mode = static_cast<pvg::CatchMode>(this->Mode);

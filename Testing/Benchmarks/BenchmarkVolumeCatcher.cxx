@@ -33,6 +33,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include <sys/resource.h>
+
 namespace
 {
 // Resident and peak resident memory of this process, in bytes (Linux /proc/self/status).
@@ -50,6 +52,15 @@ std::pair<double, double> ResidentMemory()
       hwm = kb * 1024.0;
   }
   return { rss, hwm };
+}
+
+// User and system CPU time of this process so far, in milliseconds (both threads summed).
+std::pair<double, double> ProcessCpuMs()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto ms = [](const timeval& t) { return 1e3 * double(t.tv_sec) + 1e-3 * double(t.tv_usec); };
+  return { ms(usage.ru_utime), ms(usage.ru_stime) };
 }
 
 vtkSmartPointer<vtkImageData> Resized(vtkImageData* image, int size, int slices, bool nearest)
@@ -101,7 +112,7 @@ void CatchHead(benchmark::State& state)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   };
   flyingEdges(); // warm the threads and caches as the catch will find them
-  std::vector<double> referenceMs, catchMs;
+  std::vector<double> referenceMs, catchMs, userMs, systemMs;
 
   const double before = ResidentMemory().first;
   nlohmann::json stages;
@@ -111,6 +122,7 @@ void CatchHead(benchmark::State& state)
     state.PauseTiming();
     referenceMs.push_back(flyingEdges());
     state.ResumeTiming();
+    const auto cpu0 = ProcessCpuMs();
     const auto c0 = std::chrono::steady_clock::now();
     vtkNew<vtkPVGVolumeCatcher> catcher;
     catcher->SetInputData(head);
@@ -128,9 +140,12 @@ void CatchHead(benchmark::State& state)
     benchmark::DoNotOptimize(catcher->GetSurface()->GetNumberOfPoints());
     catchMs.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - c0).count());
+    const auto cpu1 = ProcessCpuMs();
+    userMs.push_back(cpu1.first - cpu0.first);
+    systemMs.push_back(cpu1.second - cpu0.second);
   }
   const double peak = ResidentMemory().second;
-  const double count = double(size) * size * size;
+  const double count = double(size) * size * slices;
   for (auto it = stages.begin(); it != stages.end(); ++it)
   {
     state.counters[it.key() + "_ms"] = it.value().get<double>();
@@ -142,6 +157,10 @@ void CatchHead(benchmark::State& state)
   };
   state.counters["flying_edges_ms"] = median(referenceMs);
   state.counters["catch_median_ms"] = median(catchMs);
+  // CPU of the catch alone (user and system, both threads summed; system time is mostly the
+  // kernel zeroing pages of fresh allocations), beside its wall time.
+  state.counters["catch_user_ms"] = median(userMs);
+  state.counters["catch_system_ms"] = median(systemMs);
   state.counters["ratio_to_flying_edges"] = median(catchMs) / std::max(1e-9, median(referenceMs));
   state.counters["peak_bytes_per_voxel"] = (peak - before) / count;
 }

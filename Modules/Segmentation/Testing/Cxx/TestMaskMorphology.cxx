@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Masks made solid (pvgMaskMorphology): enclosed holes, exact Euclidean distances, closing.
+#include "pvgError.h"
 #include "pvgMaskMorphology.h"
 
 #include <gtest/gtest.h>
@@ -112,4 +113,33 @@ TEST(MaskMorphology, ClosingBridgesANarrowGapOnly)
   std::vector<std::uint8_t> untouched = twoBlocks(2);
   EXPECT_EQ(pvg::CloseByBall(untouched, d, spacing, 0.5), 0u)
     << "a radius under a voxel does nothing";
+}
+
+TEST(MaskMorphology, WindowedDilationEqualsTheExactTransformWithinItsRadius)
+{
+  // The closing's windowed passes (DilateByBall) against the exact transform's threshold, on
+  // random masks, anisotropic spacing, radii that are and are not multiples of the spacing.
+  std::mt19937 random(5);
+  std::uniform_int_distribution<int> coin(0, 40);
+  const std::array<int, 3> d{ 23, 17, 13 };
+  const std::array<double, 3> spacing{ 1.0, 1.5, 2.2 };
+  std::size_t inside = 0, outside = 0;
+  for (const double radius : { 0.9, 2.0, 3.3, 5.0 })
+  {
+    std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2]);
+    for (auto& v : mask)
+      v = coin(random) == 0;
+    const std::vector<float> distance = pvg::SquaredDistanceToMask(mask, d, spacing);
+    const std::vector<std::uint8_t> dilated = pvg::DilateByBall(mask, d, spacing, radius);
+    ASSERT_EQ(dilated.size(), mask.size());
+    for (std::size_t v = 0; v < mask.size(); ++v)
+    {
+      const bool expected = distance[v] <= static_cast<float>(radius * radius);
+      ASSERT_EQ(dilated[v] != 0, expected) << "voxel " << v << " radius " << radius;
+      (expected ? inside : outside) += 1;
+    }
+  }
+  EXPECT_GT(inside, 1000u);
+  EXPECT_GT(outside, 1000u) << "the radii must leave voxels outside the dilation too";
+  EXPECT_THROW(pvg::DilateByBall(std::vector<std::uint8_t>(5), d, spacing, 1.0), pvg::Error);
 }

@@ -260,3 +260,43 @@ TEST(RegionMerging, CompletionNeverJoinsForegroundAndBackground)
     }
   }
 }
+
+TEST(RegionMerging, ParallelPairConstructionEqualsTheSerialStableSort)
+{
+  // The pairs are counted and placed in parallel slabs of z. The order SRM visits them must be
+  // the serial one exactly: every in-domain 6-neighbour pair in voxel order (+x, +y, +z), stably
+  // sorted by difference. Otherwise the segmentation would depend on the thread count.
+  std::mt19937 random(7);
+  const std::array<int, 3> d{ 19, 14, 37 }; // more slices than slabs, not a multiple of them
+  std::vector<std::uint8_t> levels = TwoBlocks(d, random, 30.0);
+  std::vector<std::uint8_t> domain(levels.size());
+  std::bernoulli_distribution keep(0.8);
+  for (auto& v : domain)
+    v = keep(random);
+  for (const bool withDomain : { false, true })
+  {
+    const pvg::RegionMergingGraph graph(levels, d, withDomain ? &domain : nullptr);
+    std::vector<std::uint32_t> expected;
+    const std::size_t strides[3] = { 1, std::size_t(d[0]), std::size_t(d[0]) * d[1] };
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x)
+        {
+          const std::size_t v = Index(d, x, y, z);
+          const bool has[3] = { x + 1 < d[0], y + 1 < d[1], z + 1 < d[2] };
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            const bool in = !withDomain || (domain[v] && (!has[axis] || domain[v + strides[axis]]));
+            if (has[axis] && in)
+              expected.push_back(static_cast<std::uint32_t>(v * 3 + axis));
+          }
+        }
+    auto difference = [&](std::uint32_t p) {
+      return std::abs(int(levels[p / 3]) - int(levels[graph.Neighbour(p)]));
+    };
+    std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return difference(a) < difference(b);
+    });
+    ASSERT_EQ(graph.SortedPairs(), expected) << (withDomain ? "with" : "without") << " a domain";
+  }
+}
