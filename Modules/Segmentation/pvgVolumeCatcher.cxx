@@ -412,6 +412,7 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
   Release(seeds);
   const std::vector<std::uint8_t> subInside =
     inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
+  Release(inside); // a byte per voxel of the whole volume, not needed beyond the box
   std::vector<std::uint8_t> domain;
   if (!subInside.empty())
   {
