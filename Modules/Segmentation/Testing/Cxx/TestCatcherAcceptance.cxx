@@ -97,14 +97,15 @@ TEST(VolumeCatcherAcceptance, AnyViewCatchesTheBrainOnHeldOutStrokes)
   const double n = double(views.size());
   std::cout << "mean Dice " << sum / n << ", worst " << worst << ", recall " << recall / n
             << ", precision " << precision / n << "\n";
-  // Issue 14 asks for mean Dice >= 0.92 and worst >= 0.88: not reached yet (mean 0.913, worst
-  // 0.882 on these strokes; precision is what is missing: the dark layer of CSF and skull in
-  // front of and behind the brain, along the view, is caught). These bounds guard what is
-  // reached; recall meets the issue's 0.90.
-  EXPECT_GE(sum / n, 0.905);
-  EXPECT_GE(worst, 0.875);
-  EXPECT_GE(recall / n, 0.90);
-  EXPECT_GE(precision / n, 0.85) << "recall bought with background";
+  // Issue 14 asks for mean Dice >= 0.92 and worst >= 0.88: not reached (measured here: mean
+  // 0.9127, worst 0.8823, recall 0.9521, precision 0.8786, the same before and after the speed
+  // work; precision is what is missing: the dark layer of CSF and skull in front of and behind
+  // the brain, along the view, is caught). The bounds are what is reached less about 0.005, so
+  // that a change that costs the catcher accuracy fails here; recall meets the issue's 0.90.
+  EXPECT_GE(sum / n, 0.907);
+  EXPECT_GE(worst, 0.877);
+  EXPECT_GE(recall / n, 0.945);
+  EXPECT_GE(precision / n, 0.872) << "recall bought with background";
 }
 
 TEST(VolumeCatcherAcceptance, TheDefaultResultHasNoEnclosedHole)
