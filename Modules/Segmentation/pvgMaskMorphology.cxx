@@ -415,4 +415,114 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
   }
   return added;
 }
+
+std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask, const std::vector<std::uint8_t>& levels,
+                             const std::array<int, 3>& dims, const std::array<double, 3>& spacing,
+                             double radius, int* threshold)
+{
+  const std::size_t nx = dims[0], ny = dims[1], nz = dims[2], count = nx * ny * nz;
+  if (mask.size() != count || levels.size() != count)
+  {
+    throw Error("boundary peel: the mask or the levels do not match the grid");
+  }
+  // The band: region voxels within the radius of its outside.
+  std::vector<std::uint8_t> band = LargeVector<std::uint8_t>(count);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      band[v] = !mask[v];
+    }
+  });
+  band = DilateByBall(band, dims, spacing, radius);
+  std::array<double, 256> histogram{};
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    band[v] = band[v] && mask[v];
+    histogram[levels[v]] += band[v];
+  }
+  // Otsu: the level t maximising w0 w1 (m0 - m1)^2, class 0 being the levels <= t.
+  double total = 0.0, sum = 0.0;
+  for (int l = 0; l < 256; ++l)
+  {
+    total += histogram[l];
+    sum += l * histogram[l];
+  }
+  double w0 = 0.0, sum0 = 0.0, best = -1.0;
+  int t = -1;
+  for (int l = 0; l < 256; ++l)
+  {
+    w0 += histogram[l];
+    sum0 += l * histogram[l];
+    const double w1 = total - w0;
+    if (w0 == 0.0 || w1 == 0.0)
+    {
+      continue;
+    }
+    const double m0 = sum0 / w0, m1 = (sum - sum0) / w1;
+    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
+    if (between > best)
+    {
+      best = between;
+      t = l;
+    }
+  }
+  if (threshold)
+  {
+    *threshold = t;
+  }
+  if (t < 0)
+  {
+    return 0; // an empty band or one grey level: no edge to follow
+  }
+  // Flood the dark band voxels from those touching the outside (or the grid's border), through
+  // dark band voxels only; band now marks 2 for dark, 3 for removed.
+  std::vector<std::uint32_t> queue;
+  const std::size_t sy = nx, sz = nx * ny;
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    if (!band[v] || levels[v] > t)
+    {
+      band[v] = 0;
+      continue;
+    }
+    band[v] = 2;
+  }
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    if (band[v] != 2)
+    {
+      continue;
+    }
+    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / sz;
+    const bool touches = i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny ||
+      k + 1 == nz || !mask[v - 1] || !mask[v + 1] || !mask[v - sy] || !mask[v + sy] ||
+      !mask[v - sz] || !mask[v + sz];
+    if (touches)
+    {
+      band[v] = 3;
+      queue.push_back(static_cast<std::uint32_t>(v));
+    }
+  }
+  std::size_t removed = 0;
+  while (!queue.empty())
+  {
+    const std::size_t v = queue.back();
+    queue.pop_back();
+    mask[v] = 0;
+    ++removed;
+    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / sz;
+    const std::size_t next[6] = { i > 0 ? v - 1 : v,      i + 1 < nx ? v + 1 : v,
+                                  j > 0 ? v - sy : v,     j + 1 < ny ? v + sy : v,
+                                  k > 0 ? v - sz : v,     k + 1 < nz ? v + sz : v };
+    for (const std::size_t n : next)
+    {
+      if (band[n] == 2)
+      {
+        band[n] = 3;
+        queue.push_back(static_cast<std::uint32_t>(n));
+      }
+    }
+  }
+  return removed;
+}
 }

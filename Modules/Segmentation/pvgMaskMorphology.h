@@ -52,6 +52,23 @@ PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> DilateByBall(
   const std::array<double, 3>& spacing, double radius);
 
 /**
+ * Peels the dark layer at a region's boundary (issue 14, the precision of the catcher): among
+ * the region's voxels within `radius` world units of its outside (the band where the error
+ * margin leaves the boundary uncertain), the two classes of grey level that Otsu's threshold
+ * separates best (N. Otsu, IEEE SMC 9(1), 1979: the threshold maximising the between-class
+ * variance of the band's histogram, the level where the band's edge is strongest) are told
+ * apart, and the darker voxels that are 6-connected to the outside through darker voxels of
+ * the band are removed. What the region encloses is never touched, so no hole is opened.
+ * `levels` holds one grey level (0-255) per voxel. Returns the number of voxels removed;
+ * `threshold`, when given, receives Otsu's level (voxels at or below it are the dark class).
+ */
+PVGSEGMENTATION_EXPORT std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask,
+                                                    const std::vector<std::uint8_t>& levels,
+                                                    const std::array<int, 3>& dims,
+                                                    const std::array<double, 3>& spacing,
+                                                    double radius, int* threshold = nullptr);
+
+/**
  * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid
  * counts as background, so the erosion alone would not keep voxels near the border). Returns
  * how many voxels were added. A radius below the smallest spacing changes nothing.

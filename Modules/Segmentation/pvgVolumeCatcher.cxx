@@ -467,6 +467,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     result.QUsed = options.CandidateQ[chosen];
     subMask = std::move(masks[chosen]);
   }
+  // The grey levels outlive the graph only where the boundary peel needs them.
+  const std::vector<std::uint8_t> peelLevels =
+    options.PeelBoundary && !options.KeepHoles ? graph->Intensities() : std::vector<std::uint8_t>();
   graph.reset();
   clock.Lap("segmentation");
 
@@ -485,6 +488,14 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
       result.ClosedVoxels -= before - CountNonZero(subMask);
     }
     result.FilledVoxels = FillEnclosedHoles(subMask, subDims);
+    if (options.PeelBoundary)
+    {
+      // The dark shell (CSF, meninges, inner table of the skull) that the region took in front
+      // of and behind the structure along the view, where no background seed bounds it: within
+      // the error margin of the boundary, the boundary moves to the band's strongest edge.
+      result.PeeledVoxels = PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing,
+                                             result.BlurRadius);
+    }
     clock.Lap("solid");
   }
   AssignLarge<std::uint8_t>(result.Mask, count, 0);

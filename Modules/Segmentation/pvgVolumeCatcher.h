@@ -73,6 +73,10 @@ struct CatcherOptions
   /// Return the raw region; by default it is made solid: closed by a ball whose radius is the
   /// error margin in world units (R), clipped to the stroke, its enclosed holes filled.
   bool KeepHoles = false;
+  /// Peel the dark layer at the region's boundary within the error margin R (CSF, meninges
+  /// and skull caught in front of and behind the structure along the view): PeelDarkBoundary.
+  /// Measured on the tuning strokes only (Documentation/volume-catcher.md). Not with KeepHoles.
+  bool PeelBoundary = true;
 };
 
 struct CatcherInput
@@ -113,6 +117,7 @@ struct CatcherResult
   std::size_t AssignedRegions = 0; ///< unseeded SRM regions assigned by continued merging
   std::size_t ClosedVoxels = 0;    ///< added by the closing
   std::size_t FilledVoxels = 0;    ///< added by filling enclosed holes
+  std::size_t PeeledVoxels = 0;    ///< removed by the boundary peel
   std::vector<StageTiming> Timings;
 };
 

@@ -43,6 +43,7 @@ vtkPVGVolumeCatcher::vtkPVGVolumeCatcher()
   this->AssignUnseededRegions = defaults.AssignUnseeded;
   this->DropInvisibleSeeds = defaults.DropInvisibleSeeds;
   this->KeepHoles = defaults.KeepHoles;
+  this->PeelBoundary = defaults.PeelBoundary;
   this->SetNumberOfOutputPorts(3);
 }
 
@@ -199,6 +200,7 @@ int vtkPVGVolumeCatcher::RequestData(vtkInformation*, vtkInformationVector** inp
     options.SeedOutsideStroke = this->SeedOutsideStroke;
     options.AssignUnseeded = this->AssignUnseededRegions;
     options.KeepHoles = this->KeepHoles;
+    options.PeelBoundary = this->PeelBoundary;
     options.DropInvisibleSeeds = this->DropInvisibleSeeds;
     const pvg::CatcherResult result =
       pvg::CatchVolume(std::move(in), options, [this](double f, const char* stage) {
@@ -263,6 +265,7 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AssignUnseededRegions: " << this->AssignUnseededRegions << "\n";
   os << indent << "DropInvisibleSeeds: " << this->DropInvisibleSeeds << "\n";
   os << indent << "KeepHoles: " << this->KeepHoles << "\n";
+  os << indent << "PeelBoundary: " << this->PeelBoundary << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";
 }

@@ -121,6 +121,13 @@ public:
   vtkSetMacro(KeepHoles, bool);
   vtkGetMacro(KeepHoles, bool);
   vtkBooleanMacro(KeepHoles, bool);
+
+  /// Peel the dark layer (CSF, meninges, skull) at the solid region's boundary within the error
+  /// margin, cut at Otsu's threshold of that band (pvg::PeelDarkBoundary; issue 14's precision).
+  /// Default on; ignored with KeepHoles.
+  vtkSetMacro(PeelBoundary, bool);
+  vtkGetMacro(PeelBoundary, bool);
+  vtkBooleanMacro(PeelBoundary, bool);
   ///@}
 
   ///@{
@@ -177,6 +184,7 @@ protected:
   bool AssignUnseededRegions;
   bool DropInvisibleSeeds;
   bool KeepHoles;
+  bool PeelBoundary;
   int Mode = REPLACE;
   bool GenerateSurface = true;
 

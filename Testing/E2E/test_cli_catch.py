@@ -113,15 +113,17 @@ class CatchTest(unittest.TestCase):
         self.assertGreater(os.path.getsize(png), 10000)
 
     def test_keep_holes_gives_the_raw_region(self):
-        # By default the region is solid (closed and filled); --keep-holes returns what region
-        # merging caught, a subset of it, with fewer voxels.
+        # By default the region is solid (closed and filled, then the dark layer at its boundary
+        # peeled); --keep-holes returns what region merging caught: nearly all of it lies in the
+        # solid region (all but the peeled layer), and it differs from it.
         solid, raw = self.out("solid.nii.gz"), self.out("raw.nii.gz")
         self.assertEqual(run("catch", self.head, "--stroke", STROKE, "--mask", solid).returncode, 0)
         result = run("catch", self.head, "--stroke", STROKE, "--keep-holes", "--mask", raw)
         self.assertEqual(result.returncode, 0, result.stderr)
         solid_voxels, raw_voxels = voxels(solid) > 0, voxels(raw) > 0
-        self.assertLess(int(raw_voxels.sum()), int(solid_voxels.sum()))
-        self.assertEqual(int((raw_voxels & ~solid_voxels).sum()), 0, "the solid region holds the raw one")
+        self.assertNotEqual(int(raw_voxels.sum()), int(solid_voxels.sum()))
+        self.assertLess(int((raw_voxels & ~solid_voxels).sum()), 0.1 * int(raw_voxels.sum()),
+                        "the solid region holds nearly all of the raw one")
         self.assertIn("--keep-holes", run("catch", "--help").stdout)
 
     def test_correction_strokes(self):

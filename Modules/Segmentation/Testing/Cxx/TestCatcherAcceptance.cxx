@@ -97,15 +97,14 @@ TEST(VolumeCatcherAcceptance, AnyViewCatchesTheBrainOnHeldOutStrokes)
   const double n = double(views.size());
   std::cout << "mean Dice " << sum / n << ", worst " << worst << ", recall " << recall / n
             << ", precision " << precision / n << "\n";
-  // Issue 14 asks for mean Dice >= 0.92 and worst >= 0.88: not reached (measured here: mean
-  // 0.9127, worst 0.8823, recall 0.9521, precision 0.8786, the same before and after the speed
-  // work; precision is what is missing: the dark layer of CSF and skull in front of and behind
-  // the brain, along the view, is caught). The bounds are what is reached less about 0.005, so
-  // that a change that costs the catcher accuracy fails here; recall meets the issue's 0.90.
-  EXPECT_GE(sum / n, 0.907);
-  EXPECT_GE(worst, 0.877);
-  EXPECT_GE(recall / n, 0.945);
-  EXPECT_GE(precision / n, 0.872) << "recall bought with background";
+  // Issue 14 asks for mean Dice >= 0.92 and worst >= 0.88: not reached (measured here with the
+  // boundary peel: mean 0.9162, worst 0.8798, recall 0.9281, precision 0.9066; without it
+  // 0.9127, 0.8823, 0.9521, 0.8786). The bounds are what is reached less about 0.005, so that
+  // a change that costs the catcher accuracy fails here; recall meets the issue's 0.90.
+  EXPECT_GE(sum / n, 0.911);
+  EXPECT_GE(worst, 0.875);
+  EXPECT_GE(recall / n, 0.923);
+  EXPECT_GE(precision / n, 0.90) << "recall bought with background";
 }
 
 TEST(VolumeCatcherAcceptance, TheDefaultResultHasNoEnclosedHole)
@@ -141,7 +140,9 @@ TEST(VolumeCatcherAcceptance, TheDefaultResultHasNoEnclosedHole)
     std::cout << views[k].Name << ": " << before << " voxels, raw " << rawVoxels << " with "
               << holes << " voxels in enclosed holes\n";
     rawHoles += holes;
-    EXPECT_LT(rawVoxels, before) << views[k].Name;
+    // (The default region is not a superset of the raw one: the boundary peel removes the dark
+    // layer that region merging took in at the boundary.)
+    EXPECT_GT(rawVoxels, before / 2) << views[k].Name;
   }
   EXPECT_GT(rawHoles, 0u);
 }

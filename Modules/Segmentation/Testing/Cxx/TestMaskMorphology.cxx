@@ -143,3 +143,44 @@ TEST(MaskMorphology, WindowedDilationEqualsTheExactTransformWithinItsRadius)
   EXPECT_GT(outside, 1000u) << "the radii must leave voxels outside the dilation too";
   EXPECT_THROW(pvg::DilateByBall(std::vector<std::uint8_t>(5), d, spacing, 1.0), pvg::Error);
 }
+
+TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
+{
+  // A bright ball (200) in a dark shell (50) two voxels thick, the mask holding both, and a dark
+  // cavity (50) deep inside the ball: the peel within 3 voxels of the outside removes the shell
+  // (dark and reached from the outside) and keeps the cavity (dark, but enclosed and deep).
+  const std::array<int, 3> d{ 33, 33, 33 };
+  const std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
+  std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2], 0), levels(mask.size(), 10);
+  std::size_t shell = 0;
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const double r = std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
+        const std::size_t v = Index(d, x, y, z);
+        if (r <= 12.0)
+        {
+          mask[v] = 1;
+          levels[v] = r > 10.0 || r <= 2.0 ? 50 : 200;
+          shell += r > 10.0;
+        }
+      }
+  const std::vector<std::uint8_t> before = mask;
+  int threshold = -1;
+  const std::size_t removed = pvg::PeelDarkBoundary(mask, levels, d, spacing, 3.0, &threshold);
+  EXPECT_GE(threshold, 50);
+  EXPECT_LT(threshold, 200);
+  EXPECT_EQ(removed, shell);
+  for (std::size_t v = 0; v < mask.size(); ++v)
+  {
+    const bool expected = before[v] && !(levels[v] == 50 && before[v] && mask[v] != before[v]);
+    ASSERT_EQ(mask[v] != 0, expected);
+    if (before[v] && levels[v] == 200)
+      ASSERT_TRUE(mask[v]) << "the bright ball is kept";
+  }
+  EXPECT_TRUE(mask[Index(d, 16, 16, 16)]) << "the enclosed dark cavity is kept";
+  EXPECT_FALSE(mask[Index(d, 16, 16, 27)]) << "the shell is peeled";
+  std::vector<std::uint8_t> wrong(7);
+  EXPECT_THROW(pvg::PeelDarkBoundary(wrong, levels, d, spacing, 3.0), pvg::Error);
+}

@@ -22,6 +22,7 @@
 //   --keep-holes   the raw region, without filling enclosed holes and closing thin sulci
 //   --raw-srm      unseeded regions are dropped instead of assigned by continued merging
 //   --all-seeds    keep foreground seeds where the transfer function shows nothing
+//   --no-peel      keep the dark layer at the solid region's boundary (no PeelBoundary)
 //   --gradient-weighting W   the silhouette's gradient weighting (default: the filter's)
 #include "pvgDataLocator.h"
 #include "pvgEvaluationViews.h"
@@ -107,6 +108,7 @@ int main(int argc, char* argv[])
   std::string views = "all";
   double weighting = -1.0;
   bool allSeeds = false;
+  bool noPeel = false;
   std::vector<double> ladder{ 8, 16, 32, 64, 128 };
   for (int i = 1; i < argc; ++i)
   {
@@ -122,6 +124,8 @@ int main(int argc, char* argv[])
       rawSRM = true;
     else if (a == "--seeds")
       seeds = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--no-peel")
+      noPeel = true;
     else if (a == "--all-seeds")
       allSeeds = true;
     else if (a == "--gradient-weighting")
@@ -192,6 +196,7 @@ int main(int argc, char* argv[])
         catcher->GenerateSurfaceOff();
         catcher->SetSeedOutsideStroke(!faithful);
         catcher->SetKeepHoles(keepHoles);
+        catcher->SetPeelBoundary(!noPeel);
         catcher->SetAssignUnseededRegions(!rawSRM);
         catcher->SetDropInvisibleSeeds(!allSeeds);
         if (weighting >= 0.0)
