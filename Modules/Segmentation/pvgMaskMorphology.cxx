@@ -434,11 +434,27 @@ std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask, const std::vector<
     }
   });
   band = DilateByBall(band, dims, spacing, radius);
+  // The band's histogram, per slice in parallel, then summed.
+  std::vector<std::array<double, 256>> slices(nz);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nz), [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      std::array<double, 256>& h = slices[k];
+      h.fill(0.0);
+      for (std::size_t v = std::size_t(k) * nx * ny; v < std::size_t(k + 1) * nx * ny; ++v)
+      {
+        band[v] = band[v] && mask[v];
+        h[levels[v]] += band[v];
+      }
+    }
+  });
   std::array<double, 256> histogram{};
-  for (std::size_t v = 0; v < count; ++v)
+  for (const auto& h : slices)
   {
-    band[v] = band[v] && mask[v];
-    histogram[levels[v]] += band[v];
+    for (int l = 0; l < 256; ++l)
+    {
+      histogram[l] += h[l];
+    }
   }
   // Otsu: the level t maximising w0 w1 (m0 - m1)^2, class 0 being the levels <= t.
   double total = 0.0, sum = 0.0;
@@ -476,31 +492,44 @@ std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask, const std::vector<
   }
   // Flood the dark band voxels from those touching the outside (or the grid's border), through
   // dark band voxels only; band now marks 2 for dark, 3 for removed.
-  std::vector<std::uint32_t> queue;
   const std::size_t sy = nx, sz = nx * ny;
-  for (std::size_t v = 0; v < count; ++v)
-  {
-    if (!band[v] || levels[v] > t)
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
     {
-      band[v] = 0;
-      continue;
+      band[v] = band[v] && levels[v] <= t ? 2 : 0;
     }
-    band[v] = 2;
-  }
-  for (std::size_t v = 0; v < count; ++v)
-  {
-    if (band[v] != 2)
+  });
+  // The flood's starts, per slice in parallel (only reading the mask and the dark marks).
+  std::vector<std::vector<std::uint32_t>> starts(nz);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(nz), [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
     {
-      continue;
+      for (std::size_t j = 0; j < ny; ++j)
+      {
+        for (std::size_t i = 0, v = nx * (j + ny * k); i < nx; ++i, ++v)
+        {
+          if (band[v] != 2)
+          {
+            continue;
+          }
+          const bool touches = i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny ||
+            std::size_t(k) + 1 == nz || !mask[v - 1] || !mask[v + 1] || !mask[v - sy] ||
+            !mask[v + sy] || !mask[v - sz] || !mask[v + sz];
+          if (touches)
+          {
+            starts[k].push_back(static_cast<std::uint32_t>(v));
+          }
+        }
+      }
     }
-    const std::size_t i = v % nx, j = (v / nx) % ny, k = v / sz;
-    const bool touches = i == 0 || j == 0 || k == 0 || i + 1 == nx || j + 1 == ny ||
-      k + 1 == nz || !mask[v - 1] || !mask[v + 1] || !mask[v - sy] || !mask[v + sy] ||
-      !mask[v - sz] || !mask[v + sz];
-    if (touches)
+  });
+  std::vector<std::uint32_t> queue;
+  for (const auto& slice : starts)
+  {
+    for (const std::uint32_t v : slice)
     {
       band[v] = 3;
-      queue.push_back(static_cast<std::uint32_t>(v));
+      queue.push_back(v);
     }
   }
   std::size_t removed = 0;
