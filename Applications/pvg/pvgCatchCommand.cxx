@@ -37,7 +37,8 @@ const std::string Usage = std::string() +
   "usage: pvg catch VOLUME --stroke STROKE.json [--add STROKE.json ...] [--subtract STROKE.json "
   "...]\n"
   "                 [--tf PRESET] [--q Q|auto] [--mask OUT.nii.gz] [--surface OUT.vtp]\n" +
-  "                 [--space lps|ras|data] [--report REPORT.json] [--keep-holes]\n\n"
+  "                 [--space lps|ras|data] [--report REPORT.json] [--keep-holes]\n"
+  "                 [--no-peel]\n\n"
   "Segments the region a stroke traces on a volume rendering (Owada's volume catcher):\n"
   "the stroke's depth is found from the data, constraints are placed on either side of it,\n"
   "and constrained statistical region merging returns the region inside it.\n\n"
@@ -58,7 +59,9 @@ const std::string Usage = std::string() +
   "                    and ITK-SNAP read meshes), ras, or data (origin + index x spacing)\n"
   "  --report FILE     JSON: voxels, volume_mm3, volume_ml, bounds, path_points, q, timings_ms\n"
   "  --keep-holes      the raw region (tissue only); by default it is made solid: enclosed\n"
-  "                    holes filled, gaps narrower than the stroke's error margin closed\n\n"
+  "                    holes filled, gaps narrower than the stroke's error margin closed,\n"
+  "                    and the dark layer at its boundary (within the margin) peeled\n"
+  "  --no-peel         solid, but the dark boundary layer (CSF, skull) kept\n\n"
   "Prints the report's figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
 
 struct Step
@@ -114,7 +117,7 @@ int Catch(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
     args, { "stroke", "add", "subtract", "tf", "q", "mask", "surface", "space", "report" },
-    { "keep-holes" });
+    { "keep-holes", "no-peel" });
   parsed.ExpectPositionals(1, 1, "VOLUME (see 'pvg catch --help')");
   // Outputs checked before any work: kinds, folders, and never an input (issue 9).
   parsed.CheckOutputs({ { "mask", pvg::cli::OutputKind::Volume },
@@ -215,6 +218,7 @@ int Catch(const pvg::cli::Arguments& args)
     catcher->SetQ(q);
     catcher->SetMode(steps[k].Mode);
     catcher->SetKeepHoles(parsed.Has("keep-holes"));
+    catcher->SetPeelBoundary(!parsed.Has("no-peel"));
     catcher->SetCurrentMask(current);
     catcher->SetGenerateSurface(k + 1 == steps.size());
     catcher->Update();

@@ -125,6 +125,13 @@ class CatchTest(unittest.TestCase):
         self.assertLess(int((raw_voxels & ~solid_voxels).sum()), 0.1 * int(raw_voxels.sum()),
                         "the solid region holds nearly all of the raw one")
         self.assertIn("--keep-holes", run("catch", "--help").stdout)
+        # --no-peel keeps the dark boundary layer that the default peels: a superset, larger.
+        kept = self.out("kept.nii.gz")
+        result = run("catch", self.head, "--stroke", STROKE, "--no-peel", "--mask", kept)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        kept_voxels = voxels(kept) > 0
+        self.assertGreater(int(kept_voxels.sum()), int(solid_voxels.sum()))
+        self.assertEqual(int((solid_voxels & ~kept_voxels).sum()), 0, "the peel only removes")
 
     def test_correction_strokes(self):
         # Adding the same stroke changes nothing; subtracting it removes everything it caught.
