@@ -6,7 +6,7 @@
  *
  * The volume catcher returns the region a stroke encloses (issue 14): a person who traces the
  * outline of the brain expects the solid brain, not white matter riddled with the ventricles
- * and sulcal CSF that region merging left out. Two operations on a grid-sized mask (x fastest):
+ * and sulcal CSF that region merging left out. Operations on a grid-sized mask (x fastest):
  *  - FillEnclosedHoles: every background voxel not 6-connected to the grid's border becomes
  *    foreground (a 3D flood fill of the outside);
  *  - CloseByBall: the morphological closing (dilation, then erosion) by a Euclidean ball of a
@@ -15,7 +15,9 @@
  *    (P. F. Felzenszwalb and D. P. Huttenlocher, "Distance Transforms of Sampled Functions",
  *    Theory of Computing 8, 2012: the lower envelope of parabolas, one pass per axis, with the
  *    grid's spacing as the parabolas' scale), each line of a pass in parallel (vtkSMPTools);
- *    the closing needs distances up to its radius only, so its passes are windowed (DilateByBall).
+ *    the closing needs distances up to its radius only, so its passes are windowed (DilateByBall);
+ *  - PeelDarkBoundary: the dark layer at the region's boundary, within a band, removed at
+ *    Otsu's threshold of the band (precision: the CSF and skull caught along the view).
  */
 #ifndef pvgMaskMorphology_h
 #define pvgMaskMorphology_h
