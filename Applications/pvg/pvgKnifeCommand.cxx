@@ -9,6 +9,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
+#include "pvgKnifePieces.h"
 #include "pvgKnifeScript.h"
 #include "pvgKnifeSession.h"
 #include "pvgMeshCut.h"
@@ -58,26 +59,8 @@ double Since(std::chrono::steady_clock::time_point start)
 /// Pieces (kept or not) as one polydata with the Cap and PieceId cell arrays.
 vtkSmartPointer<vtkPolyData> Pieces(const pvg::KnifeOutcome& outcome, bool kept)
 {
-  pvg::IndexedMesh all;
-  std::vector<int> ids;
-  for (std::size_t p = 0; p < outcome.Pieces.size(); ++p)
-  {
-    const pvg::KnifePiece& piece = outcome.Pieces[p];
-    if (piece.Kept != kept)
-    {
-      continue;
-    }
-    const int offset = static_cast<int>(all.Points.size());
-    all.Points.insert(all.Points.end(), piece.Mesh.Points.begin(), piece.Mesh.Points.end());
-    for (std::size_t t = 0; t < piece.Mesh.Triangles.size(); ++t)
-    {
-      const auto& tri = piece.Mesh.Triangles[t];
-      all.Triangles.push_back({ tri[0] + offset, tri[1] + offset, tri[2] + offset });
-      all.Patches.push_back(piece.Mesh.Patches.empty() ? pvg::SurfacePatch : piece.Mesh.Patches[t]);
-    }
-  }
   auto data = vtkSmartPointer<vtkPolyData>::New();
-  pvg::IndexedMeshToPolyData(all, data);
+  pvg::KnifePiecesToPolyData(outcome, kept, data);
   return data;
 }
 

@@ -15,7 +15,8 @@ set(sources
   pvgKnifePath.cxx
   pvgKnifeDeformation.cxx
   pvgKnifePreview.cxx
-  pvgKnifeSession.cxx)
+  pvgKnifeSession.cxx
+  pvgKnifePieces.cxx)
 set(headers
   pvgKnifeScript.h
   pvgKnifeFrame.h
@@ -23,7 +24,8 @@ set(headers
   pvgKnifePath.h
   pvgKnifeDeformation.h
   pvgKnifePreview.h
-  pvgKnifeSession.h)
+  pvgKnifeSession.h
+  pvgKnifePieces.h)
 
 vtk_module_add_module(PVG::Knife
   CLASSES ${classes}

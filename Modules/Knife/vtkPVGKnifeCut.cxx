@@ -5,6 +5,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgFilterError.h"
+#include "pvgKnifePieces.h"
 #include "pvgKnifeScript.h"
 #include "pvgKnifeSession.h"
 #include "pvgPolyDataMesh.h"
@@ -21,39 +22,6 @@
 
 vtkStandardNewMacro(vtkPVGKnifeCut);
 vtkCxxSetObjectMacro(vtkPVGKnifeCut, Stroke, vtkPVGStroke);
-
-namespace
-{
-/// The pieces (kept or not) as one polydata with "Cap" and "PieceId" cell data.
-void PiecesToPolyData(const pvg::KnifeOutcome& outcome, bool kept, vtkPolyData* output)
-{
-  pvg::IndexedMesh all;
-  std::vector<int> ids;
-  for (std::size_t p = 0; p < outcome.Pieces.size(); ++p)
-  {
-    const pvg::KnifePiece& piece = outcome.Pieces[p];
-    if (piece.Kept != kept)
-    {
-      continue;
-    }
-    const int offset = static_cast<int>(all.Points.size());
-    all.Points.insert(all.Points.end(), piece.Mesh.Points.begin(), piece.Mesh.Points.end());
-    for (std::size_t t = 0; t < piece.Mesh.Triangles.size(); ++t)
-    {
-      const auto& tri = piece.Mesh.Triangles[t];
-      all.Triangles.push_back({ tri[0] + offset, tri[1] + offset, tri[2] + offset });
-      all.Patches.push_back(piece.Mesh.Patches.empty() ? pvg::SurfacePatch : piece.Mesh.Patches[t]);
-      ids.push_back(static_cast<int>(p));
-    }
-  }
-  pvg::IndexedMeshToPolyData(all, output);
-  vtkNew<vtkIntArray> pieceIds;
-  pieceIds->SetName(pvg::arrays::PieceId);
-  pieceIds->SetNumberOfValues(static_cast<vtkIdType>(ids.size()));
-  std::copy(ids.begin(), ids.end(), pieceIds->GetPointer(0));
-  output->GetCellData()->AddArray(pieceIds);
-}
-}
 
 vtkPVGKnifeCut::vtkPVGKnifeCut()
 {
@@ -129,8 +97,8 @@ int vtkPVGKnifeCut::RequestData(vtkInformation*, vtkInformationVector** inputVec
       throw pvg::InputError("knife: no script and no stroke");
     }
     this->UpdateProgress(0.9);
-    PiecesToPolyData(outcome, true, kept);
-    PiecesToPolyData(outcome, false, discarded);
+    pvg::KnifePiecesToPolyData(outcome, true, kept);
+    pvg::KnifePiecesToPolyData(outcome, false, discarded);
     const pvg::KnifeCutRecord& last = outcome.Cuts.back();
     this->Mode = last.Mode;
     this->Radius = last.R;
