@@ -5,6 +5,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgOffscreenPicture.h"
+#include "pvgSectionImage.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -148,29 +149,7 @@ void WriteLabelsPNG(const IllustrationSection& section, AtomicFile& file)
 void WriteSourceMap(const IllustrationSection& s, double pixelWorld, AtomicFile& file)
 {
   vtkNew<vtkImageData> image;
-  image->SetDimensions(s.Width, s.Height, 1);
-  const double spacing = pixelWorld * (1 << s.Level);
-  image->SetSpacing(spacing, spacing, spacing);
-  const vtkIdType n = static_cast<vtkIdType>(s.Width) * s.Height;
-  vtkNew<vtkIntArray> region, source;
-  region->SetName("Region");
-  region->SetNumberOfTuples(n);
-  source->SetName("SourcePixel");
-  source->SetNumberOfComponents(2);
-  source->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> control;
-  control->SetName("Control");
-  control->SetNumberOfTuples(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    region->SetValue(i, s.Region[i]);
-    source->SetTypedComponent(i, 0, s.SourceX[i]);
-    source->SetTypedComponent(i, 1, s.SourceY[i]);
-    control->SetValue(i, s.Control[i]);
-  }
-  image->GetPointData()->AddArray(region);
-  image->GetPointData()->AddArray(source);
-  image->GetPointData()->AddArray(control);
+  SectionToImageData(s, pixelWorld, false, image);
   vtkNew<vtkXMLImageDataWriter> writer;
   writer->SetInputData(image);
   writer->SetFileName(file.TemporaryPath().c_str());

@@ -16,6 +16,7 @@ set(sources
   pvgPointInMesh.cxx
   pvgReferenceCube.cxx
   pvgSectionGrid.cxx
+  pvgSectionImage.cxx
   pvgThinPlate.cxx)
 set(headers
   pvgIllustrationModel.h
@@ -24,6 +25,7 @@ set(headers
   pvgPointInMesh.h
   pvgReferenceCube.h
   pvgSectionGrid.h
+  pvgSectionImage.h
   pvgThinPlate.h)
 
 # Shared by the model file's two readers only; not installed.

@@ -7,6 +7,7 @@
 #include "pvgIllustrationModel.h"
 #include "pvgIllustrationSection.h"
 #include "pvgPolyDataMesh.h"
+#include "pvgSectionImage.h"
 #include "vtkPVGStroke.h"
 
 #include "vtkDataObject.h"
@@ -142,56 +143,7 @@ int vtkPVGIllustrationSection::RequestData(vtkInformation*, vtkInformationVector
     const pvg::IllustrationCut cut =
       pvg::CutIllustration(*cache.Prepared, this->Stroke->GetStroke(), "stroke");
     const pvg::IllustrationSection& s = cut.Section;
-    image->Initialize();
-    image->SetDimensions(s.Width, s.Height, 1);
-    const double spacing = cut.Grid->PixelWorld() * (1 << s.Level);
-    image->SetSpacing(spacing, spacing, spacing);
-    image->SetOrigin(0, 0, 0);
-    const vtkIdType n = static_cast<vtkIdType>(s.Width) * s.Height;
-    vtkNew<vtkUnsignedCharArray> colour;
-    colour->SetName("Colour");
-    colour->SetNumberOfComponents(3);
-    colour->SetNumberOfTuples(n);
-    vtkNew<vtkIntArray> region, source;
-    region->SetName("Region");
-    region->SetNumberOfTuples(n);
-    source->SetName("SourcePixel");
-    source->SetNumberOfComponents(2);
-    source->SetNumberOfTuples(n);
-    vtkNew<vtkFloatArray> control;
-    control->SetName("Control");
-    control->SetNumberOfTuples(n);
-    vtkNew<vtkUnsignedCharArray> labels;
-    labels->SetName("Labels");
-    labels->SetNumberOfComponents(3);
-    labels->SetNumberOfTuples(s.Labels.Empty() ? 0 : n);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        colour->SetTypedComponent(i, k,
-                                  static_cast<unsigned char>(
-                                    std::clamp(std::lround(s.Colour.Values[i * 3 + k]), 0L, 255L)));
-        if (!s.Labels.Empty())
-        {
-          labels->SetTypedComponent(i, k,
-                                    static_cast<unsigned char>(std::clamp(
-                                      std::lround(s.Labels.Values[i * 3 + k]), 0L, 255L)));
-        }
-      }
-      region->SetValue(i, s.Region[i]);
-      source->SetTypedComponent(i, 0, s.SourceX[i]);
-      source->SetTypedComponent(i, 1, s.SourceY[i]);
-      control->SetValue(i, s.Control[i]);
-    }
-    image->GetPointData()->SetScalars(colour);
-    image->GetPointData()->AddArray(region);
-    image->GetPointData()->AddArray(source);
-    image->GetPointData()->AddArray(control);
-    if (!s.Labels.Empty())
-    {
-      image->GetPointData()->AddArray(labels);
-    }
+    pvg::SectionToImageData(s, cut.Grid->PixelWorld(), true, image);
     pvg::CutResultToPolyData(cut.Cut, pieces);
     this->UpdateProgress(1.0);
   });
