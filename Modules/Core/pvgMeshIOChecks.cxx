@@ -432,8 +432,10 @@ void CheckObjIndices(const std::string& path)
     {
       std::string token;
       int corners = 0;
+      int firstForm = -1; // which of vt and vn the face's first corner names (bits 1 and 2)
       while (words >> token)
       {
+        int form = 0;
         // v, v/vt, v//vn or v/vt/vn: each present index must name a defined element; OBJ
         // indices are 1-based, negative ones count back from the latest definition.
         std::size_t start = 0;
@@ -462,12 +464,22 @@ void CheckObjIndices(const std::string& path)
             throw InputError(At(path, number) + "'" + keyword +
                              "' has a corner without a vertex index");
           }
+          form |= piece.empty() ? 0 : (1 << part);
           if (slash == std::string::npos)
           {
             break;
           }
           start = slash + 1;
         }
+        // Found by fuzz-mesh-obj: VTK 9.1's reader indexes out of bounds when one face's corners
+        // differ in naming texture coordinates or normals ("1/1 2/ 3/1"); OBJ asks them alike.
+        if (keyword == "f" && firstForm >= 0 && (form & 6) != (firstForm & 6))
+        {
+          throw InputError(At(path, number) +
+                           "'f' mixes corners with and without texture coordinates or normals ('" +
+                           token + "')");
+        }
+        firstForm = firstForm < 0 ? form : firstForm;
         ++corners;
       }
       if (corners == 0)

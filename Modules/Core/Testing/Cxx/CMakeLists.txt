@@ -14,12 +14,16 @@ add_executable(PVGCoreUnitTests
   TestMeshIOLimits.cxx
   TestOutputTransaction.cxx
   TestFilterError.cxx
+  TestFuzzCorpus.cxx
   TestPatientSpace.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::FiltersGeneral GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
 # TestPatientSpace reads masks with ITK itself: ITK's index-to-physical mapping is the reference.
 target_include_directories(PVGCoreUnitTests PRIVATE ${ITK_INCLUDE_DIRS})
+# TestFuzzCorpus reads the readers' fuzz corpora in place.
+target_compile_definitions(PVGCoreUnitTests PRIVATE
+  PVG_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/Testing/Fuzz/corpus")
 vtk_module_autoinit(TARGETS PVGCoreUnitTests MODULES VTK::RenderingOpenGL2)
 gtest_discover_tests(PVGCoreUnitTests
   TEST_PREFIX "Core."

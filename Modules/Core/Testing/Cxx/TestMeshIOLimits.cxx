@@ -95,6 +95,19 @@ TEST(MeshIOLimits, ObjFaceNamingAMissingVertex)
   const std::string garbled = (folder / "garbled.obj").string();
   Write(garbled, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt\xe0\xd7 0\nvn 0 0 1\nf 1/1//1/1\n");
   ExpectOneLineNaming(ReadError(garbled), garbled);
+  // Found by fuzz-mesh-obj (Testing/Fuzz/open-findings, reduced): one face whose corners differ
+  // in naming texture coordinates or normals made vtkOBJReader read and write out of bounds.
+  const std::string mixedTcoords = (folder / "mixed-tcoords.obj").string();
+  Write(mixedTcoords, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 5\nf 1/1 2/ 3/1\n");
+  EXPECT_NE(ReadError(mixedTcoords).find(":5: 'f' mixes corners"), std::string::npos)
+    << ReadError(mixedTcoords);
+  const std::string mixedNormals = (folder / "mixed-normals.obj").string();
+  Write(mixedNormals,
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 5\nvn 0 0 1\nf 1//1 2/ 3//1 4//1\n");
+  ExpectOneLineNaming(ReadError(mixedNormals), mixedNormals);
+  const std::string alike = (folder / "alike.obj").string();
+  Write(alike, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 5\nvn 0 0 1\nf 1//1 2//1 3//1 4//1\n");
+  EXPECT_EQ(pvg::ReadMesh(alike)->GetNumberOfPolys(), 1);
   const std::string good = (folder / "good.obj").string();
   Write(good, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 -1/1\n");
   EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);
