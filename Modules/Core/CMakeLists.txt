@@ -28,7 +28,8 @@ set(sources
   pvgMeshIO.cxx
   pvgMeshIOChecks.cxx
   pvgPatientSpace.cxx
-  pvgVTKErrorCatcher.cxx)
+  pvgVTKErrorCatcher.cxx
+  pvgXmlDataChecks.cxx)
 set(headers
   pvgCamera.h
   pvgError.h

@@ -7,6 +7,7 @@
 #include "pvgMeshIOChecks.h"
 #include "pvgPatientSpace.h"
 #include "pvgVTKErrorCatcher.h"
+#include "pvgXmlDataChecks.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -384,6 +385,7 @@ vtkSmartPointer<vtkPolyData> ReadVtp(const std::string& path)
   {
     throw InputError(path + ": not a VTK XML polydata file (.vtp)");
   }
+  xmlio::CheckDataArrayHeaders(path);
   reader->SetFileName(path.c_str());
   reader->Update();
   return Adopt(path, reader->GetOutput(), errors, MeshFormat::Vtp);

@@ -7,6 +7,7 @@
 #include "pvgVTKErrorCatcher.h"
 #include "pvgVolumeIO.h"
 #include "pvgVolumeIOInternal.h"
+#include "pvgXmlDataChecks.h"
 
 #include <vtkDataArray.h>
 #include <vtkDataSetReader.h>
@@ -158,6 +159,7 @@ vtkSmartPointer<vtkImageData> ReadVti(const std::string& path)
   {
     throw InputError(path + ": not a VTK XML image file (.vti)");
   }
+  xmlio::CheckDataArrayHeaders(path);
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();
   if (errors.HasError())

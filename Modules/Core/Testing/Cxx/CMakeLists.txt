@@ -15,10 +15,11 @@ add_executable(PVGCoreUnitTests
   TestOutputTransaction.cxx
   TestFilterError.cxx
   TestFuzzCorpus.cxx
+  TestXmlDataChecks.cxx
   TestPatientSpace.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::FiltersGeneral GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
+  VTK::FiltersGeneral VTK::IOXML GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
 # TestPatientSpace reads masks with ITK itself: ITK's index-to-physical mapping is the reference.
 target_include_directories(PVGCoreUnitTests PRIVATE ${ITK_INCLUDE_DIRS})
 # TestFuzzCorpus reads the readers' fuzz corpora in place.
