@@ -17,6 +17,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/pvg-environment.sh"
 
 FUZZ_DIR=${PVG_FUZZ_BUILD_DIR:-$PVG_SOURCE_DIR/build-fuzz}
 TARGETS=(fuzz-stroke fuzz-camera fuzz-contour-stack fuzz-sketch-script fuzz-preset
+  fuzz-knife-script fuzz-illustration-model
   fuzz-volume-nii fuzz-volume-nii-gz fuzz-volume-nrrd fuzz-volume-mha fuzz-volume-vti
   fuzz-volume-vtk fuzz-volume-slc fuzz-mesh-ply fuzz-mesh-obj fuzz-mesh-off fuzz-mesh-stl
   fuzz-mesh-vtp)
@@ -26,7 +27,7 @@ build_targets() {
   if [ ! -f "$PVG_BUILD_DIR/build.ninja" ]; then
     pvg_configure_and_build
   else
-    cmake --build "$PVG_BUILD_DIR" --parallel "$PVG_JOBS" --target Core Rendering Topology Sketch
+    cmake --build "$PVG_BUILD_DIR" --parallel "$PVG_JOBS" --target Core Rendering Topology Sketch Knife Illustration
   fi
   export CCACHE_DIR=${CCACHE_DIR:-$HOME/.cache/ccache} CCACHE_BASEDIR=$PVG_SOURCE_DIR CCACHE_NOHASHDIR=1
   if [ ! -f "$FUZZ_DIR/build.ninja" ]; then

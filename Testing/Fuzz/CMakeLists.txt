@@ -38,13 +38,21 @@ add_library(pvgfuzzed STATIC
   ${src}/Core/pvgVTKErrorCatcher.cxx ${src}/Core/pvgVolumeIO.cxx ${src}/Core/pvgVolumeIOChecks.cxx
   ${src}/Core/pvgVolumeIOSLC.cxx ${src}/Core/pvgVolumeIOVTK.cxx
   ${src}/Topology/pvgContourStack.cxx ${src}/Sketch/pvgSketchScript.cxx
-  ${src}/Rendering/pvgTransferFunctionPresetFile.cxx)
+  ${src}/Core/pvgXmlDataChecks.cxx
+  ${src}/Rendering/pvgTransferFunctionPresetFile.cxx
+  ${src}/Knife/pvgKnifeScript.cxx
+  ${src}/Illustration/pvgIllustrationModel.cxx ${src}/Illustration/pvgIllustrationTexture.cxx)
 target_include_directories(pvgfuzzed PUBLIC
-  ${src}/Core ${src}/Topology ${src}/Sketch ${src}/Rendering ${ITK_INCLUDE_DIRS}
+  ${src}/Core ${src}/Topology ${src}/Sketch ${src}/Rendering ${src}/Knife ${src}/Illustration
+  ${src}/Cutting ${src}/TextureSynthesis ${ITK_INCLUDE_DIRS}
   "${PVG_MAIN_BUILD_DIR}/Modules/Core" "${PVG_MAIN_BUILD_DIR}/Modules/Topology"
-  "${PVG_MAIN_BUILD_DIR}/Modules/Sketch" "${PVG_MAIN_BUILD_DIR}/Modules/Rendering")
+  "${PVG_MAIN_BUILD_DIR}/Modules/Sketch" "${PVG_MAIN_BUILD_DIR}/Modules/Rendering"
+  "${PVG_MAIN_BUILD_DIR}/Modules/Knife" "${PVG_MAIN_BUILD_DIR}/Modules/Illustration"
+  "${PVG_MAIN_BUILD_DIR}/Modules/Cutting" "${PVG_MAIN_BUILD_DIR}/Modules/TextureSynthesis")
 target_compile_options(pvgfuzzed PUBLIC ${sanitize} -fsanitize=fuzzer-no-link)
 target_link_libraries(pvgfuzzed PUBLIC ${VTK_LIBRARIES} ${ITK_LIBRARIES} nlohmann_json::nlohmann_json ZLIB::ZLIB
+  "${PVG_MAIN_BUILD_DIR}/lib/libPVGIllustration.so" "${PVG_MAIN_BUILD_DIR}/lib/libPVGKnife.so"
+  "${PVG_MAIN_BUILD_DIR}/lib/libPVGCutting.so" "${PVG_MAIN_BUILD_DIR}/lib/libPVGTextureSynthesis.so"
   "${PVG_MAIN_BUILD_DIR}/lib/libPVGSketch.so" "${PVG_MAIN_BUILD_DIR}/lib/libPVGTopology.so"
   "${PVG_MAIN_BUILD_DIR}/lib/libPVGRendering.so" "${PVG_MAIN_BUILD_DIR}/lib/libPVGCore.so")
 
@@ -57,12 +65,16 @@ function(pvg_fuzzer name source)
   set_target_properties(${name} PROPERTIES BUILD_RPATH "${PVG_MAIN_BUILD_DIR}/lib" ENABLE_EXPORTS ON)
 endfunction()
 
-# JSON formats (PVG_FUZZ_FORMAT: 1 stroke, 2 camera, 3 contour stack, 4 sketch script, 5 preset).
+# JSON formats (PVG_FUZZ_FORMAT: 1 stroke, 2 camera, 3 contour stack, 4 sketch script, 5 preset,
+# 6 knife script, 7 illustration model).
 pvg_fuzzer(fuzz-stroke FuzzJson.cxx PVG_FUZZ_FORMAT=1)
 pvg_fuzzer(fuzz-camera FuzzJson.cxx PVG_FUZZ_FORMAT=2)
 pvg_fuzzer(fuzz-contour-stack FuzzJson.cxx PVG_FUZZ_FORMAT=3)
 pvg_fuzzer(fuzz-sketch-script FuzzJson.cxx PVG_FUZZ_FORMAT=4)
 pvg_fuzzer(fuzz-preset FuzzJson.cxx PVG_FUZZ_FORMAT=5)
+pvg_fuzzer(fuzz-knife-script FuzzJson.cxx PVG_FUZZ_FORMAT=6)
+pvg_fuzzer(fuzz-illustration-model FuzzJson.cxx PVG_FUZZ_FORMAT=7
+  "PVG_FUZZ_MODEL_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../Data/Illustration\"")
 # Volume readers, one per format.
 foreach(format nii nii.gz nrrd mha vti vtk slc)
   string(REPLACE "." "-" name "${format}")

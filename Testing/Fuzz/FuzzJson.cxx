@@ -12,6 +12,10 @@
 #include "pvgSketchScript.h"
 #elif PVG_FUZZ_FORMAT == 5
 #include "pvgTransferFunctionPresetFile.h"
+#elif PVG_FUZZ_FORMAT == 6
+#include "pvgKnifeScript.h"
+#elif PVG_FUZZ_FORMAT == 7
+#include "pvgIllustrationModel.h"
 #endif
 
 #include <cstddef>
@@ -33,6 +37,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     pvg::ParseSketchScript(text, "fuzz");
 #elif PVG_FUZZ_FORMAT == 5
     pvg::ParsePresets(text, "fuzz");
+#elif PVG_FUZZ_FORMAT == 6
+    pvg::FormatKnifeScript(pvg::ParseKnifeScript(text, "fuzz"));
+#elif PVG_FUZZ_FORMAT == 7
+    // Files resolve against Data/Illustration, so the seeds (its models) open their meshes and
+    // images and mutations reach the validation behind the JSON (regions, textures, nesting).
+    pvg::ParseIllustrationModel(text, "fuzz", PVG_FUZZ_MODEL_DIR);
 #endif
   }
   catch (const pvg::Error&)

@@ -47,6 +47,31 @@ put("camera", "camera.json", json.dumps(camera))
 put("camera", "parallel.json", json.dumps(dict(camera, parallel_projection=True, parallel_scale=20)))
 put("stroke", "closed.json", json.dumps(stroke))
 put("stroke", "open.json", json.dumps(dict(stroke, closed=False, points=[[1, 2], [30.5, 4e2]])))
+# Knife scripts: a click-put knife moved through, and a press-hold-drag orientation with Shift.
+press = {"t": 0.0, "type": "press", "button": "left", "x": 310, "y": 240}
+moves = [{"t": 0.02 * k, "type": "move", "x": 310 + 4 * k, "y": 240} for k in range(1, 6)]
+put("knife-script", "click-move.json", json.dumps({"camera": camera, "events": [
+    press, {"t": 0.1, "type": "release", "button": "left", "x": 310, "y": 240},
+    dict(press, t=0.5)] + [dict(m, t=m["t"] + 0.5) for m in moves] + [
+    {"t": 0.7, "type": "release", "button": "left", "x": 330, "y": 240}]}))
+put("knife-script", "hold-drag.json", json.dumps({"camera": camera, "events": [
+    dict(press, shift=True), {"t": 0.6, "type": "move", "x": 320, "y": 250, "ctrl": True},
+    {"t": 1.9, "type": "release", "button": "left", "x": 420, "y": 236}]}))
+# Illustration models over Data/Illustration's meshes (the target resolves files there):
+# isotropic, layered inside it, and oriented with arrows.
+white = {"name": "white", "mesh": "egg-white.ply",
+         "texture": {"type": "isotropic", "image": "gimp:Paper/crinklepaper.pat", "rect": [0, 0, 64, 64]}}
+put("illustration-model", "isotropic.json", json.dumps(
+    {"format": "pvg-illustration", "version": 1, "regions": [white]}))
+put("illustration-model", "layered.json", json.dumps({"format": "pvg-illustration", "version": 1, "regions": [
+    white, {"name": "yolk", "mesh": "egg-yolk.ply", "inside_of": "white", "texture": {
+        "type": "layered", "image": "data:VisibleWomanHeadSlice.png", "labels": "data:VisibleWomanHeadSlice.png",
+        "image_upper": [[28, 128], [71, 157], [114, 128]], "image_lower": [[40, 118], [71, 140], [102, 118]],
+        "upper": {"surface": "yolk"}, "lower": {"polyline": [[0, -0.05, -0.12], [0, 0.05, -0.12]]}}}]}))
+put("illustration-model", "oriented.json", json.dumps({"format": "pvg-illustration", "version": 1, "regions": [
+    {"name": "meat", "mesh": "egg-white.ply", "texture": {
+        "type": "oriented", "image": "gimp:Wood/wood2.pat", "rect": [0, 0, 32, 32], "scale": 2,
+        "arrows": [{"at": [0, 0, 0], "direction": [0, 0, 1]}, {"at": [0, 0.1, 0], "direction": [1, 0, 0]}]}}]}))
 put("contour-stack", "two.json", json.dumps({"slices": [
     {"z": 0, "contours": [[[0, 0], [4, 0], [4, 4], [0, 4]]]},
     {"z": 2, "contours": [[[0, 0], [1, 0], [1, 1]], [[3, 3], [4, 3], [4, 4]]]}]}))
