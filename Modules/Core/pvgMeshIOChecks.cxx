@@ -46,6 +46,24 @@ std::string At(const std::string& path, long long line)
 }
 }
 
+namespace
+{
+/// True when `word` is a whole decimal integer (an optional sign, then digits), as atoi reads
+/// all of it; its value in `value`.
+bool WholeInteger(const std::string& word, double& value)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long long parsed = std::strtoll(word.c_str(), &end, 10);
+  if (word.empty() || *end != '\0' || errno == ERANGE)
+  {
+    return false;
+  }
+  value = static_cast<double>(parsed);
+  return true;
+}
+}
+
 void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_t& faces)
 {
   vertices = faces = -1;
@@ -269,8 +287,17 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
         std::istringstream words(text);
         for (const Property& property : element.Properties)
         {
+          // VTK reads a list's count and integer items with atoi: "52629258393e-17" is a huge
+          // vertex index to it, not 5e-7 (fuzz-mesh-ply: a SEGV in vtkCell::Initialize). So
+          // those must be whole integers here; other values are read as numbers.
           double x = 0;
-          if (!(words >> x) || !std::isfinite(x))
+          std::string word;
+          if (property.List && !(words >> word && WholeInteger(word, x)))
+          {
+            throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                             std::to_string(n) + " has a list count that is not an integer)");
+          }
+          if (!property.List && (!(words >> x) || !std::isfinite(x)))
           {
             throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                              std::to_string(n) +
@@ -279,10 +306,17 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
           for (long long k = 0; property.List && k < static_cast<long long>(x); ++k)
           {
             double item = 0;
-            if (x < 0 || x > 1e6 || !(words >> item))
+            if (x < 0 || x > 1e6 || !(words >> word))
             {
               throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                                std::to_string(n) + " has a list shorter than its count)");
+            }
+            if (property.Indices ? !WholeInteger(word, item) : !(std::istringstream(word) >> item))
+            {
+              throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                               std::to_string(n) + " has a list item that is not " +
+                               (property.Indices ? "a whole number" : "a number") + ": '" +
+                               word.substr(0, 40) + "')");
             }
             if (property.Indices && !(item >= 0 && item < static_cast<double>(vertices)))
             {
@@ -490,29 +524,105 @@ void CheckObjIndices(const std::string& path)
   }
 }
 
-void CheckStlFile(const std::string& path)
+namespace
+{
+/// Empty when `path` is an ASCII STL as the format defines it ("solid NAME", then facets of a
+/// normal and an outer loop of vertices, then "endsolid"); otherwise why not, with its line.
+std::string AsciiStlProblem(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  std::string head(1024, '\0');
+  std::string line;
+  if (!std::getline(in, line) || line.compare(0, 5, "solid") != 0)
+  {
+    return "it does not start with 'solid'";
+  }
+  long long number = 1;
+  std::istringstream words;
+  auto next = [&](std::string& word) {
+    while (!(words >> word))
+    {
+      if (!std::getline(in, line))
+      {
+        return false;
+      }
+      ++number;
+      words.clear();
+      words.str(line);
+    }
+    return true;
+  };
+  auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
+  auto expect = [&](const char* keyword) {
+    std::string word;
+    return next(word) && word == keyword;
+  };
+  auto numbers = [&](int count) {
+    for (int k = 0; k < count; ++k)
+    {
+      std::string word;
+      char* end = nullptr;
+      if (!next(word) || (std::strtod(word.c_str(), &end), *end != '\0'))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::string word;
+  long long facets = 0;
+  while (next(word))
+  {
+    if (word == "endsolid")
+    {
+      return facets > 0 ? std::string() : at("no facet before 'endsolid'");
+    }
+    if (word != "facet" || !expect("normal") || !numbers(3) || !expect("outer") || !expect("loop"))
+    {
+      return at("expected a facet with its normal and outer loop");
+    }
+    int vertices = 0;
+    while (next(word) && word == "vertex")
+    {
+      if (!numbers(3))
+      {
+        return at("a vertex needs three numbers");
+      }
+      ++vertices;
+    }
+    if (word != "endloop" || vertices < 3 || !expect("endfacet"))
+    {
+      return at("expected three or more vertices, 'endloop' and 'endfacet'");
+    }
+    ++facets;
+  }
+  return at("no 'endsolid'");
+}
+}
+
+void CheckStlFile(const std::string& path)
+{
+  // VTK's reader chooses ASCII or binary by its own heuristics and falls back to binary when
+  // text does not parse; as binary it allocates the triangle count of bytes 80-83 before
+  // reading (fuzz-mesh-stl: text bytes read as 825,372,206 triangles, twice). So a file passes
+  // as ASCII only when it is a well-formed ASCII STL, and otherwise as a binary one whose
+  // count fits the file.
+  const std::string problem = AsciiStlProblem(path);
+  if (problem.empty())
+  {
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string head(84, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
-  // VTK's reader takes a file as binary when its first 256 bytes hold a byte above 127, even
-  // after "solid" (fuzz-mesh-stl: such a file had its text read as a triangle count, and VTK
-  // allocated that many cells before reading any). Only a file VTK reads as ASCII skips the
-  // binary size check.
-  const auto first =
-    head.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(256, head.size()));
-  const bool text =
-    std::none_of(head.begin(), first, [](char c) { return static_cast<unsigned char>(c) > 127; });
-  if (text && head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
-  {
-    return; // ASCII
-  }
+  const std::string asText =
+    head.compare(0, 5, "solid") == 0 ? "; as ASCII STL, " + problem : std::string();
   std::error_code ec;
   const std::uint64_t size = std::filesystem::file_size(path, ec);
   if (ec || size < 84)
   {
-    throw InputError(path + ": truncated STL file (shorter than a binary STL header)");
+    throw InputError(path + ": truncated STL file (shorter than a binary STL header" + asText +
+                     ")");
   }
   std::uint32_t triangles = 0;
   std::memcpy(&triangles, head.data() + 80, 4); // little-endian, as binary STL is
@@ -521,7 +631,7 @@ void CheckStlFile(const std::string& path)
     throw InputError(path + ": truncated STL file (its header declares " +
                      std::to_string(triangles) + " triangles, which need " +
                      std::to_string(84 + 50 * static_cast<std::uint64_t>(triangles)) +
-                     " bytes; the file has " + std::to_string(size) + ")");
+                     " bytes; the file has " + std::to_string(size) + asText + ")");
   }
 }
 

@@ -180,6 +180,14 @@ void CheckHeader(const std::string& path, const std::string& name, const Layout&
   const auto head = words(3 + static_cast<std::size_t>(blocks), &consumed);
   const double blockSize = static_cast<double>(Word(head, 1, layout.WordSize, layout.BigEndian));
   const double lastSize = static_cast<double>(Word(head, 2, layout.WordSize, layout.BigEndian));
+  // VTK divides by the block size (fuzz-mesh-vtp: a header of 0 blocks of size 0 was SIGFPE);
+  // its writers give the block size even for no blocks, and a last block within it.
+  if (blockSize <= 0.0 || lastSize > blockSize || (blocks == 0 && lastSize != 0.0))
+  {
+    fail("has inconsistent block sizes (" + std::to_string(blocks) + " blocks of " +
+         std::to_string(static_cast<std::uint64_t>(blockSize)) + " bytes, the last " +
+         std::to_string(static_cast<std::uint64_t>(lastSize)) + ")");
+  }
   double compressed = 0.0;
   for (std::size_t b = 0; b < blocks; ++b)
   {

@@ -213,6 +213,28 @@ TEST(MeshIOLimits, TruncatedAndByteFlippedFilesNeverCrash)
   }
 }
 
+TEST(MeshIOLimits, PlyAsciiIndicesAreWholeNumbers)
+{
+  // Found by fuzz-mesh-ply (a SEGV in vtkCell::Initialize): VTK reads an ASCII index with atoi,
+  // so "52629258393e-17" named vertex 52629258393 to it while PVG's check read 5e-7.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyAscii");
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\nproperty list "
+                             "uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  const std::string exponent = (folder / "exponent.ply").string();
+  Write(exponent, header + "3 0 1 52629258393e-17\n");
+  const std::string message = ReadError(exponent);
+  ExpectOneLineNaming(message, exponent);
+  EXPECT_NE(message.find("not a whole number"), std::string::npos) << message;
+  const std::string count = (folder / "count.ply").string();
+  Write(count, header + "3.7 0 1 2 0\n");
+  EXPECT_NE(ReadError(count).find("list count that is not an integer"), std::string::npos)
+    << ReadError(count);
+  const std::string good = (folder / "good.ply").string();
+  Write(good, header + "3 0 1 2\n");
+  EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);
+}
+
 TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
 {
   // Found by fuzz-mesh-ply: VTK's PLY code reads the header as C strings, so a NUL inside
@@ -272,6 +294,23 @@ TEST(MeshIOLimits, StlThatVtkReadsAsBinaryIsCheckedAsBinary)
   const std::string message = ReadError(path);
   ExpectOneLineNaming(message, path);
   EXPECT_NE(message.find("truncated STL file"), std::string::npos) << message;
+  // Found by fuzz-mesh-stl (out of memory): text VTK takes as ASCII but cannot parse (NUL
+  // bytes in a facet) falls back to binary, with the same triangle count.
+  const std::string nul = (folder / "solid-nul.stl").string();
+  std::string broken = "solid Visualization Toolkit generated SLA File\n facet normal 0.3736716 "
+                       "0.21573940 0.9\n  outer loop\n   vertex 0 0 0\n";
+  broken +=
+    std::string(30, '\0') + "   vertex 1 0 0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid\n";
+  Write(nul, broken);
+  const std::string nulMessage = ReadError(nul);
+  ExpectOneLineNaming(nulMessage, nul);
+  EXPECT_NE(nulMessage.find("as ASCII STL, line 5"), std::string::npos) << nulMessage;
+  // A well-formed ASCII STL whose name holds a byte above 127 reads (PVG refused it before).
+  const std::string named = (folder / "cafe.stl").string();
+  Write(named,
+        "solid caf\xe9\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 "
+        "0\n   vertex 0 1 0\n  endloop\n endfacet\nendsolid caf\xe9\n");
+  EXPECT_EQ(pvg::ReadMesh(named)->GetNumberOfPolys(), 1);
 }
 
 #if defined(__SANITIZE_ADDRESS__)

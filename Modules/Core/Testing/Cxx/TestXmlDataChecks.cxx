@@ -139,6 +139,17 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   EXPECT_NE(message.find("'offsets'"), std::string::npos) << message;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 
+  // Found by fuzz-mesh-vtp: an offset into the middle of another array's data read a header of
+  // no blocks of size 0, and VTK divided by it (SIGFPE). Here the offsets array's header is
+  // made (0 blocks, block size 0, last block 2): "AAAAAAAAAAACAAAA" in base64.
+  std::string zero = Bytes(good);
+  zero.replace(data + offset, 16, "AAAAAAAAAAACAAAA");
+  const std::string zeroPath = (folder / "zero-block-size.vtp").string();
+  std::ofstream(zeroPath, std::ios::binary) << zero;
+  EXPECT_NE(pvg::testing::InputErrorOf([&] { pvg::ReadMesh(zeroPath); }, zeroPath)
+              .find("inconsistent block sizes"),
+            std::string::npos);
+
   // An offset beyond the appended data, and appended arrays with no appended data.
   std::string far = Bytes(good);
   far.replace(offsetAt, far.find('"', offsetAt) - offsetAt, "99999999");
