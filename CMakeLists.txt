@@ -72,7 +72,7 @@ set(PVG_DATA_DIR "${PROJECT_SOURCE_DIR}/Data")
 
 vtk_module_find_modules(pvg_module_files "${PROJECT_SOURCE_DIR}/Modules")
 set(pvg_requested_modules PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch
-  PVG::TextureSynthesis PVG::Cutting PVG::Illustration PVG::Knife PVG::Interaction)
+  PVG::TextureSynthesis PVG::DistortedSynthesis PVG::Cutting PVG::Illustration PVG::Knife PVG::Interaction)
 set(pvg_rejected_modules "")
 if(PVG_BUILD_STUDIO)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets)
