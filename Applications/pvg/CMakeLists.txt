@@ -13,12 +13,14 @@ add_executable(pvg
   pvgCutCommand.cxx
   pvgKnifeCommand.cxx
   pvgSynthesizeCommand.cxx
+  pvgStitchCommand.cxx
+  pvgISIOutputs.cxx
   pvgIllustrateCommand.cxx
   pvgIllustrateOutputs.cxx
   pvgOffscreenPicture.cxx
   pvgProgressBar.cxx)
 target_link_libraries(pvg PRIVATE PVG::Core PVG::Rendering PVG::Segmentation PVG::Topology PVG::Sketch
-  PVG::Cutting PVG::Knife PVG::TextureSynthesis PVG::Illustration VTK::FiltersCore
+  PVG::Cutting PVG::Knife PVG::TextureSynthesis PVG::DistortedSynthesis PVG::Illustration VTK::FiltersCore
   VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
   VTK::IOImage VTK::IOXML VTK::InteractionStyle VTK::RenderingFreeType nlohmann_json::nlohmann_json)
 target_include_directories(pvg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

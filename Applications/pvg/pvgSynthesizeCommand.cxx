@@ -6,7 +6,11 @@
 #include "pvgCommand.h"
 #include "pvgCommandLine.h"
 #include "pvgError.h"
+#include "pvgISIOutputs.h"
 #include "pvgProgressBar.h"
+#include "pvgDistortedSynthesis.h"
+#include "pvgDistortionMeasure.h"
+#include "pvgISIVTK.h"
 #include "pvgSynthesisQuality.h"
 #include "pvgSynthesisVTK.h"
 #include "pvgTextureSynthesis.h"
@@ -30,29 +34,39 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace
 {
 const char* Usage =
-  "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel] [--seed N] [--level "
-  "coarse|fine]\n"
-  "                      [--k K] [--png OUT.png] [--compare OUT.png] [--report REPORT.json] "
-  "[--quality]\n\n"
-  "Synthesizes a texture that looks like the exemplar (Wei & Levoy's pixel-based synthesis:\n"
-  "a three-level Gaussian pyramid, 3x3 neighbourhoods at the coarse level and 5x5 L-shaped ones\n"
-  "above it, k-coherence search). Every output pixel is a copy of an exemplar pixel. The same\n"
-  "exemplar, size and seed always give the same image.\n\n"
+  "usage: pvg synthesize EXEMPLAR.(png|pat) --size WxH [--method pixel|patch] [--seed N]\n"
+  "                      [--curves CURVES.json | --field FIELD.json] [--patch-size N]\n"
+  "                      [--level coarse|fine] [--k K] [--png OUT.png] [--points OUT.vtp]\n"
+  "                      [--compare OUT.png] [--report REPORT.json] [--quality]\n\n"
+  "Synthesizes a texture that looks like the exemplar. EXEMPLAR may be gimp:Wood/wood2.pat (an\n"
+  "installed GIMP pattern). Every output sample is a copy of an exemplar pixel; the same\n"
+  "exemplar, size and seed always give the same result.\n\n"
+  "--method pixel (default): Wei & Levoy's pixel-based synthesis (a three-level Gaussian\n"
+  "pyramid, 3x3 neighbourhoods at the coarse level and 5x5 L-shaped ones above it, k-coherence).\n"
+  "--method patch: patches on irregularly sampled images (the dissertation's appendix A):\n"
+  "patches placed as in Graphcut Textures, distorted point by point into the field, stitched\n"
+  "along graph-cut seams over their alpha shapes; no resampling. The PNG draws the points'\n"
+  "alpha shape with per-point colour.\n\n"
   "  --size WxH        output size in pixels (required)\n"
-  "  --method pixel    the method (pixel, the default; patch-based synthesis is not available "
-  "yet)\n"
-  "  --seed N          seed of the coarse level's noise (default 0)\n"
-  "  --level L         coarse: the coarse preview only (a quarter of the size); fine (default)\n"
-  "  --k K             k of the k-coherence candidate sets (default 4)\n"
+  "  --seed N          seed (default 0)\n"
+  "  --curves FILE     patch: the curvy field of two curves (CURVES.json, formats.md)\n"
+  "  --field FILE      patch: a uniform or sampled scale and orientation field (FIELD.json)\n"
+  "  --patch-size N    patch: exemplar pixels per patch side (default 32)\n"
+  "  --level L         pixel: coarse, the coarse preview only (a quarter of the size); fine\n"
+  "  --k K             pixel: k of the k-coherence candidate sets (default 4)\n"
   "  --png FILE        the synthesized texture\n"
+  "  --points FILE     patch: the ISI (.vtp: points, Colors, SourcePixel, alpha-shape triangles)\n"
   "  --compare FILE    the exemplar and the result side by side (for documentation)\n"
-  "  --report FILE     JSON: sizes, seed, seconds per level, exhaustive searches, the largest\n"
-  "                    verbatim copy; with --quality the patch-coherence energy and the\n"
-  "                    exemplar's leave-one-out energy\n"
+  "  --report FILE     JSON: sizes, seed, seconds (per level, or per stage and patches placed\n"
+  "                    and seam cost); with --quality the patch-coherence energy and the\n"
+  "                    exemplar's leave-one-out energy, and with a field how closely the\n"
+  "                    result follows it\n"
   "  --quality         also measure the energies (seconds: every 3rd patch position is "
   "evaluated)\n\n"
   "Prints the figures on stdout. Bad input exits 2 with one line; nothing is written.\n";
@@ -163,31 +177,30 @@ void WritePNG(vtkImageData* image, pvg::AtomicFile& file)
   }
 }
 
+int SynthesizePatch(const pvg::cli::ParsedArguments& parsed, const std::string& exemplarPath,
+                    int width, int height, int seed);
+
 int Synthesize(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(args,
                                          { "size", "method", "seed", "level", "k", "png", "compare",
-                                           "report", "curves", "field", "points" },
+                                           "report", "curves", "field", "points", "patch-size" },
                                          { "quality" });
   parsed.ExpectPositionals(1, 1, "one EXEMPLAR image (see 'pvg synthesize --help')");
-  const std::string exemplarPath = parsed.Positionals()[0];
+  const std::string exemplarPath = pvg::cli::ResolveExemplar(parsed.Positionals()[0]);
   const std::string method = parsed.Value("method").value_or("pixel");
-  if (method == "patch")
+  if (method != "pixel" && method != "patch")
   {
-    throw pvg::InputError(
-      "--method patch is not available yet (patch-based synthesis is planned); use --method pixel");
+    throw pvg::InputError("unknown --method '" + method + "' (pixel or patch)");
   }
-  if (method != "pixel")
-  {
-    throw pvg::InputError("unknown --method '" + method + "' (pixel)");
-  }
-  for (const char* option : { "curves", "field", "points" })
+  const std::vector<std::string> patchOnly{ "curves", "field", "points", "patch-size" };
+  const std::vector<std::string> pixelOnly{ "level", "k" };
+  for (const std::string& option : method == "pixel" ? patchOnly : pixelOnly)
   {
     if (parsed.Has(option))
     {
-      throw pvg::InputError(
-        std::string("option --") + option +
-        " belongs to patch-based distorted synthesis, which is not available yet");
+      throw pvg::InputError("option --" + option + " belongs to --method " +
+                            (method == "pixel" ? "patch" : "pixel"));
     }
   }
   const auto size = parsed.Size("size");
@@ -200,6 +213,10 @@ int Synthesize(const pvg::cli::Arguments& args)
     throw pvg::InputError("option --size: at most 16384x16384");
   }
   const int seed = parsed.Value("seed") ? ParseSeed(*parsed.Value("seed")) : 0;
+  if (method == "patch")
+  {
+    return SynthesizePatch(parsed, exemplarPath, size->first, size->second, seed);
+  }
   const std::string level = parsed.Value("level").value_or("fine");
   if (level != "coarse" && level != "fine")
   {
@@ -324,7 +341,165 @@ int Synthesize(const pvg::cli::Arguments& args)
   return pvg::cli::ExitSuccess;
 }
 
+// --method patch: distorted synthesis on ISIs (PVG::DistortedSynthesis).
+int SynthesizePatch(const pvg::cli::ParsedArguments& parsed, const std::string& exemplarPath,
+                    int width, int height, int seed)
+{
+  if (parsed.Has("curves") && parsed.Has("field"))
+  {
+    throw pvg::InputError("give --curves or --field, not both");
+  }
+  pvg::DistortedSynthesisOptions options;
+  if (const auto value = parsed.Number("patch-size"))
+  {
+    if (*value < 4 || *value > 512 || *value != std::floor(*value))
+    {
+      throw pvg::InputError("option --patch-size needs an integer from 4 to 512");
+    }
+    options.PatchSize = static_cast<int>(*value);
+  }
+  const auto pointsPath = parsed.Value("points");
+  if (pointsPath && (pointsPath->size() < 4 || pointsPath->substr(pointsPath->size() - 4) != ".vtp"))
+  {
+    throw pvg::InputError("option --points writes a .vtp file, not '" + *pointsPath + "'");
+  }
+  parsed.CheckOutputs({ { "png", pvg::cli::OutputKind::Png },
+                        { "compare", pvg::cli::OutputKind::Png },
+                        { "report", pvg::cli::OutputKind::Json },
+                        { "points", pvg::cli::OutputKind::Mesh } });
+  auto fileFor = [&](const char* option) {
+    const auto path = parsed.Value(option);
+    return path ? std::make_unique<pvg::AtomicFile>(*path) : nullptr;
+  };
+  std::unique_ptr<pvg::AtomicFile> png = fileFor("png"), compare = fileFor("compare"),
+                                   points = fileFor("points");
+  const auto reportPath = parsed.Value("report");
+
+  const vtkSmartPointer<vtkImageData> exemplar = pvg::ReadExemplarImage(exemplarPath);
+  int exemplarDims[3];
+  exemplar->GetDimensions(exemplarDims);
+  const pvg::ISI isi = pvg::ISIFromVTKImage(exemplar, exemplarPath);
+  std::unique_ptr<pvg::DistortionField> field;
+  std::string fieldKind = "none";
+  if (const auto curves = parsed.Value("curves"))
+  {
+    field = pvg::ParseCurvesJson(pvg::ReadTextFile(*curves), *curves, width, height);
+    fieldKind = "curves";
+  }
+  else if (const auto given = parsed.Value("field"))
+  {
+    field = pvg::ParseFieldJson(pvg::ReadTextFile(*given), *given, width, height);
+    fieldKind = "field";
+  }
+  options.Width = width;
+  options.Height = height;
+  options.Seed = static_cast<std::uint64_t>(static_cast<unsigned int>(seed));
+  options.Field = field.get();
+  const double maxScale = field ? field->MaxScale() : 1.0;
+  // About one covering patch per (patch size x 3/4 x scale)^2 of output, and a quarter more.
+  const double patchArea = std::pow(0.75 * options.PatchSize, 2.0);
+  const double expected = 1.25 * width * height / patchArea + 1.0;
+  pvg::cli::ProgressBar progress("synthesize");
+  options.PatchDone = [&](const pvg::ISI&, int placed) {
+    progress.Update(std::min(0.95, placed / expected));
+    return true;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const pvg::DistortedSynthesisResult result =
+    pvg::SynthesizeDistorted(isi, exemplarDims[0], exemplarDims[1], options);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.Done();
+  const pvg::ISIRaster raster =
+    pvg::RasterizeISI(result.Output, result.Triangles, width, height, 255.0f);
+
+  nlohmann::json figures;
+  figures["exemplar"] = exemplarPath;
+  figures["exemplar_size"] = { exemplarDims[0], exemplarDims[1] };
+  figures["size"] = { width, height };
+  figures["method"] = "patch";
+  figures["seed"] = seed;
+  figures["field"] = fieldKind;
+  figures["field_max_scale"] = maxScale;
+  figures["patch_size"] = std::min({ options.PatchSize, exemplarDims[0], exemplarDims[1] });
+  figures["alpha"] = result.Alpha;
+  figures["points"] = result.Output.Size();
+  figures["patches_placed"] = result.CoveringPatches + result.RefinementPatches;
+  figures["covering_patches"] = result.CoveringPatches;
+  figures["refinement_patches"] = result.RefinementPatches;
+  figures["seam_cost"] = result.SeamCost;
+  figures["seam_nodes_left"] = result.Seams.size();
+  figures["covered_fraction"] = result.CoveredFraction;
+  figures["seconds"] = seconds;
+  figures["seconds_per_stage"] = { { "distort", result.DistortSeconds },
+                                   { "match", result.MatchSeconds },
+                                   { "stitch", result.StitchSeconds },
+                                   { "merge", result.MergeSeconds },
+                                   { "shape", result.ShapeSeconds } };
+  if (parsed.Has("quality"))
+  {
+    // Both images in VTK's row order, as the pixel method measures them.
+    const pvg::SynthesisImage image =
+      pvg::SynthesisImageFromVTK(pvg::ImageToVTK(raster.Image), "the result");
+    std::vector<int> source(raster.Covered.size());
+    for (int y = 0; y < height; ++y)
+    {
+      for (int x = 0; x < width; ++x)
+      {
+        source[static_cast<std::size_t>(height - 1 - y) * width + x] =
+          raster.Covered[static_cast<std::size_t>(y) * width + x] ? 0 : -1;
+      }
+    }
+    const pvg::SynthesisImage reference = pvg::SynthesisImageFromVTK(exemplar, exemplarPath);
+    figures["energy_stride"] = 3;
+    figures["energy"] = pvg::PatchCoherenceEnergy(image, reference, 3, &source);
+    figures["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 3);
+    const pvg::UniformField identity;
+    const pvg::DistortionField& followed = field ? *field : static_cast<const pvg::DistortionField&>(identity);
+    const pvg::DistortionAgreement agreement =
+      pvg::MeasureDistortion(result.Output, result.Alpha, followed, width, height);
+    figures["field_agreement"] = { { "fraction_within_10_percent_10_degrees", agreement.Fraction },
+                                   { "median_scale_error", agreement.MedianScaleError },
+                                   { "median_angle_error_degrees", agreement.MedianAngleError },
+                                   { "points_measured", agreement.Measured } };
+  }
+  if (png)
+  {
+    pvg::cli::WriteISIPicture(raster.Image, *png);
+  }
+  if (compare)
+  {
+    const vtkSmartPointer<vtkImageData> picture = pvg::ImageToVTK(raster.Image);
+    const vtkSmartPointer<vtkImageData> left = PictureOf(exemplar, false);
+    if (left->GetPointData()->GetScalars()->GetNumberOfComponents() !=
+        picture->GetPointData()->GetScalars()->GetNumberOfComponents())
+    {
+      throw pvg::InputError("--compare: the exemplar and the result differ in channels");
+    }
+    WritePNG(SideBySide(left, picture), *compare);
+  }
+  if (points)
+  {
+    pvg::cli::WriteISIPoints(result.Output, result.Triangles, *points);
+  }
+  if (reportPath)
+  {
+    pvg::WriteTextFile(*reportPath, figures.dump(2) + "\n");
+  }
+  for (auto* file : { png.get(), compare.get(), points.get() })
+  {
+    if (file)
+    {
+      file->Commit();
+    }
+  }
+  std::cout << figures.dump(2) << "\n";
+  return pvg::cli::ExitSuccess;
+}
+
 const pvg::cli::Registration registration(
-  { "synthesize", "synthesize a texture like an exemplar image (pixel-based, k-coherence)", Usage,
+  { "synthesize",
+    "synthesize a texture like an exemplar image (pixel-based, or patches on ISIs with a field)",
+    Usage,
     Synthesize });
 }

@@ -132,8 +132,8 @@ class SynthesizeTest(unittest.TestCase):
         if os.path.exists(PATTERN):
             self.assert_bad(PATTERN, "--size", "0x64", words=("--size",))
             self.assert_bad(PATTERN, words=("--size",))
-            self.assert_bad(PATTERN, "--size", "64x64", "--method", "patch", words=("patch", "not available"))
-            self.assert_bad(PATTERN, "--size", "64x64", "--curves", "c.json", words=("--curves",))
+            self.assert_bad(PATTERN, "--size", "64x64", "--method", "tiles", words=("--method", "tiles"))
+            self.assert_bad(PATTERN, "--size", "64x64", "--curves", "c.json", words=("--curves", "--method patch"))
             self.assert_bad(PATTERN, "--size", "64x64", "--seed", "-1", words=("--seed",))
         tiny = self.out("tiny.pat")
         header = (25).to_bytes(4, "big") + (1).to_bytes(4, "big") + (8).to_bytes(4, "big") + (8).to_bytes(4, "big")

@@ -14,3 +14,8 @@ gtest_discover_tests(PVGDistortedSynthesisUnitTests
   TEST_PREFIX "DistortedSynthesis."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit)
+
+# Not a test: prints the quality table of Documentation/distorted-synthesis.md over every pattern.
+add_executable(pvg-distorted-evaluation pvgDistortedEvaluation.cxx)
+target_link_libraries(pvg-distorted-evaluation PRIVATE PVG::DistortedSynthesis
+  PVG::TextureSynthesis PVG::Core VTK::CommonCore VTK::CommonDataModel)
