@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The alpha shape through CGAL's Alpha_shape_2 (REGULARIZED mode). The one file that includes
-// CGAL in this module.
+// The alpha shape on CGAL's Delaunay triangulation, and CGAL's Alpha_shape_2 as its reference.
+// The one file that includes CGAL in this module.
 #include "pvgAlphaShape.h"
 
 #include "pvgError.h"
@@ -29,24 +29,8 @@ using DataStructure = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>
 using Delaunay = CGAL::Delaunay_triangulation_2<Kernel, DataStructure>;
 using Shape = CGAL::Alpha_shape_2<Delaunay>;
 using Point = Kernel::Point_2;
-}
 
-struct AlphaShape::Internals
-{
-  double Alpha = 0.0;
-  std::size_t Count = 0;
-  std::unique_ptr<Shape> Alphas;
-  mutable Shape::Face_handle Hint;
-
-  bool Interior(const Shape::Face_handle& face) const
-  {
-    return !this->Alphas->is_infinite(face) &&
-      this->Alphas->classify(face) == Shape::INTERIOR;
-  }
-};
-
-AlphaShape::AlphaShape(const double* xy, std::size_t count, double alpha)
-  : Data(std::make_unique<Internals>())
+std::vector<std::pair<Point, std::size_t>> Checked(const double* xy, std::size_t count, double alpha)
 {
   if (!(alpha > 0.0) || !std::isfinite(alpha))
   {
@@ -62,14 +46,73 @@ AlphaShape::AlphaShape(const double* xy, std::size_t count, double alpha)
     }
     points.emplace_back(Point(xy[2 * i], xy[2 * i + 1]), i);
   }
+  return points;
+}
+}
+
+// The shape on CGAL's Delaunay triangulation: for one fixed alpha, Alpha_shape_2 in REGULARIZED
+// mode keeps exactly the finite faces whose squared circumradius (their alpha value) is at most
+// alpha^2, and the edges and vertices of those; classifying each face once by
+// CGAL::squared_radius gives the same shape without the interval maps over every alpha that
+// Alpha_shape_2 builds (1.3 s of CPU for 10^5 points here, against the 0.5 s budget).
+// ReferenceAlphaShapeTriangles keeps Alpha_shape_2 itself, against which the tests check this.
+struct AlphaShape::Internals
+{
+  double Alpha = 0.0;
+  std::size_t Count = 0;
+  Delaunay Triangulation;
+  mutable Delaunay::Face_handle Hint;
+
+  bool Interior(const Delaunay::Face_handle& face) const
+  {
+    return !this->Triangulation.is_infinite(face) && face->get_alpha() != 0.0;
+  }
+};
+
+AlphaShape::AlphaShape(const double* xy, std::size_t count, double alpha)
+  : Data(std::make_unique<Internals>())
+{
+  std::vector<std::pair<Point, std::size_t>> points = Checked(xy, count, alpha);
   // Spatially sorted insertion; of duplicates, the one inserted first keeps the vertex.
-  Delaunay triangulation;
+  Delaunay& triangulation = this->Data->Triangulation;
   triangulation.insert(points.begin(), points.end());
   this->Data->Alpha = alpha;
   this->Data->Count = count;
-  // Alpha_shape_2's constructor from a triangulation swaps it in and computes the alpha
-  // intervals of every face, edge and vertex.
-  this->Data->Alphas = std::make_unique<Shape>(triangulation, alpha * alpha, Shape::REGULARIZED);
+  // The face base's alpha slot marks interior faces (1) and the others (0).
+  const double limit = alpha * alpha;
+  for (auto f = triangulation.finite_faces_begin(); f != triangulation.finite_faces_end(); ++f)
+  {
+    const double r2 =
+      CGAL::squared_radius(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+    f->set_alpha(r2 <= limit ? 1.0 : 0.0);
+  }
+  for (auto f = triangulation.all_faces_begin(); f != triangulation.all_faces_end(); ++f)
+  {
+    if (triangulation.is_infinite(f))
+    {
+      f->set_alpha(0.0);
+    }
+  }
+}
+
+std::vector<std::size_t> ReferenceAlphaShapeTriangles(const double* xy, std::size_t count,
+                                                      double alpha)
+{
+  std::vector<std::pair<Point, std::size_t>> points = Checked(xy, count, alpha);
+  Delaunay triangulation;
+  triangulation.insert(points.begin(), points.end());
+  const Shape shape(triangulation, alpha * alpha, Shape::REGULARIZED);
+  std::vector<std::size_t> triangles;
+  for (auto f = shape.finite_faces_begin(); f != shape.finite_faces_end(); ++f)
+  {
+    if (shape.classify(f) == Shape::INTERIOR)
+    {
+      triangles.push_back(f->vertex(0)->info());
+      triangles.push_back(f->vertex(1)->info());
+      triangles.push_back(f->vertex(2)->info());
+    }
+  }
+  return triangles;
 }
 
 AlphaShape::~AlphaShape() = default;
@@ -86,25 +129,25 @@ std::size_t AlphaShape::PointCount() const
 
 bool AlphaShape::Contains(double x, double y) const
 {
-  const Shape& shape = *this->Data->Alphas;
+  const Delaunay& shape = this->Data->Triangulation;
   if (shape.dimension() < 2)
   {
     return false;
   }
-  Shape::Locate_type type;
+  Delaunay::Locate_type type;
   int li = 0;
-  const Shape::Face_handle face = shape.locate(Point(x, y), type, li, this->Data->Hint);
-  if (face != Shape::Face_handle())
+  const Delaunay::Face_handle face = shape.locate(Point(x, y), type, li, this->Data->Hint);
+  if (face != Delaunay::Face_handle())
   {
     this->Data->Hint = face;
   }
   switch (type)
   {
-    case Shape::FACE:
+    case Delaunay::FACE:
       return this->Data->Interior(face);
-    case Shape::EDGE:
+    case Delaunay::EDGE:
       return this->Data->Interior(face) || this->Data->Interior(face->neighbor(li));
-    case Shape::VERTEX:
+    case Delaunay::VERTEX:
     {
       auto around = shape.incident_faces(face->vertex(li));
       const auto start = around;
@@ -124,7 +167,7 @@ bool AlphaShape::Contains(double x, double y) const
 
 std::size_t AlphaShape::Nearest(double x, double y) const
 {
-  const Shape& shape = *this->Data->Alphas;
+  const Delaunay& shape = this->Data->Triangulation;
   if (shape.number_of_vertices() == 0)
   {
     return this->Data->Count;
@@ -135,15 +178,15 @@ std::size_t AlphaShape::Nearest(double x, double y) const
 
 std::vector<std::pair<std::size_t, std::size_t>> AlphaShape::Edges() const
 {
-  const Shape& shape = *this->Data->Alphas;
+  const Delaunay& shape = this->Data->Triangulation;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   for (auto e = shape.finite_edges_begin(); e != shape.finite_edges_end(); ++e)
   {
-    const Shape::Face_handle f = e->first;
+    const Delaunay::Face_handle f = e->first;
     if (this->Data->Interior(f) || this->Data->Interior(f->neighbor(e->second)))
     {
-      std::size_t a = f->vertex(Shape::cw(e->second))->info();
-      std::size_t b = f->vertex(Shape::ccw(e->second))->info();
+      std::size_t a = f->vertex(Delaunay::cw(e->second))->info();
+      std::size_t b = f->vertex(Delaunay::ccw(e->second))->info();
       edges.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
@@ -153,15 +196,15 @@ std::vector<std::pair<std::size_t, std::size_t>> AlphaShape::Edges() const
 
 std::vector<std::pair<std::size_t, std::size_t>> AlphaShape::BoundaryEdges() const
 {
-  const Shape& shape = *this->Data->Alphas;
+  const Delaunay& shape = this->Data->Triangulation;
   std::vector<std::pair<std::size_t, std::size_t>> edges;
   for (auto e = shape.finite_edges_begin(); e != shape.finite_edges_end(); ++e)
   {
-    const Shape::Face_handle f = e->first;
+    const Delaunay::Face_handle f = e->first;
     if (this->Data->Interior(f) != this->Data->Interior(f->neighbor(e->second)))
     {
-      std::size_t a = f->vertex(Shape::cw(e->second))->info();
-      std::size_t b = f->vertex(Shape::ccw(e->second))->info();
+      std::size_t a = f->vertex(Delaunay::cw(e->second))->info();
+      std::size_t b = f->vertex(Delaunay::ccw(e->second))->info();
       edges.emplace_back(std::min(a, b), std::max(a, b));
     }
   }
@@ -191,11 +234,11 @@ std::vector<unsigned char> AlphaShape::ShapePoints() const
 
 std::vector<std::size_t> AlphaShape::Triangles() const
 {
-  const Shape& shape = *this->Data->Alphas;
+  const Delaunay& shape = this->Data->Triangulation;
   std::vector<std::size_t> triangles;
   for (auto f = shape.finite_faces_begin(); f != shape.finite_faces_end(); ++f)
   {
-    if (shape.classify(f) == Shape::INTERIOR)
+    if (this->Data->Interior(f))
     {
       triangles.push_back(f->vertex(0)->info());
       triangles.push_back(f->vertex(1)->info());

@@ -6,10 +6,13 @@
  *        dissertation's appendix A.2.3 uses it: the region of an ISI, its overlap with another,
  *        its neighbour graph and its rendering.
  *
- * Alpha is a radius (appendix A.2.3: "a radius of a region of effect"); the shape is CGAL's
- * `Alpha_shape_2` over the Delaunay triangulation in REGULARIZED mode at squared radius
- * alpha^2: the Delaunay triangles whose circumradius is at most alpha, and the edges and
- * vertices of those triangles. Points farther than 2 alpha from all others are not part of it.
+ * Alpha is a radius (appendix A.2.3: "a radius of a region of effect"); the shape is that of
+ * CGAL's `Alpha_shape_2` in REGULARIZED mode at squared radius alpha^2: the triangles of CGAL's
+ * Delaunay triangulation whose circumradius is at most alpha, and the edges and vertices of
+ * those triangles. For one fixed alpha each face is classified once by its circumradius, which
+ * is what Alpha_shape_2 does for every alpha at once (its interval maps cost 1.3 s of CPU for
+ * 10^5 points here); ReferenceAlphaShapeTriangles runs Alpha_shape_2 itself, and the tests
+ * check that both give the same triangles. Points farther than 2 alpha from all others are not part of it.
  * The shape is a closed set: a point on an edge or vertex of an interior triangle is inside.
  * Duplicate points are inserted once (one index stands for them; the others appear in no
  * edge or triangle). CGAL stays inside pvgAlphaShape.cxx.
@@ -58,6 +61,11 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Data;
 };
+
+/// The interior triangles of CGAL's Alpha_shape_2 (REGULARIZED, alpha^2) itself: the reference
+/// AlphaShape is tested against. Throws as AlphaShape does.
+PVGDISTORTEDSYNTHESIS_EXPORT std::vector<std::size_t> ReferenceAlphaShapeTriangles(
+  const double* xy, std::size_t count, double alpha);
 
 /// Neighbour lists (compressed rows: neighbours of i are Targets[Offsets[i] .. Offsets[i+1]))
 /// of a graph given by its edges, both directions.

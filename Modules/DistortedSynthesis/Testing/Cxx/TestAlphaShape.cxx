@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
+#include <array>
+#include <random>
 #include <set>
 
 namespace
@@ -137,4 +140,41 @@ TEST(AlphaShape, BadInput)
   const pvg::AlphaShape empty(xy.data(), 0, 1.0);
   EXPECT_FALSE(empty.Contains(0.5, 0.5));
   EXPECT_EQ(empty.Nearest(0, 0), 0u);
+}
+
+TEST(AlphaShape, SameTrianglesAsCGALsAlphaShape2)
+{
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> jitter(-0.45, 0.45);
+  for (const double alpha : { 0.6, 0.8, 1.0, 1.5, 3.0 })
+  {
+    std::vector<double> xy;
+    for (int y = 0; y < 30; ++y)
+    {
+      for (int x = 0; x < 30; ++x)
+      {
+        if (random() % 5 != 0) // holes of missing points
+        {
+          xy.push_back(x + 0.5 + jitter(random));
+          xy.push_back(y + 0.5 + jitter(random));
+        }
+      }
+    }
+    auto canonical = [](std::vector<std::size_t> t) {
+      std::set<std::array<std::size_t, 3>> set;
+      for (std::size_t i = 0; i + 2 < t.size(); i += 3)
+      {
+        std::array<std::size_t, 3> tri{ t[i], t[i + 1], t[i + 2] };
+        std::sort(tri.begin(), tri.end());
+        set.insert(tri);
+      }
+      return set;
+    };
+    const pvg::AlphaShape shape(xy.data(), xy.size() / 2, alpha);
+    const auto mine = canonical(shape.Triangles());
+    const auto reference =
+      canonical(pvg::ReferenceAlphaShapeTriangles(xy.data(), xy.size() / 2, alpha));
+    EXPECT_FALSE(reference.empty());
+    EXPECT_EQ(mine, reference) << "alpha " << alpha;
+  }
 }
