@@ -9,11 +9,12 @@ add_executable(pvg-benchmarks
   BenchmarkTopology.cxx
   BenchmarkSketch.cxx
   BenchmarkTextureSynthesis.cxx
+  BenchmarkDistortedSynthesis.cxx
   BenchmarkCutting.cxx
   BenchmarkIllustration.cxx
   BenchmarkKnife.cxx
   BenchmarkVolumeIO.cxx)
 target_link_libraries(pvg-benchmarks PRIVATE PVG::Segmentation PVG::Rendering PVG::Core PVG::Topology PVG::Sketch
-  PVG::TextureSynthesis PVG::Cutting PVG::Illustration PVG::Knife
+  PVG::TextureSynthesis PVG::DistortedSynthesis PVG::Cutting PVG::Illustration PVG::Knife
   PVGSegmentationTestSupport PVGSketchTestSupport PVGCuttingTestSupport VTK::ImagingCore VTK::ImagingGeneral
   VTK::IOImage VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling VTK::IOPLY benchmark::benchmark)

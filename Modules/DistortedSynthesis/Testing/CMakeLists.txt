@@ -2,3 +2,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Tests beside the code: C++ (GoogleTest units on the cores) and Python (the filters).
 add_subdirectory(Cxx)
+add_subdirectory(Python)

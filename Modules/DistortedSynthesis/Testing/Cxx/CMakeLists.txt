@@ -15,6 +15,14 @@ gtest_discover_tests(PVGDistortedSynthesisUnitTests
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit)
 
+add_executable(PVGDistortedSynthesisRealTests TestDistortedSynthesisReal.cxx)
+target_link_libraries(PVGDistortedSynthesisRealTests PRIVATE PVG::DistortedSynthesis
+  PVG::TextureSynthesis PVG::Core VTK::CommonCore VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+gtest_discover_tests(PVGDistortedSynthesisRealTests
+  TEST_PREFIX "DistortedSynthesisReal."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit TIMEOUT 300)
+
 # Not a test: prints the quality table of Documentation/distorted-synthesis.md over every pattern.
 add_executable(pvg-distorted-evaluation pvgDistortedEvaluation.cxx)
 target_link_libraries(pvg-distorted-evaluation PRIVATE PVG::DistortedSynthesis
