@@ -15,6 +15,7 @@ set(sources
   pvgContourTree.cxx
   pvgINRReader.cxx
   pvgLabelContours.cxx
+  pvgMeshFolds.cxx
   pvgMeshSubdivision.cxx
   pvgMeshSelfIntersection.cxx
   pvgStackMesher.cxx
@@ -30,6 +31,7 @@ set(headers
   pvgContourTree.h
   pvgINRReader.h
   pvgLabelContours.h
+  pvgMeshFolds.h
   pvgMeshSubdivision.h
   pvgMeshSelfIntersection.h
   pvgStackMesher.h

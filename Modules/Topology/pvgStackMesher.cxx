@@ -56,8 +56,13 @@ public:
           upperOps.push_back(op);
         }
       }
-      // Singular points of this component spread evenly in height, the lower slice's first.
-      const double step = (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
+      // Saddles of this component in order, the lower slice's first, each side's within 0.3
+      // of its even share of the height next to its slice: the joined loops stay nearly in
+      // their slices' planes, so the minimum-area tiling between them sees the contours'
+      // shapes and not their necks (with the full share, 1.0, the tiles between two joined
+      // loops ran through the necks and crossed: vessel-branch.json and ring-closing.json
+      // intersected themselves; with 0.3 none does. Only these two were tried.)
+      const double step = 0.3 * (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
       const Loop lowerLoop =
         this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
       const Loop upperLoop =
@@ -114,10 +119,18 @@ public:
     return current.at(nodeMask);
   }
 
+  /// One e1 (section 5.4.1) without walls or folds: the saddle S sits at the centre of the
+  /// bridge (the closest pair of vertices x[kx], y[ky]) at height h; the joined loop keeps
+  /// every vertex of x and y where they are and crosses the bridge twice, through neck
+  /// vertices N1 and N2 either side of S, a step `delta` further from the slice:
+  ///   x[kx+1] .. x[kx], N1, y[ky+1] .. y[ky], N2.
+  /// The crotch is the fan of six triangles around S, whose link x[kx+1], x[kx], N1, y[ky+1],
+  /// y[ky], N2 winds once around S in the plane and alternates up and down in height: a
+  /// saddle, with no triangle folded back. The two edges (x[kx], x[kx+1]) and (y[ky], y[ky+1])
+  /// belong to the crotch, the joined loop's to the tiling that follows.
   Loop Merge(const Loop& x, const Loop& y, double h, double delta)
   {
     const bool up = delta > 0.0;
-    // The e1: the midpoint of the closest pair of points.
     int kx = 0, ky = 0;
     double best = -1.0;
     for (std::size_t i = 0; i < x.Vertices.size(); ++i)
@@ -135,79 +148,61 @@ public:
         }
       }
     }
-    const auto px = this->Mesh.Points[x.Vertices[kx]];
-    const auto py = this->Mesh.Points[y.Vertices[ky]];
-    const int saddle = this->Mesh.AddPoint(0.5 * (px[0] + py[0]), 0.5 * (px[1] + py[1]), h);
-    auto lift = [&](const Loop& loop, int after, VertexLoop& copy) {
-      copy.clear();
-      for (std::size_t i = 0; i < loop.Vertices.size(); ++i)
+    const std::size_t nx = x.Vertices.size(), ny = y.Vertices.size();
+    const int x0 = x.Vertices[kx], x1 = x.Vertices[(kx + 1) % nx];
+    const int y0 = y.Vertices[ky], y1 = y.Vertices[(ky + 1) % ny];
+    const auto px = this->Mesh.Points[x0];
+    const auto py = this->Mesh.Points[y0];
+    const double cx = 0.5 * (px[0] + py[0]), cy = 0.5 * (px[1] + py[1]);
+    const int saddle = this->Mesh.AddPoint(cx, cy, h);
+    // A neck vertex: from the bridge centre towards the midpoint of the two vertices it joins,
+    // at most a quarter of the bridge away (so the joined loop stays simple in the plane).
+    auto neck = [&](int a, int b) {
+      const auto& pa = this->Mesh.Points[a];
+      const auto& pb = this->Mesh.Points[b];
+      double dx = 0.5 * (pa[0] + pb[0]) - cx, dy = 0.5 * (pa[1] + pb[1]) - cy;
+      const double length = std::hypot(dx, dy);
+      const double shift = std::min(0.25 * std::max(best, 1e-6), length);
+      if (length > 0.0)
       {
-        const auto p = this->Mesh.Points[loop.Vertices[i]];
-        copy.push_back(this->Mesh.AddPoint(p[0], p[1], h));
-        if (int(i) == after)
-        {
-          copy.push_back(saddle);
-        }
+        dx *= shift / length;
+        dy *= shift / length;
       }
+      return this->Mesh.AddPoint(cx + dx, cy + dy, h + delta);
+    };
+    const int n1 = neck(x0, y1), n2 = neck(y0, x1);
+    VertexLoop joined;
+    for (std::size_t i = 0; i < nx; ++i)
+    {
+      joined.push_back(x.Vertices[(std::size_t(kx) + 1 + i) % nx]);
+    }
+    joined.push_back(n1);
+    for (std::size_t j = 0; j < ny; ++j)
+    {
+      joined.push_back(y.Vertices[(std::size_t(ky) + 1 + j) % ny]);
+    }
+    joined.push_back(n2);
+    // The crotch, oriented like the strips: going up, it uses the edges of x and y forwards (as
+    // every strip of this interspace does with its lower loop) and the joined loop's backwards
+    // (the tiling that follows uses them forwards); going down, every triangle reversed.
+    const std::array<std::array<int, 3>, 6> crotch{ { { x0, x1, saddle },
+                                                      { n1, x0, saddle },
+                                                      { y1, n1, saddle },
+                                                      { y0, y1, saddle },
+                                                      { n2, y0, saddle },
+                                                      { x1, n2, saddle } } };
+    for (const auto& t : crotch)
+    {
       if (up)
       {
-        TileInserted(this->Mesh, loop.Vertices, copy, after, true);
+        this->Mesh.Triangles.push_back(t);
       }
       else
       {
-        TileInserted(this->Mesh, copy, loop.Vertices, after, false);
+        this->Mesh.Triangles.push_back({ t[1], t[0], t[2] });
       }
-    };
-    VertexLoop cx, cy;
-    lift(x, kx, cx);
-    lift(y, ky, cy);
-    // The joined loop: x from after the bridge round to it, the saddle, y likewise, the saddle.
-    VertexLoop joined;
-    const std::size_t nx = x.Vertices.size(), ny = y.Vertices.size();
-    for (std::size_t i = 0; i < nx; ++i)
-    {
-      const std::size_t k = (std::size_t(kx) + 1 + i) % nx; // index in x
-      joined.push_back(cx[k <= std::size_t(kx) ? k : k + 1]);
     }
-    const std::size_t first = joined.size();
-    joined.push_back(saddle);
-    for (std::size_t j = 0; j < ny; ++j)
-    {
-      const std::size_t k = (std::size_t(ky) + 1 + j) % ny;
-      joined.push_back(cy[k <= std::size_t(ky) ? k : k + 1]);
-    }
-    const std::size_t second = joined.size();
-    joined.push_back(saddle);
-    // Split at the saddle: the next level has two vertices, either side of the neck.
-    VertexLoop split;
-    const double bridge = best;
-    for (std::size_t i = 0; i < joined.size(); ++i)
-    {
-      auto p = this->Mesh.Points[joined[i]];
-      if (i == first || i == second)
-      {
-        const auto& a = this->Mesh.Points[joined[(i + joined.size() - 1) % joined.size()]];
-        const auto& b = this->Mesh.Points[joined[(i + 1) % joined.size()]];
-        double dx = 0.5 * (a[0] + b[0]) - p[0], dy = 0.5 * (a[1] + b[1]) - p[1];
-        const double length = std::hypot(dx, dy);
-        const double shift = 0.25 * std::max(bridge, 1e-6);
-        if (length > 0.0)
-        {
-          p[0] += dx / length * std::min(shift, length);
-          p[1] += dy / length * std::min(shift, length);
-        }
-      }
-      split.push_back(this->Mesh.AddPoint(p[0], p[1], h + delta));
-    }
-    if (up)
-    {
-      TileAligned(this->Mesh, joined, split);
-    }
-    else
-    {
-      TileAligned(this->Mesh, split, joined);
-    }
-    return Loop{ split, h + delta };
+    return Loop{ joined, h + delta };
   }
 
 private:

@@ -5,11 +5,13 @@
  * @brief The initial mesh of a chosen topology (Owada, dissertation section 5.4.1).
  *
  * Each singular point is placed: an e0 at the centroid of the vanishing contour, an e1 at the
- * midpoint of the closest pair of points of the two joining contours. Singular points are
- * spread evenly in height inside an interspace, keeping their order within each connected
- * component. At an e1 both contours are lifted to its height, joined through it into one loop,
- * and the joined loop is split at the singular point (two vertices either side of the neck),
- * so every remaining pair of loops is one-to-one; the last pair of each component is tiled by
+ * centre of the bridge between the closest pair of vertices of the two joining contours.
+ * Singular points are spread evenly in height inside an interspace, keeping their order within
+ * each connected component. At an e1 the two loops are joined where they lie: the joined loop
+ * is both loops' vertices crossing the bridge twice through two neck vertices either side of
+ * the saddle, a little further on, and the saddle's six triangles (its link winds once around
+ * it in the plane, alternating up and down) close the crotch, so no triangle folds back. The
+ * last pair of loops of each component is tiled by
  * the minimum-cost path through the toroidal graph (Fuchs, Kedem, Uselton 1977). The first and
  * last slices are capped by cones. The result is closed, manifold and consistently oriented
  * (outward normals) with Euler characteristic ExpectedEulerCharacteristic().

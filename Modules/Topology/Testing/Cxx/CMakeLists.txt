@@ -4,6 +4,7 @@
 # random stacks, formats and bad input ("unit"); the CGAL liver stack (skipped when absent).
 add_executable(PVGTopologyUnitTests
   TestContourStack.cxx
+  TestSaddleFolds.cxx
   TestStackMesher.cxx
   TestStackRanking.cxx
   TestTopologyEnumerator.cxx)
