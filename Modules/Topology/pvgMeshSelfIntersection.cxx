@@ -40,12 +40,10 @@ struct CountingOutput
     return *this;
   }
 };
-}
 
-SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& input, std::size_t limit)
+/// The triangles as a CGAL surface mesh; false when they are no manifold surface.
+bool ToSurfaceMesh(const TriangleMesh& input, Mesh& mesh)
 {
-  SelfIntersectionCheck check;
-  Mesh mesh;
   std::vector<Mesh::Vertex_index> vertices;
   vertices.reserve(input.Points.size());
   for (const auto& p : input.Points)
@@ -56,8 +54,31 @@ SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& input, std::size
   {
     if (mesh.add_face(vertices[t[0]], vertices[t[1]], vertices[t[2]]) == Mesh::null_face())
     {
-      return check; // not a manifold surface: not checked
+      return false;
     }
+  }
+  return true;
+}
+}
+
+bool DoesSelfIntersect(const TriangleMesh& input, bool* checked)
+{
+  Mesh mesh;
+  const bool ok = ToSurfaceMesh(input, mesh);
+  if (checked)
+  {
+    *checked = ok;
+  }
+  return ok && CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
+}
+
+SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& input, std::size_t limit)
+{
+  SelfIntersectionCheck check;
+  Mesh mesh;
+  if (!ToSurfaceMesh(input, mesh))
+  {
+    return check; // not a manifold surface: not checked
   }
   check.Checked = true;
   std::size_t count = 0;

@@ -31,6 +31,12 @@ struct SelfIntersectionCheck
   bool SelfIntersecting() const { return !this->Checked || this->IntersectingPairs > 0; }
 };
 
+/// Whether any two triangles intersect (not counting shared edges and vertices); stops at the
+/// first pair found (CGAL does_self_intersect), so an intersecting mesh costs less than
+/// CheckSelfIntersection. False as well when the triangles are no manifold surface CGAL
+/// accepts: `checked` (when given) tells.
+PVGTOPOLOGY_EXPORT bool DoesSelfIntersect(const TriangleMesh& mesh, bool* checked = nullptr);
+
 /// Counts intersecting pairs of triangles (reported up to `limit`).
 PVGTOPOLOGY_EXPORT SelfIntersectionCheck CheckSelfIntersection(const TriangleMesh& mesh,
                                                                std::size_t limit = 100000);

@@ -186,7 +186,7 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
     TopologyCandidate& c = scored[k];
     // Beyond the first checks, unchecked counts as intersecting (the programme prefers checked).
     c.SelfIntersecting = int(k) >= options.EmbeddingChecks ||
-        CheckSelfIntersection(MeshContourStack(pair, { c }, open)).IntersectingPairs > 0
+        DoesSelfIntersect(MeshContourStack(pair, { c }, open))
       ? 1
       : 0;
   }
@@ -480,7 +480,9 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
       break;
     }
     const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k));
-    c.SelfIntersecting = CheckSelfIntersection(mesh).SelfIntersecting() ? 1 : 0;
+    bool checked = false;
+    const bool intersecting = DoesSelfIntersect(mesh, &checked);
+    c.SelfIntersecting = !checked || intersecting ? 1 : 0;
     if (c.SelfIntersecting == 0)
     {
       std::rotate(topology.Candidates.begin(), topology.Candidates.begin() + long(k),
