@@ -272,7 +272,7 @@ vtkSmartPointer<vtkImageData> Voxelise(vtkPolyData* surface, vtkImageData* refer
 }
 
 Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres,
-             TopologyRanking ranking)
+             TopologyRanking ranking, StackSmoothing smoothing)
 {
   const auto start = std::chrono::steady_clock::now();
   Row row;
@@ -286,7 +286,9 @@ Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimet
   options.Ranking = ranking;
   const StackTopology topology = RankStack(stack, options);
   const std::vector<TopologyCandidate> chosen = ChosenCandidates(topology, 0);
-  const StackMeshResult mesh = BuildStackSurface(stack, chosen);
+  StackSurfaceOptions surface;
+  surface.Smoothing = smoothing;
+  const StackMeshResult mesh = BuildStackSurface(stack, chosen, surface);
   row.Components = mesh.Check.Components;
   row.SelfIntersecting = mesh.SelfIntersecting;
   row.IntersectingPairs = mesh.Intersections.IntersectingPairs;

@@ -12,6 +12,7 @@
 #ifndef pvgTopologyEvaluation_h
 #define pvgTopologyEvaluation_h
 
+#include "pvgStackMesher.h"
 #include "pvgStackRanking.h"
 
 #include <vtkSmartPointer.h>
@@ -58,7 +59,7 @@ struct Row
 };
 /// The whole evaluation of one case and ranking.
 Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimetres,
-             TopologyRanking ranking);
+             TopologyRanking ranking, StackSmoothing smoothing = StackSmoothing::Loop);
 }
 }
 

@@ -4,7 +4,8 @@
 // interpolation (Documentation/contour-topology.md). Cases: CGAL's liver every 8 mm (axial);
 // the ITK example head's skull strip every 9 mm axial and every 8 mm coronal. Each with the
 // evidence ranking and the dissertation's. Data missing: the case is skipped, saying so.
-//   build/bin/pvg-topology-evaluation [LIVER.inr.gz]
+//   build/bin/pvg-topology-evaluation [--smoothing loop|interpolating|none]
+//       [--rank evidence|dissertation] [--only CASE-SUBSTRING] [LIVER.inr.gz]
 #include "pvgDataLocator.h"
 #include "pvgError.h"
 #include "pvgINRReader.h"
@@ -20,8 +21,52 @@
 
 int main(int argc, char* argv[])
 {
-  std::string liver = argc > 1 ? argv[1] : std::string(PVG_CGAL_DEMO_DEFAULT) + "/liver.inr.gz";
-  if (const char* env = std::getenv("PVG_CGAL_DEMO_DATA"))
+  bool explicitLiver = false;
+  std::string only; // --only SUBSTRING: the cases whose name holds it
+  std::string rank; // --rank evidence|dissertation: that ranking only
+  std::string liver = std::string(PVG_CGAL_DEMO_DEFAULT) + "/liver.inr.gz";
+  pvg::StackSmoothing smoothing = pvg::StackSmoothing::Loop;
+  std::string smoothingName = "loop";
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--smoothing" && i + 1 < argc)
+    {
+      smoothingName = argv[++i];
+      if (smoothingName == "loop")
+      {
+        smoothing = pvg::StackSmoothing::Loop;
+      }
+      else if (smoothingName == "interpolating")
+      {
+        smoothing = pvg::StackSmoothing::Interpolating;
+      }
+      else if (smoothingName == "none")
+      {
+        smoothing = pvg::StackSmoothing::None;
+      }
+      else
+      {
+        std::cerr << "pvg-topology-evaluation: --smoothing loop|interpolating|none, not "
+                  << smoothingName << "\n";
+        return 2;
+      }
+    }
+    else if (arg == "--rank" && i + 1 < argc)
+    {
+      rank = argv[++i];
+    }
+    else if (arg == "--only" && i + 1 < argc)
+    {
+      only = argv[++i];
+    }
+    else
+    {
+      liver = arg;
+      explicitLiver = true;
+    }
+  }
+  if (const char* env = std::getenv("PVG_CGAL_DEMO_DATA"); env && !explicitLiver)
   {
     liver = std::string(env) + "/liver.inr.gz";
   }
@@ -61,11 +106,20 @@ int main(int argc, char* argv[])
       << "| case | ranking | slices | components | self-intersecting | Dice | precision | recall | "
          "shape-based Dice | precision | recall | s "
          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::cout << "smoothing: " << smoothingName << "\n";
     for (const Case& c : cases)
     {
+      if (!only.empty() && c.Name.find(only) == std::string::npos)
+      {
+        continue;
+      }
       for (auto ranking : { pvg::TopologyRanking::Evidence, pvg::TopologyRanking::Dissertation })
       {
-        const auto row = pvg::evaluation::Evaluate(c.Name, c.Binary, c.Every, ranking);
+        if (!rank.empty() && rank != pvg::TopologyRankingName(ranking))
+        {
+          continue;
+        }
+        const auto row = pvg::evaluation::Evaluate(c.Name, c.Binary, c.Every, ranking, smoothing);
         std::printf("| %s | %s | %d | %d | %s | %.4f | %.4f | %.4f | %.4f | %.4f | %.4f | %.1f |\n",
                     row.Case.c_str(), row.Ranking.c_str(), row.Slices, row.Components,
                     row.SelfIntersecting
