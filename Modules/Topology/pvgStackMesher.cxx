@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackMesher.h"
 
+#include "pvgMeshSelfIntersection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -56,13 +58,9 @@ public:
           upperOps.push_back(op);
         }
       }
-      // Saddles of this component in order, the lower slice's first, each side's within 0.3
-      // of its even share of the height next to its slice: the joined loops stay nearly in
-      // their slices' planes, so the minimum-area tiling between them sees the contours'
-      // shapes and not their necks (with the full share, 1.0, the tiles between two joined
-      // loops ran through the necks and crossed: vessel-branch.json and ring-closing.json
-      // intersected themselves; with 0.3 none does. Only these two were tried.)
-      const double step = 0.3 * (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
+      // Saddles of this component in order, the lower slice's first; each rises above the
+      // last (or its slice) by at most its even share of the height (Merge).
+      const double step = (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
       const Loop lowerLoop =
         this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
       const Loop upperLoop =
@@ -106,15 +104,16 @@ public:
         current[ContourMask(1) << c] = Loop{ loops[c], z };
       }
     }
-    const bool up = step > 0.0;
+    double reached = z; // the height of the last joined loop's necks
     for (std::size_t e = 0; e < ops.size(); ++e)
     {
-      const double h = z + step * double(e + 1);
       const Loop x = current.at(ops[e].First);
       const Loop y = current.at(ops[e].Second);
       current.erase(ops[e].First);
       current.erase(ops[e].Second);
-      current[ops[e].First | ops[e].Second] = this->Merge(x, y, h, 0.3 * step);
+      const Loop joined = this->Merge(x, y, reached, step);
+      reached = joined.Height;
+      current[ops[e].First | ops[e].Second] = joined;
     }
     return current.at(nodeMask);
   }
@@ -128,9 +127,19 @@ public:
   /// y[ky], N2 winds once around S in the plane and alternates up and down in height: a
   /// saddle, with no triangle folded back. The two edges (x[kx], x[kx+1]) and (y[ky], y[ky+1])
   /// belong to the crotch, the joined loop's to the tiling that follows.
-  Loop Merge(const Loop& x, const Loop& y, double h, double delta)
+  /// `base` is the height it starts from (the slice's, or the last joined loop's), `share`
+  /// (signed, towards the other slice) its even share of the interspace's height: the saddle
+  /// rises 0.3 |share| above `base` (FlatCrotches: min(|share|, a tenth of the bridge)), the
+  /// necks three tenths of that again. Near the slice the joined loop stays nearly in its
+  /// plane, so the minimum-area tiling sees the contours' shapes rather than their necks; with
+  /// the full share (tried on Data/Contours) the tiles between two joined loops ran through the
+  /// necks and crossed. A flat crotch (slope at most 0.2 from the contours to the saddle) lets
+  /// tiles that leave the joined loop towards a contour far aside pass above it; but two flat
+  /// crotches on either side of one slice (a handle) fold onto each other, so it is the
+  /// fallback (MeshInterspace).
+  Loop Merge(const Loop& x, const Loop& y, double base, double share)
   {
-    const bool up = delta > 0.0;
+    const bool up = share > 0.0;
     int kx = 0, ky = 0;
     double best = -1.0;
     for (std::size_t i = 0; i < x.Vertices.size(); ++i)
@@ -154,6 +163,10 @@ public:
     const auto px = this->Mesh.Points[x0];
     const auto py = this->Mesh.Points[y0];
     const double cx = 0.5 * (px[0] + py[0]), cy = 0.5 * (px[1] + py[1]);
+    const double rise = (this->FlatCrotches ? std::min(std::abs(share), 0.1 * std::max(best, 1e-6))
+                                            : 0.3 * std::abs(share)) *
+      (up ? 1.0 : -1.0);
+    const double h = base + rise, delta = 0.3 * rise;
     const int saddle = this->Mesh.AddPoint(cx, cy, h);
     // A neck vertex: from the bridge centre towards the midpoint of the two vertices it joins,
     // at most a quarter of the bridge away (so the joined loop stays simple in the plane).
@@ -205,6 +218,8 @@ public:
     return Loop{ joined, h + delta };
   }
 
+  bool FlatCrotches = false;
+
 private:
   TriangleMesh& Mesh;
   const std::vector<std::vector<VertexLoop>>& Loops;
@@ -246,7 +261,32 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
   InterspaceMesher mesher(mesh, loops);
   for (std::size_t s = 0; s + 1 < slices && s < chosen.size(); ++s)
   {
+    // An interspace with saddles whose tiles cross its crotches (CGAL, on this interspace's
+    // triangles alone) is meshed again with flat crotches.
+    const std::size_t points = mesh.Points.size(), triangles = mesh.Triangles.size();
+    mesher.FlatCrotches = false;
     mesher.Mesh1(stack, s, chosen[s]);
+    bool saddles = false;
+    for (const TreeTransformation* t : { &chosen[s].Lower, &chosen[s].Upper })
+    {
+      for (const MorseOperator& op : t->Operators)
+      {
+        saddles = saddles || op.Type != MorseOperatorType::E0;
+      }
+    }
+    if (saddles)
+    {
+      TriangleMesh part;
+      part.Points = mesh.Points;
+      part.Triangles.assign(mesh.Triangles.begin() + long(triangles), mesh.Triangles.end());
+      if (DoesSelfIntersect(part))
+      {
+        mesh.Points.resize(points);
+        mesh.Triangles.resize(triangles);
+        mesher.FlatCrotches = true;
+        mesher.Mesh1(stack, s, chosen[s]);
+      }
+    }
   }
   // Caps: every contour of the first and last slices vanishes in a cone.
   auto capHeight = [&](std::size_t s, std::size_t neighbour) {

@@ -11,6 +11,9 @@
  * is both loops' vertices crossing the bridge twice through two neck vertices either side of
  * the saddle, a little further on, and the saddle's six triangles (its link winds once around
  * it in the plane, alternating up and down) close the crotch, so no triangle folds back. The
+ * saddle rises 0.3 of its share of the height above its slice; an interspace whose triangles
+ * then intersect (CGAL) is meshed again with flat crotches (the saddle a tenth of the bridge
+ * above its slice), which the tiles to a contour far aside pass over. The
  * last pair of loops of each component is tiled by
  * the minimum-cost path through the toroidal graph (Fuchs, Kedem, Uselton 1977). The first and
  * last slices are capped by cones. The result is closed, manifold and consistently oriented

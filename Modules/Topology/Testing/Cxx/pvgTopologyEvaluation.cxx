@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <iostream>
 #include <cmath>
 #include <limits>
 
@@ -294,6 +296,38 @@ Row Evaluate(const std::string& name, vtkImageData* binary, double everyMillimet
   row.IntersectingPairs = mesh.Intersections.IntersectingPairs;
   const SelfIntersectionCheck initial = CheckSelfIntersection(mesh.Initial);
   row.InitialIntersectingPairs = initial.IntersectingPairs;
+  if (std::getenv("PVG_DEBUG_PAIRS"))
+  {
+    for (const auto& pair : initial.Pairs)
+    {
+      for (int t : pair)
+      {
+        std::cerr << "tri " << t << ":";
+        for (int v : mesh.Initial.Triangles[std::size_t(t)])
+        {
+          const auto& p = mesh.Initial.Points[std::size_t(v)];
+          std::cerr << " [" << v << "](" << p[0] << "," << p[1] << "," << p[2] << ")";
+        }
+        std::cerr << "\n";
+      }
+    }
+    for (std::size_t s = 0; s < chosen.size(); ++s)
+    {
+      std::cerr << "interspace " << s << " z " << stack.Slices[s].Z << "-" << stack.Slices[s + 1].Z
+                << " contours " << stack.Slices[s].Contours.size() << "/"
+                << stack.Slices[s + 1].Contours.size() << " ops lower "
+                << chosen[s].Lower.Operators.size() << " upper " << chosen[s].Upper.Operators.size();
+      for (const auto* t : { &chosen[s].Lower, &chosen[s].Upper })
+      {
+        for (const auto& op : t->Operators)
+        {
+          std::cerr << " " << int(op.Type) << ":" << op.First << "," << op.Second;
+        }
+        std::cerr << " |";
+      }
+      std::cerr << "\n";
+    }
+  }
   for (const auto& pair : initial.Pairs)
   {
     double z = 0.0;

@@ -6,6 +6,8 @@
 // evidence ranking and the dissertation's. Data missing: the case is skipped, saying so.
 //   build/bin/pvg-topology-evaluation [--smoothing loop|interpolating|none]
 //       [--rank evidence|dissertation] [--only CASE-SUBSTRING] [LIVER.inr.gz]
+// With PVG_DEBUG_PAIRS set, the intersecting triangles of each initial mesh and the chosen
+// operators per interspace go to stderr.
 #include "pvgDataLocator.h"
 #include "pvgError.h"
 #include "pvgINRReader.h"
