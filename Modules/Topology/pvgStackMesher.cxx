@@ -259,6 +259,10 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
     return mesh;
   }
   InterspaceMesher mesher(mesh, loops);
+  if (options.InterspaceChecks)
+  {
+    options.InterspaceChecks->clear();
+  }
   for (std::size_t s = 0; s + 1 < slices && s < chosen.size(); ++s)
   {
     // An interspace with saddles whose tiles cross its crotches (CGAL, on this interspace's
@@ -274,6 +278,7 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
         saddles = saddles || op.Type != MorseOperatorType::E0;
       }
     }
+    int checked = -1;
     if (saddles)
     {
       TriangleMesh part;
@@ -286,6 +291,14 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
         mesher.FlatCrotches = true;
         mesher.Mesh1(stack, s, chosen[s]);
       }
+      else
+      {
+        checked = 0;
+      }
+    }
+    if (options.InterspaceChecks)
+    {
+      options.InterspaceChecks->push_back(checked);
     }
   }
   // Caps: every contour of the first and last slices vanishes in a cone.

@@ -42,6 +42,9 @@ struct StackMeshOptions
   double CapHeight = 0.0;
   /// Whether the first and last slices are capped (false: an open mesh, for local checks).
   bool Caps = true;
+  /// Output, when given: per interspace 0 when its triangles were checked (CGAL) and do not
+  /// intersect, -1 when not checked (no saddle, or meshed again with flat crotches).
+  std::vector<int>* InterspaceChecks = nullptr;
 };
 
 /// Meshes a validated stack with one chosen candidate per interspace (slices i and i+1).

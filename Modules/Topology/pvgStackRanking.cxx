@@ -185,10 +185,16 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
   {
     TopologyCandidate& c = scored[k];
     // Beyond the first checks, unchecked counts as intersecting (the programme prefers checked).
-    c.SelfIntersecting = int(k) >= options.EmbeddingChecks ||
-        DoesSelfIntersect(MeshContourStack(pair, { c }, open))
-      ? 1
-      : 0;
+    if (int(k) >= options.EmbeddingChecks)
+    {
+      c.SelfIntersecting = 1;
+      continue;
+    }
+    // The mesher has checked an interspace with saddles already when it kept its first mesh.
+    std::vector<int> checks;
+    open.InterspaceChecks = &checks;
+    const TriangleMesh part = MeshContourStack(pair, { c }, open);
+    c.SelfIntersecting = (checks.empty() || checks[0] != 0) && DoesSelfIntersect(part) ? 1 : 0;
   }
   result.Top = std::move(scored);
 }

@@ -33,3 +33,14 @@ target_link_libraries(pvg-topology-evaluation PRIVATE PVG::Topology PVG::Core
   VTK::CommonCore VTK::CommonDataModel)
 target_compile_definitions(pvg-topology-evaluation PRIVATE
   PVG_CGAL_DEMO_DEFAULT="${PROJECT_BINARY_DIR}/ExternalData/cgal-demo")
+
+# The acceptance on whole organs (issue 15): the evaluation's cases with the evidence ranking.
+add_executable(PVGTopologyAcceptanceTests TestTopologyAcceptance.cxx pvgTopologyEvaluation.cxx)
+target_link_libraries(PVGTopologyAcceptanceTests PRIVATE PVG::Topology PVG::Core
+  VTK::CommonCore VTK::CommonDataModel GTest::gtest GTest::gtest_main)
+target_compile_definitions(PVGTopologyAcceptanceTests PRIVATE
+  PVG_CGAL_DEMO_DEFAULT="${PROJECT_BINARY_DIR}/ExternalData/cgal-demo")
+gtest_discover_tests(PVGTopologyAcceptanceTests
+  TEST_PREFIX "Topology."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit TIMEOUT 400)

@@ -104,11 +104,11 @@ int main(int argc, char* argv[])
       std::cout
         << "skipped: KmeansTest_T1RawSkullStrip.nii.gz not found (insighttoolkit5-examples)\n";
     }
+    std::cout << "smoothing: " << smoothingName << "\n";
     std::cout
       << "| case | ranking | slices | components | self-intersecting | Dice | precision | recall | "
          "shape-based Dice | precision | recall | s "
          "|\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    std::cout << "smoothing: " << smoothingName << "\n";
     for (const Case& c : cases)
     {
       if (!only.empty() && c.Name.find(only) == std::string::npos)
