@@ -268,7 +268,10 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
     // An interspace with saddles whose tiles cross its crotches (CGAL, on this interspace's
     // triangles alone) is meshed again with flat crotches.
     const std::size_t points = mesh.Points.size(), triangles = mesh.Triangles.size();
-    mesher.FlatCrotches = false;
+    const int decided = options.FlatCrotches && s < options.FlatCrotches->size()
+      ? (*options.FlatCrotches)[s]
+      : -1;
+    mesher.FlatCrotches = decided == 1;
     mesher.Mesh1(stack, s, chosen[s]);
     bool saddles = false;
     for (const TreeTransformation* t : { &chosen[s].Lower, &chosen[s].Upper })
@@ -279,17 +282,37 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
       }
     }
     int checked = -1;
-    if (saddles)
+    if (saddles && decided < 0)
     {
+      // This interspace's triangles over the vertices they use (not the whole stack's).
       TriangleMesh part;
-      part.Points = mesh.Points;
-      part.Triangles.assign(mesh.Triangles.begin() + long(triangles), mesh.Triangles.end());
+      std::map<int, int> used;
+      for (std::size_t t = triangles; t < mesh.Triangles.size(); ++t)
+      {
+        std::array<int, 3> tri{};
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = mesh.Triangles[t][std::size_t(k)];
+          const auto found = used.find(v);
+          if (found == used.end())
+          {
+            const auto& p = mesh.Points[std::size_t(v)];
+            tri[std::size_t(k)] = used[v] = part.AddPoint(p[0], p[1], p[2]);
+          }
+          else
+          {
+            tri[std::size_t(k)] = found->second;
+          }
+        }
+        part.Triangles.push_back(tri);
+      }
       if (DoesSelfIntersect(part))
       {
         mesh.Points.resize(points);
         mesh.Triangles.resize(triangles);
         mesher.FlatCrotches = true;
         mesher.Mesh1(stack, s, chosen[s]);
+        checked = 1;
       }
       else
       {

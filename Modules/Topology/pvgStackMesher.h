@@ -43,8 +43,12 @@ struct StackMeshOptions
   /// Whether the first and last slices are capped (false: an open mesh, for local checks).
   bool Caps = true;
   /// Output, when given: per interspace 0 when its triangles were checked (CGAL) and do not
-  /// intersect, -1 when not checked (no saddle, or meshed again with flat crotches).
+  /// intersect, 1 when they did and it was meshed again with flat crotches (not checked
+  /// again), -1 when not checked (no saddle, or decided by FlatCrotches).
   std::vector<int>* InterspaceChecks = nullptr;
+  /// Input, when given: per interspace 1 flat crotches, 0 not, -1 decide by the check; an
+  /// earlier run's InterspaceChecks for the same candidates, so that the check is not repeated.
+  const std::vector<int>* FlatCrotches = nullptr;
 };
 
 /// Meshes a validated stack with one chosen candidate per interspace (slices i and i+1).

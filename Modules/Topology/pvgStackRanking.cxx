@@ -123,7 +123,7 @@ bool CandidateBetter(const TopologyCandidate& a, const TopologyCandidate& b)
 /// the number was automatic.
 void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice& upperSlice,
                               bool automatic, const StackRankingOptions& options,
-                              InterspaceCandidates& result)
+                              InterspaceCandidates& result, std::vector<int>& flat)
 {
   const ContourTree lower = ContourTree::FromContours(lowerSlice.Contours);
   const ContourTree upper = ContourTree::FromContours(upperSlice.Contours);
@@ -181,6 +181,9 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
   pair.Slices = { lowerSlice, upperSlice };
   StackMeshOptions open;
   open.Caps = false;
+  // Per candidate whether the mesher chose flat crotches (-1: not decided), for the stack's
+  // meshes below, which then skip the mesher's own check.
+  flat.assign(scored.size(), -1);
   for (std::size_t k = 0; k < scored.size(); ++k)
   {
     TopologyCandidate& c = scored[k];
@@ -194,7 +197,9 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
     std::vector<int> checks;
     open.InterspaceChecks = &checks;
     const TriangleMesh part = MeshContourStack(pair, { c }, open);
-    c.SelfIntersecting = (checks.empty() || checks[0] != 0) && DoesSelfIntersect(part) ? 1 : 0;
+    const int check = checks.empty() ? -1 : checks[0];
+    flat[k] = check < 0 ? -1 : check;
+    c.SelfIntersecting = check != 0 && DoesSelfIntersect(part) ? 1 : 0;
   }
   result.Top = std::move(scored);
 }
@@ -460,6 +465,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
       RankByDissertation(stack, topology.Interspaces, std::size_t(std::max(1, options.StackTopK)));
     return topology;
   }
+  std::vector<std::vector<int>> flat(topology.Interspaces.size());
   for (std::size_t s = 0; s < topology.Interspaces.size(); ++s)
   {
     const int requested = s < options.Topology.SingularPoints.size()
@@ -468,7 +474,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     try
     {
       RankInterspaceByEvidence(stack.Slices[s], stack.Slices[s + 1], requested < 0, options,
-                               topology.Interspaces[s]);
+                               topology.Interspaces[s], flat[s]);
     }
     catch (const InputError& e)
     {
@@ -485,7 +491,15 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     {
       break;
     }
-    const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k));
+    std::vector<int> decided;
+    for (std::size_t s = 0; s < c.Ranks.size() && s < flat.size(); ++s)
+    {
+      const std::size_t r = std::size_t(c.Ranks[s]);
+      decided.push_back(r < flat[s].size() ? flat[s][r] : -1);
+    }
+    StackMeshOptions meshOptions;
+    meshOptions.FlatCrotches = &decided;
+    const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k), meshOptions);
     bool checked = false;
     const bool intersecting = DoesSelfIntersect(mesh, &checked);
     c.SelfIntersecting = !checked || intersecting ? 1 : 0;
