@@ -67,6 +67,9 @@ double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexL
   {
     for (std::size_t j = 0; j <= n; ++j)
     {
+      // The two triangles leaving (i, j), computed once for the four states (only where a
+      // state is reachable); this is where the ranking spends most of its time.
+      double lowerArea = -1.0, upperArea = -1.0;
       for (int s = 0; s < 4; ++s)
       {
         const double c0 = cost[at(i, j, s)];
@@ -74,10 +77,15 @@ double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexL
         {
           continue;
         }
+        if (lowerArea < 0.0)
+        {
+          lowerArea = i < m ? TriangleArea(L(i), L(i + 1), U(j)) : 0.0;
+          upperArea = j < n ? TriangleArea(L(i), U(j), U(j + 1)) : 0.0;
+        }
         if (i < m)
         {
           const int t = s == 1 ? 2 : s;
-          const double c = c0 + TriangleArea(L(i), L(i + 1), U(j));
+          const double c = c0 + lowerArea;
           if (c < cost[at(i + 1, j, t)])
           {
             cost[at(i + 1, j, t)] = c;
@@ -87,7 +95,7 @@ double BestPath(const TriangleMesh& mesh, const VertexLoop& lower, const VertexL
         if (j < n && !(i == 0 && j == 0))
         {
           const int t = s == 0 ? 1 : s == 2 ? 3 : s;
-          const double c = c0 + TriangleArea(L(i), U(j), U(j + 1));
+          const double c = c0 + upperArea;
           if (c < cost[at(i, j + 1, t)])
           {
             cost[at(i, j + 1, t)] = c;
