@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgStackMesher.h"
 
+#include "pvgMeshSelfIntersection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -56,7 +58,8 @@ public:
           upperOps.push_back(op);
         }
       }
-      // Singular points of this component spread evenly in height, the lower slice's first.
+      // Saddles of this component in order, the lower slice's first; each rises above the
+      // last (or its slice) by at most its even share of the height (Merge).
       const double step = (z1 - z0) / double(lowerOps.size() + upperOps.size() + 1);
       const Loop lowerLoop =
         this->Join(stack.Slices[s], this->Loops[s], lowerOps, lowerMask, z0, step);
@@ -101,23 +104,42 @@ public:
         current[ContourMask(1) << c] = Loop{ loops[c], z };
       }
     }
-    const bool up = step > 0.0;
+    double reached = z; // the height of the last joined loop's necks
     for (std::size_t e = 0; e < ops.size(); ++e)
     {
-      const double h = z + step * double(e + 1);
       const Loop x = current.at(ops[e].First);
       const Loop y = current.at(ops[e].Second);
       current.erase(ops[e].First);
       current.erase(ops[e].Second);
-      current[ops[e].First | ops[e].Second] = this->Merge(x, y, h, 0.3 * step);
+      const Loop joined = this->Merge(x, y, reached, step);
+      reached = joined.Height;
+      current[ops[e].First | ops[e].Second] = joined;
     }
     return current.at(nodeMask);
   }
 
-  Loop Merge(const Loop& x, const Loop& y, double h, double delta)
+  /// One e1 (section 5.4.1) without walls or folds: the saddle S sits at the centre of the
+  /// bridge (the closest pair of vertices x[kx], y[ky]) at height h; the joined loop keeps
+  /// every vertex of x and y where they are and crosses the bridge twice, through neck
+  /// vertices N1 and N2 either side of S, a step `delta` further from the slice:
+  ///   x[kx+1] .. x[kx], N1, y[ky+1] .. y[ky], N2.
+  /// The crotch is the fan of six triangles around S, whose link x[kx+1], x[kx], N1, y[ky+1],
+  /// y[ky], N2 winds once around S in the plane and alternates up and down in height: a
+  /// saddle, with no triangle folded back. The two edges (x[kx], x[kx+1]) and (y[ky], y[ky+1])
+  /// belong to the crotch, the joined loop's to the tiling that follows.
+  /// `base` is the height it starts from (the slice's, or the last joined loop's), `share`
+  /// (signed, towards the other slice) its even share of the interspace's height: the saddle
+  /// rises 0.3 |share| above `base` (FlatCrotches: min(|share|, a tenth of the bridge)), the
+  /// necks three tenths of that again. Near the slice the joined loop stays nearly in its
+  /// plane, so the minimum-area tiling sees the contours' shapes rather than their necks; with
+  /// the full share (tried on Data/Contours) the tiles between two joined loops ran through the
+  /// necks and crossed. A flat crotch (slope at most 0.2 from the contours to the saddle) lets
+  /// tiles that leave the joined loop towards a contour far aside pass above it; but two flat
+  /// crotches on either side of one slice (a handle) fold onto each other, so it is the
+  /// fallback (MeshInterspace).
+  Loop Merge(const Loop& x, const Loop& y, double base, double share)
   {
-    const bool up = delta > 0.0;
-    // The e1: the midpoint of the closest pair of points.
+    const bool up = share > 0.0;
     int kx = 0, ky = 0;
     double best = -1.0;
     for (std::size_t i = 0; i < x.Vertices.size(); ++i)
@@ -135,80 +157,68 @@ public:
         }
       }
     }
-    const auto px = this->Mesh.Points[x.Vertices[kx]];
-    const auto py = this->Mesh.Points[y.Vertices[ky]];
-    const int saddle = this->Mesh.AddPoint(0.5 * (px[0] + py[0]), 0.5 * (px[1] + py[1]), h);
-    auto lift = [&](const Loop& loop, int after, VertexLoop& copy) {
-      copy.clear();
-      for (std::size_t i = 0; i < loop.Vertices.size(); ++i)
+    const std::size_t nx = x.Vertices.size(), ny = y.Vertices.size();
+    const int x0 = x.Vertices[kx], x1 = x.Vertices[(kx + 1) % nx];
+    const int y0 = y.Vertices[ky], y1 = y.Vertices[(ky + 1) % ny];
+    const auto px = this->Mesh.Points[x0];
+    const auto py = this->Mesh.Points[y0];
+    const double cx = 0.5 * (px[0] + py[0]), cy = 0.5 * (px[1] + py[1]);
+    const double rise = (this->FlatCrotches ? std::min(std::abs(share), 0.1 * std::max(best, 1e-6))
+                                            : 0.3 * std::abs(share)) *
+      (up ? 1.0 : -1.0);
+    const double h = base + rise, delta = 0.3 * rise;
+    const int saddle = this->Mesh.AddPoint(cx, cy, h);
+    // A neck vertex: from the bridge centre towards the midpoint of the two vertices it joins,
+    // at most a quarter of the bridge away (so the joined loop stays simple in the plane).
+    auto neck = [&](int a, int b) {
+      const auto& pa = this->Mesh.Points[a];
+      const auto& pb = this->Mesh.Points[b];
+      double dx = 0.5 * (pa[0] + pb[0]) - cx, dy = 0.5 * (pa[1] + pb[1]) - cy;
+      const double length = std::hypot(dx, dy);
+      const double shift = std::min(0.25 * std::max(best, 1e-6), length);
+      if (length > 0.0)
       {
-        const auto p = this->Mesh.Points[loop.Vertices[i]];
-        copy.push_back(this->Mesh.AddPoint(p[0], p[1], h));
-        if (int(i) == after)
-        {
-          copy.push_back(saddle);
-        }
+        dx *= shift / length;
+        dy *= shift / length;
       }
+      return this->Mesh.AddPoint(cx + dx, cy + dy, h + delta);
+    };
+    const int n1 = neck(x0, y1), n2 = neck(y0, x1);
+    VertexLoop joined;
+    for (std::size_t i = 0; i < nx; ++i)
+    {
+      joined.push_back(x.Vertices[(std::size_t(kx) + 1 + i) % nx]);
+    }
+    joined.push_back(n1);
+    for (std::size_t j = 0; j < ny; ++j)
+    {
+      joined.push_back(y.Vertices[(std::size_t(ky) + 1 + j) % ny]);
+    }
+    joined.push_back(n2);
+    // The crotch, oriented like the strips: going up, it uses the edges of x and y forwards (as
+    // every strip of this interspace does with its lower loop) and the joined loop's backwards
+    // (the tiling that follows uses them forwards); going down, every triangle reversed.
+    const std::array<std::array<int, 3>, 6> crotch{ { { x0, x1, saddle },
+                                                      { n1, x0, saddle },
+                                                      { y1, n1, saddle },
+                                                      { y0, y1, saddle },
+                                                      { n2, y0, saddle },
+                                                      { x1, n2, saddle } } };
+    for (const auto& t : crotch)
+    {
       if (up)
       {
-        TileInserted(this->Mesh, loop.Vertices, copy, after, true);
+        this->Mesh.Triangles.push_back(t);
       }
       else
       {
-        TileInserted(this->Mesh, copy, loop.Vertices, after, false);
+        this->Mesh.Triangles.push_back({ t[1], t[0], t[2] });
       }
-    };
-    VertexLoop cx, cy;
-    lift(x, kx, cx);
-    lift(y, ky, cy);
-    // The joined loop: x from after the bridge round to it, the saddle, y likewise, the saddle.
-    VertexLoop joined;
-    const std::size_t nx = x.Vertices.size(), ny = y.Vertices.size();
-    for (std::size_t i = 0; i < nx; ++i)
-    {
-      const std::size_t k = (std::size_t(kx) + 1 + i) % nx; // index in x
-      joined.push_back(cx[k <= std::size_t(kx) ? k : k + 1]);
     }
-    const std::size_t first = joined.size();
-    joined.push_back(saddle);
-    for (std::size_t j = 0; j < ny; ++j)
-    {
-      const std::size_t k = (std::size_t(ky) + 1 + j) % ny;
-      joined.push_back(cy[k <= std::size_t(ky) ? k : k + 1]);
-    }
-    const std::size_t second = joined.size();
-    joined.push_back(saddle);
-    // Split at the saddle: the next level has two vertices, either side of the neck.
-    VertexLoop split;
-    const double bridge = best;
-    for (std::size_t i = 0; i < joined.size(); ++i)
-    {
-      auto p = this->Mesh.Points[joined[i]];
-      if (i == first || i == second)
-      {
-        const auto& a = this->Mesh.Points[joined[(i + joined.size() - 1) % joined.size()]];
-        const auto& b = this->Mesh.Points[joined[(i + 1) % joined.size()]];
-        double dx = 0.5 * (a[0] + b[0]) - p[0], dy = 0.5 * (a[1] + b[1]) - p[1];
-        const double length = std::hypot(dx, dy);
-        const double shift = 0.25 * std::max(bridge, 1e-6);
-        if (length > 0.0)
-        {
-          p[0] += dx / length * std::min(shift, length);
-          p[1] += dy / length * std::min(shift, length);
-        }
-      }
-      split.push_back(this->Mesh.AddPoint(p[0], p[1], h + delta));
-    }
-    if (up)
-    {
-      TileAligned(this->Mesh, joined, split);
-    }
-    else
-    {
-      TileAligned(this->Mesh, split, joined);
-    }
-    return Loop{ split, h + delta };
+    return Loop{ joined, h + delta };
   }
+
+  bool FlatCrotches = false;
 
 private:
   TriangleMesh& Mesh;
@@ -249,9 +259,70 @@ TriangleMesh MeshContourStack(const ContourStack& stack,
     return mesh;
   }
   InterspaceMesher mesher(mesh, loops);
+  if (options.InterspaceChecks)
+  {
+    options.InterspaceChecks->clear();
+  }
   for (std::size_t s = 0; s + 1 < slices && s < chosen.size(); ++s)
   {
+    // An interspace with saddles whose tiles cross its crotches (CGAL, on this interspace's
+    // triangles alone) is meshed again with flat crotches.
+    const std::size_t points = mesh.Points.size(), triangles = mesh.Triangles.size();
+    const int decided = options.FlatCrotches && s < options.FlatCrotches->size()
+      ? (*options.FlatCrotches)[s]
+      : -1;
+    mesher.FlatCrotches = decided == 1;
     mesher.Mesh1(stack, s, chosen[s]);
+    bool saddles = false;
+    for (const TreeTransformation* t : { &chosen[s].Lower, &chosen[s].Upper })
+    {
+      for (const MorseOperator& op : t->Operators)
+      {
+        saddles = saddles || op.Type != MorseOperatorType::E0;
+      }
+    }
+    int checked = -1;
+    if (saddles && decided < 0)
+    {
+      // This interspace's triangles over the vertices they use (not the whole stack's).
+      TriangleMesh part;
+      std::map<int, int> used;
+      for (std::size_t t = triangles; t < mesh.Triangles.size(); ++t)
+      {
+        std::array<int, 3> tri{};
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = mesh.Triangles[t][std::size_t(k)];
+          const auto found = used.find(v);
+          if (found == used.end())
+          {
+            const auto& p = mesh.Points[std::size_t(v)];
+            tri[std::size_t(k)] = used[v] = part.AddPoint(p[0], p[1], p[2]);
+          }
+          else
+          {
+            tri[std::size_t(k)] = found->second;
+          }
+        }
+        part.Triangles.push_back(tri);
+      }
+      if (DoesSelfIntersect(part))
+      {
+        mesh.Points.resize(points);
+        mesh.Triangles.resize(triangles);
+        mesher.FlatCrotches = true;
+        mesher.Mesh1(stack, s, chosen[s]);
+        checked = 1;
+      }
+      else
+      {
+        checked = 0;
+      }
+    }
+    if (options.InterspaceChecks)
+    {
+      options.InterspaceChecks->push_back(checked);
+    }
   }
   // Caps: every contour of the first and last slices vanishes in a cone.
   auto capHeight = [&](std::size_t s, std::size_t neighbour) {

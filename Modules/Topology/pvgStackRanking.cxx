@@ -123,7 +123,7 @@ bool CandidateBetter(const TopologyCandidate& a, const TopologyCandidate& b)
 /// the number was automatic.
 void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice& upperSlice,
                               bool automatic, const StackRankingOptions& options,
-                              InterspaceCandidates& result)
+                              InterspaceCandidates& result, std::vector<int>& flat)
 {
   const ContourTree lower = ContourTree::FromContours(lowerSlice.Contours);
   const ContourTree upper = ContourTree::FromContours(upperSlice.Contours);
@@ -181,14 +181,25 @@ void RankInterspaceByEvidence(const ContourSlice& lowerSlice, const ContourSlice
   pair.Slices = { lowerSlice, upperSlice };
   StackMeshOptions open;
   open.Caps = false;
+  // Per candidate whether the mesher chose flat crotches (-1: not decided), for the stack's
+  // meshes below, which then skip the mesher's own check.
+  flat.assign(scored.size(), -1);
   for (std::size_t k = 0; k < scored.size(); ++k)
   {
     TopologyCandidate& c = scored[k];
     // Beyond the first checks, unchecked counts as intersecting (the programme prefers checked).
-    c.SelfIntersecting = int(k) >= options.EmbeddingChecks ||
-        CheckSelfIntersection(MeshContourStack(pair, { c }, open)).IntersectingPairs > 0
-      ? 1
-      : 0;
+    if (int(k) >= options.EmbeddingChecks)
+    {
+      c.SelfIntersecting = 1;
+      continue;
+    }
+    // The mesher has checked an interspace with saddles already when it kept its first mesh.
+    std::vector<int> checks;
+    open.InterspaceChecks = &checks;
+    const TriangleMesh part = MeshContourStack(pair, { c }, open);
+    const int check = checks.empty() ? -1 : checks[0];
+    flat[k] = check < 0 ? -1 : check;
+    c.SelfIntersecting = check != 0 && DoesSelfIntersect(part) ? 1 : 0;
   }
   result.Top = std::move(scored);
 }
@@ -454,6 +465,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
       RankByDissertation(stack, topology.Interspaces, std::size_t(std::max(1, options.StackTopK)));
     return topology;
   }
+  std::vector<std::vector<int>> flat(topology.Interspaces.size());
   for (std::size_t s = 0; s < topology.Interspaces.size(); ++s)
   {
     const int requested = s < options.Topology.SingularPoints.size()
@@ -462,7 +474,7 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     try
     {
       RankInterspaceByEvidence(stack.Slices[s], stack.Slices[s + 1], requested < 0, options,
-                               topology.Interspaces[s]);
+                               topology.Interspaces[s], flat[s]);
     }
     catch (const InputError& e)
     {
@@ -479,8 +491,18 @@ StackTopology RankStack(const ContourStack& stack, const StackRankingOptions& op
     {
       break;
     }
-    const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k));
-    c.SelfIntersecting = CheckSelfIntersection(mesh).SelfIntersecting() ? 1 : 0;
+    std::vector<int> decided;
+    for (std::size_t s = 0; s < c.Ranks.size() && s < flat.size(); ++s)
+    {
+      const std::size_t r = std::size_t(c.Ranks[s]);
+      decided.push_back(r < flat[s].size() ? flat[s][r] : -1);
+    }
+    StackMeshOptions meshOptions;
+    meshOptions.FlatCrotches = &decided;
+    const TriangleMesh mesh = MeshContourStack(stack, ChosenCandidates(topology, k), meshOptions);
+    bool checked = false;
+    const bool intersecting = DoesSelfIntersect(mesh, &checked);
+    c.SelfIntersecting = !checked || intersecting ? 1 : 0;
     if (c.SelfIntersecting == 0)
     {
       std::rotate(topology.Candidates.begin(), topology.Candidates.begin() + long(k),
