@@ -92,14 +92,26 @@ std::size_t ApplyCreate(SketchGrid& grid, const std::vector<Stroke>& contours)
     ScreenBoxToVoxels(grid, frame, x0 - 1.0, y0 - 1.0, x1 + 2.0, y1 + 2.0,
                       focalDepth - maxHalf - grid.Spacing(), focalDepth + maxHalf + grid.Spacing());
   const Field2& height = shape.Height;
+  // Camera coordinates (right, up, depth from the eye) are linear in the voxel indices, so
+  // each voxel costs nine multiply-adds instead of a world point and three dot products.
+  const Vec3 origin = Sub(grid.World(0, 0, 0), frame.Eye());
+  const double h0 = grid.Spacing();
+  const Vec3 base = { Dot(origin, frame.Right()), Dot(origin, frame.Up()),
+                      Dot(origin, frame.ViewDirection()) };
+  Vec3 step[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec3 axis = { 0.0, 0.0, 0.0 };
+    axis[a] = h0;
+    step[a] = { Dot(axis, frame.Right()), Dot(axis, frame.Up()), Dot(axis, frame.ViewDirection()) };
+  }
   const std::size_t added =
     grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
       if (old != VoxelEmpty)
       {
         return old;
       }
-      const Vec3 p = grid.World(i, j, k);
-      const double depth = frame.Depth(p);
+      const double depth = base[2] + i * step[0][2] + j * step[1][2] + k * step[2][2];
       if (depth <= 0.0)
       {
         return old;
@@ -109,7 +121,9 @@ std::size_t ApplyCreate(SketchGrid& grid, const std::vector<Stroke>& contours)
       {
         return old;
       }
-      const auto screen = frame.Project(p);
+      const auto screen = frame.ProjectCameraCoordinates(
+        base[0] + i * step[0][0] + j * step[1][0] + k * step[2][0],
+        base[1] + i * step[0][1] + j * step[1][1] + k * step[2][1], depth);
       const double h = height.Interpolate(screen[0], screen[1], 0.0) * scale;
       return dz < h ? VoxelActive : old;
     });

@@ -47,6 +47,14 @@ SketchGrid::SketchGrid(int size)
   this->Voxels.assign(std::size_t(size) * size * size, VoxelEmpty);
   this->Dirty.assign(std::size_t(this->BrickCount()), 1);
   this->Occupancy.assign(std::size_t(this->BrickCount()), 0);
+  this->ActiveCount.assign(std::size_t(this->BrickCount()), 0);
+}
+
+int SketchGrid::BrickVoxels(int brick) const
+{
+  std::array<int, 3> lo, hi;
+  this->BrickRange(brick, lo, hi);
+  return (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
 }
 
 std::uint8_t SketchGrid::AtWorld(const Vec3& p) const
@@ -178,6 +186,7 @@ void SketchGrid::ApplyPass(const std::vector<BrickDiff>& pass, bool forward)
         const std::uint8_t to = static_cast<std::uint8_t>(forward ? (word & 3) : ((word >> 2) & 3));
         this->Voxels[this->Offset(i, j, k)] = to;
         this->Occupancy[diff.Brick] += (to != VoxelEmpty) - (from != VoxelEmpty);
+        this->ActiveCount[diff.Brick] += (to == VoxelActive) - (from == VoxelActive);
       }
     }
   });
@@ -189,8 +198,9 @@ void SketchGrid::ApplyPass(const std::vector<BrickDiff>& pass, bool forward)
 
 void SketchGrid::MarkDirty(const BrickDiff& diff)
 {
-  // A voxel feeds the smoothed field of the points beside it, and so the cells of the
-  // neighbouring brick when it lies within two voxels of a brick face (pvgSketchSurface.cxx).
+  // A voxel feeds the pieces of the neighbouring brick when it lies within the surface's reach
+  // of a brick face (SketchSurfaceReach: up to Reach voxels into the brick above a lower
+  // neighbour's cells, Reach + 1 below an upper neighbour's).
   int lo[3] = { SketchBrickSize, SketchBrickSize, SketchBrickSize }, hi[3] = { -1, -1, -1 };
   for (std::uint16_t word : diff.Words)
   {
@@ -208,8 +218,8 @@ void SketchGrid::MarkDirty(const BrickDiff& diff)
   int from[3], to[3];
   for (int a = 0; a < 3; ++a)
   {
-    from[a] = std::max(0, lo[a] <= 2 ? b[a] - 1 : b[a]);
-    to[a] = std::min(this->B - 1, hi[a] >= SketchBrickSize - 3 ? b[a] + 1 : b[a]);
+    from[a] = std::max(0, lo[a] <= SketchSurfaceReach ? b[a] - 1 : b[a]);
+    to[a] = std::min(this->B - 1, hi[a] >= SketchBrickSize - SketchSurfaceReach ? b[a] + 1 : b[a]);
   }
   for (int z = from[2]; z <= to[2]; ++z)
   {
@@ -282,6 +292,7 @@ void SketchGrid::Clear()
   this->CancelOperation();
   std::fill(this->Voxels.begin(), this->Voxels.end(), VoxelEmpty);
   std::fill(this->Occupancy.begin(), this->Occupancy.end(), 0);
+  std::fill(this->ActiveCount.begin(), this->ActiveCount.end(), 0);
   this->UndoStack.clear();
   this->RedoStack.clear();
   this->MarkAllDirty();

@@ -45,6 +45,17 @@ enum VoxelState : std::uint8_t
 /// Edge length of a brick in voxels.
 constexpr int SketchBrickSize = 16;
 
+/**
+ * How far, in voxels, a voxel's state reaches into the surface pieces (pvgSketchSurface.cxx):
+ * a brick's piece depends on the voxels within SketchSurfaceReach below its first owned cell
+ * and SketchSurfaceReach + 1 above its last. The first [1 2 1] pass reaches one voxel, each of
+ * the two smoothing passes one more, and a vertex samples that field up to two voxels beyond
+ * its cell (half a voxel of Newton step, the trilinear cell and the central difference). A
+ * change this close to a brick face makes the neighbour dirty, so that re-extracting only the
+ * dirty bricks gives exactly the pieces a whole-grid extraction gives.
+ */
+constexpr int SketchSurfaceReach = 5;
+
 /// An inclusive box of voxel indices.
 struct VoxelBox
 {
@@ -130,6 +141,15 @@ public:
   std::size_t Modify(const VoxelBox& box, Rule rule, bool occupiedOnly = false);
   /// Whether a brick holds any non-empty voxel.
   bool BrickOccupied(int brick) const { return this->Occupancy[brick] > 0; }
+  /// Voxels of `state` in a brick (kept up to date by every change, undo and redo).
+  int BrickStateCount(int brick, std::uint8_t state) const
+  {
+    return state == VoxelActive     ? this->ActiveCount[brick]
+      : state == VoxelDeactivated ? this->Occupancy[brick] - this->ActiveCount[brick]
+                                  : this->BrickVoxels(brick) - this->Occupancy[brick];
+  }
+  /// Voxels in a brick (fewer than 16^3 in the last brick along an axis when 16 does not divide N).
+  int BrickVoxels(int brick) const;
 
   ///@{
   /// Undo/redo whole operations. Return false when there is nothing to undo/redo.
@@ -159,7 +179,8 @@ private:
   double H;
   std::vector<std::uint8_t> Voxels;
   std::vector<std::uint8_t> Dirty;
-  std::vector<int> Occupancy; ///< non-empty voxels per brick
+  std::vector<int> Occupancy;   ///< non-empty voxels per brick
+  std::vector<int> ActiveCount; ///< Active voxels per brick
   std::vector<HistoryEntry> UndoStack;
   std::vector<HistoryEntry> RedoStack;
   HistoryEntry Current;
@@ -193,7 +214,7 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
       {
         continue;
       }
-      int occupancy = 0;
+      int occupancy = 0, active = 0;
       const int lo[3] = { std::max(box.Min[0], bx * SketchBrickSize),
                           std::max(box.Min[1], by * SketchBrickSize),
                           std::max(box.Min[2], bz * SketchBrickSize) };
@@ -243,11 +264,13 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
               row[i] = value;
               diff.Words.push_back(static_cast<std::uint16_t>((local << 4) | (old << 2) | value));
               occupancy += (value != VoxelEmpty) - (old != VoxelEmpty);
+              active += (value == VoxelActive) - (old == VoxelActive);
             }
           }
         }
       }
       this->Occupancy[diff.Brick] += occupancy;
+      this->ActiveCount[diff.Brick] += active;
     }
   });
   std::vector<BrickDiff> pass;

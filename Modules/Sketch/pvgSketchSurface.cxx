@@ -40,47 +40,90 @@ SketchSurface::SketchSurface(std::uint8_t state)
 
 namespace
 {
-// A box of floats over voxels, indexed (i, j, k) from its low corner.
+// A box of values over voxels or points, indexed (i, j, k) from its low corner.
+template<class T>
 struct Box3
 {
   int D[3] = { 0, 0, 0 };
-  std::vector<float> V;
-  float& operator()(int i, int j, int k)
+  std::vector<T> V;
+  void Resize(const int d[3])
+  {
+    std::copy(d, d + 3, this->D);
+    this->V.resize(std::size_t(d[0]) * d[1] * d[2]);
+  }
+  T& operator()(int i, int j, int k)
   {
     return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i];
   }
-  float operator()(int i, int j, int k) const
+  T operator()(int i, int j, int k) const
   {
     return this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i];
+  }
+  const T* Row(int i, int j, int k) const
+  {
+    return &this->V[(std::size_t(k) * this->D[1] + j) * this->D[0] + i];
   }
 };
 
-// The separable [1 2 1] / 4 kernel along x, y and z; values within `valid` of the box's faces
-// are left as they were (not enough neighbours), and `valid` grows by one.
-void Blur121(Box3& f, Box3& tmp, int& valid)
+// One pass of a separable integer kernel (2 r + 1 taps) along `axis`: the box shrinks by
+// `crop` >= r on both sides of that axis, out(i) = sum_t taps[t] in(i + crop - r + t). Integer
+// sums of the binary indicator are exact, so every brick computes bit for bit the same field
+// values where their boxes overlap (seams coincide).
+void Pass(const Box3<std::int32_t>& in, int axis, const int* taps, int r, int crop,
+          Box3<std::int32_t>& out)
 {
-  tmp = f;
-  const int* d = f.D;
-  const int v = valid;
-  for (int k = v; k < d[2] - v; ++k)
-    for (int j = v; j < d[1] - v; ++j)
-      for (int i = v + 1; i + 1 < d[0] - v; ++i)
-        tmp(i, j, k) = 0.25f * (f(i - 1, j, k) + 2.0f * f(i, j, k) + f(i + 1, j, k));
-  for (int k = v; k < d[2] - v; ++k)
-    for (int j = v + 1; j + 1 < d[1] - v; ++j)
-      for (int i = v + 1; i + 1 < d[0] - v; ++i)
-        f(i, j, k) = 0.25f * (tmp(i, j - 1, k) + 2.0f * tmp(i, j, k) + tmp(i, j + 1, k));
-  tmp = f;
-  for (int k = v + 1; k + 1 < d[2] - v; ++k)
-    for (int j = v + 1; j + 1 < d[1] - v; ++j)
-      for (int i = v + 1; i + 1 < d[0] - v; ++i)
-        f(i, j, k) = 0.25f * (tmp(i, j, k - 1) + 2.0f * tmp(i, j, k) + tmp(i, j, k + 1));
-  valid = v + 1;
+  int d[3] = { in.D[0], in.D[1], in.D[2] };
+  d[axis] -= 2 * crop;
+  out.Resize(d);
+  const std::size_t stride =
+    axis == 0 ? 1 : axis == 1 ? std::size_t(in.D[0]) : std::size_t(in.D[0]) * in.D[1];
+  const int shift[3] = { axis == 0 ? crop - r : 0, axis == 1 ? crop - r : 0,
+                         axis == 2 ? crop - r : 0 };
+  for (int k = 0; k < d[2]; ++k)
+  {
+    for (int j = 0; j < d[1]; ++j)
+    {
+      std::int32_t* o = &out(0, j, k);
+      const std::int32_t* src = in.Row(shift[0], j + shift[1], k + shift[2]);
+      for (int i = 0; i < d[0]; ++i)
+      {
+        std::int32_t sum = 0;
+        for (int t = 0; t <= 2 * r; ++t)
+        {
+          sum += taps[t] * src[i + t * stride];
+        }
+        o[i] = sum;
+      }
+    }
+  }
 }
+
+// The indicator filtered by a separable kernel along x, y and z, cropped by `crop` on every
+// side, scaled by `scale` into floats.
+void Filter(const Box3<std::int32_t>& indicator, const int* taps, int r, int crop, float scale,
+            Box3<float>& out)
+{
+  // Scratch boxes kept per thread: a brick's extraction allocates no field memory.
+  thread_local Box3<std::int32_t> x, y, z;
+  Pass(indicator, 0, taps, r, crop, x);
+  Pass(x, 1, taps, r, crop, y);
+  Pass(y, 2, taps, r, crop, z);
+  out.Resize(z.D);
+  for (std::size_t v = 0; v < z.V.size(); ++v)
+  {
+    out.V[v] = float(z.V[v]) * scale;
+  }
+}
+
+// [1 2 1] (the surface's field) and [1 2 1] three times over, [1 6 15 20 15 6 1] (the field the
+// vertices relax onto): exactly the binomial kernels of one and of 1 + SmoothPasses passes.
+constexpr int Taps121[3] = { 1, 2, 1 };
+constexpr int Taps121Cubed[7] = { 1, 6, 15, 20, 15, 6, 1 };
+static_assert(SmoothPasses == 2, "Taps121Cubed is [1 2 1] applied 1 + SmoothPasses times");
 
 // Trilinear value and central-difference gradient (per voxel step) of `f` at box coordinates
 // x, which must lie at least one voxel inside the box's valid part.
-float Sample(const Box3& f, const double x[3], double gradient[3])
+float Sample(const Box3<float>& f, const double x[3], double gradient[3])
 {
   int c[3];
   double t[3];
@@ -111,68 +154,84 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   piece = Piece();
   const int n = grid.Size(), bricks = grid.BricksPerAxis();
   const int b[3] = { brick % bricks, (brick / bricks) % bricks, brick / (bricks * bricks) };
-  // Skip bricks whose neighbourhood holds no voxel at all.
-  bool occupied = false;
-  for (int z = std::max(0, b[2] - 1); z <= std::min(bricks - 1, b[2] + 1) && !occupied; ++z)
-  {
-    for (int y = std::max(0, b[1] - 1); y <= std::min(bricks - 1, b[1] + 1) && !occupied; ++y)
-    {
-      for (int x = std::max(0, b[0] - 1); x <= std::min(bricks - 1, b[0] + 1) && !occupied; ++x)
-      {
-        occupied = grid.BrickOccupied((z * bricks + y) * bricks + x);
-      }
-    }
-  }
-  if (!occupied)
-  {
-    return;
-  }
   int lo[3], hi[3]; // owned cells (lower corners), inclusive
   for (int a = 0; a < 3; ++a)
   {
     lo[a] = b[a] * SketchBrickSize - (b[a] == 0 ? 1 : 0);
     hi[a] = std::min(b[a] * SketchBrickSize + SketchBrickSize - 1, n - 1);
   }
+  // The triangles come from the once-blurred field on points [lo, hi + 1], which depends on the
+  // voxels [lo - 1, hi + 2]: none of them of this state, or all of them (inside the grid, which
+  // is empty beyond), and the brick has no surface. The per-brick counts decide that without
+  // reading a voxel, so the bricks inside a large model cost next to nothing.
+  bool any = false, all = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    all = all && lo[a] - 1 >= 0 && hi[a] + 2 <= n - 1;
+  }
+  for (int z = std::max(0, b[2] - 1); z <= std::min(bricks - 1, b[2] + 1); ++z)
+  {
+    for (int y = std::max(0, b[1] - 1); y <= std::min(bricks - 1, b[1] + 1); ++y)
+    {
+      for (int x = std::max(0, b[0] - 1); x <= std::min(bricks - 1, b[0] + 1); ++x)
+      {
+        const int neighbour = (z * bricks + y) * bricks + x;
+        const int count = grid.BrickStateCount(neighbour, this->State);
+        any = any || count > 0;
+        all = all && count == grid.BrickVoxels(neighbour);
+      }
+    }
+  }
+  if (!any || all)
+  {
+    return;
+  }
   // Indicator over voxels [lo - A, hi + 1 + A]. One [1 2 1] pass gives the field whose 0.49
   // level is the surface, on points [lo, hi + 1]; a second pass and its gradient, on points
   // [lo - 1, hi + 2], give the smooth normals and the vertex relaxation.
   constexpr int A = 3 + SmoothPasses;
-  Box3 field, tmp;
+  static_assert(A == SketchSurfaceReach, "the dirty margin (pvgSketchGrid.h) must match the apron");
+  // The indicator over voxels [lo - A, hi + 1 + A]; the fields on points [lo - F, hi + 1 + F]
+  // with F = A - 3: the surface's on [lo, hi + 1] and, for the vertices' Newton step and
+  // normals, on the margin that a step and its samples reach (Sample, below).
+  constexpr int F = 2;
+  thread_local Box3<std::int32_t> indicator;
+  int d[3];
   for (int a = 0; a < 3; ++a)
   {
-    field.D[a] = hi[a] - lo[a] + 2 + 2 * A;
+    d[a] = hi[a] - lo[a] + 2 + 2 * A;
   }
-  field.V.resize(std::size_t(field.D[0]) * field.D[1] * field.D[2]);
+  indicator.Resize(d);
   std::size_t inside = 0;
   const std::uint8_t* voxels = grid.Data().data();
-  for (int k = 0; k < field.D[2]; ++k)
+  for (int k = 0; k < d[2]; ++k)
   {
     const int z = lo[2] - A + k;
-    for (int j = 0; j < field.D[1]; ++j)
+    for (int j = 0; j < d[1]; ++j)
     {
       const int y = lo[1] - A + j;
-      float* row = &field(0, j, k);
+      std::int32_t* row = &indicator(0, j, k);
       if (z < 0 || y < 0 || z >= n || y >= n)
       {
-        std::fill(row, row + field.D[0], 0.0f);
+        std::fill(row, row + d[0], 0);
         continue;
       }
       const std::uint8_t* source = voxels + grid.Offset(0, y, z);
-      for (int i = 0; i < field.D[0]; ++i)
+      for (int i = 0; i < d[0]; ++i)
       {
         const int x = lo[0] - A + i;
         const bool in = x >= 0 && x < n && source[x] == this->State;
-        row[i] = in ? 1.0f : 0.0f;
+        row[i] = in ? 1 : 0;
         inside += in;
       }
     }
   }
-  if (inside == 0 || inside == field.V.size())
+  if (inside == 0 || inside == indicator.V.size())
   {
     return;
   }
-  int valid = 0;
-  Blur121(field, tmp, valid);
+  thread_local Box3<float> surfaceField, smoothField;
+  Filter(indicator, Taps121, 1, A - F, 1.0f / 64.0f, surfaceField);
   vtkNew<vtkFloatArray> scalars;
   int pd[3];
   for (int a = 0; a < 3; ++a)
@@ -184,7 +243,7 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   for (int k = 0; k < pd[2]; ++k)
     for (int j = 0; j < pd[1]; ++j)
       for (int i = 0; i < pd[0]; ++i)
-        out[(std::size_t(k) * pd[1] + j) * pd[0] + i] = field(i + A, j + A, k + A);
+        out[(std::size_t(k) * pd[1] + j) * pd[0] + i] = surfaceField(i + F, j + F, k + F);
 
   vtkNew<vtkImageData> image;
   image->SetExtent(lo[0], hi[0] + 1, lo[1], hi[1] + 1, lo[2], hi[2] + 1);
@@ -205,12 +264,10 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   {
     return;
   }
+  const Box3<float>& field = this->Smooth ? smoothField : surfaceField;
   if (this->Smooth)
   {
-    for (int pass = 0; pass < SmoothPasses; ++pass)
-    {
-      Blur121(field, tmp, valid);
-    }
+    Filter(indicator, Taps121Cubed, 3, A - F, 1.0f / 262144.0f, smoothField);
   }
   piece.Points.resize(std::size_t(points) * 3);
   piece.Normals.resize(std::size_t(points) * 3);
@@ -251,7 +308,7 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     // Box coordinates of the vertex; one Newton step onto the 0.49 level of the twice-blurred
     // field, at most MaxShift voxels, then the normal from that field's gradient there. A
     // vertex on a brick face is computed alike by both bricks (same field values).
-    double q[3] = { f[0] - lo[0] + A, f[1] - lo[1] + A, f[2] - lo[2] + A };
+    double q[3] = { f[0] - lo[0] + F, f[1] - lo[1] + F, f[2] - lo[2] + F };
     double g[3];
     if (this->Smooth)
     {
@@ -279,7 +336,7 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     for (int a = 0; a < 3; ++a)
     {
-      piece.Points[3 * p + a] = float(-1.0 + (q[a] - A + lo[a]) * h);
+      piece.Points[3 * p + a] = float(-1.0 + (q[a] - F + lo[a]) * h);
       piece.Normals[3 * p + a] = gn > 0.0 ? float(-g[a] / gn) : 0.0f; // the field rises inwards
     }
   }

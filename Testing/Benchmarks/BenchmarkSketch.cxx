@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <ctime>
 
 namespace
 {
@@ -90,6 +91,15 @@ double Milliseconds(Clock::time_point from, Clock::time_point to)
   return std::chrono::duration<double, std::milli>(to - from).count();
 }
 
+// CPU time of the whole process (every thread), in milliseconds: steadier than wall time on a
+// shared machine, and it shows what the parallel parts cost in all.
+double ProcessCpuMilliseconds()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 // The reference pass: vtkFlyingEdges3D over the grid's states as a size^3 unsigned char volume.
 double ReferenceMilliseconds(const pvg::SketchGrid& grid)
 {
@@ -136,14 +146,27 @@ void SketchOperation(benchmark::State& state)
   std::size_t changed = 0, historyBytes = 0;
   const std::size_t undone =
     model.Grid().UndoHistory().empty() ? 0 : model.Grid().UndoHistory().back().ChangedVoxels();
-  double total = 0.0, exportTotal = 0.0, filled = 0.0;
+  double total = 0.0, exportTotal = 0.0, filled = 0.0, operationTotal = 0.0, surfaceTotal = 0.0,
+         piecesTotal = 0.0, cpuTotal = 0.0;
+  std::size_t dirty = 0;
   int iterations = 0;
   for (auto _ : state)
   {
+    // Stages: the operation on the voxels, the re-extraction of the dirty bricks
+    // (UpdateSurfaces), and the rebuilt display blocks (SurfacePieces).
+    const double cpu = ProcessCpuMilliseconds();
     const auto start = Clock::now();
     pvg::RunSketchOperation(model, script.Operations.back());
+    const auto operated = Clock::now();
+    dirty = model.UpdateSurfaces();
+    const auto extracted = Clock::now();
     Display(model);
-    const double ms = Milliseconds(start, Clock::now());
+    const auto shown = Clock::now();
+    const double ms = Milliseconds(start, shown);
+    cpuTotal += ProcessCpuMilliseconds() - cpu;
+    operationTotal += Milliseconds(start, operated);
+    surfaceTotal += Milliseconds(operated, extracted);
+    piecesTotal += Milliseconds(extracted, shown);
     state.SetIterationTime(ms / 1000.0);
     total += ms;
     ++iterations;
@@ -171,6 +194,12 @@ void SketchOperation(benchmark::State& state)
   // The reference over the grid as the operation leaves it (a ball filling a quarter of it).
   pvg::RunSketchOperation(model, script.Operations.back());
   const double reference = ReferenceMilliseconds(model.Grid());
+  const double runs = std::max(1, iterations);
+  state.counters["operation_ms"] = operationTotal / runs;
+  state.counters["surface_ms"] = surfaceTotal / runs;
+  state.counters["pieces_ms"] = piecesTotal / runs;
+  state.counters["process_cpu_ms"] = cpuTotal / runs;
+  state.counters["dirty_bricks"] = double(dirty);
   state.counters["changed_voxels"] = double(changed);
   state.counters["filled"] = filled;
   state.counters["export_ms"] = exportTotal / std::max(1, iterations);

@@ -50,34 +50,39 @@ TEST(SketchGestures, RightAngleAndHookDeactivateTheSideOfTheTail)
 
 TEST(SketchGestures, HollowSphereFromARightAngleStrokeAtModellingSize)
 {
-  // The acceptance case: a ball from a circle of radius 0.8 (a quarter of the grid and more),
-  // an "L" deactivation, a loop on the cut face, reactivate: two closed surfaces, one inside
-  // the other.
-  const pvg::SketchScript script = HollowSphereScript(256, 0.8, 90.0);
-  pvg::SketchModel model(256);
-  for (const pvg::SketchOperation& op : script.Operations)
+  // The acceptance case at both sizes of issue 15: a ball from a circle of radius 0.8 (a
+  // quarter of the grid and more), an "L" deactivation, a loop on the cut face, reactivate:
+  // two closed surfaces, one inside the other. The surfaces are updated brick by brick after
+  // every operation, as the display does, and merged at the end.
+  for (int size : { 256, 400 })
   {
-    pvg::RunSketchOperation(model, op);
-    model.Surface();
+    SCOPED_TRACE(size);
+    const pvg::SketchScript script = HollowSphereScript(size, 0.8, 90.0);
+    pvg::SketchModel model(size);
+    for (const pvg::SketchOperation& op : script.Operations)
+    {
+      pvg::RunSketchOperation(model, op);
+      model.UpdateSurfaces();
+    }
+    const double filled = double(model.Grid().Count(pvg::VoxelActive)) / std::pow(size, 3.0);
+    EXPECT_GT(filled, 0.2);
+    EXPECT_EQ(model.Grid().AtWorld({ 0.0, 0.0, 0.0 }), pvg::VoxelEmpty);
+    EXPECT_EQ(model.Grid().AtWorld({ 0.6, 0.0, 0.0 }), pvg::VoxelActive);
+    EXPECT_EQ(model.Grid().AtWorld({ -0.6, 0.0, 0.0 }), pvg::VoxelActive);
+    EXPECT_EQ(model.Grid().Count(pvg::VoxelDeactivated), 0u);
+    vtkSmartPointer<vtkPolyData> surface = model.Surface();
+    const pvg::MeshTopology topology = pvg::MeasureTopology(surface);
+    EXPECT_EQ(topology.Components, 2u);
+    EXPECT_TRUE(topology.Closed);
+    ASSERT_EQ(topology.ComponentEuler.size(), 2u);
+    EXPECT_EQ(topology.ComponentEuler[0], 2);
+    EXPECT_EQ(topology.ComponentEuler[1], 2);
+    // One inside the other: the cavity's surface lies within the ball's bounds.
+    double bounds[6];
+    surface->GetBounds(bounds);
+    EXPECT_NEAR(bounds[1], 0.8, 0.02);
+    EXPECT_NEAR(bounds[0], -0.8, 0.02);
   }
-  const double filled = double(model.Grid().Count(pvg::VoxelActive)) / std::pow(256.0, 3);
-  EXPECT_GT(filled, 0.2);
-  EXPECT_EQ(model.Grid().AtWorld({ 0.0, 0.0, 0.0 }), pvg::VoxelEmpty);
-  EXPECT_EQ(model.Grid().AtWorld({ 0.6, 0.0, 0.0 }), pvg::VoxelActive);
-  EXPECT_EQ(model.Grid().AtWorld({ -0.6, 0.0, 0.0 }), pvg::VoxelActive);
-  EXPECT_EQ(model.Grid().Count(pvg::VoxelDeactivated), 0u);
-  vtkSmartPointer<vtkPolyData> surface = model.Surface();
-  const pvg::MeshTopology topology = pvg::MeasureTopology(surface);
-  EXPECT_EQ(topology.Components, 2u);
-  EXPECT_TRUE(topology.Closed);
-  ASSERT_EQ(topology.ComponentEuler.size(), 2u);
-  EXPECT_EQ(topology.ComponentEuler[0], 2);
-  EXPECT_EQ(topology.ComponentEuler[1], 2);
-  // One inside the other: the cavity's surface lies within the ball's bounds.
-  double bounds[6];
-  surface->GetBounds(bounds);
-  EXPECT_NEAR(bounds[1], 0.8, 0.02);
-  EXPECT_NEAR(bounds[0], -0.8, 0.02);
 }
 
 TEST(SketchGestures, SweepPathFarOffScreenIsBounded)

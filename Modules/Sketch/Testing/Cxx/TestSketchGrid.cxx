@@ -6,9 +6,15 @@
 #include "pvgSketchGrid.h"
 #include "pvgSketchSurface.h"
 
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cmath>
 
@@ -92,14 +98,32 @@ TEST(SketchGrid, CancelRollsBackAndDirtyBricksIncludeNeighbours)
   EXPECT_EQ(grid.Data(), before);
   EXPECT_FALSE(grid.CanUndo());
   grid.TakeDirtyBricks();
-  // One voxel on the low face of brick (1, 1, 1): that brick and its low neighbours.
-  grid.Modify({ { 16, 20, 20 }, { 16, 20, 20 } },
-              [](int, int, int, std::uint8_t) -> std::uint8_t { return 1; });
-  const auto dirty = grid.TakeDirtyBricks();
+  // One voxel on the low face of brick (1, 1, 1), in the middle of the face: that brick and its
+  // low neighbour along x, whose piece the voxel reaches (pvg::SketchSurfaceReach).
   const int b = grid.BricksPerAxis();
-  EXPECT_EQ(dirty.size(), 2u);
-  EXPECT_NE(std::find(dirty.begin(), dirty.end(), (1 * b + 1) * b + 1), dirty.end());
-  EXPECT_NE(std::find(dirty.begin(), dirty.end(), (1 * b + 1) * b + 0), dirty.end());
+  const auto dirtyAfterVoxelAt = [&](int i) {
+    grid.Modify({ { i, 24, 24 }, { i, 24, 24 } },
+                [](int, int, int, std::uint8_t old) -> std::uint8_t { return old ^ 1; });
+    return grid.TakeDirtyBricks();
+  };
+  for (int local : { 0, pvg::SketchSurfaceReach })
+  {
+    const auto dirty = dirtyAfterVoxelAt(16 + local);
+    EXPECT_EQ(dirty.size(), 2u) << "local " << local;
+    EXPECT_NE(std::find(dirty.begin(), dirty.end(), (1 * b + 1) * b + 1), dirty.end());
+    EXPECT_NE(std::find(dirty.begin(), dirty.end(), (1 * b + 1) * b + 0), dirty.end());
+  }
+  // Beyond the reach of both faces: the brick alone; within reach of the upper face: and the
+  // upper neighbour.
+  for (int local : { pvg::SketchSurfaceReach + 1, 15 - pvg::SketchSurfaceReach })
+  {
+    const auto dirty = dirtyAfterVoxelAt(16 + local);
+    ASSERT_EQ(dirty.size(), 1u) << "local " << local;
+    EXPECT_EQ(dirty[0], (1 * b + 1) * b + 1);
+  }
+  const auto upper = dirtyAfterVoxelAt(16 + 16 - pvg::SketchSurfaceReach);
+  EXPECT_EQ(upper.size(), 2u);
+  EXPECT_NE(std::find(upper.begin(), upper.end(), (1 * b + 1) * b + 2), upper.end());
   EXPECT_TRUE(grid.TakeDirtyBricks().empty());
 }
 
@@ -160,4 +184,101 @@ TEST(SketchSurface, LocalEditReextractsOnlyNearbyBricksAndMatchesAFullExtraction
   const pvg::MeshTopology topology = pvg::MeasureTopology(incremental.Mesh());
   EXPECT_TRUE(topology.Closed);
   EXPECT_EQ(topology.Euler, 2);
+}
+
+namespace
+{
+double Area(vtkPolyData* mesh)
+{
+  double area = 0.0;
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType count;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    double a[3], b[3], c[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], c);
+    const pvg::Vec3 u = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const pvg::Vec3 v = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    area += 0.5 * pvg::Norm(pvg::Cross(u, v));
+  }
+  return area;
+}
+
+// Every block of the display pieces, point for point and triangle for triangle.
+void ExpectSamePieces(vtkMultiBlockDataSet* a, vtkMultiBlockDataSet* b)
+{
+  ASSERT_EQ(a->GetNumberOfBlocks(), b->GetNumberOfBlocks());
+  std::size_t compared = 0;
+  for (unsigned block = 0; block < a->GetNumberOfBlocks(); ++block)
+  {
+    auto* pa = vtkPolyData::SafeDownCast(a->GetBlock(block));
+    auto* pb = vtkPolyData::SafeDownCast(b->GetBlock(block));
+    ASSERT_EQ(pa == nullptr, pb == nullptr) << "block " << block;
+    if (!pa)
+    {
+      continue;
+    }
+    ASSERT_EQ(pa->GetNumberOfPoints(), pb->GetNumberOfPoints()) << "block " << block;
+    ASSERT_EQ(pa->GetNumberOfCells(), pb->GetNumberOfCells()) << "block " << block;
+    for (vtkIdType p = 0; p < pa->GetNumberOfPoints(); ++p)
+    {
+      double x[3], y[3], nx[3], ny[3];
+      pa->GetPoint(p, x);
+      pb->GetPoint(p, y);
+      pa->GetPointData()->GetNormals()->GetTuple(p, nx);
+      pb->GetPointData()->GetNormals()->GetTuple(p, ny);
+      for (int c = 0; c < 3; ++c)
+      {
+        ASSERT_EQ(x[c], y[c]) << "block " << block << " point " << p;
+        ASSERT_EQ(nx[c], ny[c]) << "block " << block << " point " << p;
+      }
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 0u);
+}
+}
+
+TEST(SketchSurface, IncrementalPiecesEqualAWholeGridExtraction)
+{
+  // Edits whose borders lie within a few voxels of brick faces, where a neighbour's piece
+  // depends on them through the smoothing (SketchSurfaceReach): the bricks re-extracted after
+  // each edit must give exactly what extracting every brick gives.
+  pvg::SketchGrid grid(96);
+  const double h = grid.Spacing();
+  const pvg::Vec3 centre = { 0.05, -0.02, 0.01 };
+  const double radius = 0.6;
+  // The point of the ball's surface above (x, y) (index x along the grid, world y).
+  const auto onBall = [&](double xIndex, double y) -> pvg::Vec3 {
+    const double x = -1.0 + xIndex * h, dx = x - centre[0], dy = y - centre[1];
+    return { x, y, centre[2] + std::sqrt(radius * radius - dx * dx - dy * dy) };
+  };
+  pvg::SketchSurface incremental;
+  const auto edit = [&](const pvg::Vec3& c, double r, std::uint8_t state) {
+    EXPECT_GT(Ball(grid, c, r, state), 0u);
+    incremental.Update(grid, grid.TakeDirtyBricks());
+    incremental.Pieces();
+  };
+  edit(centre, radius, pvg::VoxelActive);
+  // A dent into the ball whose lowest voxels lie at x = 68, local 4 in brick 4, just within the
+  // reach of brick 3's piece; and one whose highest lie at x = 43, local 11 in brick 2, just
+  // within the reach of brick 3's from below.
+  edit(onBall(74.0, 0.1), 6.2 * h, pvg::VoxelEmpty);
+  edit(onBall(37.5, -0.3), 5.7 * h, pvg::VoxelEmpty);
+  edit({ 0.3, 0.3, 0.3 }, 0.25, pvg::VoxelDeactivated);
+  ASSERT_TRUE(grid.Undo());
+  incremental.Update(grid, grid.TakeDirtyBricks());
+  vtkMultiBlockDataSet* pieces = incremental.Pieces();
+
+  pvg::SketchSurface full;
+  grid.MarkAllDirty();
+  full.Update(grid, grid.TakeDirtyBricks());
+  ExpectSamePieces(pieces, full.Pieces());
+  EXPECT_EQ(incremental.TriangleCount(), full.TriangleCount());
+  const double area = Area(incremental.Mesh()), reference = Area(full.Mesh());
+  EXPECT_NEAR(area, reference, 1e-6 * reference);
+  EXPECT_TRUE(pvg::MeasureTopology(incremental.Mesh()).Closed);
 }
