@@ -322,6 +322,18 @@ std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera, const Mask
 {
   const CameraFrame frame(camera);
   const std::uint8_t hit = inside ? 1 : 0;
+  // Camera coordinates are linear in the voxel indices (as in ApplyCreate): nine multiply-adds
+  // per voxel instead of a world point and three dot products.
+  const Vec3 origin = Sub(grid.World(0, 0, 0), frame.Eye());
+  const Vec3 base = { Dot(origin, frame.Right()), Dot(origin, frame.Up()),
+                      Dot(origin, frame.ViewDirection()) };
+  Vec3 step[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec3 axis = { 0.0, 0.0, 0.0 };
+    axis[a] = grid.Spacing();
+    step[a] = { Dot(axis, frame.Right()), Dot(axis, frame.Up()), Dot(axis, frame.ViewDirection()) };
+  }
   return grid.Modify(
     grid.All(),
     [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
@@ -329,12 +341,14 @@ std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera, const Mask
       {
         return old;
       }
-      const Vec3 p = grid.World(i, j, k);
-      if (frame.Depth(p) <= 0.0)
+      const double depth = base[2] + i * step[0][2] + j * step[1][2] + k * step[2][2];
+      if (depth <= 0.0)
       {
         return old;
       }
-      const auto screen = frame.Project(p);
+      const auto screen = frame.ProjectCameraCoordinates(
+        base[0] + i * step[0][0] + j * step[1][0] + k * step[2][0],
+        base[1] + i * step[0][1] + j * step[1][1] + k * step[2][1], depth);
       return region.Lookup(screen[0], screen[1], 1 - hit) == hit ? to : old;
     },
     true);

@@ -7,7 +7,7 @@
  * Owada polygonises the volume with Marching Cubes and smooths the result. PVG extracts, per
  * 16^3 brick, the 0.49 level of the voxel indicator (one state: Active, or Deactivated for the
  * dashed silhouettes) filtered by the separable [1 2 1]/4 kernel, with vtkFlyingEdges3D over
- * the brick's cells and a two-voxel apron. The filter is the smoothing: it is non-shrinking on
+ * the brick's cells and an apron of SketchSurfaceReach voxels (pvgSketchGrid.h). The filter is the smoothing: it is non-shrinking on
  * flat and gently curved parts (the 0.5 level of a binary step stays midway between voxels),
  * local, and so seams between bricks coincide exactly. Each brick owns the cells whose lower
  * corner lies in it (brick 0 also the cells before the grid's first plane, and the grid is
@@ -17,7 +17,7 @@
  *
  * Shading (issue 15): the once-blurred level set still shows the voxel steps as terraces under
  * a light. Each vertex is therefore moved by one Newton step, at most half a voxel, onto the
- * 0.49 level of the indicator blurred once more (variance 1 voxel^2 in all), and carries that
+ * 0.49 level of the indicator blurred twice more (variance 1.5 voxel^2 in all), and carries that
  * field's normalised gradient as its normal ("Normals" on the mesh): the distance-field normal
  * of the model, smooth across the terraces and across brick seams (both bricks compute the same
  * field values there). Vertices stay within one voxel of the voxels' boundary.
