@@ -107,6 +107,9 @@ SketchWorkflow::SketchWorkflow()
     this->Main->AddActor(this->HiddenActor);
   }
   this->Main->AddActor(this->Outline);
+  this->Pending->SetModel(this->Model);
+  this->Pending->GetActor()->PickableOff();
+  this->Main->AddActor(this->Pending->GetActor());
   DefaultCanvasCamera(this->Main->GetActiveCamera());
   this->Picker->PickFromListOn();
   this->Picker->AddPickList(this->surfaceActor());
@@ -198,8 +201,26 @@ void SketchWorkflow::show()
   this->render();
 }
 
+/// The pending display follows Contours and Taken: every change of either ends in updatePanel().
+void SketchWorkflow::updatePending()
+{
+  this->Pending->RemoveAllStrokes();
+  for (const std::vector<Stroke>* strokes : { &this->Contours, &this->Taken })
+  {
+    for (const Stroke& stroke : *strokes)
+    {
+      vtkNew<vtkPVGStroke> drawn;
+      drawn->SetStroke(stroke);
+      this->Pending->AddStroke(drawn);
+    }
+  }
+  this->Pending->Update();
+  this->render();
+}
+
 void SketchWorkflow::updatePanel()
 {
+  this->updatePending();
   if (!this->Panel)
   {
     return;

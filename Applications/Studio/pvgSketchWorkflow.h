@@ -35,6 +35,7 @@
 #include "pvgSketchScript.h"
 #include "vtkPVGSketchModel.h"
 #include "vtkPVGSketchNPRScene.h"
+#include "vtkPVGSketchPendingStrokes.h"
 
 #include "pvgCameraTurn.h"
 #include "pvgStrokeInput.h"
@@ -102,6 +103,7 @@ private:
   void takeCamera(const Stroke& stroke);
   bool replay(const SketchOperation& operation, QString* error);
   vtkActor* surfaceActor();
+  void updatePending();
   static void OnStroke(vtkObject*, unsigned long, void* clientData, void*);
   static void OnInteraction(vtkObject*, unsigned long event, void* clientData, void*);
 
@@ -117,6 +119,9 @@ private:
   vtkNew<vtkActor> ActiveActor;
   vtkNew<vtkActor> HiddenActor;
   vtkNew<vtkActor> Outline;
+  // The strokes drawn but not yet used (Contours and Taken), drawn on the model or the focal
+  // plane so that they stay in place when the view turns.
+  vtkNew<vtkPVGSketchPendingStrokes> Pending;
   vtkNew<vtkPropPicker> Picker;
   std::unique_ptr<CameraTurn> Turn;
   QPointer<SketchPanel> Panel; // the dock owns it

@@ -140,6 +140,9 @@ bool SketchWorkflow::stroke(const Stroke& stroke, const std::string& forced, QSt
   if (forced == "contour" || (forced.empty() && stroke.IsClosed()))
   {
     this->Contours.push_back(stroke);
+    // The pending display (vtkPVGSketchPendingStrokes) takes over from the stroke overlay: the
+    // contour stays in place on the model or the focal plane when the view turns.
+    this->Style->ClearStroke();
     this->updatePanel();
     this->status(
       QStringLiteral("Contour %1: press Create or Extrude/Sweep").arg(this->Contours.size()));

@@ -16,8 +16,11 @@ PVG_STUDIO_BIN and PVG_BIN, the source tree from PVG_SOURCE_DIR. Reads PNGs with
 (never `import vtk`, which maps Debian's Qt5 VTK support in).
 """
 import json
+import math
 import os
+import shutil
 import subprocess
+import time
 import unittest
 
 import numpy as np
@@ -27,11 +30,22 @@ SOURCE = os.environ.get("PVG_SOURCE_DIR") or os.path.dirname(
     os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SKETCH = os.path.join(SOURCE, "Data", "Sketch")
 BACKGROUND = np.array([204, 214, 227])  # the canvas, 0.80 0.84 0.89 (pvgSketchWorkflow.cxx)
+# The Create button's centre in the studio's window at WIDTH x HEIGHT (the sketch dock's layout;
+# Xvfb with the default fonts).
+CREATE_BUTTON = (798, 204)
 WIDTH, HEIGHT = 1000, 700
 
 
 def near(pixels, colour, tolerance=8):
     return np.abs(pixels - colour).sum(axis=2) < tolerance
+
+
+def pending_colour(pixels):
+    """Pixels of the pending strokes' orange, antialiased over the canvas included: red well
+    above green and blue, where the canvas, the outline, the panel and the model are bluish or
+    grey and the stroke overlay of a stroke being drawn is yellow (red near green)."""
+    r, g, b = pixels[:, :, 0], pixels[:, :, 1], pixels[:, :, 2]
+    return (r - g > 40) & (r - b > 60)
 
 
 class StudioSketchTest(StudioTestCase):
@@ -106,6 +120,74 @@ class StudioSketchTest(StudioTestCase):
                 self.assertEqual(len(lines), 1, result.stderr)
                 self.assertIn(name + ".json", lines[0])
                 self.assertFalse(os.path.exists(out))
+
+    def grab(self, window, name):
+        out = os.path.join(self.folder, name)
+        subprocess.run(["import", "-window", window, out], check=True, timeout=30,
+                       capture_output=True)
+        return read_png(out)
+
+    def test_drawn_contour_shows_as_pending_until_create_uses_it(self):
+        """A closed contour drawn with the mouse (xdotool) stays drawn in the pending colour
+        until Create uses it; then the model shows and the contour is gone."""
+        for tool in ("xdotool", "import"):
+            if not shutil.which(tool):
+                self.skipTest(tool + " is not installed")
+        if not os.environ.get("DISPLAY"):
+            self.skipTest("no X display")
+        env = dict(self.env, PVG_STUDIO_STATE_DIR=self.folder)  # no autosave left behind
+        studio = subprocess.Popen([self.binary, "--workflow", "sketch",
+                                   "--size", f"{WIDTH}x{HEIGHT}"], env=env,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--pid",
+                                    str(studio.pid)], capture_output=True, text=True,
+                                   timeout=90)
+            window = found.stdout.split()[-1]
+            deadline = time.time() + 60
+            while True:  # until the canvas is drawn
+                pixels = self.grab(window, "start.png")
+                ys, xs = np.nonzero(near(pixels, BACKGROUND))
+                if len(xs) > 10000 or time.time() > deadline:
+                    break
+                time.sleep(1)
+            self.assertGreater(len(xs), 10000, "no canvas in the window")
+            self.assertEqual(pending_colour(pixels).sum(), 0)
+            cx, cy = (xs.min() + xs.max()) // 2, (ys.min() + ys.max()) // 2
+            r = (ys.max() - ys.min()) // 4
+            moves = ["mousemove", "--window", window, str(cx + r), str(cy), "mousedown", "1"]
+            for a in range(0, 365, 5):
+                moves += ["mousemove", "--window", window,
+                          str(int(cx + r * math.cos(math.radians(a)))),
+                          str(int(cy + r * math.sin(math.radians(a)))), "sleep", "0.02"]
+            subprocess.run(["xdotool", *moves, "mouseup", "1"], check=True, timeout=60)
+            deadline = time.time() + 30
+            while True:
+                pending = pending_colour(self.grab(window, "pending.png"))
+                if pending.sum() > 0.3 * 2 * math.pi * r or time.time() > deadline:
+                    break
+                time.sleep(1)
+            # A line (vtkPVGSketchPendingStrokes: orange, 0.85 0.35 0.1) along the circle.
+            self.assertGreater(pending.sum(), 0.3 * 2 * math.pi * r,
+                               "the drawn contour is not shown as pending")
+            # On the circle drawn, not elsewhere: the pending pixels lie about r from its centre.
+            py, px = np.nonzero(pending)
+            distance = np.hypot(px - cx, py - cy)
+            self.assertLess(np.abs(distance - r).max(), 0.1 * r)
+            subprocess.run(["xdotool", "mousemove", "--window", window, *map(str, CREATE_BUTTON),
+                            "click", "1"], check=True, timeout=30)
+            deadline = time.time() + 90
+            while True:  # until the model shows where the contour was
+                pixels = self.grab(window, "created.png")
+                centre = ~near(pixels[cy - 10:cy + 10, cx - 10:cx + 10], BACKGROUND, 24)
+                if centre.mean() > 0.95 or time.time() > deadline:
+                    break
+                time.sleep(1)
+            self.assertGreater(centre.mean(), 0.95, "Create did not run on the contour")
+            self.assertLess(pending_colour(pixels).sum(), 20, "the used contour still shows")
+        finally:
+            studio.kill()
+            studio.wait(timeout=30)
 
 
 if __name__ == "__main__":
