@@ -22,6 +22,7 @@ PVG_PACKAGES=(
   insighttoolkit5-examples python-nibabel-doc
   libgmp-dev libmpfr-dev libboost-graph-dev
   gimp-data
+  xdotool imagemagick
 )
 
 pvg_log() { printf '\033[1m[pvg]\033[0m %s\n' "$*" >&2; }
