@@ -10,6 +10,8 @@ set(classes
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
   pvgIllustrationModel.cxx
+  pvgIllustrationModelWriter.cxx
+  pvgIllustrationScript.cxx
   pvgIllustrationSection.cxx
   pvgIllustrationTexture.cxx
   pvgLayeredGuidance.cxx
@@ -20,6 +22,8 @@ set(sources
   pvgThinPlate.cxx)
 set(headers
   pvgIllustrationModel.h
+  pvgIllustrationModelWriter.h
+  pvgIllustrationScript.h
   pvgIllustrationSection.h
   pvgLayeredGuidance.h
   pvgPointInMesh.h

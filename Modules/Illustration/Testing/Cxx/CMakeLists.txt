@@ -24,3 +24,13 @@ gtest_discover_tests(PVGIllustrationUnitTests
 # Not a test: makes the meshes and strokes of Data/Illustration (they were made with it).
 add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx)
 target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport)
+
+# The studio's Illustration workflow saves models and records scripts: the writer and the
+# script format (GoogleTest, label "unit").
+add_executable(PVGIllustrationWriterTests TestIllustrationModelWriter.cxx)
+target_link_libraries(PVGIllustrationWriterTests PRIVATE PVGIllustrationTestSupport
+  GTest::gtest GTest::gtest_main)
+gtest_discover_tests(PVGIllustrationWriterTests
+  TEST_PREFIX "Illustration."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit TIMEOUT 120)
