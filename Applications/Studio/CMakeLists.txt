@@ -62,7 +62,13 @@ set(PVG_STUDIO_WORKFLOWS
   pvgSketchPanel.h
   pvgSketchWorkflow.cxx
   pvgSketchWorkflow.h
-  pvgSketchWorkflowStrokes.cxx)
+  pvgSketchWorkflowStrokes.cxx
+  pvgIllustrationPanel.cxx
+  pvgIllustrationPanel.h
+  pvgIllustrationWorkflow.cxx
+  pvgIllustrationWorkflow.h
+  pvgIllustrationWorkflowCut.cxx
+  pvgIllustrationWorkflowModel.cxx)
 
 set(pvg_studio_vtk_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
@@ -71,7 +77,7 @@ add_library(pvg-studio-objects OBJECT ${PVG_STUDIO_KIT} ${PVG_STUDIO_WORKFLOWS})
 set_target_properties(pvg-studio-objects PROPERTIES AUTOMOC ON)
 target_include_directories(pvg-studio-objects PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pvg-studio-objects PUBLIC
-  PVG::GUISupportQt6 PVG::Interaction PVG::Sketch PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
+  PVG::GUISupportQt6 PVG::Interaction PVG::Illustration PVG::Cutting PVG::Sketch PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingUI VTK::InteractionStyle
   VTK::RenderingFreeType
