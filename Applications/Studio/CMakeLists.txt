@@ -104,3 +104,13 @@ if(PVG_BUILD_TESTING)
   set_tests_properties(Studio.Kit PROPERTIES LABELS "unit;image" TIMEOUT 180
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
+
+if(PVG_BUILD_TESTING)
+  # The Illustration workflow in a real window (Testing/TestStudioIllustration.cxx), under Xvfb.
+  add_executable(PVGStudioIllustrationTests Testing/TestStudioIllustration.cxx)
+  target_link_libraries(PVGStudioIllustrationTests PRIVATE pvg-studio-objects GTest::gtest)
+  vtk_module_autoinit(TARGETS PVGStudioIllustrationTests MODULES ${pvg_studio_vtk_modules})
+  add_test(NAME Studio.Illustration COMMAND PVGStudioIllustrationTests)
+  set_tests_properties(Studio.Illustration PROPERTIES LABELS "unit;image" TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()

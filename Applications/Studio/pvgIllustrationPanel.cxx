@@ -20,8 +20,8 @@ namespace pvg
 IllustrationImageView::IllustrationImageView(QWidget* parent)
   : QWidget(parent)
 {
-  this->setMinimumHeight(60);
-  this->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  this->setMinimumHeight(160);
+  this->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
 void IllustrationImageView::setImage(const QImage& image)
@@ -53,18 +53,13 @@ double IllustrationImageView::scale() const
   {
     return 1.0;
   }
-  const int width = std::max(this->width(), 100);
-  return std::min(static_cast<double>(width) / this->Image.width(), 240.0 / this->Image.height());
+  return std::min(static_cast<double>(std::max(this->width(), 20)) / this->Image.width(),
+                  static_cast<double>(std::max(this->height(), 20)) / this->Image.height());
 }
 
 QSize IllustrationImageView::sizeHint() const
 {
-  if (this->Image.isNull())
-  {
-    return QSize(240, 60);
-  }
-  const double s = this->scale();
-  return QSize(static_cast<int>(this->Image.width() * s), static_cast<int>(this->Image.height() * s) + 2);
+  return QSize(240, 180);
 }
 
 QPointF IllustrationImageView::toImage(const QPointF& p) const

@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QFileInfo>
+#include <QVariant>
 #include <QJsonObject>
 #include <QMessageBox>
 #include <QPushButton>
@@ -238,6 +239,7 @@ bool IllustrationWorkflow::openModel(const QString& path, QString* error)
   this->Record = IllustrationScript{};
   this->SavedActions = 0;
   this->Bundle.reset();
+  this->CameraPlaced = false; // the new model is fitted into the view
   this->status(QStringLiteral("Preparing %1 (%2 regions)...")
                  .arg(QFileInfo(path).fileName())
                  .arg(bundle->Model.Regions.size()));
@@ -275,6 +277,8 @@ bool IllustrationWorkflow::hasUnsavedResults() const
 QWidget* IllustrationWorkflow::createPanel(QWidget* parent)
 {
   auto* panel = new IllustrationPanel(parent);
+  // The tests reach the workflow through its panel (the window keeps its workflows private).
+  panel->setProperty("pvgIllustrationWorkflow", QVariant::fromValue(static_cast<void*>(this)));
   this->Panel = panel;
   this->connectPanel(panel);
   this->updatePanel();

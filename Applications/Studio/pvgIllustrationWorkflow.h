@@ -239,6 +239,7 @@ private:
   QTimer OpenTimer;
   std::unique_ptr<CameraTurn> Turn; // after a new cut, the view turns to face the section
   bool TurnToSection = false;
+  bool CameraPlaced = false; // the first model shown places the camera; later ones keep it
   QElapsedTimer OpenClock;
   bool Animate = true;
 

@@ -489,7 +489,8 @@ void IllustrationWorkflow::showModel()
     this->Main->RemoveActor(a);
   }
   this->Whole.clear();
-  const bool firstModel = this->Main->GetActors()->GetNumberOfItems() == 0;
+  const bool firstModel = !this->CameraPlaced;
+  this->CameraPlaced = true;
   for (std::size_t r = 0; r < this->Bundle->Model.Regions.size(); ++r)
   {
     const IllustrationRegion& region = this->Bundle->Model.Regions[r];

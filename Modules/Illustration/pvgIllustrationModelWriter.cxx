@@ -5,6 +5,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -96,6 +97,95 @@ std::string Relocated(const std::string& spec, const fs::path& from, const fs::p
   return relative.empty() ? target.string() : relative.generic_string();
 }
 
+// The order keys are written in (the rest follow alphabetically): as formats.md shows them.
+const std::vector<std::string>& KeyOrder()
+{
+  static const std::vector<std::string> order = { "format", "version", "regions", "actions",
+    "op", "name", "mesh", "inside_of", "region", "type", "image", "rect", "image_upper",
+    "image_lower", "upper", "lower", "bound", "surface", "polyline", "points", "at", "direction",
+    "arrows", "labels", "scale", "path", "camera", "stroke", "texture" };
+  return order;
+}
+
+std::vector<std::string> Keys(const json& object)
+{
+  std::vector<std::string> keys;
+  for (const std::string& k : KeyOrder())
+  {
+    if (object.contains(k))
+    {
+      keys.push_back(k);
+    }
+  }
+  for (auto it = object.begin(); it != object.end(); ++it)
+  {
+    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end())
+    {
+      keys.push_back(it.key());
+    }
+  }
+  return keys;
+}
+
+std::string Inline(const json& v)
+{
+  if (v.is_array())
+  {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+      out += (i ? ", " : "") + Inline(v[i]);
+    }
+    return out + "]";
+  }
+  if (v.is_object())
+  {
+    std::string out = "{";
+    bool first = true;
+    for (const std::string& k : Keys(v))
+    {
+      out += (first ? "" : ", ") + json(k).dump() + ": " + Inline(v[k]);
+      first = false;
+    }
+    return out + "}";
+  }
+  return v.dump();
+}
+
+// Objects one key a line, short values (points, rectangles, small objects) on one line, long
+// lists of points one point a line.
+void Emit(const json& v, const std::string& indent, std::string& out)
+{
+  const std::string flat = Inline(v);
+  if (flat.size() + indent.size() <= 100 || !(v.is_array() || v.is_object()))
+  {
+    out += flat;
+    return;
+  }
+  const std::string inner = indent + "  ";
+  if (v.is_array())
+  {
+    out += "[\n";
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+      out += inner;
+      Emit(v[i], inner, out);
+      out += i + 1 < v.size() ? ",\n" : "\n";
+    }
+    out += indent + "]";
+    return;
+  }
+  out += "{\n";
+  const std::vector<std::string> keys = Keys(v);
+  for (std::size_t i = 0; i < keys.size(); ++i)
+  {
+    out += inner + json(keys[i]).dump() + ": ";
+    Emit(v[keys[i]], inner, out);
+    out += i + 1 < keys.size() ? ",\n" : "\n";
+  }
+  out += indent + "}";
+}
+
 fs::path Absolute(const std::string& folder)
 {
   std::error_code ec;
@@ -153,9 +243,16 @@ json RelocateModelPaths(const json& document, const std::string& fromDirectory,
   return out;
 }
 
+std::string FormatIllustrationJson(const json& document)
+{
+  std::string out;
+  Emit(document, "", out);
+  return out + "\n";
+}
+
 std::string FormatIllustrationModel(const json& document)
 {
-  return document.dump(2) + "\n";
+  return FormatIllustrationJson(document);
 }
 
 void WriteIllustrationModel(const json& document, const std::string& fromDirectory,

@@ -38,7 +38,11 @@ PVGILLUSTRATION_EXPORT nlohmann::json RelocateModelPaths(const nlohmann::json& d
                                                          const std::string& fromDirectory,
                                                          const std::string& toDirectory);
 
-/// The text of a model file (two-space indented JSON, one region per block).
+/// JSON text as PVG's illustration files are written: keys in the documented order, short
+/// values (points, rectangles) on one line, long ones one element a line. Parses back equal.
+PVGILLUSTRATION_EXPORT std::string FormatIllustrationJson(const nlohmann::json& document);
+
+/// The text of a model file (FormatIllustrationJson).
 PVGILLUSTRATION_EXPORT std::string FormatIllustrationModel(const nlohmann::json& document);
 
 /**

@@ -4,6 +4,7 @@
 
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
+#include "pvgIllustrationModelWriter.h"
 #include "pvgJsonFormats.h"
 #include "pvgJsonValue.h"
 
@@ -305,6 +306,6 @@ std::string FormatIllustrationScript(const IllustrationScript& script)
   }
   const json document{ { "format", "pvg-illustration-script" }, { "version", 1 },
                        { "actions", actions } };
-  return document.dump(1) + "\n";
+  return FormatIllustrationJson(document);
 }
 }

@@ -7,8 +7,8 @@
  * Owada, "Practical Volume Graphics", chapter 4: browsing (cut with a stroke, see the section,
  * close) and modeling (select a region on a section, choose its texture type, give it a
  * reference image, a rectangle, the layered bounds on the image and on the model, flow arrows)
- * are a short list of actions. The studio records them; `pvg-studio --workflow illustration
- * --script FILE.json` replays them through the same code as the mouse and the panel.
+ * are a short list of actions. The studio records them; `pvg-studio --illustration-script
+ * FILE.json` replays them through the same code as the mouse and the panel.
  *
  * ```
  * {"format": "pvg-illustration-script", "version": 1,

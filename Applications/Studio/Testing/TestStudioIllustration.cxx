@@ -1,0 +1,360 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The studio's Illustration workflow in a real window under Xvfb (label "image"): a replayed
+// cut gives the section `pvg illustrate` makes; clicks on the section select regions and a
+// click on empty space closes; the right button rotates on the model and pans elsewhere; the
+// section fills in coarse then fine while the event loop keeps running; a modeling session
+// saves a model the pipeline reads, never over the model read.
+#include "pvgIllustrationWorkflow.h"
+
+#include "pvgAtomicFile.h"
+#include "pvgDataLocator.h"
+#include "pvgError.h"
+#include "pvgGimpPattern.h"
+#include "pvgIllustrationPanel.h"
+#include "pvgJsonFormats.h"
+#include "pvgQVTKOpenGLWidget.h"
+#include "pvgStudioMainWindow.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QLabel>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <QTimer>
+
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkInteractorStyle.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace
+{
+std::string EggModel()
+{
+  return pvg::ProjectDataDirectory() + "/Illustration/egg.json";
+}
+
+pvg::Stroke EggStroke()
+{
+  return pvg::ReadStrokeFile(pvg::ProjectDataDirectory() + "/Illustration/egg-cut.json");
+}
+
+/// Whether the shipped egg's installed images are here (gimp-data, insighttoolkit5-examples).
+bool EggAvailable(std::string* why)
+{
+  try
+  {
+    pvg::ReadIllustrationModel(EggModel());
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    *why = e.what();
+    return false;
+  }
+}
+
+/// The window with the Illustration workflow active, and the workflow.
+pvg::IllustrationWorkflow* Open(pvg::StudioMainWindow& window, bool batch)
+{
+  window.setBatchMode(batch);
+  window.resize(1000, 700);
+  EXPECT_TRUE(window.activateWorkflow(QStringLiteral("illustration")));
+  window.show();
+  QApplication::processEvents();
+  auto* panel = window.findChild<QWidget*>(QStringLiteral("IllustrationPanel"));
+  if (!panel)
+  {
+    return nullptr;
+  }
+  return static_cast<pvg::IllustrationWorkflow*>(
+    panel->property("pvgIllustrationWorkflow").value<void*>());
+}
+
+pvg::IllustrationAction Action(const std::string& op, const std::string& region = {})
+{
+  pvg::IllustrationAction a;
+  a.Op = op;
+  a.Region = region;
+  return a;
+}
+
+/// A display point of the view over a section pixel of `region` (scanning the view).
+bool FindSectionPoint(pvg::IllustrationWorkflow& wf, int region, const QSize& size, int* x, int* y)
+{
+  const pvg::IllustrationSection& s = *wf.section();
+  for (int j = size.height() / 8; j < size.height(); j += 6)
+  {
+    for (int i = size.width() / 8; i < size.width(); i += 6)
+    {
+      int px = 0, py = 0;
+      if (wf.sectionPixelAt(i, j, &px, &py) &&
+          s.Region[static_cast<std::size_t>(py) * s.Width + px] == region)
+      {
+        *x = i;
+        *y = j;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+}
+
+#define SKIP_WITHOUT_EGG()                                                                         \
+  std::string why;                                                                                 \
+  if (!EggAvailable(&why))                                                                         \
+  {                                                                                                \
+    GTEST_SKIP() << "the shipped egg needs its installed images: " << why;                        \
+  }
+
+// The cut replayed in the studio gives the same fine section as the pipeline
+// (pvg::CutIllustration with the default options, what `pvg illustrate --section` writes).
+TEST(StudioIllustration, ReplayedCutGivesTheCommandsSection)
+{
+  SKIP_WITHOUT_EGG();
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error)) << error.toStdString();
+  pvg::IllustrationAction cut = Action("cut");
+  cut.Cut = EggStroke();
+  ASSERT_TRUE(wf->apply(cut, &error)) << error.toStdString();
+  ASSERT_TRUE(wf->waitIdle(120000));
+  ASSERT_TRUE(wf->isOpen());
+  const pvg::IllustrationSection* shown = wf->section();
+  ASSERT_NE(shown, nullptr);
+  EXPECT_EQ(shown->Level, 0) << "the fine level replaced the coarse preview";
+
+  const pvg::IllustrationModel model = pvg::ReadIllustrationModel(EggModel());
+  const pvg::PreparedIllustration prepared(model, pvg::IllustrationOptions());
+  const pvg::IllustrationCut reference = pvg::CutIllustration(prepared, EggStroke(), "stroke");
+  ASSERT_EQ(shown->Width, reference.Section.Width);
+  ASSERT_EQ(shown->Height, reference.Section.Height);
+  EXPECT_EQ(shown->Region, reference.Section.Region);
+  EXPECT_TRUE(shown->Colour.Values == reference.Section.Colour.Values) << "the same bytes";
+  EXPECT_EQ(wf->recording().Actions.size(), 1u);
+
+  // The view shows the section: a good share of the frame is neither background nor surface.
+  const QImage frame = window.view()->grabFrame();
+  long textured = 0;
+  for (int y = 0; y < frame.height(); y += 2)
+  {
+    for (int x = 0; x < frame.width(); x += 2)
+    {
+      const QColor c = frame.pixelColor(x, y);
+      textured += std::abs(c.red() - c.blue()) > 40 && c.red() < 200; // the yolk's browns
+    }
+  }
+  EXPECT_GT(textured, 500) << "the yolk's section is not in the view";
+}
+
+// Clicks: on the section a region is selected (the panel names it); on empty space the model
+// closes. Both are recorded.
+TEST(StudioIllustration, ClickSelectsARegionAndEmptySpaceCloses)
+{
+  SKIP_WITHOUT_EGG();
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error));
+  pvg::IllustrationAction cut = Action("cut");
+  cut.Cut = EggStroke();
+  ASSERT_TRUE(wf->apply(cut, &error)) << error.toStdString();
+  ASSERT_TRUE(wf->waitIdle(120000));
+  window.view()->grabFrame(); // rendered: the picker sees the scene
+  const QSize size = window.view()->size() * window.view()->devicePixelRatioF();
+  int x = 0, y = 0;
+  ASSERT_TRUE(FindSectionPoint(*wf, wf->model()->FindRegion("yolk"), size, &x, &y));
+  wf->clicked(x, y);
+  EXPECT_EQ(wf->selectedRegion(), QStringLiteral("yolk"));
+  auto* panel = static_cast<pvg::IllustrationPanel*>(
+    window.findChild<QWidget*>(QStringLiteral("IllustrationPanel")));
+  EXPECT_TRUE(panel->RegionLabel->text().startsWith(QStringLiteral("yolk: layered")))
+    << panel->RegionLabel->text().toStdString();
+  ASSERT_TRUE(FindSectionPoint(*wf, wf->model()->FindRegion("white"), size, &x, &y));
+  wf->clicked(x, y);
+  EXPECT_EQ(wf->selectedRegion(), QStringLiteral("white"));
+  wf->clicked(3, 3); // a corner of the view: empty space
+  EXPECT_FALSE(wf->isOpen());
+  const auto& actions = wf->recording().Actions;
+  ASSERT_EQ(actions.size(), 4u);
+  EXPECT_EQ(actions[1].Op, "select");
+  EXPECT_EQ(actions[1].Region, "yolk");
+  EXPECT_EQ(actions[3].Op, "close");
+}
+
+TEST(StudioIllustration, RightDragRotatesOnTheModelAndPansElsewhere)
+{
+  SKIP_WITHOUT_EGG();
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error));
+  window.view()->grabFrame();
+  auto* style = vtkInteractorStyle::SafeDownCast(wf->interactorStyle());
+  ASSERT_NE(style, nullptr);
+  vtkRenderWindowInteractor* interactor = window.view()->interactor();
+  const QSize size = window.view()->size() * window.view()->devicePixelRatioF();
+  auto press = [&](int x, int y) {
+    interactor->SetEventInformation(x, y);
+    interactor->InvokeEvent(vtkCommand::RightButtonPressEvent);
+    const int state = style->GetState();
+    interactor->InvokeEvent(vtkCommand::RightButtonReleaseEvent);
+    return state;
+  };
+  EXPECT_EQ(press(size.width() / 2, size.height() / 2), VTKIS_ROTATE) << "on the egg";
+  EXPECT_EQ(press(4, 4), VTKIS_PAN) << "in a corner";
+  EXPECT_EQ(style->GetState(), VTKIS_NONE);
+}
+
+// Off the GUI thread: the event loop keeps turning while the cut and both levels are made;
+// the coarse preview shows first. Prints the times (Documentation/benchmarks.md).
+TEST(StudioIllustration, SectionFillsInCoarseThenFineWithoutBlocking)
+{
+  SKIP_WITHOUT_EGG();
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, false);
+  ASSERT_NE(wf, nullptr);
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error));
+  ASSERT_TRUE(wf->waitIdle(120000));
+  ASSERT_NE(wf->model(), nullptr);
+  window.view()->grabFrame();
+  QElapsedTimer clock;
+  double longest = 0.0, last = 0.0;
+  QTimer ticker;
+  ticker.setInterval(5);
+  QObject::connect(&ticker, &QTimer::timeout, [&]() {
+    const double now = clock.nsecsElapsed() / 1e6;
+    longest = std::max(longest, now - last);
+    last = now;
+  });
+  clock.start();
+  ticker.start();
+  bool coarseFirst = false;
+  wf->strokeDrawn(EggStroke());
+  EXPECT_TRUE(wf->busy()) << "the cut runs in the background";
+  while (wf->times().FineShownMs < 0 && clock.elapsed() < 120000)
+  {
+    QApplication::processEvents(QEventLoop::AllEvents, 5);
+    if (wf->times().CoarseShownMs >= 0 && wf->times().FineShownMs < 0 && wf->section())
+    {
+      coarseFirst = coarseFirst || wf->section()->Level > 0;
+    }
+  }
+  ticker.stop();
+  wf->waitIdle(5000);
+  const pvg::IllustrationTimes& t = wf->times();
+  ASSERT_GT(t.FineShownMs, 0.0) << "no fine section within 120 s";
+  EXPECT_TRUE(coarseFirst) << "the coarse preview was shown before the fine level";
+  EXPECT_LT(t.CoarseShownMs, t.FineShownMs);
+  std::cout << "[ figures  ] release to coarse shown " << t.CoarseShownMs << " ms, to fine "
+            << t.FineShownMs << " ms; longest showing step " << t.LongestBlockMs
+            << " ms; longest event-loop gap " << longest << " ms" << std::endl;
+  // The loop turned all along: no step took the cut's seconds (llvmpipe renders included).
+  EXPECT_LT(longest, 0.5 * t.FineShownMs) << "the event loop was blocked";
+}
+
+// A modeling session: the yolk made isotropic from a GIMP wood pattern, cut, saved; the saved
+// model reads with the yolk as edited, and saving over the model read is refused.
+TEST(StudioIllustration, ModelingSavesAModelThePipelineReads)
+{
+  SKIP_WITHOUT_EGG();
+  if (pvg::FindGimpPattern("Wood/wood2.pat").empty())
+  {
+    GTEST_SKIP() << "needs gimp-data's Wood/wood2.pat";
+  }
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error));
+  ASSERT_TRUE(wf->apply(Action("select", "yolk"), &error)) << error.toStdString();
+  auto type = Action("type", "yolk");
+  type.Type = "isotropic";
+  ASSERT_TRUE(wf->apply(type, &error)) << error.toStdString();
+  auto image = Action("image", "yolk");
+  image.Image = "gimp:Wood/wood2.pat";
+  ASSERT_TRUE(wf->apply(image, &error)) << error.toStdString();
+  auto outside = Action("rect", "yolk");
+  outside.Rect = { 0, 0, 4000, 20 };
+  EXPECT_FALSE(wf->apply(outside, &error));
+  EXPECT_NE(error.indexOf(QStringLiteral("outside the image")), -1) << error.toStdString();
+  auto rect = Action("rect", "yolk");
+  rect.Rect = { 8, 8, 64, 56 };
+  ASSERT_TRUE(wf->apply(rect, &error)) << error.toStdString();
+  EXPECT_TRUE(wf->hasUnsavedResults());
+  auto cut = Action("cut");
+  cut.Cut = EggStroke();
+  ASSERT_TRUE(wf->apply(cut, &error)) << error.toStdString();
+  ASSERT_TRUE(wf->waitIdle(120000));
+  ASSERT_NE(wf->section(), nullptr);
+  EXPECT_EQ(wf->model()->Regions[1].Texture.Type, pvg::TextureType::Isotropic);
+
+  QTemporaryDir folder;
+  const QString saved = folder.filePath(QStringLiteral("edited/egg.json"));
+  QDir(folder.path()).mkdir(QStringLiteral("edited"));
+  auto save = Action("save");
+  save.Path = saved.toStdString();
+  ASSERT_TRUE(wf->apply(save, &error)) << error.toStdString();
+  EXPECT_FALSE(wf->hasUnsavedResults());
+  const pvg::IllustrationModel back = pvg::ReadIllustrationModel(saved.toStdString());
+  const pvg::RegionTexture& yolk = back.Regions[static_cast<std::size_t>(back.FindRegion("yolk"))].Texture;
+  EXPECT_EQ(yolk.Type, pvg::TextureType::Isotropic);
+  EXPECT_EQ(yolk.Image, "gimp:Wood/wood2.pat");
+  EXPECT_EQ(yolk.Rect, (std::array<int, 4>{ 8, 8, 64, 56 }));
+  // The saved model cuts as the studio showed it.
+  const pvg::PreparedIllustration prepared(back, pvg::IllustrationOptions());
+  const pvg::IllustrationCut again = pvg::CutIllustration(prepared, EggStroke(), "stroke");
+  EXPECT_EQ(again.Section.Region, wf->section()->Region);
+
+  const std::string before = pvg::ReadTextFile(EggModel());
+  auto over = Action("save");
+  over.Path = EggModel();
+  EXPECT_FALSE(wf->apply(over, &error));
+  EXPECT_NE(error.indexOf(QStringLiteral("would overwrite")), -1) << error.toStdString();
+  EXPECT_EQ(pvg::ReadTextFile(EggModel()), before);
+
+  // An edit that leaves the model incomplete cannot be saved; the line says why.
+  auto layered = Action("type", "white");
+  layered.Type = "layered";
+  ASSERT_TRUE(wf->apply(layered, &error));
+  save.Path = folder.filePath(QStringLiteral("incomplete.json")).toStdString();
+  EXPECT_FALSE(wf->apply(save, &error));
+  EXPECT_NE(error.indexOf(QStringLiteral("a layered texture needs it")), -1) << error.toStdString();
+  EXPECT_FALSE(QFileInfo::exists(folder.filePath(QStringLiteral("incomplete.json"))));
+}
+
+TEST(StudioIllustration, BadModelIsOneLine)
+{
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  QTemporaryDir folder;
+  const QString path = folder.filePath(QStringLiteral("bad.json"));
+  pvg::WriteTextFile(path.toStdString(),
+                     "{\"format\": \"pvg-illustration\", \"version\": 1, \"regions\": [{\"name\": "
+                     "\"a\", \"mesh\": \"missing.ply\", \"texture\": {\"type\": \"isotropic\"}}]}");
+  QString error;
+  EXPECT_FALSE(wf->openModel(path, &error));
+  EXPECT_FALSE(error.isEmpty());
+  EXPECT_EQ(error.indexOf(QLatin1Char('\n')), -1) << error.toStdString();
+  EXPECT_EQ(wf->model(), nullptr);
+}
+
+int main(int argc, char* argv[])
+{
+  pvg::QVTKOpenGLWidget::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
