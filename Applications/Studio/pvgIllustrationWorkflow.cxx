@@ -177,7 +177,8 @@ void IllustrationWorkflow::prepare(std::shared_ptr<IllustrationBundle> bundle,
   const unsigned generation = ++this->PrepareGeneration; // a later model or edit wins
   auto problem = std::make_shared<std::string>();
   this->runInBackground(
-    [bundle, problem, text, base = this->BaseFolder]() {
+    [bundle, problem, text, base = this->BaseFolder,
+     coarse = !(this->Host && this->Host->batchMode())]() {
       try
       {
         if (!text.empty())
@@ -185,9 +186,12 @@ void IllustrationWorkflow::prepare(std::shared_ptr<IllustrationBundle> bundle,
           bundle->Model = ParseIllustrationModel(text, "the edited model", base);
         }
         const auto start = std::chrono::steady_clock::now();
-        IllustrationOptions coarse;
-        coarse.Coarse = true;
-        bundle->Coarse = std::make_unique<PreparedIllustration>(bundle->Model, coarse);
+        if (coarse) // a batch run shows only its last frame: no preview
+        {
+          IllustrationOptions options;
+          options.Coarse = true;
+          bundle->Coarse = std::make_unique<PreparedIllustration>(bundle->Model, options);
+        }
         bundle->Fine = std::make_unique<PreparedIllustration>(bundle->Model, IllustrationOptions());
         bundle->PrepareSeconds = Seconds(start);
       }
@@ -329,6 +333,19 @@ bool IllustrationWorkflow::runArguments(StudioHost& host, const WorkflowArgument
     const auto found = arguments.find(QString::fromLatin1(option));
     return found == arguments.end() ? QString() : found->second.last();
   };
+  // A bad script is refused before any model is read and prepared.
+  const QString script = last("--illustration-script");
+  if (!script.isEmpty())
+  {
+    try
+    {
+      ReadIllustrationScript(script.toStdString());
+    }
+    catch (const std::exception& e)
+    {
+      return this->fail(ErrorText(e), error);
+    }
+  }
   QString model = last("--model");
   if (model.isEmpty() && host.batchMode() && this->ModelPath.isEmpty())
   {
@@ -341,7 +358,6 @@ bool IllustrationWorkflow::runArguments(StudioHost& host, const WorkflowArgument
       return false;
     }
   }
-  const QString script = last("--illustration-script");
   if (!script.isEmpty() && !this->replayScript(script, error))
   {
     return false;

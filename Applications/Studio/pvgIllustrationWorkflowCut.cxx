@@ -219,7 +219,9 @@ bool IllustrationWorkflow::cut(const Stroke& stroke, QString* error, bool record
     [bundle, stroke, result, problem]() {
       try
       {
-        *result = std::make_shared<IllustrationCut>(CutIllustration(*bundle->Coarse, stroke, "stroke"));
+        // The coarse preview first; without one (a batch run), the fine level at once.
+        const PreparedIllustration& first = bundle->Coarse ? *bundle->Coarse : *bundle->Fine;
+        *result = std::make_shared<IllustrationCut>(CutIllustration(first, stroke, "stroke"));
       }
       catch (const std::exception& e)
       {
@@ -254,6 +256,12 @@ bool IllustrationWorkflow::cut(const Stroke& stroke, QString* error, bool record
       }
       this->showCut(this->Released.nsecsElapsed() / 1e6);
       auto cut = this->Cut;
+      if (cut->Section.Level == 0)
+      {
+        this->Fine = std::make_shared<IllustrationSection>(cut->Section);
+        this->showFine(this->Released.nsecsElapsed() / 1e6);
+        return;
+      }
       auto fine = std::make_shared<std::shared_ptr<IllustrationSection>>();
       this->runInBackground(
         [bundle, cut, stroke, fine]() {

@@ -75,3 +75,6 @@ pvg_add_e2e_test(e2e.cli.illustrate test_cli_illustrate.py)
 # pvg knife: the Data/Knife scripts replayed (the shared pepper peeled; the sphere sliced,
 # peeled, flapped, cut by a stroke); bad input (open, non-manifold, never touching, malformed).
 pvg_add_e2e_test(e2e.cli.knife test_cli_knife.py)
+# pvg-studio's Illustration workflow: a replayed cut gives pvg illustrate's section; a modeling
+# script saves a model pvg illustrate opens; bad scripts and models exit 2 with one line.
+pvg_add_e2e_test(e2e.studio.illustration test_studio_illustration.py STUDIO TIMEOUT 600)
