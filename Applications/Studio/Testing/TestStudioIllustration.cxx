@@ -24,6 +24,8 @@
 #include <QTemporaryDir>
 #include <QTimer>
 
+#include <vtkCallbackCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkInteractorStyle.h>
 
@@ -240,7 +242,38 @@ TEST(StudioIllustration, SectionFillsInCoarseThenFineWithoutBlocking)
   });
   clock.start();
   ticker.start();
+  // The reference: the same ticker for a second with nothing to do (the machine's own pauses).
+  while (clock.elapsed() < 1000)
+  {
+    QApplication::processEvents(QEventLoop::AllEvents, 5);
+  }
+  const double idle = longest;
+  longest = 0.0;
+  clock.restart();
+  last = 0.0;
   bool coarseFirst = false;
+  // How long the view's frames take meanwhile (the GUI thread renders them).
+  QElapsedTimer frame;
+  double longestFrame = 0.0;
+  vtkNew<vtkCallbackCommand> onRender;
+  onRender->SetClientData(&frame);
+  onRender->SetCallback([](vtkObject*, unsigned long event, void* data, void*) {
+    auto* t = static_cast<QElapsedTimer*>(data);
+    if (event == vtkCommand::StartEvent)
+    {
+      t->start();
+    }
+  });
+  vtkNew<vtkCallbackCommand> onRendered;
+  onRendered->SetClientData(&frame);
+  std::pair<QElapsedTimer*, double*> sink{ &frame, &longestFrame };
+  onRendered->SetClientData(&sink);
+  onRendered->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    auto* s = static_cast<std::pair<QElapsedTimer*, double*>*>(data);
+    *s->second = std::max(*s->second, s->first->nsecsElapsed() / 1e6);
+  });
+  window.view()->renderWindow()->AddObserver(vtkCommand::StartEvent, onRender);
+  window.view()->renderWindow()->AddObserver(vtkCommand::EndEvent, onRendered);
   wf->strokeDrawn(EggStroke());
   EXPECT_TRUE(wf->busy()) << "the cut runs in the background";
   while (wf->times().FineShownMs < 0 && clock.elapsed() < 120000)
@@ -259,7 +292,8 @@ TEST(StudioIllustration, SectionFillsInCoarseThenFineWithoutBlocking)
   EXPECT_LT(t.CoarseShownMs, t.FineShownMs);
   std::cout << "[ figures  ] release to coarse shown " << t.CoarseShownMs << " ms, to fine "
             << t.FineShownMs << " ms; longest showing step " << t.LongestBlockMs
-            << " ms; longest event-loop gap " << longest << " ms" << std::endl;
+            << " ms; longest event-loop gap " << longest << " ms (idle, before: " << idle
+            << " ms); longest frame " << longestFrame << " ms" << std::endl;
   // The loop turned all along: no step took the cut's seconds (llvmpipe renders included).
   EXPECT_LT(longest, 0.5 * t.FineShownMs) << "the event loop was blocked";
 }
