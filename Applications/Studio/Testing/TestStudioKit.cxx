@@ -140,7 +140,7 @@ TEST(StudioRegistry, ListsTheWorkflowsInMenuOrder)
     ids << info.Id;
     EXPECT_TRUE(info.Create) << info.Id.toStdString();
   }
-  EXPECT_EQ(ids.join(' ').toStdString(), "inspect catcher topology sketch");
+  EXPECT_EQ(ids.join(' ').toStdString(), "inspect catcher topology sketch illustration");
   ASSERT_NE(pvg::FindStudioWorkflow(QStringLiteral("catcher")), nullptr);
   EXPECT_TRUE(pvg::FindStudioWorkflow(QStringLiteral("catcher"))->OpensVolumes);
   EXPECT_TRUE(pvg::FindStudioWorkflow(QStringLiteral("inspect"))->OpensMeshes);
