@@ -20,7 +20,7 @@ namespace pvg
 IllustrationImageView::IllustrationImageView(QWidget* parent)
   : QWidget(parent)
 {
-  this->setMinimumHeight(160);
+  this->setMinimumHeight(96);
   this->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
@@ -59,7 +59,7 @@ double IllustrationImageView::scale() const
 
 QSize IllustrationImageView::sizeHint() const
 {
-  return QSize(240, 180);
+  return QSize(240, 120);
 }
 
 QPointF IllustrationImageView::toImage(const QPointF& p) const

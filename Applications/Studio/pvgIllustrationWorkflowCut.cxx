@@ -362,7 +362,10 @@ void IllustrationWorkflow::showCut(double since)
     target->SetParallelScale(camera->GetParallelScale() * 1.15);
     this->Turn->start(camera, target, this->synchronous() || !this->Animate ? 0.0 : 0.5);
   }
-  this->Times.CoarseShownMs = since;
+  if (this->Cut->Section.Level > 0)
+  {
+    this->Times.CoarseShownMs = since; // a batch run has no preview: the fine level at once
+  }
   this->Times.LongestBlockMs = std::max(this->Times.LongestBlockMs, block.nsecsElapsed() / 1e6);
   const IllustrationSection& s = this->Cut->Section;
   this->status(QStringLiteral("Cut: %1 pieces; section %2 x %3 (coarse preview) after %4 ms, "
@@ -383,11 +386,14 @@ void IllustrationWorkflow::showFine(double since)
   this->updateSectionTexture();
   this->Times.FineShownMs = since;
   this->Times.LongestBlockMs = std::max(this->Times.LongestBlockMs, block.nsecsElapsed() / 1e6);
-  this->status(QStringLiteral("Section %1 x %2: coarse after %3 ms, fine after %4 ms (click the "
-                              "section to select a region, empty space to close)")
+  const QString coarse = this->Times.CoarseShownMs >= 0
+    ? QStringLiteral("coarse after %1 ms, ").arg(this->Times.CoarseShownMs, 0, 'f', 0)
+    : QString();
+  this->status(QStringLiteral("Section %1 x %2: %3fine after %4 ms (click the section to select "
+                              "a region, empty space to close)")
                  .arg(this->Fine->Width)
                  .arg(this->Fine->Height)
-                 .arg(this->Times.CoarseShownMs, 0, 'f', 0)
+                 .arg(coarse)
                  .arg(since, 0, 'f', 0));
   this->updatePanel();
   this->render();

@@ -446,9 +446,19 @@ void IllustrationWorkflow::updatePanel()
                       .arg(s->Height)
                       .arg(s->Level == 0 ? QStringLiteral("fine") : QStringLiteral("coarse"))
                       .arg(regions.join(QStringLiteral(", ")));
-    state.Times = QStringLiteral("coarse shown %1 ms, fine %2 ms after release")
-                    .arg(this->Times.CoarseShownMs, 0, 'f', 0)
-                    .arg(this->Times.FineShownMs, 0, 'f', 0);
+    if (this->Times.CoarseShownMs >= 0)
+    {
+      state.Times = QStringLiteral("coarse shown %1 ms after release, fine %2")
+                      .arg(this->Times.CoarseShownMs, 0, 'f', 0)
+                      .arg(this->Times.FineShownMs >= 0
+                             ? QStringLiteral("%1 ms").arg(this->Times.FineShownMs, 0, 'f', 0)
+                             : QStringLiteral("being synthesized"));
+    }
+    else if (this->Times.FineShownMs >= 0)
+    {
+      state.Times = QStringLiteral("shown %1 ms after the cut began (no preview in batch runs)")
+                      .arg(this->Times.FineShownMs, 0, 'f', 0);
+    }
   }
   state.Actions = static_cast<int>(this->Record.Actions.size());
   state.Region = this->Selected;
