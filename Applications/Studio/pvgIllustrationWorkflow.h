@@ -196,6 +196,7 @@ private:
   bool saveModel(const QString& path, QString* error);
   QString modelProblem() const { return this->Problem; }
   void showReferenceCube();
+  void showMarks(); // the selected region's bounds drawn on the model and its arrows
   nlohmann::json* regionTexture(const std::string& region, QString* error);
   std::array<int, 2> imageSize(const std::string& spec); // throws pvg::InputError
   const QImage& panelImage(const std::string& spec);
@@ -229,6 +230,7 @@ private:
   unsigned Generation = 0; // of the cut shown: results of an older one are dropped
   std::vector<vtkSmartPointer<vtkActor>> Kept, Removed; // the pieces right and left of it
   std::vector<vtkSmartPointer<vtkActor>> Whole;         // the model's surfaces, closed
+  vtkNew<vtkActor> Marks;       // guidance on the model: polyline bounds, flow arrows
   std::vector<vtkActor*> Caps; // the actors of Kept and Removed that are caps (the section)
   bool isCaps(vtkActor* actor) const
   {

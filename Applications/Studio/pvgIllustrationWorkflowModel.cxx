@@ -20,6 +20,13 @@
 #include <QPushButton>
 
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -418,8 +425,94 @@ void IllustrationWorkflow::showReferenceCube()
     });
 }
 
+/// The selected region's guidance on the model: bounds drawn as polylines (upper green, lower
+/// blue) and flow arrows (orange, with a short head), above the pieces.
+void IllustrationWorkflow::showMarks()
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  auto add = [&](const std::vector<Vec3>& line, const unsigned char rgb[3]) {
+    std::vector<vtkIdType> ids;
+    for (const Vec3& p : line)
+    {
+      ids.push_back(points->InsertNextPoint(p.data()));
+    }
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+    colours->InsertNextTypedTuple(rgb);
+  };
+  QString ignored;
+  const json* texture =
+    this->Selected.isEmpty() ? nullptr : this->regionTexture(this->Selected.toStdString(), &ignored);
+  if (texture)
+  {
+    const unsigned char upper[3] = { 40, 200, 60 }, lower[3] = { 40, 90, 230 }, arrow[3] = { 255, 140, 0 };
+    for (const char* key : { "upper", "lower" })
+    {
+      const json& b = texture->value(key, json());
+      if (b.is_object() && b.contains("polyline") && b["polyline"].is_array())
+      {
+        std::vector<Vec3> line;
+        for (const json& p : b["polyline"])
+        {
+          if (p.is_array() && p.size() == 3)
+          {
+            line.push_back({ p[0].get<double>(), p[1].get<double>(), p[2].get<double>() });
+          }
+        }
+        if (line.size() >= 2)
+        {
+          add(line, std::string(key) == "upper" ? upper : lower);
+        }
+      }
+    }
+    const json& arrows = texture->value("arrows", json());
+    for (const json& a : arrows.is_array() ? arrows : json::array())
+    {
+      if (!a.contains("at") || !a.contains("direction"))
+      {
+        continue;
+      }
+      const Vec3 at{ a["at"][0].get<double>(), a["at"][1].get<double>(), a["at"][2].get<double>() };
+      const Vec3 d{ a["direction"][0].get<double>(), a["direction"][1].get<double>(),
+                    a["direction"][2].get<double>() };
+      const Vec3 tip = Add(at, d);
+      // A head: two short strokes back from the tip, across the arrow.
+      Vec3 side = Cross(d, Vec3{ 0, 0, 1 });
+      if (Norm(side) < 1e-9 * Norm(d))
+      {
+        side = Cross(d, Vec3{ 0, 1, 0 });
+      }
+      side = Scale(Normalized(side), 0.15 * Norm(d));
+      const Vec3 back = Sub(tip, Scale(d, 0.25));
+      add({ at, tip }, arrow);
+      add({ Add(back, side), tip, Sub(back, side) }, arrow);
+    }
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  data->GetCellData()->SetScalars(colours);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  // Drawn on the section or the surface: pulled towards the viewer so the face does not hide
+  // them (VTK's coincident topology offset for lines).
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -66000.0);
+  this->Marks->SetMapper(mapper);
+  this->Marks->GetProperty()->SetLineWidth(3.0);
+  this->Marks->GetProperty()->LightingOff();
+  this->Marks->PickableOff();
+  this->Marks->SetVisibility(lines->GetNumberOfCells() > 0);
+  if (!this->Main->HasViewProp(this->Marks))
+  {
+    this->Main->AddActor(this->Marks);
+  }
+}
+
 void IllustrationWorkflow::updatePanel()
 {
+  this->showMarks();
   if (!this->Panel)
   {
     return;
