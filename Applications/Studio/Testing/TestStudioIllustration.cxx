@@ -18,7 +18,9 @@
 
 #include <QApplication>
 #include <QFileInfo>
+#include <QComboBox>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QTemporaryDir>
@@ -366,6 +368,81 @@ TEST(StudioIllustration, ModelingSavesAModelThePipelineReads)
   EXPECT_FALSE(wf->apply(save, &error));
   EXPECT_NE(error.indexOf(QStringLiteral("a layered texture needs it")), -1) << error.toStdString();
   EXPECT_FALSE(QFileInfo::exists(folder.filePath(QStringLiteral("incomplete.json"))));
+}
+
+// The drawn gestures: a drag on the panel's image rubber-bands the rectangle, a drag in the
+// bound mode draws the layered bound; a stroke over the open section in the lower-line mode
+// becomes a 3D polyline on the section, a click near the yolk's boundary in the upper-click mode
+// takes the yolk's surface. Each is recorded as its action.
+TEST(StudioIllustration, GesturesOnTheImageAndTheSectionBecomeActions)
+{
+  SKIP_WITHOUT_EGG();
+  pvg::StudioMainWindow window;
+  pvg::IllustrationWorkflow* wf = Open(window, true);
+  ASSERT_NE(wf, nullptr);
+  window.resize(1100, 900);
+  QApplication::processEvents();
+  QString error;
+  ASSERT_TRUE(wf->openModel(QString::fromStdString(EggModel()), &error));
+  pvg::IllustrationAction cut = Action("cut");
+  cut.Cut = EggStroke();
+  ASSERT_TRUE(wf->apply(cut, &error)) << error.toStdString();
+  ASSERT_TRUE(wf->apply(Action("select", "white"), &error));
+  window.view()->grabFrame();
+  auto* panel = static_cast<pvg::IllustrationPanel*>(
+    window.findChild<QWidget*>(QStringLiteral("IllustrationPanel")));
+  pvg::IllustrationImageView* image = panel->Picture;
+  ASSERT_TRUE(image->isVisible());
+  auto drag = [image](const std::vector<QPointF>& points) {
+    auto send = [image](QEvent::Type type, const QPointF& p, Qt::MouseButtons buttons) {
+      QMouseEvent event(type, p, image->mapToGlobal(p), Qt::LeftButton, buttons, Qt::NoModifier);
+      QApplication::sendEvent(image, &event);
+    };
+    send(QEvent::MouseButtonPress, points.front(), Qt::LeftButton);
+    for (std::size_t i = 1; i < points.size(); ++i)
+    {
+      send(QEvent::MouseMove, points[i], Qt::LeftButton);
+    }
+    send(QEvent::MouseButtonRelease, points.back(), Qt::NoButton);
+  };
+  // The white's crinkle paper is 128 x 128: image pixel (x, y) is at widget (x, y) * scale.
+  const QPointF a = image->toWidget(QPointF(10, 20)), b = image->toWidget(QPointF(90, 100));
+  drag({ a, (a + b) / 2, b });
+  ASSERT_FALSE(wf->recording().Actions.empty());
+  const pvg::IllustrationAction& rect = wf->recording().Actions.back();
+  EXPECT_EQ(rect.Op, "rect");
+  EXPECT_NEAR(rect.Rect[0], 10, 1);
+  EXPECT_NEAR(rect.Rect[1], 20, 1);
+  EXPECT_NEAR(rect.Rect[2], 90, 1);
+  EXPECT_NEAR(rect.Rect[3], 100, 1);
+  panel->ImageMode->setCurrentIndex(1); // upper bound
+  drag({ image->toWidget(QPointF(5, 10)), image->toWidget(QPointF(60, 14)),
+         image->toWidget(QPointF(120, 10)) });
+  EXPECT_EQ(wf->recording().Actions.back().Op, "image_bound");
+  EXPECT_EQ(wf->recording().Actions.back().Bound, "upper");
+  EXPECT_GE(wf->recording().Actions.back().ImagePoints.size(), 3u);
+
+  // On the section: a stroke across the yolk in the lower-line mode.
+  const QSize size = window.view()->size() * window.view()->devicePixelRatioF();
+  int x = 0, y = 0;
+  ASSERT_TRUE(FindSectionPoint(*wf, wf->model()->FindRegion("yolk"), size, &x, &y));
+  wf->setStrokeMode(pvg::IllustrationStrokeMode::LowerLine);
+  pvg::Stroke line = EggStroke();
+  line.Points = { { x - 8.0, y - 8.0 }, { x + 0.0, y + 0.0 }, { x + 8.0, y + 8.0 } };
+  wf->strokeDrawn(line);
+  const pvg::IllustrationAction& bound = wf->recording().Actions.back();
+  ASSERT_EQ(bound.Op, "bound_polyline");
+  EXPECT_EQ(bound.Bound, "lower");
+  EXPECT_GE(bound.Polyline.size(), 2u);
+  // Near the yolk's boundary: scan outwards from the yolk point to the first white pixel.
+  int px = 0, py = 0;
+  ASSERT_TRUE(wf->sectionPixelAt(x, y, &px, &py));
+  wf->setStrokeMode(pvg::IllustrationStrokeMode::UpperClick);
+  wf->clicked(x, y);
+  const pvg::IllustrationAction& surface = wf->recording().Actions.back();
+  ASSERT_EQ(surface.Op, "bound_surface");
+  EXPECT_EQ(surface.Bound, "upper");
+  EXPECT_EQ(surface.Surface, "yolk") << "the boundary nearest a yolk pixel is the yolk's surface";
 }
 
 TEST(StudioIllustration, BadModelIsOneLine)
