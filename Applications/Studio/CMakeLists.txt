@@ -68,7 +68,9 @@ set(PVG_STUDIO_WORKFLOWS
   pvgIllustrationWorkflow.cxx
   pvgIllustrationWorkflow.h
   pvgIllustrationWorkflowCut.cxx
-  pvgIllustrationWorkflowModel.cxx)
+  pvgIllustrationWorkflowInput.cxx
+  pvgIllustrationWorkflowModel.cxx
+  pvgIllustrationWorkflowPanel.cxx)
 
 set(pvg_studio_vtk_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)

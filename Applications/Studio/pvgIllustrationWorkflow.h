@@ -33,7 +33,9 @@
  *
  * Private to the workflow's .cxx files: pvgIllustrationWorkflow.cxx (mode, model, options,
  * scripts), pvgIllustrationWorkflowCut.cxx (the cut, the pieces, the animation, the section's
- * texture, picking), pvgIllustrationWorkflowModel.cxx (the modeling edits and saving).
+ * texture), pvgIllustrationWorkflowInput.cxx (picking, clicks, strokes),
+ * pvgIllustrationWorkflowModel.cxx (the modeling edits and saving),
+ * pvgIllustrationWorkflowPanel.cxx (guidance marks, the panel's state and buttons).
  */
 #ifndef pvgIllustrationWorkflow_h
 #define pvgIllustrationWorkflow_h
