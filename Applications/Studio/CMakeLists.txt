@@ -62,7 +62,15 @@ set(PVG_STUDIO_WORKFLOWS
   pvgSketchPanel.h
   pvgSketchWorkflow.cxx
   pvgSketchWorkflow.h
-  pvgSketchWorkflowStrokes.cxx)
+  pvgSketchWorkflowStrokes.cxx
+  pvgIllustrationPanel.cxx
+  pvgIllustrationPanel.h
+  pvgIllustrationWorkflow.cxx
+  pvgIllustrationWorkflow.h
+  pvgIllustrationWorkflowCut.cxx
+  pvgIllustrationWorkflowInput.cxx
+  pvgIllustrationWorkflowModel.cxx
+  pvgIllustrationWorkflowPanel.cxx)
 
 set(pvg_studio_vtk_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
@@ -71,7 +79,7 @@ add_library(pvg-studio-objects OBJECT ${PVG_STUDIO_KIT} ${PVG_STUDIO_WORKFLOWS})
 set_target_properties(pvg-studio-objects PROPERTIES AUTOMOC ON)
 target_include_directories(pvg-studio-objects PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(pvg-studio-objects PUBLIC
-  PVG::GUISupportQt6 PVG::Interaction PVG::Sketch PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
+  PVG::GUISupportQt6 PVG::Interaction PVG::Illustration PVG::Cutting PVG::Sketch PVG::Topology PVG::Segmentation PVG::Rendering PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2 VTK::RenderingUI VTK::InteractionStyle
   VTK::RenderingFreeType
@@ -96,5 +104,15 @@ if(PVG_BUILD_TESTING)
   vtk_module_autoinit(TARGETS PVGStudioKitTests MODULES ${pvg_studio_vtk_modules})
   add_test(NAME Studio.Kit COMMAND PVGStudioKitTests)
   set_tests_properties(Studio.Kit PROPERTIES LABELS "unit;image" TIMEOUT 180
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
+if(PVG_BUILD_TESTING)
+  # The Illustration workflow in a real window (Testing/TestStudioIllustration.cxx), under Xvfb.
+  add_executable(PVGStudioIllustrationTests Testing/TestStudioIllustration.cxx)
+  target_link_libraries(PVGStudioIllustrationTests PRIVATE pvg-studio-objects GTest::gtest)
+  vtk_module_autoinit(TARGETS PVGStudioIllustrationTests MODULES ${pvg_studio_vtk_modules})
+  add_test(NAME Studio.Illustration COMMAND PVGStudioIllustrationTests)
+  set_tests_properties(Studio.Illustration PROPERTIES LABELS "unit;image" TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()

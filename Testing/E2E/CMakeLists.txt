@@ -78,3 +78,6 @@ pvg_add_e2e_test(e2e.cli.knife test_cli_knife.py)
 # pvg synthesize --method patch and pvg stitch: no resampling (the ISI's colours are its source
 # pixels'), a curvy field followed, two crops stitched, bad input (gimp-data patterns).
 pvg_add_e2e_test(e2e.cli.distorted-synthesis test_cli_distorted_synthesis.py)
+# pvg-studio's Illustration workflow: a replayed cut gives pvg illustrate's section; a modeling
+# script saves a model pvg illustrate opens; bad scripts and models exit 2 with one line.
+pvg_add_e2e_test(e2e.studio.illustration test_studio_illustration.py STUDIO TIMEOUT 600)
