@@ -23,6 +23,16 @@ namespace cgal
 std::vector<char> BandFaces(const Mesh& solid, const Mesh& surface);
 
 /**
+ * A tighter band (what pvg::CutSolids uses): of the face pairs whose boxes meet, only those
+ * that a plane does not separate (the plane of either triangle, tested in doubles with a
+ * tolerance far above their rounding), so every face corefinement can split is in it and few
+ * others. Then, wherever the band's faces around a solid vertex would form more than one fan
+ * (ExtractBand would refuse), the vertex's whole star is added, until none is left: the band
+ * stays small for long oblique cutting triangles, whose boxes take in much of the solid.
+ */
+std::vector<char> TightBandFaces(const Mesh& solid, const Mesh& surface);
+
+/**
  * Copies the band's triangles into `band` (patch labels included); `bandToFull` maps its
  * vertices to the solid's. Returns false when they do not form a surface whose every vertex is
  * a single fan (the band then cannot be corefined alone).

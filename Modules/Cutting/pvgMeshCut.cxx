@@ -7,6 +7,7 @@
 #include "pvgCGALTypes.h"
 #include "pvgError.h"
 #include "pvgMeshBand.h"
+#include "pvgMeshCutVisitor.h"
 
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 
@@ -28,29 +29,6 @@ using cgal::Halfedge;
 using cgal::Mesh;
 using cgal::Point;
 using cgal::Vertex;
-
-/// Hands a split face's patch label on to the faces corefinement makes from it.
-struct PatchVisitor : public PMP::Corefinement::Default_visitor<Mesh>
-{
-  const Mesh* Target = nullptr;
-  Mesh::Property_map<Face, int> Patches;
-  std::shared_ptr<int> Current = std::make_shared<int>(SurfacePatch);
-
-  void before_subface_creations(Face f, Mesh& tm)
-  {
-    if (&tm == this->Target)
-    {
-      *this->Current = this->Patches[f];
-    }
-  }
-  void after_subface_created(Face f, Mesh& tm)
-  {
-    if (&tm == this->Target)
-    {
-      this->Patches[f] = *this->Current;
-    }
-  }
-};
 
 struct UnionFind
 {
@@ -130,7 +108,8 @@ const Point& Apex(const Mesh& mesh, Halfedge h)
  * NEGATIVE behind, ZERO when r lies on the plane of either triangle (a degenerate contact).
  * Exact (CGAL's orientation predicate on the exact kernel).
  */
-CGAL::Sign WedgeSide(const Point& a, const Point& b, const Point& p, const Point& q, const Point& r)
+CGAL::Sign WedgeSide(const Point& a, const Point& b, const Point& p, const Point& q, const Point& r,
+                     bool flat = false)
 {
   const CGAL::Orientation s1 = CGAL::orientation(a, b, p, r);
   const CGAL::Orientation s2 = CGAL::orientation(b, a, q, r);
@@ -138,7 +117,10 @@ CGAL::Sign WedgeSide(const Point& a, const Point& b, const Point& p, const Point
   {
     return CGAL::ZERO;
   }
-  const CGAL::Orientation fold = CGAL::orientation(a, b, p, q);
+  // `flat`: the two triangles were split from one, so they are coplanar and the fold's
+  // orientation is known to be zero (computing it on constructed points takes the exact
+  // arithmetic: the interval filter cannot decide an exact zero).
+  const CGAL::Orientation fold = flat ? CGAL::COPLANAR : CGAL::orientation(a, b, p, q);
   if (fold == CGAL::POSITIVE) // a valley seen from the positive side: the positive wedge is convex
   {
     return (s1 == CGAL::POSITIVE && s2 == CGAL::POSITIVE) ? CGAL::POSITIVE : CGAL::NEGATIVE;
@@ -168,12 +150,26 @@ struct PieceBuilder
 {
   Mesh Output;
   Mesh::Property_map<Face, int> Patches;
-  std::unordered_map<std::uint32_t, Vertex> FromSolid;
+  std::vector<Vertex> FromSolid; // by key (see CutOne's keyOf), null until added
   std::unordered_map<std::uint32_t, Vertex> FromSurface;
   int Side = Uncut;
   PieceBuilder()
     : Patches(cgal::PatchMap(Output))
   {
+  }
+  Vertex MapSolid(std::uint32_t key, const Point& p)
+  {
+    if (key >= this->FromSolid.size())
+    {
+      this->FromSolid.resize(std::max<std::size_t>(key + 1, 2 * this->FromSolid.size()),
+                             Mesh::null_vertex());
+    }
+    Vertex& v = this->FromSolid[key];
+    if (v == Mesh::null_vertex())
+    {
+      v = this->Output.add_vertex(p);
+    }
+    return v;
   }
   Vertex Map(std::unordered_map<std::uint32_t, Vertex>& map, std::uint32_t v, const Point& p)
   {
@@ -207,7 +203,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
 {
   const Mesh& full = solid.Internal().Mesh;
   const std::uint32_t fullVertices = static_cast<std::uint32_t>(full.num_vertices());
-  std::vector<char> inBand = cgal::BandFaces(full, surface);
+  std::vector<char> inBand = cgal::TightBandFaces(full, surface);
   Mesh m;
   std::vector<std::uint32_t> bandToFull; // band vertex -> solid vertex, for the band's own
   if (!cgal::ExtractBand(full, inBand, m, bandToFull))
@@ -225,9 +221,13 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   Mesh s = surface;
   auto mCut = m.add_property_map<cgal::Edge, bool>("e:pvg_cut", false).first;
   auto sCut = s.add_property_map<cgal::Edge, bool>("e:pvg_cut", false).first;
-  PatchVisitor visitor;
+  cgal::PatchVisitor visitor;
   visitor.Target = &m;
   visitor.Patches = cgal::PatchMap(m);
+  visitor.Origins[0]->resize(m.num_faces());
+  std::iota(visitor.Origins[0]->begin(), visitor.Origins[0]->end(), 0u);
+  visitor.Origins[1]->resize(s.num_faces());
+  std::iota(visitor.Origins[1]->begin(), visitor.Origins[1]->end(), 0u);
   try
   {
     PMP::corefine(
@@ -273,19 +273,34 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   const std::size_t mParts = LabelPatches(m, mCut, mPatch);
   const std::size_t sParts = LabelPatches(s, sCut, sPatch);
 
-  // The surface's vertices on the intersection curves, matched to the solid's exactly.
+  // The surface's vertices on the intersection curves, matched to the solid's exactly: by the
+  // intersection node both became; by their points (exact comparisons, slow) only for the
+  // vertices corefinement did not make in both meshes (a vertex of one lying on the other).
   std::map<Point, Vertex, LessPoint> onCurve;
-  for (Halfedge h : mEdges)
-  {
-    onCurve.emplace(m.point(m.source(h)), m.source(h));
-    onCurve.emplace(m.point(m.target(h)), m.target(h));
-  }
   std::unordered_map<std::uint32_t, Vertex> surfaceToSolid;
   auto toSolid = [&](Vertex v) {
     auto cached = surfaceToSolid.find(v);
     if (cached != surfaceToSolid.end())
     {
       return cached->second;
+    }
+    const auto node = visitor.SurfaceNodes->find(v);
+    if (node != visitor.SurfaceNodes->end())
+    {
+      const auto solidVertex = visitor.SolidNodes->find(node->second);
+      if (solidVertex != visitor.SolidNodes->end())
+      {
+        surfaceToSolid.emplace(v, solidVertex->second);
+        return solidVertex->second;
+      }
+    }
+    if (onCurve.empty())
+    {
+      for (Halfedge h : mEdges)
+      {
+        onCurve.emplace(m.point(m.source(h)), m.source(h));
+        onCurve.emplace(m.point(m.target(h)), m.target(h));
+      }
     }
     auto found = onCurve.find(s.point(v));
     if (found == onCurve.end())
@@ -314,8 +329,8 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   auto capNode = [&](std::size_t part, int side) {
     return mParts + restParts + 2 * part + (side > 0 ? 1 : 0);
   };
-  // The band's border edges are edges of the solid, never split (their boxes lie in the boxes
-  // of triangles outside the band): join each band patch to the rest's part beyond it.
+  // The band's border edges are edges of the solid, never split (the faces beyond them are
+  // separated from every cutting triangle): join each band patch to the rest's part beyond it.
   for (Halfedge h : m.halfedges())
   {
     if (!m.is_border(h))
@@ -347,6 +362,11 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
   };
   const std::string tangent =
     "the cutting surface runs tangent to " + solid.Name() + " along the cut; move it slightly";
+  auto origin = [&](int which, Face f) -> std::uint32_t {
+    const std::vector<std::uint32_t>& origins = *visitor.Origins[which];
+    const std::size_t i = f;
+    return i < origins.size() ? origins[i] : static_cast<std::uint32_t>(i);
+  };
   for (Halfedge h : mEdges)
   {
     const Vertex a = m.source(h), b = m.target(h);
@@ -367,12 +387,14 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     const Point& pb = m.point(b);
     const Point& sp = Apex(s, hs);
     const Point& sq = Apex(s, s.opposite(hs));
-    const CGAL::Sign sideA = WedgeSide(pa, pb, sp, sq, Apex(m, h));
-    const CGAL::Sign sideB = WedgeSide(pa, pb, sp, sq, Apex(m, m.opposite(h)));
+    const bool surfaceFlat = origin(1, x1) == origin(1, x2);
+    const bool solidFlat = origin(0, fa) == origin(0, fb);
+    const CGAL::Sign sideA = WedgeSide(pa, pb, sp, sq, Apex(m, h), surfaceFlat);
+    const CGAL::Sign sideB = WedgeSide(pa, pb, sp, sq, Apex(m, m.opposite(h)), surfaceFlat);
     const Point& ma = Apex(m, h);
     const Point& mb = Apex(m, m.opposite(h));
-    const CGAL::Sign in1 = WedgeSide(pa, pb, ma, mb, sp);
-    const CGAL::Sign in2 = WedgeSide(pb, pa, mb, ma, sq);
+    const CGAL::Sign in1 = WedgeSide(pa, pb, ma, mb, sp, solidFlat);
+    const CGAL::Sign in2 = WedgeSide(pb, pa, mb, ma, sq, solidFlat);
     if (sideA == CGAL::ZERO || sideB == CGAL::ZERO || in1 == CGAL::ZERO || in2 == CGAL::ZERO)
     {
       throw InputError(tangent);
@@ -458,7 +480,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     int k = 0;
     for (Vertex u : CGAL::vertices_around_face(full.halfedge(f), full))
     {
-      v[k++] = piece.Map(piece.FromSolid, static_cast<std::uint32_t>(u), full.point(u));
+      v[k++] = piece.MapSolid(static_cast<std::uint32_t>(u), full.point(u));
     }
     piece.AddFace(v[0], v[1], v[2], fullPatches.second ? fullPatches.first[f] : SurfacePatch);
   }
@@ -470,7 +492,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
     int k = 0;
     for (Vertex u : CGAL::vertices_around_face(m.halfedge(f), m))
     {
-      v[k++] = piece.Map(piece.FromSolid, keyOf(u), m.point(u));
+      v[k++] = piece.MapSolid(keyOf(u), m.point(u));
     }
     piece.AddFace(v[0], v[1], v[2], patches[f]);
   }
@@ -489,7 +511,7 @@ SolidCut CutOne(const SolidMesh& solid, const Mesh& surface, const CutOptions& o
       {
         const auto solidVertex = surfaceToSolid.find(u);
         v[k++] = solidVertex != surfaceToSolid.end()
-          ? piece.Map(piece.FromSolid, keyOf(solidVertex->second), s.point(u))
+          ? piece.MapSolid(keyOf(solidVertex->second), s.point(u))
           : piece.Map(piece.FromSurface, u, s.point(u));
       }
       if (side == PositiveSide)
