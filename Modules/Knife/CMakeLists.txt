@@ -16,6 +16,7 @@ set(sources
   pvgKnifeDeformation.cxx
   pvgKnifePreview.cxx
   pvgKnifeSession.cxx
+  pvgKnifeGestures.cxx
   pvgKnifePieces.cxx)
 set(headers
   pvgKnifeScript.h
@@ -25,6 +26,7 @@ set(headers
   pvgKnifeDeformation.h
   pvgKnifePreview.h
   pvgKnifeSession.h
+  pvgKnifeGestures.h
   pvgKnifePieces.h)
 
 vtk_module_add_module(PVG::Knife

@@ -68,6 +68,7 @@ void vtkPVGInteractorStyleKnife::Record(int type, int button)
   e.Shift = this->Interactor->GetShiftKey() != 0;
   e.Ctrl = this->Interactor->GetControlKey() != 0;
   r.Script.Events.push_back(e);
+  this->InvokeEvent(RecordedEvent);
 }
 
 void vtkPVGInteractorStyleKnife::OnLeftButtonDown()
@@ -130,6 +131,36 @@ int vtkPVGInteractorStyleKnife::GetNumberOfEvents()
 void vtkPVGInteractorStyleKnife::ClearScript()
 {
   this->Data.reset(new Recording);
+}
+
+void vtkPVGInteractorStyleKnife::TruncateScript(int numberOfEvents)
+{
+  auto& events = this->Data->Script.Events;
+  if (numberOfEvents >= 0 && static_cast<std::size_t>(numberOfEvents) < events.size())
+  {
+    events.resize(static_cast<std::size_t>(numberOfEvents));
+  }
+}
+
+const pvg::KnifeScript& vtkPVGInteractorStyleKnife::GetScript() const
+{
+  return this->Data->Script;
+}
+
+void vtkPVGInteractorStyleKnife::SetScript(const pvg::KnifeScript& script, const pvg::Camera& view)
+{
+  Recording& r = *this->Data;
+  r.Script = script;
+  r.View = view;
+  r.RightDown = false;
+  if (!r.Started && !script.Events.empty())
+  {
+    // A script continued in this process: its clock goes on after its last event.
+    r.Start = std::chrono::steady_clock::now() -
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(script.Events.back().T + 1.0));
+    r.Started = true;
+  }
 }
 
 void vtkPVGInteractorStyleKnife::PrintSelf(ostream& os, vtkIndent indent)

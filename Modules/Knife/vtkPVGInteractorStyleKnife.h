@@ -23,7 +23,16 @@
 #define vtkPVGInteractorStyleKnife_h
 
 #include "PVGKnifeModule.h"
+#include "vtkCommand.h"
 #include "vtkInteractorStyle.h"
+
+#ifndef __VTK_WRAP__
+namespace pvg
+{
+struct Camera;
+struct KnifeScript;
+}
+#endif
 
 #include <chrono>
 #include <memory>
@@ -48,6 +57,19 @@ public:
   int GetNumberOfEvents();
   /// Forgets the recording; the next event starts a new script with the camera of that time.
   void ClearScript();
+  /// Keeps the first `numberOfEvents` events only (undo in the studio drops a cut's gestures).
+  void TruncateScript(int numberOfEvents);
+
+  /// Fired after each event was recorded (the studio feeds it to its live pvg::KnifeGestures).
+  static constexpr unsigned long RecordedEvent = vtkCommand::UserEvent + 712;
+
+#ifndef __VTK_WRAP__
+  /// The recording (empty before the first event).
+  const pvg::KnifeScript& GetScript() const;
+  /// Continues from `script` (redo restores a cut's gestures); the view for right drags is
+  /// `view`, the view after its events.
+  void SetScript(const pvg::KnifeScript& script, const pvg::Camera& view);
+#endif
 
   ///@{
   /// The time (seconds since the first event) given to the next events; negative (the
