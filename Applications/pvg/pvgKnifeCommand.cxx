@@ -16,6 +16,7 @@
 #include "pvgMeshIO.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgSolidMesh.h"
+#include "pvgSolidOverlap.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
@@ -38,6 +39,7 @@ namespace
 const char* Usage =
   "usage: pvg knife MODEL (--stroke STROKE.json | --script KNIFE.json) [--out OUT.vtp|.ply|.stl]\n"
   "                 [--discarded OUT] [--png OUT.png [--camera CAMERA.json]] [--report R.json]\n"
+  "                 [--target TARGET.ply]\n"
   "\n"
   "Cuts a closed triangle mesh the way the dissertation's knife does (chapter 7). --stroke: the\n"
   "stroke swept along its view splits the model and the part on its left is thrown away.\n"
@@ -48,7 +50,9 @@ const char* Usage =
   "pieces (cell array Cap: 1 on cut faces), --discarded the others (not written when there are\n"
   "none), --png a picture (kept pieces with orange caps, the thrown-away part translucent and\n"
   "lifted off; seen from the view after the gestures, or from the direction of --camera, fitted\n"
-  "to the pieces), --report the mode, r, path length, volumes, pieces and timings.\n";
+  "to the pieces), --report the mode, r, path length, volumes, pieces and timings. --target (a\n"
+  "closed mesh): the cutting game's score, the intersection over union of the kept pieces'\n"
+  "volume with the target's (exact), printed and in the report as 'score'.\n";
 
 double Since(std::chrono::steady_clock::time_point start)
 {
@@ -149,7 +153,7 @@ void WriteKnifePicture(vtkPolyData* kept, vtkPolyData* discarded, const pvg::Cam
 int Knife(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "stroke", "script", "out", "discarded", "png", "report", "camera" }, {});
+    args, { "stroke", "script", "out", "discarded", "png", "report", "camera", "target" }, {});
   parsed.ExpectPositionals(1, 1, "MODEL (see 'pvg knife --help')");
   const auto strokePath = parsed.Value("stroke");
   const auto scriptPath = parsed.Value("script");
@@ -190,6 +194,12 @@ int Knife(const pvg::cli::Arguments& args)
   vtkSmartPointer<vtkPolyData> data = pvg::ReadMesh(modelPath);
   const pvg::SolidMesh model =
     pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(data, modelPath), modelPath);
+  std::optional<pvg::SolidMesh> target;
+  if (const auto targetPath = parsed.Value("target"))
+  {
+    target = pvg::SolidMesh::FromIndexedMesh(
+      pvg::IndexedMeshFromPolyData(pvg::ReadMesh(*targetPath), *targetPath), *targetPath);
+  }
   const double loadMs = Since(loadStart);
 
   const pvg::KnifeOutcome outcome = script ? pvg::ReplayKnifeScript(model, *script, *scriptPath)
@@ -248,6 +258,32 @@ int Knife(const pvg::cli::Arguments& args)
     deformation += record.DeformationMs;
   }
   report["cuts"] = cuts;
+  double scoreMs = 0.0;
+  std::optional<pvg::OverlapScore> score;
+  if (target)
+  {
+    // The game (section 7.2): the kept pieces against the target, exactly.
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<pvg::SolidMesh> keptSolids;
+    for (const pvg::KnifePiece& piece : outcome.Pieces)
+    {
+      if (piece.Kept)
+      {
+        keptSolids.push_back(pvg::SolidMesh::FromIndexedMesh(piece.Mesh, "a kept piece"));
+      }
+    }
+    std::vector<const pvg::SolidMesh*> solids;
+    for (const pvg::SolidMesh& solid : keptSolids)
+    {
+      solids.push_back(&solid);
+    }
+    score = pvg::ScoreOverlap(solids, *target);
+    scoreMs = Since(start);
+    report["target"] = *parsed.Value("target");
+    report["score"] = score->IntersectionOverUnion;
+    report["target_volume"] = score->Target;
+    report["intersection_volume"] = score->Intersection;
+  }
 
   const vtkSmartPointer<vtkPolyData> kept = Pieces(outcome, true);
   const vtkSmartPointer<vtkPolyData> discarded = Pieces(outcome, false);
@@ -277,13 +313,19 @@ int Knife(const pvg::cli::Arguments& args)
   }
   report["timings_ms"] = { { "load", loadMs },       { "path", path },
                            { "cut", cut },           { "deformation", deformation },
-                           { "picture", pictureMs }, { "total", Since(totalStart) } };
+                           { "picture", pictureMs }, { "score", scoreMs },
+                           { "total", Since(totalStart) } };
   if (const auto reportPath = parsed.Value("report"))
   {
     pvg::WriteTextFile(*reportPath, report.dump(2) + "\n");
   }
   std::cout << last.Mode << " cut: " << outcome.Pieces.size() << " piece(s), kept volume "
             << keptVolume << " of " << outcome.OriginalVolume << ", cut in " << cut << " ms\n";
+  if (score)
+  {
+    std::cout << "score (intersection over union with the target): "
+              << score->IntersectionOverUnion << "\n";
+  }
   return pvg::cli::ExitSuccess;
 }
 

@@ -11,8 +11,9 @@ add_executable(PVGKnifeUnitTests
   TestKnifePath.cxx
   TestKnifeSession.cxx
   TestInteractorStyleKnife.cxx
+  TestKnifeGame.cxx
   pvgKnifeTestSupport.cxx)
-target_link_libraries(PVGKnifeUnitTests PRIVATE PVG::Knife PVGCuttingTestSupport
+target_link_libraries(PVGKnifeUnitTests PRIVATE PVG::Knife PVG::Cutting PVGCuttingTestSupport
   VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest GTest::gtest_main)
 vtk_module_autoinit(TARGETS PVGKnifeUnitTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_include_directories(PVGKnifeUnitTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
