@@ -63,6 +63,15 @@ set(PVG_STUDIO_WORKFLOWS
   pvgSketchWorkflow.cxx
   pvgSketchWorkflow.h
   pvgSketchWorkflowStrokes.cxx)
+# The Knife workflow: an object library of its own (it alone needs PVG::Knife), linked into
+# pvg-studio and pvg-studio-test beside the others.
+set(PVG_STUDIO_KNIFE
+  pvgKnifePanel.cxx
+  pvgKnifePanel.h
+  pvgKnifeWorkflow.cxx
+  pvgKnifeWorkflow.h
+  pvgKnifeWorkflowFiles.cxx
+  pvgKnifeWorkflowView.cxx)
 
 set(pvg_studio_vtk_modules
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
@@ -78,14 +87,18 @@ target_link_libraries(pvg-studio-objects PUBLIC
   Qt6::Core Qt6::Gui Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 vtk_module_autoinit(TARGETS pvg-studio-objects MODULES ${pvg_studio_vtk_modules})
 
+add_library(pvg-studio-knife OBJECT ${PVG_STUDIO_KNIFE})
+target_link_libraries(pvg-studio-knife PUBLIC pvg-studio-objects PVG::Knife PVG::Cutting)
+vtk_module_autoinit(TARGETS pvg-studio-knife MODULES ${pvg_studio_vtk_modules})
+
 add_executable(pvg-studio pvgStudioMain.cxx)
-target_link_libraries(pvg-studio PRIVATE pvg-studio-objects)
+target_link_libraries(pvg-studio PRIVATE pvg-studio-objects pvg-studio-knife)
 vtk_module_autoinit(TARGETS pvg-studio MODULES ${pvg_studio_vtk_modules})
 
 if(PVG_BUILD_TESTING)
   # The studio with one more workflow from a test-only source (Testing/E2E/test_studio_registry.py).
   add_executable(pvg-studio-test pvgStudioMain.cxx Testing/pvgStudioTestWorkflow.cxx)
-  target_link_libraries(pvg-studio-test PRIVATE pvg-studio-objects)
+  target_link_libraries(pvg-studio-test PRIVATE pvg-studio-objects pvg-studio-knife)
   vtk_module_autoinit(TARGETS pvg-studio-test MODULES ${pvg_studio_vtk_modules})
 endif()
 
@@ -97,4 +110,13 @@ if(PVG_BUILD_TESTING)
   add_test(NAME Studio.Kit COMMAND PVGStudioKitTests)
   set_tests_properties(Studio.Kit PROPERTIES LABELS "unit;image" TIMEOUT 180
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
+if(PVG_BUILD_TESTING)
+  # The Knife workflow end to end (Testing/test_studio_knife.py): scripts sent as mouse events,
+  # recorded, and replayed by pvg knife to the same pieces. Under Xvfb (xvfb-run ctest).
+  add_test(NAME e2e.studio.knife
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Testing/test_studio_knife.py")
+  set_tests_properties(e2e.studio.knife PROPERTIES LABELS e2e TIMEOUT 300
+    ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary;QT_QPA_PLATFORM=xcb")
 endif()

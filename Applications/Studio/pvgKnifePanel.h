@@ -1,0 +1,44 @@
+// SPDX-FileCopyrightText: Copyright (c) the PVG developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file pvgKnifePanel.h
+ * @brief The Knife workflow's dock panel: what the knife does now, the cuts so far, undo, redo
+ *        and saving the recorded gestures as a knife script.
+ */
+#ifndef pvgKnifePanel_h
+#define pvgKnifePanel_h
+
+#include <QString>
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+
+namespace pvg
+{
+struct KnifePanelState
+{
+  QString Now;     ///< what the knife does now / what the next gesture does
+  QString Figures; ///< cuts, volumes, mode and r of the last cut
+  bool CanUndo = false;
+  bool CanRedo = false;
+};
+
+class KnifePanel : public QWidget
+{
+public:
+  explicit KnifePanel(QWidget* parent);
+  void showState(const KnifePanelState& state);
+
+  QPushButton* UndoButton = nullptr;
+  QPushButton* RedoButton = nullptr;
+  QPushButton* SaveButton = nullptr;
+  QPushButton* ExportButton = nullptr;
+
+private:
+  QLabel* Now = nullptr;
+  QLabel* Figures = nullptr;
+};
+}
+
+#endif
