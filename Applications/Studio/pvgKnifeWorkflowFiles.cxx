@@ -89,10 +89,7 @@ bool KnifeWorkflow::sendScript(const QString& path, QString* error)
   }
   this->Style->SetEventTime(-1.0);
   this->Animate = true;
-  if (this->CutEnds.empty())
-  {
-    return Fail(error, QStringLiteral("%1: the gestures made no cut in the view").arg(path));
-  }
+  // A script may end with the knife put or moving (a picture of the blade): not an error.
   this->status(QStringLiteral("Sent %1 events of %2: %3 cut(s)")
                  .arg(script.Events.size())
                  .arg(path)

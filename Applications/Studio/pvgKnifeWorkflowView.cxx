@@ -37,6 +37,7 @@ void ColourByCap(vtkPolyDataMapper* mapper)
   colours->SetTableValue(1, 0.95, 0.58, 0.22);
   colours->Build();
   mapper->SetLookupTable(colours);
+  mapper->SetColorModeToMapScalars(); // Cap is unsigned char: not colours themselves
   mapper->SetScalarModeToUseCellFieldData();
   mapper->SelectColorArray(arrays::Cap);
   mapper->SetScalarRange(0.0, 1.0);
