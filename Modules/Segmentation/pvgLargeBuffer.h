@@ -16,6 +16,9 @@
 #ifndef pvgLargeBuffer_h
 #define pvgLargeBuffer_h
 
+#include <vtkSMPTools.h>
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,14 +46,43 @@ inline void AdviseHugePages(const void* data, std::size_t bytes)
 #endif
 }
 
+/**
+ * Faults [data, data + bytes) in before its first write, the threads of vtkSMPTools each
+ * taking a share of the 2 MiB blocks (madvise(MADV_POPULATE_WRITE), Linux 5.14 and later).
+ * The kernel zeroes every fresh page when it is first touched; done by std::vector's serial
+ * fill, that zeroing ran on one thread (a tenth of the catch's samples at 256^3 under perf).
+ * Where the call is not supported it does nothing, and the pages fault in when written.
+ */
+inline void PopulateInParallel(const void* data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(data) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge - 1);
+  if (end <= begin || end - begin < 4 * huge)
+  {
+    return; // small: not worth the threads
+  }
+  const vtkIdType blocks = static_cast<vtkIdType>((end - begin) / huge);
+  vtkSMPTools::For(0, blocks, [&](vtkIdType b0, vtkIdType b1) {
+    ::madvise(reinterpret_cast<void*>(begin + std::uintptr_t(b0) * huge),
+              std::size_t(b1 - b0) * huge, MADV_POPULATE_WRITE);
+  });
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 /// `v` resized to `n` copies of `value` (its old contents dropped), its storage advised to
-/// huge pages before it is first written.
+/// huge pages and faulted in by all threads before it is first written.
 template<typename T>
 void AssignLarge(std::vector<T>& v, std::size_t n, const T& value = T())
 {
   std::vector<T>().swap(v);
   v.reserve(n);
   AdviseHugePages(v.data(), n * sizeof(T));
+  PopulateInParallel(v.data(), n * sizeof(T));
   v.resize(n, value);
 }
 

@@ -14,6 +14,63 @@
 
 namespace pvg
 {
+namespace
+{
+// The inclusive index box [lo, hi] of the mask's non-zero voxels (hi[0] < 0 when there is
+// none), each slice in parallel; with `normalise`, non-zero entries are set to 1 on the way.
+void MaskBox(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims, bool normalise,
+             std::array<int, 3>& lo, std::array<int, 3>& hi)
+{
+  const std::size_t nx = dims[0], ny = dims[1];
+  std::vector<std::array<int, 6>> slices(static_cast<std::size_t>(dims[2]));
+  vtkSMPTools::For(0, dims[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      std::array<int, 6>& b = slices[k];
+      b = { dims[0], dims[1], int(k), -1, -1, int(k) };
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        std::uint8_t* row = mask.data() + nx * (j + ny * std::size_t(k));
+        int first = -1, last = -1;
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          if (row[i])
+          {
+            first = first < 0 ? i : first;
+            last = i;
+            if (normalise)
+            {
+              row[i] = 1;
+            }
+          }
+        }
+        if (first >= 0)
+        {
+          b[0] = std::min(b[0], first);
+          b[3] = std::max(b[3], last);
+          b[1] = std::min(b[1], j);
+          b[4] = std::max(b[4], j);
+        }
+      }
+    }
+  });
+  lo = { dims[0], dims[1], dims[2] };
+  hi = { -1, -1, -1 };
+  for (const auto& b : slices)
+  {
+    if (b[3] < 0)
+    {
+      continue;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], b[a]);
+      hi[a] = std::max(hi[a], b[a + 3]);
+    }
+  }
+}
+}
+
 std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims)
 {
   const std::size_t nx = dims[0], ny = dims[1], count = nx * ny * std::size_t(dims[2]);
@@ -24,23 +81,8 @@ std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask, const std::array<
   // Only the mask's bounding box grown by one voxel (within the grid) can hold an enclosed
   // hole: everything beyond is reached from the border anyway. The flood starts on that box's
   // faces. Labels: 0 background not yet reached, 1 foreground, 2 background reached.
-  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      std::uint8_t* row = mask.data() + nx * (j + ny * k);
-      for (int i = 0; i < dims[0]; ++i)
-      {
-        if (row[i])
-        {
-          row[i] = 1;
-          lo = { std::min(lo[0], i), std::min(lo[1], j), std::min(lo[2], k) };
-          hi = { std::max(hi[0], i), std::max(hi[1], j), std::max(hi[2], k) };
-        }
-      }
-    }
-  }
+  std::array<int, 3> lo, hi;
+  MaskBox(mask, dims, true, lo, hi);
   if (hi[0] < 0)
   {
     return 0;
@@ -323,27 +365,8 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
   // Work on the mask's bounding box grown by twice the radius: the dilation reaches one radius
   // beyond the box, and the erosion needs the outside of the dilation one radius further out.
   // Beyond the grid is background, so the work box may stick out of it.
-  std::array<int, 3> lo{ dims[0], dims[1], dims[2] }, hi{ -1, -1, -1 };
-  for (int k = 0; k < dims[2]; ++k)
-  {
-    for (int j = 0; j < dims[1]; ++j)
-    {
-      const std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
-      const std::uint8_t* first =
-        std::find_if(row, row + dims[0], [](std::uint8_t v) { return v != 0; });
-      if (first == row + dims[0])
-      {
-        continue;
-      }
-      const std::uint8_t* last =
-        std::find_if(std::make_reverse_iterator(row + dims[0]), std::make_reverse_iterator(row),
-                     [](std::uint8_t v) { return v != 0; })
-          .base() -
-        1;
-      lo = { std::min(lo[0], int(first - row)), std::min(lo[1], j), std::min(lo[2], k) };
-      hi = { std::max(hi[0], int(last - row)), std::max(hi[1], j), std::max(hi[2], k) };
-    }
-  }
+  std::array<int, 3> lo, hi;
+  MaskBox(mask, dims, false, lo, hi);
   if (hi[0] < 0)
   {
     return 0;
@@ -357,23 +380,26 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
   }
   const std::size_t workCount = std::size_t(size[0]) * size[1] * size[2];
   std::vector<std::uint8_t> work = LargeVector<std::uint8_t>(workCount, 0);
-  for (int k = 0; k < size[2]; ++k)
-  {
-    const int z = start[2] + k;
-    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
     {
-      const int y = start[1] + j;
-      if (y < 0 || y >= dims[1])
+      const int z = start[2] + int(k);
+      for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
       {
-        continue;
+        const int y = start[1] + j;
+        if (y < 0 || y >= dims[1])
+        {
+          continue;
+        }
+        const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+        const std::uint8_t* src =
+          mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+        std::copy(src + x0, src + x1,
+                  work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) +
+                    (x0 - start[0]));
       }
-      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
-      const std::uint8_t* src = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
-      std::copy(src + x0, src + x1,
-                work.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) +
-                  (x0 - start[0]));
     }
-  }
+  });
 
   // Dilation: within the radius of the mask; then the erosion of the dilation: voxels farther
   // than the radius from everything outside it.
@@ -387,36 +413,45 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
   });
   const std::vector<std::uint8_t> nearOutsideAll = DilateByBall(outside, size, spacing, radius);
   std::vector<std::uint8_t>().swap(outside);
-  std::size_t added = 0;
-  // Copy back what the closing added.
-  for (int k = 0; k < size[2]; ++k)
-  {
-    const int z = start[2] + k;
-    for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
+  // Copy back what the closing added, each slice in parallel.
+  std::vector<std::size_t> addedPerSlice(static_cast<std::size_t>(size[2]), 0);
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
     {
-      const int y = start[1] + j;
-      if (y < 0 || y >= dims[1])
+      std::size_t& added = addedPerSlice[k];
+      const int z = start[2] + int(k);
+      for (int j = 0; j < size[1] && z >= 0 && z < dims[2]; ++j)
       {
-        continue;
-      }
-      const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
-      std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
-      const std::uint8_t* nearOutside =
-        nearOutsideAll.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
-      for (int x = x0; x < x1; ++x)
-      {
-        if (!row[x] && !nearOutside[x])
+        const int y = start[1] + j;
+        if (y < 0 || y >= dims[1])
         {
-          row[x] = 1;
-          ++added;
+          continue;
+        }
+        const int x0 = std::max(0, start[0]), x1 = std::min(dims[0], start[0] + size[0]);
+        std::uint8_t* row = mask.data() + std::size_t(dims[0]) * (y + std::size_t(dims[1]) * z);
+        const std::uint8_t* nearOutside =
+          nearOutsideAll.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k) - start[0];
+        for (int x = x0; x < x1; ++x)
+        {
+          if (!row[x] && !nearOutside[x])
+          {
+            row[x] = 1;
+            ++added;
+          }
         }
       }
     }
+  });
+  std::size_t added = 0;
+  for (const std::size_t n : addedPerSlice)
+  {
+    added += n;
   }
   return added;
 }
 
-std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask, const std::vector<std::uint8_t>& levels,
+std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask,
+                             const std::vector<std::uint8_t>& levels,
                              const std::array<int, 3>& dims, const std::array<double, 3>& spacing,
                              double radius, int* threshold)
 {
@@ -540,9 +575,9 @@ std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask, const std::vector<
     mask[v] = 0;
     ++removed;
     const std::size_t i = v % nx, j = (v / nx) % ny, k = v / sz;
-    const std::size_t next[6] = { i > 0 ? v - 1 : v,      i + 1 < nx ? v + 1 : v,
-                                  j > 0 ? v - sy : v,     j + 1 < ny ? v + sy : v,
-                                  k > 0 ? v - sz : v,     k + 1 < nz ? v + sz : v };
+    const std::size_t next[6] = { i > 0 ? v - 1 : v,  i + 1 < nx ? v + 1 : v,
+                                  j > 0 ? v - sy : v, j + 1 < ny ? v + sy : v,
+                                  k > 0 ? v - sz : v, k + 1 < nz ? v + sz : v };
     for (const std::size_t n : next)
     {
       if (band[n] == 2)

@@ -401,11 +401,22 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   }
   result.Regions = graph.DomainCount() - merges;
 
-  // Flatten every chain (sequentially: Find compresses): each node then points at its root.
-  for (std::size_t v = 0; v < count; ++v)
-  {
-    nodes[v].Parent = Find(nodes, static_cast<std::uint32_t>(v));
-  }
+  // Flatten every chain, each node then pointing at its root, in parallel. A thread walking a
+  // chain through v reads v's parent while another may be replacing it by v's root; both are
+  // ancestors of v, so every walk ends at the same root (roots are never written). The parent
+  // fields are therefore read and written atomically (relaxed: free on x86) to make that race
+  // well defined.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      std::uint32_t root = __atomic_load_n(&nodes[v].Parent, __ATOMIC_RELAXED);
+      for (std::uint32_t up; (up = __atomic_load_n(&nodes[root].Parent, __ATOMIC_RELAXED)) != root;)
+      {
+        root = up;
+      }
+      __atomic_store_n(&nodes[v].Parent, root, __ATOMIC_RELAXED);
+    }
+  });
   if (options.AssignUnseeded)
   {
     result.Assigned = CompleteMerging(graph, nodes);
@@ -425,21 +436,28 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   return result;
 }
 
+void QuantiseLevelsInto(const float* values, std::size_t count, float low, float high, int levels,
+                        std::uint8_t* out)
+{
+  const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;
+  const float top = float(levels - 1);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    // Clamped first, then rounded half up (t >= 0, its fraction exact): the same as lround
+    // then clamp, without the library call.
+    const float t = std::clamp((values[i] - low) * scale, 0.0f, top);
+    const int whole = static_cast<int>(t);
+    out[i] = static_cast<std::uint8_t>(whole + (t - float(whole) >= 0.5f ? 1 : 0));
+  }
+}
+
 std::vector<std::uint8_t> QuantiseLevels(const float* values, std::size_t count, float low,
                                          float high, int levels)
 {
   std::vector<std::uint8_t> out = LargeVector<std::uint8_t>(count);
-  const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;
-  const float top = float(levels - 1);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      // Clamped first, then rounded half up (t >= 0, its fraction exact): the same as lround
-      // then clamp, without the library call.
-      const float t = std::clamp((values[i] - low) * scale, 0.0f, top);
-      const int whole = static_cast<int>(t);
-      out[i] = static_cast<std::uint8_t>(whole + (t - float(whole) >= 0.5f ? 1 : 0));
-    }
+    QuantiseLevelsInto(values + begin, std::size_t(end - begin), low, high, levels,
+                       out.data() + begin);
   });
   return out;
 }

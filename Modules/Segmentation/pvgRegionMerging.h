@@ -108,6 +108,10 @@ PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph
 PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> QuantiseLevels(const float* values,
                                                                 std::size_t count, float low,
                                                                 float high, int levels = 256);
+
+/// QuantiseLevels of `count` values into `out` (on the calling thread).
+PVGSEGMENTATION_EXPORT void QuantiseLevelsInto(const float* values, std::size_t count, float low,
+                                               float high, int levels, std::uint8_t* out);
 }
 
 #endif

@@ -107,14 +107,38 @@ std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, 
 {
   const auto size = box.Size();
   std::vector<T> out = LargeVector<T>(std::size_t(size[0]) * size[1] * size[2]);
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-    {
-      const auto* src = full.data() + box.Lo[0] +
-        std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
-      std::copy(src, src + size[0],
-                out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
-    }
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const auto* src = full.data() + box.Lo[0] +
+          std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+        std::copy(src, src + size[0],
+                  out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+      }
+  });
+  return out;
+}
+
+// The grey values of a box quantised to 256 levels over `range` (QuantiseLevels of Crop,
+// without the box's float copy).
+std::vector<std::uint8_t> CropQuantised(const std::vector<float>& full,
+                                        const std::array<int, 3>& dims, const Box& box,
+                                        const std::pair<float, float>& range)
+{
+  const auto size = box.Size();
+  std::vector<std::uint8_t> out =
+    LargeVector<std::uint8_t>(std::size_t(size[0]) * size[1] * size[2]);
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const float* src = full.data() + box.Lo[0] +
+          std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+        QuantiseLevelsInto(src, std::size_t(size[0]), range.first, range.second, 256,
+                           out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+      }
+  });
   return out;
 }
 
@@ -122,14 +146,17 @@ void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::arr
            std::vector<std::uint8_t>& full)
 {
   const auto size = box.Size();
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-    {
-      const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
-      std::copy(src, src + size[0],
-                full.data() + box.Lo[0] +
-                  std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
-    }
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
+        std::copy(src, src + size[0],
+                  full.data() + box.Lo[0] +
+                    std::size_t(dims[0]) *
+                      (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
+      }
+  });
 }
 
 // f(v) for every v in [0, count), in parallel (the per-voxel passes over the whole grid).
@@ -154,8 +181,8 @@ std::size_t CountNonZero(const std::vector<std::uint8_t>& values)
     {
       const auto* begin = values.data() + std::size_t(c) * chunk;
       const auto* end = values.data() + std::min(values.size(), std::size_t(c + 1) * chunk);
-      partial[c] = static_cast<std::size_t>(
-        std::count_if(begin, end, [](std::uint8_t v) { return v != 0; }));
+      partial[c] =
+        static_cast<std::size_t>(std::count_if(begin, end, [](std::uint8_t v) { return v != 0; }));
     }
   });
   std::size_t total = 0;
@@ -406,7 +433,7 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     throw InputError("the stroke encloses no voxel of the volume");
   }
   const std::array<int, 3> subDims = box.Size();
-  std::vector<float> subGrey = Crop(input.Grey, input.Dims, box);
+  std::vector<std::uint8_t> levels = CropQuantised(input.Grey, input.Dims, box, range);
   Release(input.Grey);
   const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
   Release(seeds);
@@ -419,9 +446,6 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     domain.resize(subInside.size());
     ForEachVoxel(domain.size(), [&](std::size_t v) { domain[v] = subInside[v] != OutsideZone; });
   }
-  std::vector<std::uint8_t> levels =
-    QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
-  Release(subGrey);
   auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims,
                                                     domain.empty() ? nullptr : &domain);
   Release(domain);
@@ -493,8 +517,8 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
       // The dark shell (CSF, meninges, inner table of the skull) that the region took in front
       // of and behind the structure along the view, where no background seed bounds it: within
       // the error margin of the boundary, the boundary moves to the band's strongest edge.
-      result.PeeledVoxels = PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing,
-                                             result.BlurRadius);
+      result.PeeledVoxels =
+        PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing, result.BlurRadius);
     }
     clock.Lap("solid");
   }
