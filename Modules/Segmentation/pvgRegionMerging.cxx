@@ -18,24 +18,34 @@ namespace pvg
 RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
                                        const std::array<int, 3>& dims,
                                        const std::vector<std::uint8_t>* domain)
+  : RegionMergingGraph(std::move(levels), dims,
+                       domain ? std::vector<std::uint8_t>(*domain) : std::vector<std::uint8_t>())
+{
+  if (domain && domain->empty() && !this->Levels.empty())
+  {
+    throw Error("region merging: intensity/domain size does not match the grid");
+  }
+}
+
+RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
+                                       const std::array<int, 3>& dims,
+                                       std::vector<std::uint8_t>&& domainValues)
   : Levels(std::move(levels))
+  , Domain(std::move(domainValues))
   , Dims(dims)
   , Strides{ 1, std::size_t(dims[0]), std::size_t(dims[0]) * std::size_t(dims[1]) }
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   const std::size_t count = nx * ny * nz;
-  if (this->Levels.size() != count || (domain && domain->size() != count))
+  if (this->Levels.size() != count || (!this->Domain.empty() && this->Domain.size() != count))
   {
     throw Error("region merging: intensity/domain size does not match the grid");
   }
+  const std::vector<std::uint8_t>* domain = this->Domain.empty() ? nullptr : &this->Domain;
   if (count * 3 > std::numeric_limits<std::uint32_t>::max())
   {
     throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
                      ")");
-  }
-  if (domain)
-  {
-    this->Domain = *domain;
   }
   auto inside = [&](std::size_t v) { return !domain || (*domain)[v] != 0; };
   const std::uint8_t* I = this->Levels.data();
@@ -328,9 +338,11 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, Node* nodes)
 }
 }
 
-RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
-                                 const std::vector<std::uint8_t>& seeds,
-                                 const RegionMergingOptions& options)
+namespace
+{
+// Constrained SRM; `pairsDone` (if any) is called once the sorted pairs are no longer needed.
+RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std::uint8_t>& seeds,
+                          const RegionMergingOptions& options, RegionMergingGraph* pairsDone)
 {
   const std::size_t count = graph.VoxelCount();
   if (seeds.size() != count)
@@ -400,6 +412,10 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
     ++merges;
   }
   result.Regions = graph.DomainCount() - merges;
+  if (pairsDone)
+  {
+    pairsDone->ReleasePairs();
+  }
 
   // Flatten every chain, each node then pointing at its root, in parallel. A thread walking a
   // chain through v reads v's parent while another may be replacing it by v's root; both are
@@ -434,6 +450,20 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
     }
   });
   return result;
+}
+}
+
+RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
+                                 const std::vector<std::uint8_t>& seeds,
+                                 const RegionMergingOptions& options)
+{
+  return Merge(graph, seeds, options, nullptr);
+}
+
+RegionMergingResult MergeRegions(RegionMergingGraph&& graph, const std::vector<std::uint8_t>& seeds,
+                                 const RegionMergingOptions& options)
+{
+  return Merge(graph, seeds, options, &graph);
 }
 
 void QuantiseLevelsInto(const float* values, std::size_t count, float low, float high, int levels,

@@ -63,6 +63,12 @@ public:
    */
   RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
                      const std::vector<std::uint8_t>* domain = nullptr);
+  /// The same, taking the domain's storage (empty: every voxel) instead of copying it.
+  RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
+                     std::vector<std::uint8_t>&& domain);
+
+  /// Frees the sorted pair list (SortedPairs() is empty afterwards); see MergeRegions(&&).
+  void ReleasePairs() { std::vector<std::uint32_t>().swap(this->Pairs); }
 
   const std::array<int, 3>& Dimensions() const { return this->Dims; }
   std::size_t VoxelCount() const { return this->Levels.size(); }
@@ -77,6 +83,8 @@ public:
     const std::size_t v = pair / 3, axis = pair - 3 * v;
     return v + this->Strides[axis];
   }
+  /// The domain as given (a voxel is in it where non-zero); empty: every voxel.
+  const std::vector<std::uint8_t>& DomainValues() const { return this->Domain; }
   bool InDomainAt(std::size_t voxel) const { return this->Domain.empty() || this->Domain[voxel]; }
 
 private:
@@ -101,6 +109,15 @@ struct RegionMergingResult
  * Background); seeds outside the domain are ignored.
  */
 PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
+                                                        const std::vector<std::uint8_t>& seeds,
+                                                        const RegionMergingOptions& options);
+
+/**
+ * The same on a graph used once: its pair list (4 bytes per pair, about 12 per voxel) is freed
+ * as soon as SRM's pass over it ends, before the completion (AssignUnseeded) and the labelling
+ * allocate theirs, which lowers the peak memory. The result is the same as MergeRegions'.
+ */
+PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(RegionMergingGraph&& graph,
                                                         const std::vector<std::uint8_t>& seeds,
                                                         const RegionMergingOptions& options);
 

@@ -437,18 +437,13 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
   Release(input.Grey);
   const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
   Release(seeds);
-  const std::vector<std::uint8_t> subInside =
+  // The zones double as SRM's domain (OutsideZone is 0): the graph holds them, and they clip
+  // the result to the stroke's inside below.
+  std::vector<std::uint8_t> zones =
     inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
   Release(inside); // a byte per voxel of the whole volume, not needed beyond the box
-  std::vector<std::uint8_t> domain;
-  if (!subInside.empty())
-  {
-    domain.resize(subInside.size());
-    ForEachVoxel(domain.size(), [&](std::size_t v) { domain[v] = subInside[v] != OutsideZone; });
-  }
-  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims,
-                                                    domain.empty() ? nullptr : &domain);
-  Release(domain);
+  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims, std::move(zones));
+  const std::vector<std::uint8_t>& subInside = graph->DomainValues();
   clock.Lap("pairs");
   report(0.45, "region merging");
 
@@ -456,7 +451,10 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     RegionMergingOptions srm;
     srm.Q = q;
     srm.AssignUnseeded = options.AssignUnseeded && result.Lattice.Closed;
-    RegionMergingResult merged = MergeRegions(*graph, subSeeds, srm);
+    // One Q: the pairs are freed as soon as SRM is done with them (a lower peak); a ladder
+    // of Q shares them.
+    RegionMergingResult merged = options.Q > 0.0 ? MergeRegions(std::move(*graph), subSeeds, srm)
+                                                 : MergeRegions(*graph, subSeeds, srm);
     result.AssignedRegions = merged.Assigned;
     std::vector<std::uint8_t> mask = std::move(merged.Foreground);
     if (!subInside.empty())
@@ -491,10 +489,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     result.QUsed = options.CandidateQ[chosen];
     subMask = std::move(masks[chosen]);
   }
-  // The grey levels outlive the graph only where the boundary peel needs them.
-  const std::vector<std::uint8_t> peelLevels =
-    options.PeelBoundary && !options.KeepHoles ? graph->Intensities() : std::vector<std::uint8_t>();
-  graph.reset();
+  // The graph's grey levels (for the peel) and zones (for the clipping) serve the solid stage.
+  graph->ReleasePairs();
+  const std::vector<std::uint8_t>& peelLevels = graph->Intensities();
   clock.Lap("segmentation");
 
   if (!options.KeepHoles)
@@ -522,6 +519,7 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     }
     clock.Lap("solid");
   }
+  graph.reset();
   AssignLarge<std::uint8_t>(result.Mask, count, 0);
   Paste(subMask, box, input.Dims, result.Mask);
 
