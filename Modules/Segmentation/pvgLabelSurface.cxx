@@ -3,6 +3,8 @@
 #include "pvgLabelSurface.h"
 
 #include <algorithm>
+#include <array>
+#include <vector>
 
 #include <vtkDataArray.h>
 #include <vtkDiscreteFlyingEdges3D.h>
@@ -11,6 +13,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkTriangleMeshPointNormals.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowedSincPolyDataFilter.h>
@@ -35,19 +38,51 @@ vtkSmartPointer<vtkPolyData> LabelSurface(vtkImageData* mask, double label, int 
   {
     return surface;
   }
-  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1,
+            nz = extent[5] - extent[4] + 1;
   auto* bytes = vtkUnsignedCharArray::FastDownCast(labels);
-  for (vtkIdType id = 0, n = labels->GetNumberOfTuples(); id < n; ++id)
-  {
-    if (bytes ? bytes->GetValue(id) == label : labels->GetComponent(id, 0) == label)
+  // Each slice's box in parallel (row by row, through the byte pointer where there is one),
+  // then their union.
+  std::vector<std::array<int, 6>> slices(static_cast<std::size_t>(nz));
+  vtkSMPTools::For(0, nz, [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
     {
-      const int ijk[3] = { extent[0] + int(id % nx), extent[2] + int((id / nx) % ny),
-                           extent[4] + int(id / (vtkIdType(nx) * ny)) };
-      for (int a = 0; a < 3; ++a)
+      std::array<int, 6>& b = slices[k];
+      b = { extent[1] + 1, extent[0] - 1, extent[3] + 1, extent[2] - 1, 0, -1 };
+      for (int j = 0; j < ny; ++j)
       {
-        box[2 * a] = std::min(box[2 * a], ijk[a]);
-        box[2 * a + 1] = std::max(box[2 * a + 1], ijk[a]);
+        const vtkIdType row = vtkIdType(nx) * (j + vtkIdType(ny) * k);
+        const unsigned char* in = bytes ? bytes->GetPointer(row) : nullptr;
+        int first = -1, last = -1;
+        for (int i = 0; i < nx; ++i)
+        {
+          if (in ? in[i] == label : labels->GetComponent(row + i, 0) == label)
+          {
+            first = first < 0 ? i : first;
+            last = i;
+          }
+        }
+        if (first >= 0)
+        {
+          b[0] = std::min(b[0], extent[0] + first);
+          b[1] = std::max(b[1], extent[0] + last);
+          b[2] = std::min(b[2], extent[2] + j);
+          b[3] = std::max(b[3], extent[2] + j);
+          b[4] = b[5] = extent[4] + int(k);
+        }
       }
+    }
+  });
+  for (const auto& b : slices)
+  {
+    if (b[5] < b[4])
+    {
+      continue;
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = std::min(box[2 * a], b[2 * a]);
+      box[2 * a + 1] = std::max(box[2 * a + 1], b[2 * a + 1]);
     }
   }
   if (box[0] > box[1])

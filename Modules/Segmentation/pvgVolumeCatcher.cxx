@@ -260,12 +260,36 @@ std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks)
 std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
 {
   const std::size_t n = grid.Count();
-  const auto [lo, hi] = std::minmax_element(grid.Values, grid.Values + n);
+  // The range, in chunks in parallel (a serial pass over the volume was a tenth of the
+  // catch's instructions outside SRM under callgrind at 128^3).
+  constexpr std::size_t chunk = 1 << 20;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::pair<float, float>> ranges(chunks);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), [&](vtkIdType c0, vtkIdType c1) {
+    for (vtkIdType c = c0; c < c1; ++c)
+    {
+      const float* begin = grid.Values + std::size_t(c) * chunk;
+      const float* end = grid.Values + std::min(n, std::size_t(c + 1) * chunk);
+      float low = *begin, high = *begin;
+      for (const float* v = begin; v < end; ++v)
+      {
+        low = std::min(low, *v);
+        high = std::max(high, *v);
+      }
+      ranges[c] = { low, high };
+    }
+  });
+  float lo = ranges.empty() ? 0.0f : ranges[0].first, hi = lo;
+  for (const auto& r : ranges)
+  {
+    lo = std::min(lo, r.first);
+    hi = std::max(hi, r.second);
+  }
   const bool integral = std::all_of(grid.Values, grid.Values + std::min<std::size_t>(n, 100000),
                                     [](float v) { return v == std::floor(v); });
-  if (integral && *hi - *lo <= 255.0f)
+  if (integral && hi - lo <= 255.0f)
   {
-    return { *lo, *hi };
+    return { lo, hi };
   }
   // A subsample's percentiles: robust to a few outlying voxels, cheap on big volumes.
   std::vector<float> sample;

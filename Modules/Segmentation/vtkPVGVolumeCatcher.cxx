@@ -21,6 +21,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -212,7 +213,11 @@ int vtkPVGVolumeCatcher::RequestData(vtkInformation*, vtkInformationVector** inp
     vtkNew<vtkUnsignedCharArray> labels;
     labels->SetName("Mask");
     labels->SetNumberOfValues(static_cast<vtkIdType>(result.Mask.size()));
-    std::copy(result.Mask.begin(), result.Mask.end(), labels->GetPointer(0));
+    unsigned char* out = labels->GetPointer(0);
+    vtkSMPTools::For(
+      0, static_cast<vtkIdType>(result.Mask.size()), [&](vtkIdType begin, vtkIdType end) {
+        std::copy(result.Mask.begin() + begin, result.Mask.begin() + end, out + begin);
+      });
     mask->GetPointData()->SetScalars(labels);
     pvg::CopyVolumeHeader(input, mask);
     path->ShallowCopy(PathAndConstraints(result));

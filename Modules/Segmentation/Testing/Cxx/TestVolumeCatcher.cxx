@@ -20,11 +20,15 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <thread>
 
 namespace
 {
@@ -84,6 +88,51 @@ TEST(VolumeCatcher, CatchesTheBrainFromTheLeft)
     GTEST_SKIP() << "insighttoolkit5-examples head data not installed";
   }
   EXPECT_GE(CatchBrain(head, "left", 1, true), 0.85);
+}
+
+TEST(VolumeCatcher, OneThreadAndAllThreadsCatchTheSameVoxels)
+{
+  // The per-voxel passes, the pair list, the flattening of SRM's regions, the closing and the
+  // peel run in parallel; SRM's merge order is the serial one. The result must not depend on
+  // the number of threads: the same mask, voxel for voxel, and the same surface.
+  const Head head = LoadHead();
+  if (!head.T1)
+  {
+    GTEST_SKIP() << "insighttoolkit5-examples head data not installed";
+  }
+  double bounds[6];
+  head.T1->GetBounds(bounds);
+  const pvg::Camera camera = pvg::AnatomicalCamera(pvg::AnatomicalView::Anterior, bounds,
+                                                   pvg::PatientDirection(head.T1), 800, 600);
+  vtkNew<vtkPVGStroke> stroke;
+  stroke->SetStroke(pvg::testing::OutlineStroke(head.Brain, camera, 3.0, 4, true));
+  vtkNew<vtkPVGTransferFunctionPreset> preset;
+  ASSERT_TRUE(preset->Load("mri-head"));
+  auto catchWith = [&](int threads) {
+    vtkSMPTools::Initialize(threads);
+    vtkNew<vtkPVGVolumeCatcher> catcher;
+    catcher->SetInputData(head.T1);
+    catcher->SetStroke(stroke);
+    catcher->SetPreset(preset);
+    catcher->Update();
+    EXPECT_STREQ(catcher->GetErrorMessage(), "");
+    auto* labels =
+      vtkUnsignedCharArray::SafeDownCast(catcher->GetMask()->GetPointData()->GetScalars());
+    std::vector<unsigned char> mask;
+    if (labels)
+    {
+      mask.assign(labels->GetPointer(0), labels->GetPointer(0) + labels->GetNumberOfValues());
+    }
+    return std::make_pair(mask, catcher->GetSurface()->GetNumberOfPoints());
+  };
+  const auto serial = catchWith(1);
+  const auto parallel =
+    catchWith(static_cast<int>(std::max(2u, std::thread::hardware_concurrency())));
+  vtkSMPTools::Initialize(0); // back to the default for the tests that follow
+  ASSERT_FALSE(serial.first.empty());
+  EXPECT_GT(std::count(serial.first.begin(), serial.first.end(), 1), 50000);
+  EXPECT_TRUE(serial.first == parallel.first) << "the mask depends on the thread count";
+  EXPECT_EQ(serial.second, parallel.second);
 }
 
 TEST(VolumeCatcher, CatchesTheBrainFromAbove)
