@@ -255,7 +255,8 @@ std::vector<float> SquaredDistanceToMask(const std::vector<std::uint8_t>& mask,
 
 std::vector<std::uint8_t> DilateByBall(const std::vector<std::uint8_t>& mask,
                                        const std::array<int, 3>& dims,
-                                       const std::array<double, 3>& spacing, double radius)
+                                       const std::array<double, 3>& spacing, double radius,
+                                       DilationWorkspace* workspace)
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2], count = nx * ny * nz;
   if (mask.size() != count)
@@ -274,7 +275,20 @@ std::vector<std::uint8_t> DilateByBall(const std::vector<std::uint8_t>& mask,
   {
     window[a] = std::max(0, static_cast<int>(std::floor(radius / spacing[a])));
   }
-  std::vector<double> a = LargeVector<double>(count), b = LargeVector<double>(count);
+  // Every entry of a and b is written before it is read (the x pass fills a, the y pass b,
+  // the z pass a again), so borrowed storage needs no clearing, only the size.
+  DilationWorkspace local;
+  DilationWorkspace& work = workspace ? *workspace : local;
+  for (std::vector<double>* buffer : { &work.A, &work.B })
+  {
+    if (buffer->capacity() < count)
+    {
+      AssignLarge(*buffer, count);
+    }
+    buffer->resize(count);
+  }
+  std::vector<double>& a = work.A;
+  std::vector<double>& b = work.B;
   // Along x: the distance to the nearest mask voxel in the row, from two sweeps.
   vtkSMPTools::For(0, static_cast<vtkIdType>(ny * nz), [&](vtkIdType begin, vtkIdType end) {
     std::vector<long> left(nx);
@@ -338,7 +352,6 @@ std::vector<std::uint8_t> DilateByBall(const std::vector<std::uint8_t>& mask,
   };
   pass(a, b, 1);
   pass(b, a, 2);
-  std::vector<double>().swap(b);
   std::vector<std::uint8_t> out = LargeVector<std::uint8_t>(count);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
@@ -351,7 +364,8 @@ std::vector<std::uint8_t> DilateByBall(const std::vector<std::uint8_t>& mask,
 }
 
 std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
-                        const std::array<double, 3>& spacing, double radius)
+                        const std::array<double, 3>& spacing, double radius,
+                        DilationWorkspace* workspace)
 {
   const std::size_t count = std::size_t(dims[0]) * dims[1] * dims[2];
   if (mask.size() != count)
@@ -403,7 +417,9 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
 
   // Dilation: within the radius of the mask; then the erosion of the dilation: voxels farther
   // than the radius from everything outside it.
-  std::vector<std::uint8_t> outside = DilateByBall(work, size, spacing, radius);
+  DilationWorkspace local;
+  DilationWorkspace* scratch = workspace ? workspace : &local;
+  std::vector<std::uint8_t> outside = DilateByBall(work, size, spacing, radius, scratch);
   std::vector<std::uint8_t>().swap(work);
   vtkSMPTools::For(0, static_cast<vtkIdType>(workCount), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
@@ -411,7 +427,8 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
       outside[v] = !outside[v];
     }
   });
-  const std::vector<std::uint8_t> nearOutsideAll = DilateByBall(outside, size, spacing, radius);
+  const std::vector<std::uint8_t> nearOutsideAll =
+    DilateByBall(outside, size, spacing, radius, scratch);
   std::vector<std::uint8_t>().swap(outside);
   // Copy back what the closing added, each slice in parallel.
   std::vector<std::size_t> addedPerSlice(static_cast<std::size_t>(size[2]), 0);
@@ -453,7 +470,7 @@ std::size_t CloseByBall(std::vector<std::uint8_t>& mask, const std::array<int, 3
 std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask,
                              const std::vector<std::uint8_t>& levels,
                              const std::array<int, 3>& dims, const std::array<double, 3>& spacing,
-                             double radius, int* threshold)
+                             double radius, int* threshold, DilationWorkspace* workspace)
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2], count = nx * ny * nz;
   if (mask.size() != count || levels.size() != count)
@@ -468,7 +485,7 @@ std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& mask,
       band[v] = !mask[v];
     }
   });
-  band = DilateByBall(band, dims, spacing, radius);
+  band = DilateByBall(band, dims, spacing, radius, workspace);
   // The band's histogram, per slice in parallel, then summed.
   std::vector<std::array<double, 256>> slices(nz);
   vtkSMPTools::For(0, static_cast<vtkIdType>(nz), [&](vtkIdType k0, vtkIdType k1) {

@@ -45,13 +45,24 @@ PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(
   const std::array<double, 3>& spacing);
 
 /**
+ * Working storage of DilateByBall (two squared distances per voxel, 16 bytes), kept between
+ * dilations: a catch dilates three times, and fresh volume-sized memory costs the kernel's
+ * zeroing of every page on first touch. Reuse changes no result.
+ */
+struct DilationWorkspace
+{
+  std::vector<double> A, B;
+};
+
+/**
  * The dilation of `mask` by a ball of `radius` world units: 1 where the Euclidean distance to
  * the mask is at most the radius (SquaredDistanceToMask <= radius^2, computed with windows of
  * the radius only, so its cost grows with the radius instead of with the lines' lengths).
+ * `workspace` (optional) lends its storage.
  */
 PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> DilateByBall(
   const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
-  const std::array<double, 3>& spacing, double radius);
+  const std::array<double, 3>& spacing, double radius, DilationWorkspace* workspace = nullptr);
 
 /**
  * Peels the dark layer at a region's boundary (issue 14, the precision of the catcher): among
@@ -68,7 +79,8 @@ PVGSEGMENTATION_EXPORT std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& m
                                                     const std::vector<std::uint8_t>& levels,
                                                     const std::array<int, 3>& dims,
                                                     const std::array<double, 3>& spacing,
-                                                    double radius, int* threshold = nullptr);
+                                                    double radius, int* threshold = nullptr,
+                                                    DilationWorkspace* workspace = nullptr);
 
 /**
  * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid
@@ -77,7 +89,8 @@ PVGSEGMENTATION_EXPORT std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& m
  */
 PVGSEGMENTATION_EXPORT std::size_t CloseByBall(std::vector<std::uint8_t>& mask,
                                                const std::array<int, 3>& dims,
-                                               const std::array<double, 3>& spacing, double radius);
+                                               const std::array<double, 3>& spacing, double radius,
+                                               DilationWorkspace* workspace = nullptr);
 }
 
 #endif

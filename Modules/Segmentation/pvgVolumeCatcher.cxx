@@ -524,7 +524,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     // twice the error margin close, the closing never reaches beyond the stroke, and what the
     // region then encloses in 3D is filled.
     report(0.85, "filling holes");
-    result.ClosedVoxels = CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius);
+    DilationWorkspace workspace; // shared by the closing's two dilations and the peel's
+    result.ClosedVoxels =
+      CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius, &workspace);
     if (!subInside.empty())
     {
       const std::size_t before = CountNonZero(subMask);
@@ -538,8 +540,8 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
       // The dark shell (CSF, meninges, inner table of the skull) that the region took in front
       // of and behind the structure along the view, where no background seed bounds it: within
       // the error margin of the boundary, the boundary moves to the band's strongest edge.
-      result.PeeledVoxels =
-        PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing, result.BlurRadius);
+      result.PeeledVoxels = PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing,
+                                             result.BlurRadius, nullptr, &workspace);
     }
     clock.Lap("solid");
   }

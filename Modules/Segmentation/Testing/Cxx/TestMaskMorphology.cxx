@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -144,6 +145,32 @@ TEST(MaskMorphology, WindowedDilationEqualsTheExactTransformWithinItsRadius)
   EXPECT_THROW(pvg::DilateByBall(std::vector<std::uint8_t>(5), d, spacing, 1.0), pvg::Error);
 }
 
+TEST(MaskMorphology, ABorrowedWorkspaceChangesNoDilation)
+{
+  // The catcher lends one workspace to its three dilations, on grids of different sizes: what
+  // an earlier dilation left in it must not leak into a later one.
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> coin(0, 30);
+  const std::array<double, 3> spacing{ 1.0, 1.5, 2.2 };
+  pvg::DilationWorkspace workspace;
+  for (const std::array<int, 3> d :
+       { std::array<int, 3>{ 21, 17, 13 }, std::array<int, 3>{ 9, 8, 7 },
+         std::array<int, 3>{ 25, 19, 15 } })
+  {
+    std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2]);
+    for (auto& v : mask)
+      v = coin(random) == 0;
+    const auto alone = pvg::DilateByBall(mask, d, spacing, 3.3);
+    const auto borrowed = pvg::DilateByBall(mask, d, spacing, 3.3, &workspace);
+    ASSERT_TRUE(alone == borrowed) << d[0] << "x" << d[1] << "x" << d[2];
+    EXPECT_GT(std::count(alone.begin(), alone.end(), 1), std::count(mask.begin(), mask.end(), 1));
+    std::vector<std::uint8_t> closedAlone = mask, closedBorrowed = mask;
+    EXPECT_EQ(pvg::CloseByBall(closedAlone, d, spacing, 2.0),
+              pvg::CloseByBall(closedBorrowed, d, spacing, 2.0, &workspace));
+    ASSERT_TRUE(closedAlone == closedBorrowed);
+  }
+}
+
 TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
 {
   // A bright ball (200) in a dark shell (50) two voxels thick, the mask holding both, and a dark
@@ -157,7 +184,8 @@ TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
     for (int y = 0; y < d[1]; ++y)
       for (int x = 0; x < d[0]; ++x)
       {
-        const double r = std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
+        const double r =
+          std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
         const std::size_t v = Index(d, x, y, z);
         if (r <= 12.0)
         {
