@@ -10,6 +10,7 @@ set(classes
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
+  pvgBoundaryPeel.cxx
   pvgCatcherImages.cxx
   pvgDepthPath.cxx
   pvgLabelSurface.cxx

@@ -30,6 +30,13 @@
 
 namespace pvg
 {
+/**
+ * The inclusive index box [lo, hi] of the mask's non-zero voxels (hi[0] < 0 when there is
+ * none), each slice in parallel; with `normalise`, non-zero entries are set to 1 on the way.
+ */
+PVGSEGMENTATION_EXPORT void MaskBox(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+                                    bool normalise, std::array<int, 3>& lo, std::array<int, 3>& hi);
+
 /// Fills the background components that do not touch the grid's border (6-connectivity).
 /// Returns how many voxels were filled.
 PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask,

@@ -212,3 +212,47 @@ TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
   std::vector<std::uint8_t> wrong(7);
   EXPECT_THROW(pvg::PeelDarkBoundary(wrong, levels, d, spacing, 3.0), pvg::Error);
 }
+
+TEST(MaskMorphology, PeelOnTheMasksBoxEqualsThePeelOnTheWholeGrid)
+{
+  // The peel works on the mask's box grown by the band's reach. A noisy ball whose grown box is
+  // exactly its 33^3 grid (peeled on the whole grid) and the same ball placed in a 45^3 grid
+  // (peeled on its box) must lose the same voxels.
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> noise(-40, 40);
+  const std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
+  const std::array<int, 3> small{ 33, 33, 33 }, large{ 45, 45, 45 };
+  const int shift = 6;
+  std::vector<std::uint8_t> mask(std::size_t(33) * 33 * 33, 0), levels(mask.size(), 10);
+  std::vector<std::uint8_t> bigMask(std::size_t(45) * 45 * 45, 0), bigLevels(bigMask.size(), 10);
+  for (int z = 0; z < 33; ++z)
+    for (int y = 0; y < 33; ++y)
+      for (int x = 0; x < 33; ++x)
+      {
+        const double r =
+          std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
+        const std::size_t v = Index(small, x, y, z),
+                          w = Index(large, x + shift, y + shift, z + shift);
+        if (r <= 12.0)
+        {
+          mask[v] = bigMask[w] = 1;
+          levels[v] = bigLevels[w] =
+            static_cast<std::uint8_t>(std::clamp((r > 9.5 ? 60 : 170) + noise(random), 0, 255));
+        }
+      }
+  int threshold = -1, bigThreshold = -2;
+  const std::size_t removed = pvg::PeelDarkBoundary(mask, levels, small, spacing, 3.0, &threshold);
+  const std::size_t bigRemoved =
+    pvg::PeelDarkBoundary(bigMask, bigLevels, large, spacing, 3.0, &bigThreshold);
+  EXPECT_GT(removed, 500u);
+  EXPECT_EQ(removed, bigRemoved);
+  EXPECT_EQ(threshold, bigThreshold);
+  for (int z = 0; z < 33; ++z)
+    for (int y = 0; y < 33; ++y)
+      for (int x = 0; x < 33; ++x)
+      {
+        ASSERT_EQ(mask[Index(small, x, y, z)],
+                  bigMask[Index(large, x + shift, y + shift, z + shift)]);
+      }
+  EXPECT_EQ(std::count(bigMask.begin(), bigMask.end(), 1), std::count(mask.begin(), mask.end(), 1));
+}
