@@ -17,7 +17,8 @@
  *
  * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1);
  * continuing to completion (AssignUnseeded) adds 4 bytes per pair between distinct regions of
- * which one holds no seed (a small fraction of the pairs: most lie inside regions).
+ * which one holds no seed (a small fraction of the pairs: most lie inside regions); a graph
+ * used once (MergeRegions(RegionMergingGraph&&)) frees its pair list before that.
  */
 #ifndef pvgRegionMerging_h
 #define pvgRegionMerging_h
