@@ -30,6 +30,13 @@
 
 namespace pvg
 {
+/**
+ * The inclusive index box [lo, hi] of the mask's non-zero voxels (hi[0] < 0 when there is
+ * none), each slice in parallel; with `normalise`, non-zero entries are set to 1 on the way.
+ */
+PVGSEGMENTATION_EXPORT void MaskBox(std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
+                                    bool normalise, std::array<int, 3>& lo, std::array<int, 3>& hi);
+
 /// Fills the background components that do not touch the grid's border (6-connectivity).
 /// Returns how many voxels were filled.
 PVGSEGMENTATION_EXPORT std::size_t FillEnclosedHoles(std::vector<std::uint8_t>& mask,
@@ -45,13 +52,24 @@ PVGSEGMENTATION_EXPORT std::vector<float> SquaredDistanceToMask(
   const std::array<double, 3>& spacing);
 
 /**
+ * Working storage of DilateByBall (two squared distances per voxel, 16 bytes), kept between
+ * dilations: a catch dilates three times, and fresh volume-sized memory costs the kernel's
+ * zeroing of every page on first touch. Reuse changes no result.
+ */
+struct DilationWorkspace
+{
+  std::vector<double> A, B;
+};
+
+/**
  * The dilation of `mask` by a ball of `radius` world units: 1 where the Euclidean distance to
  * the mask is at most the radius (SquaredDistanceToMask <= radius^2, computed with windows of
  * the radius only, so its cost grows with the radius instead of with the lines' lengths).
+ * `workspace` (optional) lends its storage.
  */
 PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> DilateByBall(
   const std::vector<std::uint8_t>& mask, const std::array<int, 3>& dims,
-  const std::array<double, 3>& spacing, double radius);
+  const std::array<double, 3>& spacing, double radius, DilationWorkspace* workspace = nullptr);
 
 /**
  * Peels the dark layer at a region's boundary (issue 14, the precision of the catcher): among
@@ -68,7 +86,8 @@ PVGSEGMENTATION_EXPORT std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& m
                                                     const std::vector<std::uint8_t>& levels,
                                                     const std::array<int, 3>& dims,
                                                     const std::array<double, 3>& spacing,
-                                                    double radius, int* threshold = nullptr);
+                                                    double radius, int* threshold = nullptr,
+                                                    DilationWorkspace* workspace = nullptr);
 
 /**
  * The closing of `mask` by a ball of `radius` world units, united with `mask` (beyond the grid
@@ -77,7 +96,8 @@ PVGSEGMENTATION_EXPORT std::size_t PeelDarkBoundary(std::vector<std::uint8_t>& m
  */
 PVGSEGMENTATION_EXPORT std::size_t CloseByBall(std::vector<std::uint8_t>& mask,
                                                const std::array<int, 3>& dims,
-                                               const std::array<double, 3>& spacing, double radius);
+                                               const std::array<double, 3>& spacing, double radius,
+                                               DilationWorkspace* workspace = nullptr);
 }
 
 #endif

@@ -18,24 +18,34 @@ namespace pvg
 RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
                                        const std::array<int, 3>& dims,
                                        const std::vector<std::uint8_t>* domain)
+  : RegionMergingGraph(std::move(levels), dims,
+                       domain ? std::vector<std::uint8_t>(*domain) : std::vector<std::uint8_t>())
+{
+  if (domain && domain->empty() && !this->Levels.empty())
+  {
+    throw Error("region merging: intensity/domain size does not match the grid");
+  }
+}
+
+RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
+                                       const std::array<int, 3>& dims,
+                                       std::vector<std::uint8_t>&& domainValues)
   : Levels(std::move(levels))
+  , Domain(std::move(domainValues))
   , Dims(dims)
   , Strides{ 1, std::size_t(dims[0]), std::size_t(dims[0]) * std::size_t(dims[1]) }
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   const std::size_t count = nx * ny * nz;
-  if (this->Levels.size() != count || (domain && domain->size() != count))
+  if (this->Levels.size() != count || (!this->Domain.empty() && this->Domain.size() != count))
   {
     throw Error("region merging: intensity/domain size does not match the grid");
   }
+  const std::vector<std::uint8_t>* domain = this->Domain.empty() ? nullptr : &this->Domain;
   if (count * 3 > std::numeric_limits<std::uint32_t>::max())
   {
     throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
                      ")");
-  }
-  if (domain)
-  {
-    this->Domain = *domain;
   }
   auto inside = [&](std::size_t v) { return !domain || (*domain)[v] != 0; };
   const std::uint8_t* I = this->Levels.data();
@@ -328,9 +338,11 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, Node* nodes)
 }
 }
 
-RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
-                                 const std::vector<std::uint8_t>& seeds,
-                                 const RegionMergingOptions& options)
+namespace
+{
+// Constrained SRM; `pairsDone` (if any) is called once the sorted pairs are no longer needed.
+RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std::uint8_t>& seeds,
+                          const RegionMergingOptions& options, RegionMergingGraph* pairsDone)
 {
   const std::size_t count = graph.VoxelCount();
   if (seeds.size() != count)
@@ -400,12 +412,27 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
     ++merges;
   }
   result.Regions = graph.DomainCount() - merges;
-
-  // Flatten every chain (sequentially: Find compresses): each node then points at its root.
-  for (std::size_t v = 0; v < count; ++v)
+  if (pairsDone)
   {
-    nodes[v].Parent = Find(nodes, static_cast<std::uint32_t>(v));
+    pairsDone->ReleasePairs();
   }
+
+  // Flatten every chain, each node then pointing at its root, in parallel. A thread walking a
+  // chain through v reads v's parent while another may be replacing it by v's root; both are
+  // ancestors of v, so every walk ends at the same root (roots are never written). The parent
+  // fields are therefore read and written atomically (relaxed: free on x86) to make that race
+  // well defined.
+  vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      std::uint32_t root = __atomic_load_n(&nodes[v].Parent, __ATOMIC_RELAXED);
+      for (std::uint32_t up; (up = __atomic_load_n(&nodes[root].Parent, __ATOMIC_RELAXED)) != root;)
+      {
+        root = up;
+      }
+      __atomic_store_n(&nodes[v].Parent, root, __ATOMIC_RELAXED);
+    }
+  });
   if (options.AssignUnseeded)
   {
     result.Assigned = CompleteMerging(graph, nodes);
@@ -424,22 +451,43 @@ RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
   });
   return result;
 }
+}
+
+RegionMergingResult MergeRegions(const RegionMergingGraph& graph,
+                                 const std::vector<std::uint8_t>& seeds,
+                                 const RegionMergingOptions& options)
+{
+  return Merge(graph, seeds, options, nullptr);
+}
+
+RegionMergingResult MergeRegions(RegionMergingGraph&& graph, const std::vector<std::uint8_t>& seeds,
+                                 const RegionMergingOptions& options)
+{
+  return Merge(graph, seeds, options, &graph);
+}
+
+void QuantiseLevelsInto(const float* values, std::size_t count, float low, float high, int levels,
+                        std::uint8_t* out)
+{
+  const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;
+  const float top = float(levels - 1);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    // Clamped first, then rounded half up (t >= 0, its fraction exact): the same as lround
+    // then clamp, without the library call.
+    const float t = std::clamp((values[i] - low) * scale, 0.0f, top);
+    const int whole = static_cast<int>(t);
+    out[i] = static_cast<std::uint8_t>(whole + (t - float(whole) >= 0.5f ? 1 : 0));
+  }
+}
 
 std::vector<std::uint8_t> QuantiseLevels(const float* values, std::size_t count, float low,
                                          float high, int levels)
 {
   std::vector<std::uint8_t> out = LargeVector<std::uint8_t>(count);
-  const float scale = high > low ? float(levels - 1) / (high - low) : 0.0f;
-  const float top = float(levels - 1);
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      // Clamped first, then rounded half up (t >= 0, its fraction exact): the same as lround
-      // then clamp, without the library call.
-      const float t = std::clamp((values[i] - low) * scale, 0.0f, top);
-      const int whole = static_cast<int>(t);
-      out[i] = static_cast<std::uint8_t>(whole + (t - float(whole) >= 0.5f ? 1 : 0));
-    }
+    QuantiseLevelsInto(values + begin, std::size_t(end - begin), low, high, levels,
+                       out.data() + begin);
   });
   return out;
 }

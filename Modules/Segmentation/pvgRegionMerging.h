@@ -17,7 +17,8 @@
  *
  * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1);
  * continuing to completion (AssignUnseeded) adds 4 bytes per pair between distinct regions of
- * which one holds no seed (a small fraction of the pairs: most lie inside regions).
+ * which one holds no seed (a small fraction of the pairs: most lie inside regions); a graph
+ * used once (MergeRegions(RegionMergingGraph&&)) frees its pair list before that.
  */
 #ifndef pvgRegionMerging_h
 #define pvgRegionMerging_h
@@ -63,6 +64,12 @@ public:
    */
   RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
                      const std::vector<std::uint8_t>* domain = nullptr);
+  /// The same, taking the domain's storage (empty: every voxel) instead of copying it.
+  RegionMergingGraph(std::vector<std::uint8_t> levels, const std::array<int, 3>& dims,
+                     std::vector<std::uint8_t>&& domain);
+
+  /// Frees the sorted pair list (SortedPairs() is empty afterwards); see MergeRegions(&&).
+  void ReleasePairs() { std::vector<std::uint32_t>().swap(this->Pairs); }
 
   const std::array<int, 3>& Dimensions() const { return this->Dims; }
   std::size_t VoxelCount() const { return this->Levels.size(); }
@@ -77,6 +84,8 @@ public:
     const std::size_t v = pair / 3, axis = pair - 3 * v;
     return v + this->Strides[axis];
   }
+  /// The domain as given (a voxel is in it where non-zero); empty: every voxel.
+  const std::vector<std::uint8_t>& DomainValues() const { return this->Domain; }
   bool InDomainAt(std::size_t voxel) const { return this->Domain.empty() || this->Domain[voxel]; }
 
 private:
@@ -104,10 +113,23 @@ PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph
                                                         const std::vector<std::uint8_t>& seeds,
                                                         const RegionMergingOptions& options);
 
+/**
+ * The same on a graph used once: its pair list (4 bytes per pair, about 12 per voxel) is freed
+ * as soon as SRM's pass over it ends, before the completion (AssignUnseeded) and the labelling
+ * allocate theirs, which lowers the peak memory. The result is the same as MergeRegions'.
+ */
+PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(RegionMergingGraph&& graph,
+                                                        const std::vector<std::uint8_t>& seeds,
+                                                        const RegionMergingOptions& options);
+
 /// Quantises values linearly from [low, high] to [0, levels), clamping outside.
 PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> QuantiseLevels(const float* values,
                                                                 std::size_t count, float low,
                                                                 float high, int levels = 256);
+
+/// QuantiseLevels of `count` values into `out` (on the calling thread).
+PVGSEGMENTATION_EXPORT void QuantiseLevelsInto(const float* values, std::size_t count, float low,
+                                               float high, int levels, std::uint8_t* out);
 }
 
 #endif

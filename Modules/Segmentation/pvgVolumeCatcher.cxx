@@ -107,14 +107,38 @@ std::vector<T> Crop(const std::vector<T>& full, const std::array<int, 3>& dims, 
 {
   const auto size = box.Size();
   std::vector<T> out = LargeVector<T>(std::size_t(size[0]) * size[1] * size[2]);
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-    {
-      const auto* src = full.data() + box.Lo[0] +
-        std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
-      std::copy(src, src + size[0],
-                out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
-    }
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const auto* src = full.data() + box.Lo[0] +
+          std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+        std::copy(src, src + size[0],
+                  out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+      }
+  });
+  return out;
+}
+
+// The grey values of a box quantised to 256 levels over `range` (QuantiseLevels of Crop,
+// without the box's float copy).
+std::vector<std::uint8_t> CropQuantised(const std::vector<float>& full,
+                                        const std::array<int, 3>& dims, const Box& box,
+                                        const std::pair<float, float>& range)
+{
+  const auto size = box.Size();
+  std::vector<std::uint8_t> out =
+    LargeVector<std::uint8_t>(std::size_t(size[0]) * size[1] * size[2]);
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const float* src = full.data() + box.Lo[0] +
+          std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k));
+        QuantiseLevelsInto(src, std::size_t(size[0]), range.first, range.second, 256,
+                           out.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k));
+      }
+  });
   return out;
 }
 
@@ -122,14 +146,17 @@ void Paste(const std::vector<std::uint8_t>& part, const Box& box, const std::arr
            std::vector<std::uint8_t>& full)
 {
   const auto size = box.Size();
-  for (int k = 0; k < size[2]; ++k)
-    for (int j = 0; j < size[1]; ++j)
-    {
-      const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
-      std::copy(src, src + size[0],
-                full.data() + box.Lo[0] +
-                  std::size_t(dims[0]) * (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
-    }
+  vtkSMPTools::For(0, size[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+      for (int j = 0; j < size[1]; ++j)
+      {
+        const auto* src = part.data() + std::size_t(size[0]) * (j + std::size_t(size[1]) * k);
+        std::copy(src, src + size[0],
+                  full.data() + box.Lo[0] +
+                    std::size_t(dims[0]) *
+                      (box.Lo[1] + j + std::size_t(dims[1]) * (box.Lo[2] + k)));
+      }
+  });
 }
 
 // f(v) for every v in [0, count), in parallel (the per-voxel passes over the whole grid).
@@ -154,8 +181,8 @@ std::size_t CountNonZero(const std::vector<std::uint8_t>& values)
     {
       const auto* begin = values.data() + std::size_t(c) * chunk;
       const auto* end = values.data() + std::min(values.size(), std::size_t(c + 1) * chunk);
-      partial[c] = static_cast<std::size_t>(
-        std::count_if(begin, end, [](std::uint8_t v) { return v != 0; }));
+      partial[c] =
+        static_cast<std::size_t>(std::count_if(begin, end, [](std::uint8_t v) { return v != 0; }));
     }
   });
   std::size_t total = 0;
@@ -233,12 +260,36 @@ std::size_t ChooseStableQ(const std::vector<std::vector<std::uint8_t>>& masks)
 std::pair<float, float> SegmentationRange(const ScalarGrid& grid)
 {
   const std::size_t n = grid.Count();
-  const auto [lo, hi] = std::minmax_element(grid.Values, grid.Values + n);
+  // The range, in chunks in parallel (a serial pass over the volume was a tenth of the
+  // catch's instructions outside SRM under callgrind at 128^3).
+  constexpr std::size_t chunk = 1 << 20;
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  std::vector<std::pair<float, float>> ranges(chunks);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(chunks), [&](vtkIdType c0, vtkIdType c1) {
+    for (vtkIdType c = c0; c < c1; ++c)
+    {
+      const float* begin = grid.Values + std::size_t(c) * chunk;
+      const float* end = grid.Values + std::min(n, std::size_t(c + 1) * chunk);
+      float low = *begin, high = *begin;
+      for (const float* v = begin; v < end; ++v)
+      {
+        low = std::min(low, *v);
+        high = std::max(high, *v);
+      }
+      ranges[c] = { low, high };
+    }
+  });
+  float lo = ranges.empty() ? 0.0f : ranges[0].first, hi = lo;
+  for (const auto& r : ranges)
+  {
+    lo = std::min(lo, r.first);
+    hi = std::max(hi, r.second);
+  }
   const bool integral = std::all_of(grid.Values, grid.Values + std::min<std::size_t>(n, 100000),
                                     [](float v) { return v == std::floor(v); });
-  if (integral && *hi - *lo <= 255.0f)
+  if (integral && hi - lo <= 255.0f)
   {
-    return { *lo, *hi };
+    return { lo, hi };
   }
   // A subsample's percentiles: robust to a few outlying voxels, cheap on big volumes.
   std::vector<float> sample;
@@ -406,25 +457,17 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     throw InputError("the stroke encloses no voxel of the volume");
   }
   const std::array<int, 3> subDims = box.Size();
-  std::vector<float> subGrey = Crop(input.Grey, input.Dims, box);
+  std::vector<std::uint8_t> levels = CropQuantised(input.Grey, input.Dims, box, range);
   Release(input.Grey);
   const std::vector<std::uint8_t> subSeeds = Crop(seeds, input.Dims, box);
   Release(seeds);
-  const std::vector<std::uint8_t> subInside =
+  // The zones double as SRM's domain (OutsideZone is 0): the graph holds them, and they clip
+  // the result to the stroke's inside below.
+  std::vector<std::uint8_t> zones =
     inside.empty() ? std::vector<std::uint8_t>() : Crop(inside, input.Dims, box);
   Release(inside); // a byte per voxel of the whole volume, not needed beyond the box
-  std::vector<std::uint8_t> domain;
-  if (!subInside.empty())
-  {
-    domain.resize(subInside.size());
-    ForEachVoxel(domain.size(), [&](std::size_t v) { domain[v] = subInside[v] != OutsideZone; });
-  }
-  std::vector<std::uint8_t> levels =
-    QuantiseLevels(subGrey.data(), subGrey.size(), range.first, range.second, 256);
-  Release(subGrey);
-  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims,
-                                                    domain.empty() ? nullptr : &domain);
-  Release(domain);
+  auto graph = std::make_unique<RegionMergingGraph>(std::move(levels), subDims, std::move(zones));
+  const std::vector<std::uint8_t>& subInside = graph->DomainValues();
   clock.Lap("pairs");
   report(0.45, "region merging");
 
@@ -432,7 +475,10 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     RegionMergingOptions srm;
     srm.Q = q;
     srm.AssignUnseeded = options.AssignUnseeded && result.Lattice.Closed;
-    RegionMergingResult merged = MergeRegions(*graph, subSeeds, srm);
+    // One Q: the pairs are freed as soon as SRM is done with them (a lower peak); a ladder
+    // of Q shares them.
+    RegionMergingResult merged = options.Q > 0.0 ? MergeRegions(std::move(*graph), subSeeds, srm)
+                                                 : MergeRegions(*graph, subSeeds, srm);
     result.AssignedRegions = merged.Assigned;
     std::vector<std::uint8_t> mask = std::move(merged.Foreground);
     if (!subInside.empty())
@@ -467,10 +513,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     result.QUsed = options.CandidateQ[chosen];
     subMask = std::move(masks[chosen]);
   }
-  // The grey levels outlive the graph only where the boundary peel needs them.
-  const std::vector<std::uint8_t> peelLevels =
-    options.PeelBoundary && !options.KeepHoles ? graph->Intensities() : std::vector<std::uint8_t>();
-  graph.reset();
+  // The graph's grey levels (for the peel) and zones (for the clipping) serve the solid stage.
+  graph->ReleasePairs();
+  const std::vector<std::uint8_t>& peelLevels = graph->Intensities();
   clock.Lap("segmentation");
 
   if (!options.KeepHoles)
@@ -479,7 +524,9 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     // twice the error margin close, the closing never reaches beyond the stroke, and what the
     // region then encloses in 3D is filled.
     report(0.85, "filling holes");
-    result.ClosedVoxels = CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius);
+    DilationWorkspace workspace; // shared by the closing's two dilations and the peel's
+    result.ClosedVoxels =
+      CloseByBall(subMask, subDims, input.Spacing, result.BlurRadius, &workspace);
     if (!subInside.empty())
     {
       const std::size_t before = CountNonZero(subMask);
@@ -494,10 +541,11 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
       // of and behind the structure along the view, where no background seed bounds it: within
       // the error margin of the boundary, the boundary moves to the band's strongest edge.
       result.PeeledVoxels = PeelDarkBoundary(subMask, peelLevels, subDims, input.Spacing,
-                                             result.BlurRadius);
+                                             result.BlurRadius, nullptr, &workspace);
     }
     clock.Lap("solid");
   }
+  graph.reset();
   AssignLarge<std::uint8_t>(result.Mask, count, 0);
   Paste(subMask, box, input.Dims, result.Mask);
 

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -144,6 +145,32 @@ TEST(MaskMorphology, WindowedDilationEqualsTheExactTransformWithinItsRadius)
   EXPECT_THROW(pvg::DilateByBall(std::vector<std::uint8_t>(5), d, spacing, 1.0), pvg::Error);
 }
 
+TEST(MaskMorphology, ABorrowedWorkspaceChangesNoDilation)
+{
+  // The catcher lends one workspace to its three dilations, on grids of different sizes: what
+  // an earlier dilation left in it must not leak into a later one.
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> coin(0, 30);
+  const std::array<double, 3> spacing{ 1.0, 1.5, 2.2 };
+  pvg::DilationWorkspace workspace;
+  for (const std::array<int, 3> d :
+       { std::array<int, 3>{ 21, 17, 13 }, std::array<int, 3>{ 9, 8, 7 },
+         std::array<int, 3>{ 25, 19, 15 } })
+  {
+    std::vector<std::uint8_t> mask(std::size_t(d[0]) * d[1] * d[2]);
+    for (auto& v : mask)
+      v = coin(random) == 0;
+    const auto alone = pvg::DilateByBall(mask, d, spacing, 3.3);
+    const auto borrowed = pvg::DilateByBall(mask, d, spacing, 3.3, &workspace);
+    ASSERT_TRUE(alone == borrowed) << d[0] << "x" << d[1] << "x" << d[2];
+    EXPECT_GT(std::count(alone.begin(), alone.end(), 1), std::count(mask.begin(), mask.end(), 1));
+    std::vector<std::uint8_t> closedAlone = mask, closedBorrowed = mask;
+    EXPECT_EQ(pvg::CloseByBall(closedAlone, d, spacing, 2.0),
+              pvg::CloseByBall(closedBorrowed, d, spacing, 2.0, &workspace));
+    ASSERT_TRUE(closedAlone == closedBorrowed);
+  }
+}
+
 TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
 {
   // A bright ball (200) in a dark shell (50) two voxels thick, the mask holding both, and a dark
@@ -157,7 +184,8 @@ TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
     for (int y = 0; y < d[1]; ++y)
       for (int x = 0; x < d[0]; ++x)
       {
-        const double r = std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
+        const double r =
+          std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
         const std::size_t v = Index(d, x, y, z);
         if (r <= 12.0)
         {
@@ -183,4 +211,48 @@ TEST(MaskMorphology, PeelRemovesTheDarkShellButNotAnEnclosedDarkCavity)
   EXPECT_FALSE(mask[Index(d, 16, 16, 27)]) << "the shell is peeled";
   std::vector<std::uint8_t> wrong(7);
   EXPECT_THROW(pvg::PeelDarkBoundary(wrong, levels, d, spacing, 3.0), pvg::Error);
+}
+
+TEST(MaskMorphology, PeelOnTheMasksBoxEqualsThePeelOnTheWholeGrid)
+{
+  // The peel works on the mask's box grown by the band's reach. A noisy ball whose grown box is
+  // exactly its 33^3 grid (peeled on the whole grid) and the same ball placed in a 45^3 grid
+  // (peeled on its box) must lose the same voxels.
+  std::mt19937 random(3);
+  std::uniform_int_distribution<int> noise(-40, 40);
+  const std::array<double, 3> spacing{ 1.0, 1.0, 1.0 };
+  const std::array<int, 3> small{ 33, 33, 33 }, large{ 45, 45, 45 };
+  const int shift = 6;
+  std::vector<std::uint8_t> mask(std::size_t(33) * 33 * 33, 0), levels(mask.size(), 10);
+  std::vector<std::uint8_t> bigMask(std::size_t(45) * 45 * 45, 0), bigLevels(bigMask.size(), 10);
+  for (int z = 0; z < 33; ++z)
+    for (int y = 0; y < 33; ++y)
+      for (int x = 0; x < 33; ++x)
+      {
+        const double r =
+          std::sqrt(double((x - 16) * (x - 16) + (y - 16) * (y - 16) + (z - 16) * (z - 16)));
+        const std::size_t v = Index(small, x, y, z),
+                          w = Index(large, x + shift, y + shift, z + shift);
+        if (r <= 12.0)
+        {
+          mask[v] = bigMask[w] = 1;
+          levels[v] = bigLevels[w] =
+            static_cast<std::uint8_t>(std::clamp((r > 9.5 ? 60 : 170) + noise(random), 0, 255));
+        }
+      }
+  int threshold = -1, bigThreshold = -2;
+  const std::size_t removed = pvg::PeelDarkBoundary(mask, levels, small, spacing, 3.0, &threshold);
+  const std::size_t bigRemoved =
+    pvg::PeelDarkBoundary(bigMask, bigLevels, large, spacing, 3.0, &bigThreshold);
+  EXPECT_GT(removed, 500u);
+  EXPECT_EQ(removed, bigRemoved);
+  EXPECT_EQ(threshold, bigThreshold);
+  for (int z = 0; z < 33; ++z)
+    for (int y = 0; y < 33; ++y)
+      for (int x = 0; x < 33; ++x)
+      {
+        ASSERT_EQ(mask[Index(small, x, y, z)],
+                  bigMask[Index(large, x + shift, y + shift, z + shift)]);
+      }
+  EXPECT_EQ(std::count(bigMask.begin(), bigMask.end(), 1), std::count(mask.begin(), mask.end(), 1));
 }
