@@ -143,23 +143,24 @@ class TopologyTest(unittest.TestCase):
         self.assertIn("at most 6 subdivision levels", result.stderr)
         self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
         self.assertFalse(os.path.exists(mesh))
-        # A device that never ends and a contour of 200,000 points: refused quickly.
-        start = time.monotonic()
-        result = run("topology", "/dev/urandom", "--count")
-        self.assertEqual(result.returncode, 2)
-        self.assertIn("larger than 64 MiB", result.stderr)
+        # A device that never ends and a contour of 200,000 points: each refused within the
+        # 20 s that issue 9 allows a bad input (per run: three runs together took 20.6 s on
+        # the loaded 2-core machine, mostly start-up).
+        def refused(path, message):
+            start = time.monotonic()
+            result = run("topology", path, "--count")
+            self.assertLess(time.monotonic() - start, 20.0)
+            self.assertEqual(result.returncode, 2)
+            self.assertIn(message, result.stderr)
+
+        refused("/dev/urandom", "larger than 64 MiB")
         big = self.out("big.json")
         with open(big, "w") as f:
             json.dump({"slices": [{"z": 0, "contours": [circle(100, 200000)]}]}, f)
-        result = run("topology", big, "--count")
-        self.assertEqual(result.returncode, 2)
-        self.assertIn("200000 points; at most 20000 per slice", result.stderr)
+        refused(big, "200000 points; at most 20000 per slice")
         with open(big, "w") as f:
             json.dump({"slices": [{"z": 0, "contours": [circle(100, 3000)]}]}, f)
-        result = run("topology", big, "--count")
-        self.assertEqual(result.returncode, 2)
-        self.assertIn("3000 points; at most 2000 per contour", result.stderr)
-        self.assertLess(time.monotonic() - start, 20.0)
+        refused(big, "3000 points; at most 2000 per contour")
 
     def test_liver_every_8_mm(self):
         liver = os.path.join(CGAL, "liver.inr.gz")
