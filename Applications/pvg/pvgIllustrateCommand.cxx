@@ -277,6 +277,12 @@ int Illustrate(const pvg::cli::Arguments& args)
     j["seed"] = std::to_string(rr.Seed);
     j["analysis_seconds"] = ready.AnalysisSeconds;
     j["depth_field_solve_seconds"] = ready.FieldSeconds;
+    if (ready.Flow)
+    {
+      j["flow_method"] = ready.Flow->Method();
+      j["flow_guidance_seconds"] = rr.GuidanceSeconds;
+      j["singular_flow_pixels"] = rr.SingularPixels;
+    }
     if (!rr.Note.empty())
     {
       j["note"] = rr.Note;

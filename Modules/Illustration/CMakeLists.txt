@@ -13,6 +13,7 @@ set(sources
   pvgIllustrationSection.cxx
   pvgIllustrationTexture.cxx
   pvgLayeredGuidance.cxx
+  pvgOrientedGuidance.cxx
   pvgPointInMesh.cxx
   pvgReferenceCube.cxx
   pvgSectionGrid.cxx
@@ -22,6 +23,7 @@ set(headers
   pvgIllustrationModel.h
   pvgIllustrationSection.h
   pvgLayeredGuidance.h
+  pvgOrientedGuidance.h
   pvgPointInMesh.h
   pvgReferenceCube.h
   pvgSectionGrid.h

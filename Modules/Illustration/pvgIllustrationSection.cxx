@@ -73,6 +73,46 @@ std::vector<unsigned char> ResampleMask(const std::vector<unsigned char>& mask, 
   return out;
 }
 
+// Oriented guidance on the section (dissertation, section 4.4.3): per pixel of the mask its
+// slant bin as a control value ((bin + 0.5) / bins, the slices' levels) and the flow projected
+// onto the section as the direction of the reference's x axis. The section's axes at a pixel
+// are central differences of the grid's points.
+void OrientedGuidanceImages(const FlowField& flow, const SectionGrid& grid,
+                            const std::vector<unsigned char>& mask, int bins,
+                            SynthesisImage& control, SynthesisImage& direction,
+                            std::size_t& singular)
+{
+  const int W = grid.Width(), H = grid.Height();
+  control = SynthesisImage(W, H, 1, 0.5f / bins);
+  direction = SynthesisImage(W, H, 2);
+  std::vector<unsigned char> random(static_cast<std::size_t>(W) * H, 0);
+  vtkSMPTools::For(0, H, [&](int y0, int y1) {
+    for (int y = y0; y < y1; ++y)
+    {
+      for (int x = 0; x < W; ++x)
+      {
+        const std::size_t i = static_cast<std::size_t>(y) * W + x;
+        float* d = direction.Values.data() + 2 * i;
+        d[0] = 1.0f;
+        d[1] = 0.0f;
+        if (!mask[i])
+        {
+          continue;
+        }
+        const double cx = x + 0.5, cy = y + 0.5;
+        const Vec3 ex = Normalized(Sub(grid.PointAt(cx + 0.5, cy), grid.PointAt(cx - 0.5, cy)));
+        const Vec3 ey = Normalized(Sub(grid.PointAt(cx, cy + 0.5), grid.PointAt(cx, cy - 0.5)));
+        const OrientedTarget t = OrientedTargetAt(flow, grid.PointAt(cx, cy), ex, ey, bins - 1);
+        control.Values[i] = static_cast<float>((t.Bin + 0.5) / bins);
+        d[0] = t.DirectionX;
+        d[1] = t.DirectionY;
+        random[i] = t.Singular;
+      }
+    }
+  });
+  singular = static_cast<std::size_t>(std::count(random.begin(), random.end(), 1));
+}
+
 // RGB of a (grey, RGB) pixel.
 void ToRGB(const float* in, int channels, float* out)
 {
@@ -152,8 +192,25 @@ PreparedIllustration::PreparedIllustration(const IllustrationModel& model,
         prepared.Exemplar = std::make_unique<TextureExemplar>(colour, exemplarOptions);
         if (t.Type == TextureType::Oriented)
         {
-          prepared.Note = "oriented textures are not synthesized yet: synthesized as isotropic "
-                          "from its rectangle, flow arrows ignored";
+          // Section 4.4.3: the top face from the rectangle, the volume's slices by slant (one
+          // exemplar, one control level per slant), the flow from the arrows.
+          const std::size_t index = static_cast<std::size_t>(&r - model.Regions.data());
+          const std::uint64_t seed = Mix(model.Digest ^ Mix(0x6f7269656e746564ULL + index));
+          prepared.Slices = std::make_unique<OrientedReference>(
+            MakeOrientedReference(*prepared.Exemplar, seed, options.Oriented));
+          ExemplarOptions sliceOptions = exemplarOptions;
+          sliceOptions.DepthLevels = prepared.Slices->Bins;
+          prepared.SliceExemplar =
+            std::make_unique<TextureExemplar>(prepared.Slices->Slices, sliceOptions,
+                                              &prepared.Slices->Control,
+                                              &prepared.Slices->Admissible);
+          const auto b = model.Bounds();
+          const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+          prepared.Flow.emplace(t.Arrows, size, options.Oriented);
+          if (prepared.Flow->Method() != "thin-plate 3D")
+          {
+            prepared.Note = "flow arrows do not span 3D: flow by " + prepared.Flow->Method();
+          }
         }
       }
     }
@@ -314,13 +371,23 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
       }
       report.FieldSeconds = SecondsSince(fieldStart);
     }
+    SynthesisImage direction;
+    if (ready.Flow)
+    {
+      const auto guidanceStart = std::chrono::steady_clock::now();
+      OrientedGuidanceImages(*ready.Flow, grid, mask, ready.Slices->Bins, control, direction,
+                             report.SingularPixels);
+      report.GuidanceSeconds = SecondsSince(guidanceStart);
+    }
     SynthesisOptions so;
     so.Width = W;
     so.Height = H;
     so.Seed = report.Seed;
     so.FinestLevel = level;
     so.Mask = &mask;
-    so.TargetControl = ready.Field ? &control : nullptr;
+    so.TargetControl = (ready.Field || ready.Flow) ? &control : nullptr;
+    so.TargetDirection = ready.Flow ? &direction : nullptr;
+    so.OrderByControl = !ready.Flow;
     if (options.Progress)
     {
       const double base = static_cast<double>(donePixels) / std::max<std::size_t>(1, totalPixels);
@@ -330,15 +397,17 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
         return options.Progress(base + span * done);
       };
     }
-    const SynthesisResult result = SynthesizeTexture(*ready.Exemplar, so);
+    const TextureExemplar& exemplar = ready.Flow ? *ready.SliceExemplar : *ready.Exemplar;
+    const SynthesisResult result = SynthesizeTexture(exemplar, so);
     if (result.Aborted)
     {
       throw Error("synthesis of region '" + region.Name + "' was stopped");
     }
     donePixels += fullPixels[r];
     const SynthesisLevel& out = result.Output;
-    const ExemplarLevel& ex = ready.Exemplar->Level(level);
+    const ExemplarLevel& ex = exemplar.Level(level);
     const int rw = ex.Colour.Width;
+    const int rw0 = ready.Exemplar->Level(0).Colour.Width;
     const RegionTexture& t = region.Texture;
     for (std::size_t i = 0; i < m; ++i)
     {
@@ -351,7 +420,17 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
             section.Colour.Values.data() + i * 3);
       // The exemplar pixel back to the reference image's pixel.
       const int s = out.Source[i];
-      const double ex0 = (s % rw) * f + 0.5 * f, ey0 = (s / rw) * f + 0.5 * f;
+      double ex0 = (s % rw) * f + 0.5 * f, ey0 = (s / rw) * f + 0.5 * f;
+      if (ready.Slices)
+      {
+        // A slice pixel back to the rectangle's pixel its top-face pixel came from.
+        const int sw = ready.Slices->Slices.Width, sh = ready.Slices->Slices.Height;
+        const int sx = std::min(static_cast<int>(ex0), sw - 1);
+        const int sy = std::min(static_cast<int>(ey0), sh - 1);
+        const int rs = ready.Slices->Source[static_cast<std::size_t>(sy) * sw + sx];
+        ex0 = rs % rw0 + 0.5;
+        ey0 = rs / rw0 + 0.5;
+      }
       const int ix =
         std::clamp(ready.OffsetX + static_cast<int>(ex0 / ready.Scale), 0, t.Reference.Width - 1);
       const int iy =

@@ -15,8 +15,10 @@
  *   pixels of the target pixel's depth level (32 levels, indexed beforehand), neighbourhoods
  *   are sampled in the frame of each map's gradient (so the target neighbourhood is rotated
  *   until the two gradients agree), and pixels are visited in order of depth;
- * - oriented (4.4.3): not implemented yet; such a region is synthesized as an isotropic one
- *   from its rectangle (its flow arrows are ignored) and the report says so.
+ * - oriented (4.4.3): against the slice of the region's reference volume (its top face, made
+ *   from the rectangle, swept along the flow) at each pixel's slant to the flow field (the
+ *   arrows interpolated), the neighbourhood rotated so that the projected flow agrees
+ *   (pvgOrientedGuidance.h).
  *
  * Beyond the dissertation: synthesis is seeded from the model's digest and the stroke, so the
  * same cut always gives the same bytes, whatever the thread count; every pixel records the
@@ -33,6 +35,7 @@
 #include "pvgIllustrationModel.h"
 #include "pvgLayeredGuidance.h"
 #include "pvgMeshCut.h"
+#include "pvgOrientedGuidance.h"
 #include "pvgSectionGrid.h"
 #include "pvgTextureExemplar.h"
 
@@ -57,6 +60,8 @@ struct IllustrationOptions
   /// bilinearly between (the field is smooth on that scale); 1 evaluates every pixel. The
   /// coarse preview uses a step of at least its own pixel (4).
   int FieldStep = 2;
+  /// Oriented textures: the reference volume, its slices and the flow's singular points.
+  OrientedOptions Oriented;
   /// Called now and then with the fraction of synthesis done; return false to stop.
   std::function<bool(double)> Progress;
 };
@@ -71,6 +76,11 @@ public:
     int OffsetX = 0, OffsetY = 0; ///< the exemplar's origin in the reference image
     double Scale = 1.0;           ///< exemplar pixels per image pixel
     std::optional<ThinPlate3> Field;
+    /// Oriented: the flow field, the reference volume's slices by slant and their exemplar
+    /// (Exemplar stays the rectangle's, which the reference cube shows).
+    std::optional<FlowField> Flow;
+    std::unique_ptr<OrientedReference> Slices;
+    std::unique_ptr<TextureExemplar> SliceExemplar;
     std::string Note;             ///< what is simplified for this region, if anything
     double AnalysisSeconds = 0.0; ///< exemplar analysis (and reference control map)
     double FieldSeconds = 0.0;    ///< the depth field's solve
@@ -99,6 +109,8 @@ struct PVGILLUSTRATION_EXPORT RegionSectionReport
   std::size_t ExhaustiveSearches = 0;
   std::uint64_t Seed = 0;
   std::string Note;
+  double GuidanceSeconds = 0.0;     ///< oriented: the flow, slant and direction per pixel
+  std::size_t SingularPixels = 0;   ///< oriented: pixels where the flow vanished (random)
 };
 
 /// The synthesized section. Pixels are y * Width + x, x along the sweep, y along the stroke.

@@ -12,6 +12,7 @@ set(sources
   pvgGimpPattern.cxx
   pvgSynthesisImage.cxx
   pvgSynthesisQuality.cxx
+  pvgStructureTensor.cxx
   pvgSynthesisVTK.cxx
   pvgTextureExemplar.cxx
   pvgTextureSynthesis.cxx)
@@ -20,6 +21,7 @@ set(headers
   pvgGimpPattern.h
   pvgSynthesisImage.h
   pvgSynthesisQuality.h
+  pvgStructureTensor.h
   pvgSynthesisVTK.h
   pvgTextureExemplar.h
   pvgTextureSynthesis.h)

@@ -165,15 +165,16 @@ public:
 
   // Synthesizes level `l`; `parent` is level l+1 (null at the coarsest).
   bool Run(int l, int width, int height, const std::vector<unsigned char>& mask,
-           const SynthesisImage* control, const SynthesisLevel* parent, SynthesisLevel& out,
-           double progressBase, double progressSpan)
+           const SynthesisImage* control, const SynthesisImage* direction,
+           const SynthesisLevel* parent, SynthesisLevel& out, double progressBase,
+           double progressSpan)
   {
     const bool coarsest = parent == nullptr;
     const bool layered = control != nullptr;
     LevelSearch search;
     search.Ref = &this->Exemplar.Level(l);
     search.RefParent = coarsest ? nullptr : &this->Exemplar.Level(l + 1);
-    if (layered)
+    if (layered && !direction)
     {
       search.RefFrames.X = search.Ref->GradientX;
       search.RefFrames.Y = search.Ref->GradientY;
@@ -195,9 +196,22 @@ public:
 
     Frames frames;
     std::vector<int> depth;
-    if (layered)
+    if (direction)
+    {
+      frames.X.resize(direction->PixelCount());
+      frames.Y.resize(direction->PixelCount());
+      for (std::size_t i = 0; i < frames.X.size(); ++i)
+      {
+        frames.X[i] = direction->Values[2 * i];
+        frames.Y[i] = direction->Values[2 * i + 1];
+      }
+    }
+    else if (layered)
     {
       frames = TargetFrames(*control);
+    }
+    if (layered)
+    {
       depth.resize(control->PixelCount());
       for (std::size_t i = 0; i < depth.size(); ++i)
       {
@@ -246,7 +260,7 @@ public:
         order.push_back(static_cast<int>(i));
       }
     }
-    if (layered)
+    if (layered && this->Options.OrderByControl)
     {
       std::stable_sort(order.begin(), order.end(),
                        [control](int a, int b) { return control->Values[a] < control->Values[b]; });
@@ -481,6 +495,43 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
     }
     controls = GaussianPyramid(t, levels);
   }
+  // The target direction per level: that of the finest pixel a level's pixel is centred on
+  // (Downsample centres pixel (i, j) on pixel (2i, 2j) of the level below). Directions are
+  // orientations of fibres, so they are sampled, not averaged (opposite vectors would cancel).
+  std::vector<SynthesisImage> directions;
+  if (options.TargetDirection)
+  {
+    const SynthesisImage& d = *options.TargetDirection;
+    if (d.Width != w || d.Height != h || d.Channels != 2 || d.Values.size() != 2 * n)
+    {
+      throw InputError("the target direction must be two channels of the output's size (" +
+                       std::to_string(w) + "x" + std::to_string(h) + ")");
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const float x = d.Values[2 * i], y = d.Values[2 * i + 1];
+      if (!std::isfinite(x) || !std::isfinite(y) || std::abs(x * x + y * y - 1.0f) > 1e-3f)
+      {
+        throw InputError("the target direction must hold finite unit vectors");
+      }
+    }
+    for (int l = 0; l < levels; ++l)
+    {
+      int lw, lh;
+      LevelSize(w, h, l, lw, lh);
+      SynthesisImage level(lw, lh, 2);
+      for (int y = 0; y < lh; ++y)
+      {
+        for (int x = 0; x < lw; ++x)
+        {
+          const float* v = d.Pixel(std::min(x << l, w - 1), std::min(y << l, h - 1));
+          level.Pixel(x, y)[0] = v[0];
+          level.Pixel(x, y)[1] = v[1];
+        }
+      }
+      directions.push_back(std::move(level));
+    }
+  }
   std::vector<std::vector<unsigned char>> masks(levels);
   masks[0] = options.Mask ? *options.Mask : std::vector<unsigned char>(n, 1);
   for (int l = 1; l < levels; ++l)
@@ -510,6 +561,7 @@ SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar, const Synthes
     const double span = std::ldexp(1.0, -2 * l) / totalWork;
     const bool finished =
       synthesizer.Run(l, lw, lh, masks[l], controls.empty() ? nullptr : &controls[l],
+                      directions.empty() ? nullptr : &directions[l],
                       l == levels - 1 ? nullptr : &previous, level, base, span);
     base += span;
     level.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -26,6 +26,11 @@
  * their target depth; only reference pixels of the target pixel's depth level (32 levels) are
  * searched.
  *
+ * Oriented synthesis (a target direction given): each target neighbourhood is rotated so that
+ * the reference's x axis (its flow) lies along the target pixel's direction; combined with a
+ * control map it searches only the reference pixels of the target pixel's control level (the
+ * illustration stacks the slices of its reference volume there, one level per slant).
+ *
  * Deterministic: the random initialisation is a hash of the seed, the level and the pixel, the
  * scan is sequential, and every tie is broken by pixel index; so the same inputs and seed give
  * identical output whatever the thread count.
@@ -63,6 +68,14 @@ struct PVGTEXTURESYNTHESIS_EXPORT SynthesisOptions
   /// Layered synthesis: the target control map (one channel, Width x Height). Needs an exemplar
   /// analysed with a reference control map.
   const SynthesisImage* TargetControl = nullptr;
+  /// Oriented synthesis (dissertation, section 4.4.3): per output pixel a unit vector (two
+  /// channels, Width x Height), the direction the reference's x axis takes in the output there.
+  /// Every neighbourhood is sampled rotated into that frame, the reference's in its own axes
+  /// (so a control map then only restricts the search to its level, its gradient is unused).
+  const SynthesisImage* TargetDirection = nullptr;
+  /// With a target control map: visit pixels in order of their control value (the
+  /// dissertation's layered synthesis); false keeps scanline order.
+  bool OrderByControl = true;
   /// Pixels to synthesize (Width x Height, non-zero = synthesize); all when null.
   const std::vector<unsigned char>* Mask = nullptr;
   /// Called after each level, coarsest first (progressive display); return false to stop.
@@ -88,7 +101,8 @@ PVGTEXTURESYNTHESIS_EXPORT void LevelSize(int width, int height, int level, int&
  * Synthesizes a texture like the exemplar. Throws pvg::InputError for a size of zero or above
  * 16384, a target control map or mask of the wrong size, a target control map without a
  * layered exemplar (or a layered exemplar used with a target control map missing is fine:
- * isotropic synthesis), FinestLevel out of range.
+ * isotropic synthesis), a target direction of the wrong size or not finite, FinestLevel out of
+ * range.
  */
 PVGTEXTURESYNTHESIS_EXPORT SynthesisResult SynthesizeTexture(const TextureExemplar& exemplar,
                                                              const SynthesisOptions& options);

@@ -13,7 +13,8 @@ add_executable(PVGIllustrationUnitTests
   TestThinPlate.cxx
   TestIllustrationModel.cxx
   TestSectionGrid.cxx
-  TestIllustrationSection.cxx)
+  TestIllustrationSection.cxx
+  TestOrientedSynthesis.cxx)
 target_link_libraries(PVGIllustrationUnitTests PRIVATE PVGIllustrationTestSupport
   VTK::FiltersModeling VTK::CommonCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(PVGIllustrationUnitTests

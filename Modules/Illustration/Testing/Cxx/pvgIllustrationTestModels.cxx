@@ -156,6 +156,69 @@ EggFiles WriteEgg(const std::string& folder, const SynthesisImage& whiteImage,
   return files;
 }
 
+SynthesisImage DotsImage(int width, int height, std::uint64_t seed)
+{
+  SynthesisImage image = NoiseImage(width, height, seed);
+  for (float& v : image.Values)
+  {
+    v = 170.0f + 0.3f * (v - 128.0f);
+  }
+  std::uint64_t state = seed * 0x9e3779b97f4a7c15ULL + 1;
+  const auto next = [&state]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  const int discs = width * height / 40;
+  for (int d = 0; d < discs; ++d)
+  {
+    const double cx = next() * width, cy = next() * height, r = 1.5 + 1.5 * next();
+    const float shade = static_cast<float>(40 + 50 * next());
+    for (int y = std::max(0, static_cast<int>(cy - r - 1));
+         y <= std::min(height - 1, static_cast<int>(cy + r + 1)); ++y)
+    {
+      for (int x = std::max(0, static_cast<int>(cx - r - 1));
+           x <= std::min(width - 1, static_cast<int>(cx + r + 1)); ++x)
+      {
+        if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) <= r)
+        {
+          float* p = image.Pixel(x, y);
+          p[0] = shade + 30;
+          p[1] = shade;
+          p[2] = shade;
+        }
+      }
+    }
+  }
+  return image;
+}
+
+EggFiles WriteFibreBall(const std::string& folder, const SynthesisImage& image,
+                        const std::vector<FlowArrow>& arrows)
+{
+  EggFiles files;
+  files.Folder = folder;
+  WritePLY(folder + "/meat.ply", Sphere(1.0, 24, 48));
+  WritePNG(folder + "/fibres.png", image);
+  std::string text = "{\"format\": \"pvg-illustration\", \"version\": 1, \"regions\": [\n"
+                     " {\"name\": \"meat\", \"mesh\": \"meat.ply\", \"texture\": {\"type\": "
+                     "\"oriented\", \"image\": \"fibres.png\", \"rect\": [0, 0, " +
+    std::to_string(image.Width) + ", " + std::to_string(image.Height) + "],\n  \"arrows\": [";
+  for (std::size_t i = 0; i < arrows.size(); ++i)
+  {
+    const FlowArrow& a = arrows[i];
+    text += std::string(i ? ",\n   " : "") + "{\"at\": [" + std::to_string(a.At[0]) + ", " +
+      std::to_string(a.At[1]) + ", " + std::to_string(a.At[2]) + "], \"direction\": [" +
+      std::to_string(a.Direction[0]) + ", " + std::to_string(a.Direction[1]) + ", " +
+      std::to_string(a.Direction[2]) + "]}";
+  }
+  text += "]}}]}\n";
+  files.Model = folder + "/meat.json";
+  std::ofstream(files.Model) << text;
+  return files;
+}
+
 Stroke EggStroke(double y)
 {
   const Camera camera = TopCamera({ 0, 0, 0 }, 1.5);

@@ -45,6 +45,17 @@ struct EggFiles
 EggFiles WriteEgg(const std::string& folder, const SynthesisImage& whiteImage,
                   const SynthesisImage& yolkImage, double yolk = 0.5,
                   const std::string& extra = "");
+/**
+ * Fibre cross-sections: dark discs (radius 1.5 to 3 px) scattered at random (seeded) over a
+ * light noisy ground, RGB; an isotropic image, the kind an oriented texture's rectangle holds.
+ */
+SynthesisImage DotsImage(int width, int height, std::uint64_t seed);
+/**
+ * A ball of meat: one region "meat", a sphere of radius 1 about the origin, oriented, `image`
+ * (rect the whole image) with the given arrows ([x, y, z] at, [dx, dy, dz] direction each).
+ */
+EggFiles WriteFibreBall(const std::string& folder, const SynthesisImage& image,
+                        const std::vector<FlowArrow>& arrows);
 /// The stroke across the egg seen from above (parallel camera down -z), along y = `y`.
 Stroke EggStroke(double y = 0.0);
 }
