@@ -14,7 +14,8 @@ add_executable(PVGIllustrationUnitTests
   TestIllustrationModel.cxx
   TestSectionGrid.cxx
   TestIllustrationSection.cxx
-  TestOrientedSynthesis.cxx)
+  TestOrientedSynthesis.cxx
+  TestIllustrationExamples.cxx)
 target_link_libraries(PVGIllustrationUnitTests PRIVATE PVGIllustrationTestSupport
   VTK::FiltersModeling VTK::CommonCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(PVGIllustrationUnitTests
@@ -23,5 +24,8 @@ gtest_discover_tests(PVGIllustrationUnitTests
   PROPERTIES LABELS unit TIMEOUT 300)
 
 # Not a test: makes the meshes and strokes of Data/Illustration (they were made with it).
-add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx)
-target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport)
+add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx
+  pvgIllustrationExampleMeshes.cxx)
+target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport
+  VTK::FiltersCore VTK::ImagingGeneral)
+
