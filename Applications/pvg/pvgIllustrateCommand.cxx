@@ -11,6 +11,7 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgIllustrationModel.h"
+#include "pvgIllustrationQuality.h"
 #include "pvgIllustrationSection.h"
 #include "pvgJsonFormats.h"
 #include "pvgMeshIO.h"
@@ -68,44 +69,42 @@ double Since(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-nlohmann::json Quality(const pvg::IllustrationModel& model, const pvg::IllustrationSection& s)
+nlohmann::json Quality(const pvg::PreparedIllustration& prepared, const pvg::IllustrationCut& cut)
 {
+  const pvg::IllustrationModel& model = prepared.Model();
+  const pvg::IllustrationSection& s = cut.Section;
   nlohmann::json quality = nlohmann::json::array();
   for (std::size_t r = 0; r < model.Regions.size(); ++r)
   {
-    const pvg::RegionTexture& t = model.Regions[r].Texture;
-    if (t.Type == pvg::TextureType::Layered || s.Reports[r].Pixels == 0 || s.Level != 0)
+    if (s.Reports[r].Pixels == 0 || s.Level != 0)
     {
       continue;
     }
-    // The reference rectangle as an image and the section's pixels of this region.
-    const int rw = t.Rect[2] - t.Rect[0], rh = t.Rect[3] - t.Rect[1];
-    const int c = std::min(3, t.Reference.Channels >= 3 ? 3 : 1);
-    pvg::SynthesisImage reference(rw, rh, c), section(s.Width, s.Height, c);
-    for (int y = 0; y < rh; ++y)
-    {
-      for (int x = 0; x < rw; ++x)
-      {
-        std::copy_n(t.Reference.Pixel(t.Rect[0] + x, t.Rect[1] + y), c, reference.Pixel(x, y));
-      }
-    }
-    std::vector<int> source(s.Region.size(), -1);
-    for (std::size_t i = 0; i < s.Region.size(); ++i)
-    {
-      std::copy_n(s.Colour.Values.data() + 3 * i, c, section.Values.data() + i * c);
-      if (s.Region[i] == static_cast<int>(r) && s.SourceX[i] >= 0)
-      {
-        source[i] = (s.SourceY[i] - t.Rect[1]) * rw + (s.SourceX[i] - t.Rect[0]);
-      }
-    }
-    const pvg::VerbatimCopy copy = pvg::LargestVerbatimCopy(source, s.Width, s.Height, rw);
+    const pvg::RegionQuality m = pvg::MeasureRegionQuality(prepared, *cut.Grid, s, r);
     nlohmann::json q;
     q["region"] = model.Regions[r].Name;
-    q["energy_stride"] = 3;
-    q["energy"] = pvg::PatchCoherenceEnergy(section, reference, 3, &source);
-    q["leave_one_out_energy"] = pvg::LeaveOneOutEnergy(reference, 3);
-    q["largest_copy_pixels"] = copy.Pixels;
-    q["largest_copy_share_of_rect"] = static_cast<double>(copy.Pixels) / (rw * rh);
+    q["type"] = pvg::TextureTypeName(m.Type);
+    if (m.Type == pvg::TextureType::Isotropic)
+    {
+      q["energy_stride"] = 3;
+      q["energy"] = m.Energy;
+      q["leave_one_out_energy"] = m.LeaveOneOut;
+      q["largest_copy_pixels"] = m.LargestCopy;
+      q["largest_copy_share_of_rect"] = m.LargestCopyShare;
+    }
+    else if (m.Type == pvg::TextureType::Layered)
+    {
+      q["within_one_of_10_depth_bands"] = static_cast<double>(m.WithinOneBand) / m.Pixels;
+    }
+    else
+    {
+      q["along_pixels"] = m.AlongPixels;
+      q["along_within_15_degrees"] =
+        m.AlongPixels ? static_cast<double>(m.AlongFollowing) / m.AlongPixels : 0.0;
+      q["along_coherence"] = m.AlongCoherence;
+      q["across_pixels"] = m.AcrossPixels;
+      q["across_coherence"] = m.AcrossCoherence;
+    }
     quality.push_back(q);
   }
   return quality;
@@ -301,7 +300,7 @@ int Illustrate(const pvg::cli::Arguments& args)
   report["pieces"] = pieces;
   if (parsed.Has("quality"))
   {
-    report["quality"] = Quality(model, s);
+    report["quality"] = Quality(prepared, cut);
   }
 
   // Everything computed: only now is anything written (all through the transaction).

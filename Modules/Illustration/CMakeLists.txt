@@ -10,6 +10,7 @@ set(classes
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources
   pvgIllustrationModel.cxx
+  pvgIllustrationQuality.cxx
   pvgIllustrationSection.cxx
   pvgIllustrationTexture.cxx
   pvgLayeredGuidance.cxx
@@ -21,6 +22,7 @@ set(sources
   pvgThinPlate.cxx)
 set(headers
   pvgIllustrationModel.h
+  pvgIllustrationQuality.h
   pvgIllustrationSection.h
   pvgLayeredGuidance.h
   pvgOrientedGuidance.h

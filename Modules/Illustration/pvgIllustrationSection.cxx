@@ -113,6 +113,40 @@ void OrientedGuidanceImages(const FlowField& flow, const SectionGrid& grid,
   singular = static_cast<std::size_t>(std::count(random.begin(), random.end(), 1));
 }
 
+// The coarse preview's guidance: evaluated at each step x step block's first pixel (the pixel
+// the coarse level's direction is sampled at), repeated over the block.
+void CoarseOrientedGuidance(const FlowField& flow, const SectionGrid& grid,
+                            const std::vector<unsigned char>& mask, int bins, int step,
+                            SynthesisImage& control, SynthesisImage& direction,
+                            std::size_t& singular)
+{
+  const int W = grid.Width(), H = grid.Height();
+  // Anchors: a block is evaluated when any of its pixels lies in the mask.
+  std::vector<unsigned char> anchors(mask.size(), 0);
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      if (mask[static_cast<std::size_t>(y) * W + x])
+      {
+        anchors[static_cast<std::size_t>(y - y % step) * W + (x - x % step)] = 1;
+      }
+    }
+  }
+  OrientedGuidanceImages(flow, grid, anchors, bins, control, direction, singular);
+  for (int y = 0; y < H; ++y)
+  {
+    for (int x = 0; x < W; ++x)
+    {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      const std::size_t a = static_cast<std::size_t>(y - y % step) * W + (x - x % step);
+      control.Values[i] = control.Values[a];
+      direction.Values[2 * i] = direction.Values[2 * a];
+      direction.Values[2 * i + 1] = direction.Values[2 * a + 1];
+    }
+  }
+}
+
 // RGB of a (grey, RGB) pixel.
 void ToRGB(const float* in, int channels, float* out)
 {
@@ -375,8 +409,16 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
     if (ready.Flow)
     {
       const auto guidanceStart = std::chrono::steady_clock::now();
-      OrientedGuidanceImages(*ready.Flow, grid, mask, ready.Slices->Bins, control, direction,
-                             report.SingularPixels);
+      if (level == 0)
+      {
+        OrientedGuidanceImages(*ready.Flow, grid, mask, ready.Slices->Bins, control, direction,
+                               report.SingularPixels);
+      }
+      else
+      {
+        CoarseOrientedGuidance(*ready.Flow, grid, mask, ready.Slices->Bins, 1 << level, control,
+                               direction, report.SingularPixels);
+      }
       report.GuidanceSeconds = SecondsSince(guidanceStart);
     }
     SynthesisOptions so;

@@ -29,3 +29,7 @@ add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx
 target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport
   VTK::FiltersCore VTK::ImagingGeneral)
 
+# Not a test: the quality table of Documentation/volumetric-illustration.md (every example model,
+# strokes made from the shipped ones, held-out gimp-data patterns).
+add_executable(pvg-illustration-quality pvgIllustrationQualityTool.cxx)
+target_link_libraries(pvg-illustration-quality PRIVATE PVGIllustrationTestSupport)
