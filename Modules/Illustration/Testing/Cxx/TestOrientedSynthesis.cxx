@@ -7,6 +7,7 @@
 // no dominant orientation; the same cut gives the same bytes with 1 and 2 threads.
 #include "pvgError.h"
 #include "pvgIllustrationModel.h"
+#include "pvgIllustrationQuality.h"
 #include "pvgIllustrationSection.h"
 #include "pvgIllustrationTestModels.h"
 #include "pvgOrientedGuidance.h"
@@ -212,6 +213,21 @@ TEST(OrientedSynthesis, AlongTheFlowFollowsItAcrossHasNoOrientation)
     // Slices are bilinear samples of the top face (not copies); most are near their source.
     EXPECT_GT(copies, pixels * 7 / 10) << c.Name;
     (c.Name[1] == 'l' ? along : across) = Measure(cut, *prepared.At(0).Flow);
+    // The project's quality measure agrees: the whole section is along (slant pi/2 >= 3pi/8)
+    // or across (slant 0) the flow.
+    const pvg::RegionQuality q = pvg::MeasureRegionQuality(prepared, *cut.Grid, cut.Section, 0);
+    if (c.Name[1] == 'l')
+    {
+      EXPECT_EQ(q.AcrossPixels, 0u);
+      EXPECT_GE(static_cast<double>(q.AlongFollowing), 0.8 * q.AlongPixels);
+      EXPECT_GT(q.AlongPixels, 15000u);
+    }
+    else
+    {
+      EXPECT_EQ(q.AlongPixels, 0u);
+      EXPECT_EQ(q.AcrossPixels, q.Pixels);
+      EXPECT_LT(q.AcrossCoherence, 0.15);
+    }
   }
   // The reference's own coherence: the level of "no dominant orientation" for an isotropic
   // image of this kind.
