@@ -12,9 +12,11 @@ set(sources
   pvgIllustrationModel.cxx
   pvgIllustrationModelWriter.cxx
   pvgIllustrationScript.cxx
+  pvgIllustrationQuality.cxx
   pvgIllustrationSection.cxx
   pvgIllustrationTexture.cxx
   pvgLayeredGuidance.cxx
+  pvgOrientedGuidance.cxx
   pvgPointInMesh.cxx
   pvgReferenceCube.cxx
   pvgSectionGrid.cxx
@@ -24,8 +26,10 @@ set(headers
   pvgIllustrationModel.h
   pvgIllustrationModelWriter.h
   pvgIllustrationScript.h
+  pvgIllustrationQuality.h
   pvgIllustrationSection.h
   pvgLayeredGuidance.h
+  pvgOrientedGuidance.h
   pvgPointInMesh.h
   pvgReferenceCube.h
   pvgSectionGrid.h

@@ -13,17 +13,15 @@ add_executable(PVGIllustrationUnitTests
   TestThinPlate.cxx
   TestIllustrationModel.cxx
   TestSectionGrid.cxx
-  TestIllustrationSection.cxx)
+  TestIllustrationSection.cxx
+  TestOrientedSynthesis.cxx
+  TestIllustrationExamples.cxx)
 target_link_libraries(PVGIllustrationUnitTests PRIVATE PVGIllustrationTestSupport
   VTK::FiltersModeling VTK::CommonCore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(PVGIllustrationUnitTests
   TEST_PREFIX "Illustration."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit TIMEOUT 300)
-
-# Not a test: makes the meshes and strokes of Data/Illustration (they were made with it).
-add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx)
-target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport)
 
 # The studio's Illustration workflow saves models and records scripts: the writer and the
 # script format (GoogleTest, label "unit").
@@ -34,3 +32,14 @@ gtest_discover_tests(PVGIllustrationWriterTests
   TEST_PREFIX "Illustration."
   DISCOVERY_MODE PRE_TEST
   PROPERTIES LABELS unit TIMEOUT 120)
+
+# Not a test: makes the meshes and strokes of Data/Illustration (they were made with it).
+add_executable(pvg-illustration-examples pvgIllustrationExamples.cxx
+  pvgIllustrationExampleMeshes.cxx)
+target_link_libraries(pvg-illustration-examples PRIVATE PVGIllustrationTestSupport
+  VTK::FiltersCore VTK::ImagingGeneral)
+
+# Not a test: the quality table of Documentation/volumetric-illustration.md (every example model,
+# strokes made from the shipped ones, held-out gimp-data patterns).
+add_executable(pvg-illustration-quality pvgIllustrationQualityTool.cxx)
+target_link_libraries(pvg-illustration-quality PRIVATE PVGIllustrationTestSupport)
