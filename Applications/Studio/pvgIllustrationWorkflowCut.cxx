@@ -78,36 +78,6 @@ unsigned char Byte(float v)
   return static_cast<unsigned char>(std::clamp(std::lround(v), 0L, 255L));
 }
 
-/// The mean colour of the part of a region's reference that synthesis uses.
-std::array<double, 3> MeanColour(const RegionTexture& t)
-{
-  std::array<double, 3> sum{ 0, 0, 0 };
-  std::size_t n = 0;
-  const SynthesisImage& ref = t.Reference;
-  for (int y = 0; y < ref.Height; ++y)
-  {
-    for (int x = 0; x < ref.Width; ++x)
-    {
-      if (t.Type != TextureType::Layered &&
-          !(x >= t.Rect[0] && x < t.Rect[2] && y >= t.Rect[1] && y < t.Rect[3]))
-      {
-        continue;
-      }
-      const float* p = ref.Pixel(x, y);
-      for (int k = 0; k < 3; ++k)
-      {
-        sum[k] += p[ref.Channels >= 3 ? k : 0] / 255.0;
-      }
-      ++n;
-    }
-  }
-  for (double& v : sum)
-  {
-    v /= std::max<std::size_t>(1, n);
-  }
-  return sum;
-}
-
 vtkSmartPointer<vtkImageData> SectionTexture(const IllustrationSection& s)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -169,7 +139,7 @@ vtkSmartPointer<vtkActor> IllustrationWorkflow::PieceActor(const CutPiece& piece
   mapper->SetInputData(normals->GetOutput());
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  const auto colour = MeanColour(region.Texture);
+  const auto colour = ReferenceMeanColour(region.Texture);
   actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
   actor->GetProperty()->SetSpecular(0.2);
   if (caps)
@@ -235,7 +205,8 @@ bool IllustrationWorkflow::cut(const Stroke& stroke, QString* error, bool record
       }
       if (!problem->empty())
       {
-        const QString message = QStringLiteral("Illustration: %1").arg(QString::fromStdString(*problem));
+        const QString message =
+          QStringLiteral("Illustration: %1").arg(QString::fromStdString(*problem));
         this->fail(message, sync ? error : nullptr);
         if (sync)
         {

@@ -74,36 +74,6 @@ void WriteImage(vtkImageData* image, AtomicFile& file)
   }
   file.Commit();
 }
-
-std::array<double, 3> MeanColour(const RegionTexture& t)
-{
-  std::array<double, 3> sum{ 0, 0, 0 };
-  const SynthesisImage& ref = t.Reference;
-  std::size_t n = 0;
-  for (int y = 0; y < ref.Height; ++y)
-  {
-    for (int x = 0; x < ref.Width; ++x)
-    {
-      const bool used = t.Type == TextureType::Layered ||
-        (x >= t.Rect[0] && x < t.Rect[2] && y >= t.Rect[1] && y < t.Rect[3]);
-      if (!used)
-      {
-        continue;
-      }
-      const float* p = ref.Pixel(x, y);
-      for (int k = 0; k < 3; ++k)
-      {
-        sum[k] += p[ref.Channels >= 3 ? k : 0] / 255.0;
-      }
-      ++n;
-    }
-  }
-  for (double& v : sum)
-  {
-    v /= std::max<std::size_t>(1, n);
-  }
-  return sum;
-}
 }
 
 void WriteIllustrationPNG(const SynthesisImage& rgb, const std::vector<unsigned char>* alpha,
@@ -222,7 +192,7 @@ void WriteOpenedModelPNG(const IllustrationModel& model, const Stroke& stroke,
     mapper->SetInputConnection(normals->GetOutputPort());
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
-    const auto colour = MeanColour(region.Texture);
+    const auto colour = ReferenceMeanColour(region.Texture);
     actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
     actor->GetProperty()->SetSpecular(0.2);
     renderer->AddActor(actor);

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgDistortedSynthesis.h"
+#include "pvgTriangleScan.h"
 
 #include "pvgAlphaShape.h"
 #include "pvgError.h"
@@ -27,35 +28,10 @@ double Since(Clock::time_point start)
 void CoverTriangles(const double* p, const std::vector<std::size_t>& triangles, int width,
                     int height, std::vector<unsigned char>& covered)
 {
-  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
-  {
-    const std::size_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
-    const double ax = p[2 * a], ay = p[2 * a + 1], bx = p[2 * b], by = p[2 * b + 1];
-    const double cx = p[2 * c], cy = p[2 * c + 1];
-    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    if (area == 0.0)
-    {
-      continue;
-    }
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({ ax, bx, cx }) - 0.5)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ ax, bx, cx }) - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ ay, by, cy }) - 0.5)));
-    const int y1 =
-      std::min(height - 1, static_cast<int>(std::floor(std::max({ ay, by, cy }) - 0.5)));
-    for (int y = y0; y <= y1; ++y)
-    {
-      for (int x = x0; x <= x1; ++x)
-      {
-        const double px = x + 0.5, py = y + 0.5;
-        const double wa = ((bx - px) * (cy - py) - (by - py) * (cx - px)) / area;
-        const double wb = ((cx - px) * (ay - py) - (cy - py) * (ax - px)) / area;
-        if (wa >= -1e-9 && wb >= -1e-9 && 1.0 - wa - wb >= -1e-9)
-        {
-          covered[static_cast<std::size_t>(y) * width + x] = 1;
-        }
-      }
-    }
-  }
+  ScanTriangles(p, triangles, width, height,
+                [&](int x, int y, std::size_t, std::size_t, std::size_t, double, double, double) {
+                  covered[static_cast<std::size_t>(y) * width + x] = 1;
+                });
 }
 
 // The output's points in square cells, rebuilt after every merge.
@@ -79,17 +55,19 @@ struct PointGrid
   }
   int Column(double x) const
   {
-    return std::clamp(static_cast<int>(std::floor((x + this->Margin) / this->Cell)), 0, this->NX - 1);
+    return std::clamp(static_cast<int>(std::floor((x + this->Margin) / this->Cell)), 0,
+                      this->NX - 1);
   }
   int Row(double y) const
   {
-    return std::clamp(static_cast<int>(std::floor((y + this->Margin) / this->Cell)), 0, this->NY - 1);
+    return std::clamp(static_cast<int>(std::floor((y + this->Margin) / this->Cell)), 0,
+                      this->NY - 1);
   }
   std::size_t CellOf(double x, double y) const
   {
     return static_cast<std::size_t>(this->Row(y)) * this->NX + this->Column(x);
   }
-  template <typename F>
+  template<typename F>
   void ForEachIn(double x0, double y0, double x1, double y1, F&& f) const
   {
     for (int r = this->Row(y0); r <= this->Row(y1); ++r)
@@ -361,8 +339,8 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
       result.Aborted = true;
     }
   }
-  refinementTarget = options.RefinementPatches >= 0 ? options.RefinementPatches
-                                                    : result.CoveringPatches / 4;
+  refinementTarget =
+    options.RefinementPatches >= 0 ? options.RefinementPatches : result.CoveringPatches / 4;
   // Refinement: patches over the seam node of largest cost.
   while (going && result.RefinementPatches < refinementTarget && !seams.empty())
   {

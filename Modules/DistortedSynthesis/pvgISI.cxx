@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgISI.h"
+#include "pvgTriangleScan.h"
 
 #include "pvgError.h"
 
@@ -99,52 +100,25 @@ ISIRaster RasterizeISI(const ISI& isi, const std::vector<std::size_t>& triangles
   ISIRaster raster;
   raster.Image = SynthesisImage(width, height, isi.Channels, background);
   raster.Covered.assign(static_cast<std::size_t>(width) * height, 0);
-  const double* p = isi.Points.data();
-  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
-  {
-    const std::size_t a = triangles[t], b = triangles[t + 1], c = triangles[t + 2];
-    const double ax = p[2 * a], ay = p[2 * a + 1], bx = p[2 * b], by = p[2 * b + 1];
-    const double cx = p[2 * c], cy = p[2 * c + 1];
-    const double area = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
-    if (area == 0.0)
-    {
-      continue;
-    }
-    // Pixel centres (i + 0.5, j + 0.5) within the triangle's bounding box.
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({ ax, bx, cx }) - 0.5)));
-    const int x1 = std::min(width - 1, static_cast<int>(std::floor(std::max({ ax, bx, cx }) - 0.5)));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({ ay, by, cy }) - 0.5)));
-    const int y1 =
-      std::min(height - 1, static_cast<int>(std::floor(std::max({ ay, by, cy }) - 0.5)));
-    for (int y = y0; y <= y1; ++y)
-    {
-      for (int x = x0; x <= x1; ++x)
-      {
-        const std::size_t index = static_cast<std::size_t>(y) * width + x;
-        if (raster.Covered[index])
-        {
-          continue;
-        }
-        const double px = x + 0.5, py = y + 0.5;
-        const double wa = ((bx - px) * (cy - py) - (by - py) * (cx - px)) / area;
-        const double wb = ((cx - px) * (ay - py) - (cy - py) * (ax - px)) / area;
-        const double wc = 1.0 - wa - wb;
-        const double eps = -1e-9;
-        if (wa < eps || wb < eps || wc < eps)
-        {
-          continue;
-        }
-        raster.Covered[index] = 1;
-        float* out = raster.Image.Pixel(x, y);
-        for (int k = 0; k < isi.Channels; ++k)
-        {
-          const double value = wa * isi.Colours[a * isi.Channels + k] +
-            wb * isi.Colours[b * isi.Channels + k] + wc * isi.Colours[c * isi.Channels + k];
-          out[k] = static_cast<float>(std::round(value));
-        }
-      }
-    }
-  }
+  // The first triangle to cover a pixel colours it.
+  ScanTriangles(isi.Points.data(), triangles, width, height,
+                [&](int x, int y, std::size_t a, std::size_t b, std::size_t c, double wa, double wb,
+                    double wc) {
+                  const std::size_t index = static_cast<std::size_t>(y) * width + x;
+                  if (raster.Covered[index])
+                  {
+                    return;
+                  }
+                  raster.Covered[index] = 1;
+                  float* out = raster.Image.Pixel(x, y);
+                  for (int k = 0; k < isi.Channels; ++k)
+                  {
+                    const double value = wa * isi.Colours[a * isi.Channels + k] +
+                      wb * isi.Colours[b * isi.Channels + k] +
+                      wc * isi.Colours[c * isi.Channels + k];
+                    out[k] = static_cast<float>(std::round(value));
+                  }
+                });
   std::size_t covered = 0;
   for (const int c : raster.Covered)
   {

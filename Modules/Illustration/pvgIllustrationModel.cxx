@@ -381,4 +381,34 @@ IllustrationModel ReadIllustrationModel(const std::string& path)
   model.Path = path;
   return model;
 }
+
+std::array<double, 3> ReferenceMeanColour(const RegionTexture& t)
+{
+  std::array<double, 3> sum{ 0, 0, 0 };
+  const SynthesisImage& ref = t.Reference;
+  std::size_t n = 0;
+  for (int y = 0; y < ref.Height; ++y)
+  {
+    for (int x = 0; x < ref.Width; ++x)
+    {
+      const bool used = t.Type == TextureType::Layered ||
+        (x >= t.Rect[0] && x < t.Rect[2] && y >= t.Rect[1] && y < t.Rect[3]);
+      if (!used)
+      {
+        continue;
+      }
+      const float* p = ref.Pixel(x, y);
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[k] += p[ref.Channels >= 3 ? k : 0] / 255.0;
+      }
+      ++n;
+    }
+  }
+  for (double& v : sum)
+  {
+    v /= static_cast<double>(std::max<std::size_t>(1, n));
+  }
+  return sum;
+}
 }

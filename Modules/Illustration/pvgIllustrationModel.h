@@ -137,6 +137,10 @@ PVGILLUSTRATION_EXPORT IllustrationModel ReadIllustrationModel(const std::string
 
 /// Reads an image for a model (PNG or GIMP pattern) as rows top first. Throws pvg::InputError.
 PVGILLUSTRATION_EXPORT SynthesisImage ReadModelImage(const std::string& path);
+
+/// The mean colour (0-1 RGB) of the part of a region's reference that synthesis uses (its
+/// rectangle; the whole image for layered textures): the colour its surface is drawn in.
+PVGILLUSTRATION_EXPORT std::array<double, 3> ReferenceMeanColour(const RegionTexture& texture);
 }
 
 #endif

@@ -11,26 +11,6 @@
 
 namespace pvg
 {
-namespace
-{
-double Since(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-    .count();
-}
-
-KnifePiece MakePiece(const CutPiece& piece, bool kept)
-{
-  KnifePiece out;
-  out.Mesh = piece.Solid.ToIndexedMesh();
-  out.Kept = kept;
-  out.Side = piece.Side;
-  out.Volume = piece.Volume;
-  out.Closed = piece.Solid.IsClosedManifold();
-  return out;
-}
-}
-
 class KnifeGestures::Impl
 {
 public:
@@ -111,7 +91,7 @@ public:
   {
     const auto start = std::chrono::steady_clock::now();
     this->Path = std::make_unique<KnifePath>(this->Mesh, frame, this->Options.Path);
-    this->PutMs = Since(start);
+    this->PutMs = MillisecondsSince(start);
     this->Advance = 0.0;
     this->Now = State::Put;
   }
@@ -184,7 +164,7 @@ public:
         this->Advance += MotionAlong(this->View, this->BladePoint(), this->Path->Frame().Y,
                                      e.X - this->Last[0], e.Y - this->Last[1]);
         this->Path->AdvanceTo(this->Advance);
-        this->MoveMs += Since(start);
+        this->MoveMs += MillisecondsSince(start);
       }
     }
     if (this->Now == State::Deforming)
@@ -265,7 +245,7 @@ public:
         record.PathLength += std::hypot(b[0] - a[0], b[1] - a[1]);
       }
     }
-    record.PathMs = this->PutMs + this->MoveMs + Since(pathStart);
+    record.PathMs = this->PutMs + this->MoveMs + MillisecondsSince(pathStart);
     const auto cutStart = std::chrono::steady_clock::now();
     std::vector<const SolidMesh*> solids;
     for (const SolidMesh& solid : this->Model)
@@ -280,10 +260,10 @@ public:
     {
       throw InputError(this->Source + ": " + error.what());
     }
-    record.CutMs = Since(cutStart);
+    record.CutMs = MillisecondsSince(cutStart);
     for (const CutPiece& piece : pending->Cut.Pieces)
     {
-      pending->Pieces.push_back(MakePiece(piece, true));
+      pending->Pieces.push_back(ToKnifePiece(piece, true));
     }
     this->Pending = std::move(pending);
   }
@@ -332,8 +312,8 @@ public:
         try
         {
           deformations[i] = std::make_shared<KnifeDeformation>(
-            piece.Mesh, this->Pending->Record.Frame, this->Pending->Record.Swept,
-            this->SnickBlade, side, this->Options.Deformation);
+            piece.Mesh, this->Pending->Record.Frame, this->Pending->Record.Swept, this->SnickBlade,
+            side, this->Options.Deformation);
         }
         catch (const InputError&)
         {
@@ -381,7 +361,7 @@ public:
       const auto deformStart = std::chrono::steady_clock::now();
       keptPieces = this->Deformed(&record);
       record.Deformed = true;
-      record.DeformationMs = Since(deformStart);
+      record.DeformationMs = MillisecondsSince(deformStart);
       this->DeformedAlready = true;
     }
     else

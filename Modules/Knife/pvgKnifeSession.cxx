@@ -16,13 +16,18 @@ namespace pvg
 {
 namespace
 {
-double Since(std::chrono::steady_clock::time_point start)
+void JoinBounds(const SolidMesh& solid, double bounds[6], bool first)
 {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-    .count();
+  const auto b = solid.Bounds();
+  for (int k = 0; k < 3; ++k)
+  {
+    bounds[2 * k] = first ? b[2 * k] : std::min(bounds[2 * k], b[2 * k]);
+    bounds[2 * k + 1] = first ? b[2 * k + 1] : std::max(bounds[2 * k + 1], b[2 * k + 1]);
+  }
+}
 }
 
-KnifePiece MakePiece(const CutPiece& piece, bool kept)
+KnifePiece ToKnifePiece(const CutPiece& piece, bool kept)
 {
   KnifePiece out;
   out.Mesh = piece.Solid.ToIndexedMesh();
@@ -33,15 +38,10 @@ KnifePiece MakePiece(const CutPiece& piece, bool kept)
   return out;
 }
 
-void JoinBounds(const SolidMesh& solid, double bounds[6], bool first)
+double MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  const auto b = solid.Bounds();
-  for (int k = 0; k < 3; ++k)
-  {
-    bounds[2 * k] = first ? b[2 * k] : std::min(bounds[2 * k], b[2 * k]);
-    bounds[2 * k + 1] = first ? b[2 * k + 1] : std::max(bounds[2 * k + 1], b[2 * k + 1]);
-  }
-}
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+    .count();
 }
 
 KnifeOutcome StrokeKnifeCut(const SolidMesh& model, const Stroke& stroke,
@@ -56,10 +56,10 @@ KnifeOutcome StrokeKnifeCut(const SolidMesh& model, const Stroke& stroke,
   record.Mode = "stroke";
   const auto pathStart = std::chrono::steady_clock::now();
   const IndexedMesh surface = SweptStrokeSurface(stroke, bounds);
-  record.PathMs = Since(pathStart);
+  record.PathMs = MillisecondsSince(pathStart);
   const auto cutStart = std::chrono::steady_clock::now();
   const CutResult cut = CutSolids({ &model }, surface, strokeName);
-  record.CutMs = Since(cutStart);
+  record.CutMs = MillisecondsSince(cutStart);
   record.PathLength = PolylineLength(stroke.Points, stroke.IsClosed()) *
     CameraFrame(stroke.Camera)
       .WorldPerPixel(CameraFrame(stroke.Camera)
@@ -70,14 +70,14 @@ KnifeOutcome StrokeKnifeCut(const SolidMesh& model, const Stroke& stroke,
   {
     if (piece.Side != NegativeSide)
     {
-      outcome.Pieces.push_back(MakePiece(piece, true));
+      outcome.Pieces.push_back(ToKnifePiece(piece, true));
     }
   }
   for (const CutPiece& piece : cut.Pieces)
   {
     if (piece.Side == NegativeSide)
     {
-      outcome.Pieces.push_back(MakePiece(piece, false));
+      outcome.Pieces.push_back(ToKnifePiece(piece, false));
     }
   }
   outcome.Cuts.push_back(record);

@@ -34,6 +34,7 @@
 #include "pvgSolidMesh.h"
 #include "pvgStrokeGeometry.h"
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,14 @@ struct PVGKNIFE_EXPORT KnifePiece
   bool Closed = true;  ///< closed and manifold
   bool Deformed = false;
 };
+
+struct CutPiece; // pvgMeshCut.h
+
+/// A piece of pvg::CutSolids as the knife reports it (kept or discarded).
+PVGKNIFE_EXPORT KnifePiece ToKnifePiece(const CutPiece& piece, bool kept);
+
+/// Milliseconds since `start`, for the stage timings of a cut.
+PVGKNIFE_EXPORT double MillisecondsSince(std::chrono::steady_clock::time_point start);
 
 /// One completed cut of the session.
 struct PVGKNIFE_EXPORT KnifeCutRecord
