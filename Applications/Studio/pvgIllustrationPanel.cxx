@@ -5,11 +5,15 @@
 #include "pvgWorkflowPanel.h"
 
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QGroupBox>
 #include <QLabel>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPushButton>
+#include <QUrl>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -22,6 +26,37 @@ IllustrationImageView::IllustrationImageView(QWidget* parent)
 {
   this->setMinimumHeight(96);
   this->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  this->setAcceptDrops(true);
+}
+
+QString IllustrationImageView::DroppedImage(const QMimeData* data)
+{
+  if (!data || !data->hasUrls() || data->urls().size() != 1 || !data->urls().front().isLocalFile())
+  {
+    return QString();
+  }
+  const QString path = data->urls().front().toLocalFile();
+  const bool image = path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive) ||
+    path.endsWith(QStringLiteral(".pat"), Qt::CaseInsensitive);
+  return image ? path : QString();
+}
+
+void IllustrationImageView::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (this->onImageDropped && !DroppedImage(event->mimeData()).isEmpty())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void IllustrationImageView::dropEvent(QDropEvent* event)
+{
+  const QString path = DroppedImage(event->mimeData());
+  if (this->onImageDropped && !path.isEmpty())
+  {
+    event->acceptProposedAction();
+    this->onImageDropped(path);
+  }
 }
 
 void IllustrationImageView::setImage(const QImage& image)
@@ -217,10 +252,9 @@ IllustrationPanel::IllustrationPanel(QWidget* parent)
   regionLayout->addWidget(this->ImageMode);
   this->Picture = new IllustrationImageView(region);
   regionLayout->addWidget(this->Picture);
-  QObject::connect(this->ImageMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
-                   [this](int index) {
-                     this->Picture->setMode(static_cast<IllustrationImageView::Mode>(index));
-                   });
+  QObject::connect(
+    this->ImageMode, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    [this](int index) { this->Picture->setMode(static_cast<IllustrationImageView::Mode>(index)); });
   this->GuidanceLabel = CreateFigureLabel(region);
   regionLayout->addWidget(this->GuidanceLabel);
   this->CubeButton = new QPushButton(QStringLiteral("Reference cube"), region);
@@ -258,9 +292,8 @@ void IllustrationPanel::showState(const IllustrationPanelState& s)
   this->RegionLabel->setText(selected
                                ? QStringLiteral("%1: %2, image %3").arg(s.Region, s.Type, s.Image)
                                : QStringLiteral("none selected (click a region on the section)"));
-  for (QWidget* w : std::initializer_list<QWidget*>{ this->TypeBox, this->ImageButton,
-                                                     this->ImageMode, this->Picture,
-                                                     this->CubeButton })
+  for (QWidget* w : std::initializer_list<QWidget*>{
+         this->TypeBox, this->ImageButton, this->ImageMode, this->Picture, this->CubeButton })
   {
     w->setEnabled(selected);
   }

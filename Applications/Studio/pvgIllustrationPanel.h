@@ -19,6 +19,7 @@
 #include <functional>
 
 class QComboBox;
+class QMimeData;
 class QLabel;
 class QPushButton;
 
@@ -64,12 +65,18 @@ public:
 
   std::function<void(const QRect&)> onRectangle;
   std::function<void(const Polyline2&, bool upper)> onStroke;
+  /// A local image file (.png or .pat) dropped on the view: the region's new reference.
+  std::function<void(const QString& path)> onImageDropped;
+  /// The local .png or .pat file a drop carries, or "" when it carries none.
+  static QString DroppedImage(const QMimeData* data);
 
 protected:
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
 private:
   double scale() const;

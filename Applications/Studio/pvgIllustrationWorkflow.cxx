@@ -17,6 +17,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QVariant>
 #include <QJsonObject>
@@ -569,6 +570,16 @@ const StudioWorkflowRegistration Registration({
       } } },
   {},
   []() { return std::make_unique<IllustrationWorkflow>(); },
+  // `pvg-studio egg.json`: a JSON file that says it is a pvg-illustration model.
+  [](const QString& file) {
+    if (!file.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+    {
+      return false;
+    }
+    QFile in(file);
+    return in.open(QIODevice::ReadOnly) && in.read(4096).contains("\"pvg-illustration\"");
+  },
+  QStringLiteral("--model"),
 });
 }
 }

@@ -240,7 +240,15 @@ void IllustrationWorkflow::connectPanel(IllustrationPanel* panel)
                      a.Type = panel->TypeBox->currentText().toStdString();
                      this->apply(a, nullptr);
                    });
-  QObject::connect(panel->ImageButton, &QPushButton::clicked, panel, [this, region]() {
+  // The region's reference image, from Open image or an image file dropped on the picture.
+  auto useImage = [this, region](const QString& path) {
+    IllustrationAction a;
+    a.Op = "image";
+    a.Region = region();
+    a.Image = path.toStdString();
+    this->apply(a, nullptr);
+  };
+  QObject::connect(panel->ImageButton, &QPushButton::clicked, panel, [this, useImage]() {
     if (!this->Host || this->Selected.isEmpty())
     {
       this->status(QStringLiteral("Select a region first (click it on the section)"));
@@ -248,16 +256,19 @@ void IllustrationWorkflow::connectPanel(IllustrationPanel* panel)
     }
     const QString path = AskOpenPath(*this->Host, QStringLiteral("Reference image"),
                                      QStringLiteral("Images (*.png *.pat);;All files (*)"));
-    if (path.isEmpty())
+    if (!path.isEmpty())
     {
+      useImage(path);
+    }
+  });
+  panel->Picture->onImageDropped = [this, useImage](const QString& path) {
+    if (this->Selected.isEmpty())
+    {
+      this->status(QStringLiteral("Select a region first (click it on the section)"));
       return;
     }
-    IllustrationAction a;
-    a.Op = "image";
-    a.Region = region();
-    a.Image = path.toStdString();
-    this->apply(a, nullptr);
-  });
+    useImage(path);
+  };
   panel->Picture->onRectangle = [this, region](const QRect& r) {
     IllustrationAction a;
     a.Op = "rect";

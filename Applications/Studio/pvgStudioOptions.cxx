@@ -83,7 +83,8 @@ QString StudioUsage()
   usage +=
     UsageRow(QStringLiteral("FILE"),
              QStringLiteral(".nii .nii.gz .nrrd .nhdr .mha .mhd .vti .vtk .slc, a DICOM folder,\n"
-                            "or a mesh: .vtp .stl .obj .ply .off"));
+                            "a mesh: .vtp .stl .obj .ply .off, or a file a workflow opens\n"
+                            "itself (an illustration model .json opens in Illustration)"));
   usage +=
     UsageRow(QStringLiteral("--preset NAME|FILE"),
              QStringLiteral("transfer function: a shipped preset name or a ParaView preset JSON"));
@@ -229,6 +230,41 @@ StudioOptions ParseStudioOptions(const QStringList& arguments)
       options.File = argument;
       fileSeen = true;
     }
+  }
+  // A FILE that a workflow opens itself (`pvg-studio egg.json`) is that workflow's FileOption.
+  for (const StudioWorkflowInfo& info : StudioWorkflows())
+  {
+    if (!fileSeen || !info.OwnsFile || !info.OwnsFile(options.File))
+    {
+      continue;
+    }
+    if (options.Arguments.count(info.FileOption) > 0)
+    {
+      throw InputError("give the model once: FILE '" + options.File.toStdString() + "' and " +
+                       info.FileOption.toStdString() + " both name one");
+    }
+    if (owner && owner != &info)
+    {
+      throw InputError("FILE '" + options.File.toStdString() + "' opens in --workflow " +
+                       info.Id.toStdString() + ", but " + firstOption.toStdString() +
+                       " belongs to --workflow " + owner->Id.toStdString());
+    }
+    for (const StudioOption& option : info.Options)
+    {
+      if (option.Name == info.FileOption && option.Check)
+      {
+        option.Check(options.File);
+      }
+    }
+    options.Arguments[info.FileOption] = QStringList{ options.File };
+    options.File.clear();
+    fileSeen = false;
+    if (!owner)
+    {
+      owner = &info;
+      firstOption = info.FileOption;
+    }
+    break;
   }
   if (!options.Measure.isEmpty() && (!options.Screenshot.isEmpty() || options.Restore))
   {

@@ -54,6 +54,11 @@ struct StudioWorkflowInfo
   /// Checks the options given together (e.g. one that needs another); throws pvg::InputError.
   std::function<void(const WorkflowArguments&)> Validate;
   std::function<std::unique_ptr<StudioWorkflow>()> Create;
+  /// A FILE this workflow opens itself rather than as a volume or mesh (an illustration model):
+  /// true for such a file. The parser then gives FILE as the value of FileOption, which selects
+  /// the workflow as the option would. May be empty.
+  std::function<bool(const QString& file)> OwnsFile;
+  QString FileOption; ///< the option FILE becomes ("--model")
 };
 
 /// Every registered workflow, sorted by Order then Id.

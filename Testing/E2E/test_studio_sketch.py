@@ -123,7 +123,8 @@ class StudioSketchTest(StudioTestCase):
 
     def grab(self, window, name):
         out = os.path.join(self.folder, name)
-        subprocess.run(["import", "-window", window, out], check=True, timeout=30,
+        # PNG24: always RGB (ImageMagick writes a grey window as a one-channel PNG otherwise).
+        subprocess.run(["import", "-window", window, "PNG24:" + out], check=True, timeout=30,
                        capture_output=True)
         return read_png(out)
 
@@ -140,10 +141,20 @@ class StudioSketchTest(StudioTestCase):
                                    "--size", f"{WIDTH}x{HEIGHT}"], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
-            found = subprocess.run(["xdotool", "search", "--sync", "--onlyvisible", "--pid",
-                                    str(studio.pid)], capture_output=True, text=True,
-                                   timeout=90)
-            window = found.stdout.split()[-1]
+            # Searched again until found: other tests open and close windows on the same
+            # display, and a window vanishing mid-search makes xdotool fail with no output
+            # (seen once in a CI run at -j2).
+            window = None
+            deadline = time.time() + 90
+            while window is None and time.time() < deadline:
+                found = subprocess.run(["xdotool", "search", "--onlyvisible", "--pid",
+                                        str(studio.pid)], capture_output=True, text=True,
+                                       timeout=30)
+                if found.stdout.split():
+                    window = found.stdout.split()[-1]
+                else:
+                    time.sleep(0.5)
+            self.assertIsNotNone(window, "the studio's window never showed")
             deadline = time.time() + 60
             while True:  # until the canvas is drawn
                 pixels = self.grab(window, "start.png")

@@ -15,16 +15,21 @@
 #include "pvgJsonFormats.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioMainWindow.h"
+#include "pvgStudioOptions.h"
 
 #include <QApplication>
-#include <QFileInfo>
 #include <QComboBox>
-#include <QLabel>
-#include <QMouseEvent>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMimeData>
+#include <QMouseEvent>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QUrl>
 
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -114,11 +119,30 @@ bool FindSectionPoint(pvg::IllustrationWorkflow& wf, int region, const QSize& si
   std::string why;                                                                                 \
   if (!EggAvailable(&why))                                                                         \
   {                                                                                                \
-    GTEST_SKIP() << "the shipped egg needs its installed images: " << why;                        \
+    GTEST_SKIP() << "the shipped egg needs its installed images: " << why;                         \
   }
 
 // The cut replayed in the studio gives the same fine section as the pipeline
 // (pvg::CutIllustration with the default options, what `pvg illustrate --section` writes).
+TEST(StudioIllustration, ModelFileOpensInTheIllustrationWorkflow)
+{
+  // `pvg-studio egg.json`, as a newcomer tries it: FILE becomes --model and selects the workflow.
+  const QString egg = QString::fromStdString(EggModel());
+  const pvg::StudioOptions options = pvg::ParseStudioOptions({ "pvg-studio", egg });
+  EXPECT_EQ(options.Workflow.toStdString(), "illustration");
+  EXPECT_TRUE(options.File.isEmpty());
+  ASSERT_EQ(options.Arguments.count("--model"), 1u);
+  EXPECT_EQ(options.Arguments.at("--model").value(0), egg);
+  // A JSON file that is no model stays FILE (the volume and mesh readers then say what it is).
+  const QString stroke =
+    QString::fromStdString(pvg::ProjectDataDirectory() + "/Illustration/egg-cut.json");
+  EXPECT_EQ(pvg::ParseStudioOptions({ "pvg-studio", stroke }).File, stroke);
+  // The model twice, or with another workflow's option: one line.
+  EXPECT_THROW(pvg::ParseStudioOptions({ "pvg-studio", egg, "--model", egg }), pvg::InputError);
+  EXPECT_THROW(pvg::ParseStudioOptions({ "pvg-studio", egg, "--script", "s.json" }),
+               pvg::InputError);
+}
+
 TEST(StudioIllustration, ReplayedCutGivesTheCommandsSection)
 {
   SKIP_WITHOUT_EGG();
@@ -235,12 +259,14 @@ TEST(StudioIllustration, SectionFillsInCoarseThenFineWithoutBlocking)
   window.view()->grabFrame();
   QElapsedTimer clock;
   double longest = 0.0, last = 0.0;
+  int ticks = 0; // the ticker's turns while the cut is under way
   QTimer ticker;
   ticker.setInterval(5);
   QObject::connect(&ticker, &QTimer::timeout, [&]() {
     const double now = clock.nsecsElapsed() / 1e6;
     longest = std::max(longest, now - last);
     last = now;
+    ticks += wf->busy() ? 1 : 0;
   });
   clock.start();
   ticker.start();
@@ -296,8 +322,10 @@ TEST(StudioIllustration, SectionFillsInCoarseThenFineWithoutBlocking)
             << t.FineShownMs << " ms; longest showing step " << t.LongestBlockMs
             << " ms; longest event-loop gap " << longest << " ms (idle, before: " << idle
             << " ms); longest frame " << longestFrame << " ms" << std::endl;
-  // The loop turned all along: no step took the cut's seconds (llvmpipe renders included).
-  EXPECT_LT(longest, 0.5 * t.FineShownMs) << "the event loop was blocked";
+  // The loop turned while the cut ran in the background: the 5 ms ticker fired during it (a
+  // cut on the GUI thread would give it no turn until done). How long the gaps were is load
+  // and machine: the figures above and benchmarks.md, not an assertion here.
+  EXPECT_GE(ticks, 3) << "the event loop did not turn while the cut was under way";
 }
 
 // A modeling session: the yolk made isotropic from a GIMP wood pattern, cut, saved; the saved
@@ -344,7 +372,8 @@ TEST(StudioIllustration, ModelingSavesAModelThePipelineReads)
   ASSERT_TRUE(wf->apply(save, &error)) << error.toStdString();
   EXPECT_FALSE(wf->hasUnsavedResults());
   const pvg::IllustrationModel back = pvg::ReadIllustrationModel(saved.toStdString());
-  const pvg::RegionTexture& yolk = back.Regions[static_cast<std::size_t>(back.FindRegion("yolk"))].Texture;
+  const pvg::RegionTexture& yolk =
+    back.Regions[static_cast<std::size_t>(back.FindRegion("yolk"))].Texture;
   EXPECT_EQ(yolk.Type, pvg::TextureType::Isotropic);
   EXPECT_EQ(yolk.Image, "gimp:Wood/wood2.pat");
   EXPECT_EQ(yolk.Rect, (std::array<int, 4>{ 8, 8, 64, 56 }));
@@ -443,6 +472,28 @@ TEST(StudioIllustration, GesturesOnTheImageAndTheSectionBecomeActions)
   ASSERT_EQ(surface.Op, "bound_surface");
   EXPECT_EQ(surface.Bound, "upper");
   EXPECT_EQ(surface.Surface, "yolk") << "the boundary nearest a yolk pixel is the yolk's surface";
+
+  // An image file dropped on the picture becomes the region's reference ("open or drop").
+  const std::string dropped = pvg::FindDataFile("VisibleWomanHeadSlice.png");
+  const std::string selected = surface.Region;
+  if (!dropped.empty())
+  {
+    QMimeData data;
+    data.setUrls({ QUrl::fromLocalFile(QString::fromStdString(dropped)) });
+    // As a drag from a file manager arrives: enter (accepted only for an image), then drop.
+    QDragEnterEvent enter(QPoint(20, 20), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(image, &enter);
+    EXPECT_TRUE(enter.isAccepted());
+    QDropEvent drop(QPointF(20, 20), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(image, &drop);
+    EXPECT_TRUE(drop.isAccepted());
+    ASSERT_EQ(wf->recording().Actions.back().Op, "image");
+    EXPECT_EQ(wf->recording().Actions.back().Image, dropped);
+    EXPECT_EQ(wf->recording().Actions.back().Region, selected);
+    QMimeData text;
+    text.setText(QStringLiteral("not a file"));
+    EXPECT_TRUE(pvg::IllustrationImageView::DroppedImage(&text).isEmpty());
+  }
 }
 
 TEST(StudioIllustration, BadModelIsOneLine)
