@@ -48,6 +48,22 @@ std::string At(const std::string& path, long long line)
 
 namespace
 {
+/// True when all of `word` is one finite number, its value in `value`. VTK splits an ASCII PLY
+/// line into words at white space and reads each with atof: "0.43.06e-17" is one word (and a
+/// value missing from the line) to it, where a stream reads two numbers (fuzz-mesh-ply: VTK then
+/// read a word past the line's last, a SEGV in strtod).
+bool WholeNumber(const std::string& word, double& value)
+{
+  char* end = nullptr;
+  const double parsed = std::strtod(word.c_str(), &end);
+  if (word.empty() || *end != '\0' || !std::isfinite(parsed))
+  {
+    return false;
+  }
+  value = parsed;
+  return true;
+}
+
 /// True when `word` is a whole decimal integer (an optional sign, then digits), as atoi reads
 /// all of it; its value in `value`.
 bool WholeInteger(const std::string& word, double& value)
@@ -297,7 +313,7 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
             throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                              std::to_string(n) + " has a list count that is not an integer)");
           }
-          if (!property.List && (!(words >> x) || !std::isfinite(x)))
+          if (!property.List && !(words >> word && WholeNumber(word, x)))
           {
             throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                              std::to_string(n) +
@@ -311,7 +327,7 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
               throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                                std::to_string(n) + " has a list shorter than its count)");
             }
-            if (property.Indices ? !WholeInteger(word, item) : !(std::istringstream(word) >> item))
+            if (property.Indices ? !WholeInteger(word, item) : !WholeNumber(word, item))
             {
               throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
                                std::to_string(n) + " has a list item that is not " +

@@ -247,6 +247,39 @@ void CheckDataArrayHeaders(const std::string& path)
       }
     }
   }
+  // A piece's counts (NumberOfPoints, NumberOfPolys, ...): VTK allocates them before reading
+  // (fuzz-mesh-vtp: NumberOfLines="0941204071 3.06..." asked 7.5 GB). Each must be a whole
+  // count that the file can hold, at most deflate's 1032 values a byte.
+  const double most = DeflateMaximumRatio * static_cast<double>(text.size());
+  for (std::size_t at = text.find("<Piece", fileTag); at != std::string::npos && at < appendedTag;
+       at = text.find("<Piece", at + 1))
+  {
+    const std::size_t close = text.find('>', at);
+    const std::string tag = text.substr(at, close == std::string::npos ? 0 : close - at);
+    for (std::size_t name = tag.find("NumberOf"); name != std::string::npos;
+         name = tag.find("NumberOf", name + 1))
+    {
+      const std::size_t equals = tag.find("=\"", name);
+      const std::size_t end = equals == std::string::npos ? equals : tag.find('"', equals + 2);
+      if (end == std::string::npos)
+      {
+        break;
+      }
+      const std::string attribute = tag.substr(name, equals - name);
+      const std::string value = tag.substr(equals + 2, end - equals - 2);
+      char* stop = nullptr;
+      const double count = std::strtod(value.c_str(), &stop);
+      const bool whole = !value.empty() && *stop == '\0' &&
+        value.find_first_not_of("0123456789") == std::string::npos;
+      if (!whole || count > most)
+      {
+        throw InputError(path + ": piece attribute " + attribute + "=\"" + value.substr(0, 24) +
+                         (value.size() > 24 ? "..." : "") + "\" is not a count this file can hold" +
+                         " (a damaged VTK XML file)");
+      }
+      name = end;
+    }
+  }
   for (std::size_t at = text.find("<DataArray", fileTag);
        at != std::string::npos && at < appendedTag; at = text.find("<DataArray", at + 1))
   {

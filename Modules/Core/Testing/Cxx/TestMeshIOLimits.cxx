@@ -230,6 +230,13 @@ TEST(MeshIOLimits, PlyAsciiIndicesAreWholeNumbers)
   Write(count, header + "3.7 0 1 2 0\n");
   EXPECT_NE(ReadError(count).find("list count that is not an integer"), std::string::npos)
     << ReadError(count);
+  // Found by fuzz-mesh-ply (a SEGV in strtod under vtkPLY::get_ascii_item): "0.43.06e-17" is
+  // one word, so this vertex has two values to VTK's reader where a stream reads three.
+  const std::string words = (folder / "words.ply").string();
+  Write(words,
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nend_header\n0 0 0\n-0.25 0.4330126941.0616e-17\n0 1 0\n");
+  EXPECT_NE(ReadError(words).find("not a number"), std::string::npos) << ReadError(words);
   const std::string good = (folder / "good.ply").string();
   Write(good, header + "3 0 1 2\n");
   EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);

@@ -150,6 +150,18 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
               .find("inconsistent block sizes"),
             std::string::npos);
 
+  // Found by fuzz-mesh-vtp (out of memory): a piece count garbled into "0941204071 3.06..."
+  // is 941,204,071 lines to VTK, allocated before reading.
+  std::string counts = Bytes(good);
+  const std::size_t lines = counts.find("NumberOfLines=\"");
+  ASSERT_NE(lines, std::string::npos);
+  counts.replace(lines + 15, counts.find('"', lines + 15) - lines - 15, "0941204071 3.06");
+  const std::string countsPath = (folder / "count.vtp").string();
+  std::ofstream(countsPath, std::ios::binary) << counts;
+  EXPECT_NE(pvg::testing::InputErrorOf([&] { pvg::ReadMesh(countsPath); }, countsPath)
+              .find("NumberOfLines"),
+            std::string::npos);
+
   // An offset beyond the appended data, and appended arrays with no appended data.
   std::string far = Bytes(good);
   far.replace(offsetAt, far.find('"', offsetAt) - offsetAt, "99999999");
