@@ -300,6 +300,13 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
                            std::to_string(n) + " of " + std::to_string(element.Count) +
                            " is missing)");
         }
+        // VTK reads each line as a C string: a NUL byte ends it there (fuzz-mesh-ply: a face
+        // line "\0 7 1 10" had no words to VTK, and its reader freed memory twice).
+        if (text.find('\0') != std::string::npos)
+        {
+          throw InputError(path + ": bad PLY data (element '" + element.Name + "' " +
+                           std::to_string(n) + " holds a NUL byte)");
+        }
         std::istringstream words(text);
         for (const Property& property : element.Properties)
         {

@@ -237,6 +237,10 @@ TEST(MeshIOLimits, PlyAsciiIndicesAreWholeNumbers)
         "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
         "property float z\nend_header\n0 0 0\n-0.25 0.4330126941.0616e-17\n0 1 0\n");
   EXPECT_NE(ReadError(words).find("not a number"), std::string::npos) << ReadError(words);
+  // Found by fuzz-mesh-ply (a double free in vtkPLYReader): a NUL byte opening a face line.
+  const std::string nul = (folder / "nul.ply").string();
+  Write(nul, header + std::string(1, '\0') + " 0 1 2\n");
+  EXPECT_NE(ReadError(nul).find("holds a NUL byte"), std::string::npos) << ReadError(nul);
   const std::string good = (folder / "good.ply").string();
   Write(good, header + "3 0 1 2\n");
   EXPECT_EQ(pvg::ReadMesh(good)->GetNumberOfPolys(), 1);
