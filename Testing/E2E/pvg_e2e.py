@@ -12,7 +12,9 @@ import unittest
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkFiltersCore import vtkFeatureEdges
 from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 HEAD_NAME = "KmeansTest_T1UCharRaw.nii.gz"
 ITK_EXAMPLES = "/usr/share/doc/insighttoolkit5-examples/examples/Data"
@@ -59,3 +61,18 @@ class StudioTestCase(unittest.TestCase):
     def run_studio(self, *args):
         return subprocess.run([self.binary, *args], env=self.env, capture_output=True, text=True,
                               timeout=180)
+
+
+def open_edges(path):
+    """A .vtp mesh's polygons and its open edges (boundary or non-manifold): (polys, edges).
+    A closed manifold surface has none."""
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    edges = vtkFeatureEdges()
+    edges.SetInputConnection(reader.GetOutputPort())
+    edges.BoundaryEdgesOn()
+    edges.NonManifoldEdgesOn()
+    edges.FeatureEdgesOff()
+    edges.ManifoldEdgesOff()
+    edges.Update()
+    return reader.GetOutput().GetNumberOfPolys(), edges.GetOutput().GetNumberOfCells()

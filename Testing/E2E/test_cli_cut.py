@@ -18,8 +18,7 @@ import subprocess
 import tempfile
 import unittest
 
-from vtkmodules.vtkFiltersCore import vtkFeatureEdges
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from pvg_e2e import open_edges
 
 PVG = os.environ.get("PVG_BIN", "pvg")
 TMP = os.environ.get("PVG_TEST_TMP", tempfile.gettempdir())
@@ -57,19 +56,6 @@ def top_stroke(path, y_world, x_range, centre, scale):
         json.dump({"camera": camera, "points": points, "closed": False}, f)
 
 
-def open_edges(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    edges = vtkFeatureEdges()
-    edges.SetInputConnection(reader.GetOutputPort())
-    edges.BoundaryEdgesOn()
-    edges.NonManifoldEdgesOn()
-    edges.FeatureEdgesOff()
-    edges.ManifoldEdgesOff()
-    edges.Update()
-    return edges.GetOutput().GetNumberOfCells()
-
-
 class CliCut(unittest.TestCase):
     def setUp(self):
         self.pepper = locate("pepper.ply")
@@ -93,7 +79,7 @@ class CliCut(unittest.TestCase):
         for piece in r["pieces"]:
             self.assertTrue(piece["closed"])
             self.assertGreater(piece["cap_triangles"], 0)
-            self.assertEqual(open_edges(os.path.join(out, piece["file"])), 0)
+            self.assertEqual(open_edges(os.path.join(out, piece["file"]))[1], 0)
         self.assertIn("cut", r["timings_ms"])
 
     def test_bunny_needs_its_holes_closed(self):

@@ -15,8 +15,7 @@ import subprocess
 import tempfile
 import unittest
 
-from vtkmodules.vtkFiltersCore import vtkFeatureEdges
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from pvg_e2e import open_edges
 
 PVG = os.environ.get("PVG_BIN", "pvg")
 TMP = os.environ.get("PVG_TEST_TMP", tempfile.gettempdir())
@@ -29,19 +28,6 @@ def run(*args):
 def locate(name):
     result = run("locate", name)
     return result.stdout.strip() if result.returncode == 0 else None
-
-
-def open_edges(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    edges = vtkFeatureEdges()
-    edges.SetInputConnection(reader.GetOutputPort())
-    edges.BoundaryEdgesOn()
-    edges.NonManifoldEdgesOn()
-    edges.FeatureEdgesOff()
-    edges.ManifoldEdgesOff()
-    edges.Update()
-    return reader.GetOutput().GetNumberOfCells(), edges.GetOutput().GetNumberOfCells()
 
 
 class CliKnife(unittest.TestCase):

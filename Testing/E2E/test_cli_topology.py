@@ -16,8 +16,7 @@ import tempfile
 import time
 import unittest
 
-from vtkmodules.vtkFiltersCore import vtkFeatureEdges
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from pvg_e2e import open_edges
 
 PVG = os.environ.get("PVG_BIN", "pvg")
 SOURCE = os.environ.get("PVG_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -27,19 +26,6 @@ CGAL = os.environ.get("PVG_CGAL_DEMO_DATA", "")
 
 def run(*args):
     return subprocess.run([PVG, *args], capture_output=True, text=True, timeout=300)
-
-
-def open_edges(path):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    edges = vtkFeatureEdges()
-    edges.SetInputConnection(reader.GetOutputPort())
-    edges.BoundaryEdgesOn()
-    edges.NonManifoldEdgesOn()
-    edges.FeatureEdgesOff()
-    edges.ManifoldEdgesOff()
-    edges.Update()
-    return reader.GetOutput().GetNumberOfPolys(), edges.GetOutput().GetNumberOfCells()
 
 
 class TopologyTest(unittest.TestCase):
