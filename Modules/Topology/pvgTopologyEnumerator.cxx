@@ -610,6 +610,34 @@ TopologyCandidate MakeCandidate(const Prepared& a, const Prepared& b,
   candidate.SingularPoints = a.T.SingularPoints() + b.T.SingularPoints();
   return candidate;
 }
+
+/// Every isomorphism between the lower side's and the upper side's trees of the same shape:
+/// `visit(ia, ib, mapping, objective)` with the two trees' indices in their sides' Items.
+void ForEachIsomorphism(
+  const Side& a, const Side& b, const std::function<double()>& threshold,
+  const std::function<void(int, int, const std::vector<int>&, double)>& visit)
+{
+  for (const auto& entry : a.ByShape)
+  {
+    auto other = b.ByShape.find(entry.first);
+    if (other == b.ByShape.end())
+    {
+      continue;
+    }
+    for (int ia : entry.second)
+    {
+      for (int ib : other->second)
+      {
+        const Prepared& pa = a.Items[ia];
+        const Prepared& pb = b.Items[ib];
+        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, threshold,
+                     [&](const std::vector<int>& mapping, double objective) {
+                       visit(ia, ib, mapping, objective);
+                     });
+      }
+    }
+  }
+}
 }
 
 int MinimumSingularPoints(const ContourTree& lower, const ContourTree& upper,
@@ -686,21 +714,8 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
   auto threshold = [&]() {
     return heap.size() < k ? std::numeric_limits<double>::infinity() : heap.top().Objective;
   };
-  for (const auto& entry : a.ByShape)
-  {
-    auto other = b.ByShape.find(entry.first);
-    if (other == b.ByShape.end())
-    {
-      continue;
-    }
-    for (int ia : entry.second)
-    {
-      for (int ib : other->second)
-      {
-        const Prepared& pa = a.Items[ia];
-        const Prepared& pb = b.Items[ib];
-        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, threshold,
-                     [&](const std::vector<int>& mapping, double objective) {
+  ForEachIsomorphism(a, b, threshold,
+                     [&](int ia, int ib, const std::vector<int>& mapping, double objective) {
                        Key key{ objective, ia, ib, mapping };
                        if (heap.size() < k)
                        {
@@ -712,9 +727,6 @@ InterspaceCandidates EnumerateInterspace(const ContourTree& lower, const Contour
                          heap.push(std::move(key));
                        }
                      });
-      }
-    }
-  }
   std::vector<Key> keys;
   while (!heap.empty())
   {
@@ -743,25 +755,9 @@ void VisitCandidates(const ContourTree& lower, const ContourTree& upper,
   const Side a = Prepare(lower, lowerGeometry, nodes, codes, 2e7, true);
   const Side b = Prepare(upper, upperGeometry, nodes, codes, 2e7, true);
   auto none = []() { return std::numeric_limits<double>::infinity(); };
-  for (const auto& entry : a.ByShape)
-  {
-    auto other = b.ByShape.find(entry.first);
-    if (other == b.ByShape.end())
-    {
-      continue;
-    }
-    for (int ia : entry.second)
-    {
-      for (int ib : other->second)
-      {
-        const Prepared& pa = a.Items[ia];
-        const Prepared& pb = b.Items[ib];
-        Isomorphisms(pa, pb, pa.Cost + pb.Cost, true, none,
-                     [&](const std::vector<int>& mapping, double objective) {
-                       visit(MakeCandidate(pa, pb, mapping, objective));
+  ForEachIsomorphism(a, b, none,
+                     [&](int ia, int ib, const std::vector<int>& mapping, double objective) {
+                       visit(MakeCandidate(a.Items[ia], b.Items[ib], mapping, objective));
                      });
-      }
-    }
-  }
 }
 }

@@ -21,6 +21,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <memory>
 
 namespace
@@ -84,22 +85,48 @@ Stroke AcrossStroke(const SolidMesh& solid, double& y)
   return test::WorldLineStroke(camera, b[0] - 1, y, b[1] + 1, y, 30);
 }
 
-void BM_CutStroke(benchmark::State& state)
+/// AcrossStroke and the model's box: what the stroke cut sweeps (built again per cut, as the
+/// filter does).
+struct AcrossCut
+{
+  explicit AcrossCut(const SolidMesh& solid)
+  {
+    double y = 0;
+    this->Line = AcrossStroke(solid, y);
+    const auto b = solid.Bounds();
+    std::copy(b.begin(), b.end(), this->Bounds);
+  }
+  auto Surface() const { return SweptStrokeSurface(this->Line, this->Bounds); }
+
+  Stroke Line;
+  double Bounds[6];
+};
+
+/// The model of the benchmark's argument, or null (and the run skipped) where it is absent.
+Model* ModelFor(benchmark::State& state)
 {
   Model& model = Get(static_cast<int>(state.range(0)));
   if (!model.Solid)
   {
     state.SkipWithError("pepper.ply not found (../shared/data is absent)");
+    return nullptr;
+  }
+  return &model;
+}
+
+void BM_CutStroke(benchmark::State& state)
+{
+  Model* found = ModelFor(state);
+  if (!found)
+  {
     return;
   }
-  double y = 0;
-  const Stroke stroke = AcrossStroke(*model.Solid, y);
-  const auto bb = model.Solid->Bounds();
-  const double bounds[6] = { bb[0], bb[1], bb[2], bb[3], bb[4], bb[5] };
+  Model& model = *found;
+  const AcrossCut across(*model.Solid);
   std::size_t pieces = 0;
   for (auto _ : state)
   {
-    const CutResult cut = CutSolids({ model.Solid.get() }, SweptStrokeSurface(stroke, bounds));
+    const CutResult cut = CutSolids({ model.Solid.get() }, across.Surface());
     pieces = cut.Pieces.size();
     benchmark::DoNotOptimize(pieces);
   }
@@ -112,19 +139,16 @@ BENCHMARK(BM_CutStroke)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealT
 /// The same cut written into a vtkPolyData with its arrays (what vtkPVGMeshCut does).
 void BM_CutStrokeToPolyData(benchmark::State& state)
 {
-  Model& model = Get(static_cast<int>(state.range(0)));
-  if (!model.Solid)
+  Model* found = ModelFor(state);
+  if (!found)
   {
-    state.SkipWithError("pepper.ply not found (../shared/data is absent)");
     return;
   }
-  double y = 0;
-  const Stroke stroke = AcrossStroke(*model.Solid, y);
-  const auto bb = model.Solid->Bounds();
-  const double bounds[6] = { bb[0], bb[1], bb[2], bb[3], bb[4], bb[5] };
+  Model& model = *found;
+  const AcrossCut across(*model.Solid);
   for (auto _ : state)
   {
-    const CutResult cut = CutSolids({ model.Solid.get() }, SweptStrokeSurface(stroke, bounds));
+    const CutResult cut = CutSolids({ model.Solid.get() }, across.Surface());
     vtkNew<vtkPolyData> output;
     CutResultToPolyData(cut, output);
     benchmark::DoNotOptimize(output->GetNumberOfCells());
@@ -136,12 +160,12 @@ BENCHMARK(BM_CutStrokeToPolyData)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
 /// The check a mesh gets once, when it is loaded (closed, manifold, self-intersections).
 void BM_CheckSolid(benchmark::State& state)
 {
-  Model& model = Get(static_cast<int>(state.range(0)));
-  if (!model.Solid)
+  Model* found = ModelFor(state);
+  if (!found)
   {
-    state.SkipWithError("pepper.ply not found (../shared/data is absent)");
     return;
   }
+  Model& model = *found;
   for (auto _ : state)
   {
     benchmark::DoNotOptimize(
@@ -154,12 +178,12 @@ BENCHMARK(BM_CheckSolid)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseReal
 /// Reference: vtkClipPolyData of the same mesh by the stroke's plane (y = const), no caps.
 void BM_ReferenceClipPolyData(benchmark::State& state)
 {
-  Model& model = Get(static_cast<int>(state.range(0)));
-  if (!model.Solid)
+  Model* found = ModelFor(state);
+  if (!found)
   {
-    state.SkipWithError("pepper.ply not found (../shared/data is absent)");
     return;
   }
+  Model& model = *found;
   double y = 0;
   AcrossStroke(*model.Solid, y);
   vtkNew<vtkPlane> plane;

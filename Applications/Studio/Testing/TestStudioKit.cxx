@@ -83,6 +83,17 @@ bool ShowBatchWindow(pvg::StudioMainWindow& window, const std::string& file = {}
   return opened;
 }
 
+// The same set-up with workflow `id` active instead of a file. False when it is not registered.
+bool ShowBatchWorkflow(pvg::StudioMainWindow& window, const QString& id)
+{
+  window.setBatchMode(true);
+  window.resize(900, 700);
+  const bool activated = window.activateWorkflow(id);
+  window.show();
+  QApplication::processEvents();
+  return activated;
+}
+
 /// A filter that reports two stages and then fails as VTK's convention says: vtkErrorMacro
 /// and RequestData returning 0.
 class FailingStages : public vtkImageAlgorithm
@@ -411,11 +422,7 @@ TEST(StudioWindow, SessionHoldsTheTopologyContours)
     GTEST_SKIP() << "needs Data/Contours/handle.json";
   }
   pvg::StudioMainWindow window;
-  window.setBatchMode(true);
-  window.resize(900, 700);
-  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("topology")));
-  window.show();
-  QApplication::processEvents();
+  ASSERT_TRUE(ShowBatchWorkflow(window, QStringLiteral("topology")));
   EXPECT_TRUE(window.sessionJson().isEmpty()) << "no contours: nothing to keep";
   QString error;
   ASSERT_TRUE(window.runWorkflowArguments(
@@ -786,11 +793,7 @@ TEST(StudioWindow, SketchPanelSaysWhichOperationRan)
     GTEST_SKIP() << "needs Data/Sketch/torus.json";
   }
   pvg::StudioMainWindow window;
-  window.setBatchMode(true);
-  window.resize(900, 700);
-  ASSERT_TRUE(window.activateWorkflow(QStringLiteral("sketch")));
-  window.show();
-  QApplication::processEvents();
+  ASSERT_TRUE(ShowBatchWorkflow(window, QStringLiteral("sketch")));
   auto* last = window.findChild<QLabel*>(QStringLiteral("SketchLastOperation"));
   ASSERT_NE(last, nullptr);
   EXPECT_TRUE(last->text().isEmpty());
