@@ -27,6 +27,7 @@ set(sources
   pvgVolumeIOVTK.cxx
   pvgMeshIO.cxx
   pvgMeshIOChecks.cxx
+  pvgMeshIOStl.cxx
   pvgPatientSpace.cxx
   pvgVTKErrorCatcher.cxx
   pvgXmlDataChecks.cxx)

@@ -544,8 +544,9 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
         mesh = ReadVtp(path);
         break;
       case MeshFormat::Stl:
-        meshio::CheckStlFile(path);
-        mesh = ReadWith<vtkSTLReader>(path, format);
+        mesh = meshio::CheckStlFile(path) == meshio::StlReading::AsciiByPvg
+          ? meshio::ReadAsciiStl(path)
+          : ReadWith<vtkSTLReader>(path, format);
         break;
       case MeshFormat::Obj:
         meshio::CheckObjIndices(path);

@@ -468,6 +468,15 @@ void CheckObjIndices(const std::string& path)
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::int64_t counts[3] = { 0, 0, 0 }; // v, vt, vn so far
+  // VTK 9.1's reader keeps one point per vertex while every texture coordinate and normal
+  // index equals its corner's vertex index; otherwise ("needs a fix" there) it makes a point
+  // per face corner and keeps only faces: it drops every line and point element, and, where the
+  // file defines any normal, every face whose corners name none, with a warning only (a file
+  // mixing `f 1 2 3` and `f 1//2 2//3 3//1` lost faces silently). Such a file is refused at the
+  // first element VTK would drop.
+  bool indicesDiffer = false;
+  long long firstDropped = 0;
+  std::string droppedWhat;
   for (long long number = 1; std::getline(in, line); ++number)
   {
     std::istringstream words(line);
@@ -493,6 +502,7 @@ void CheckObjIndices(const std::string& path)
       while (words >> token)
       {
         int form = 0;
+        std::int64_t indices[3] = { -1, -1, -1 };
         // v, v/vt, v//vn or v/vt/vn: each present index must name a defined element; OBJ
         // indices are 1-based, negative ones count back from the latest definition.
         std::size_t start = 0;
@@ -522,6 +532,11 @@ void CheckObjIndices(const std::string& path)
                              "' has a corner without a vertex index");
           }
           form |= piece.empty() ? 0 : (1 << part);
+          if (!piece.empty())
+          {
+            const long long index = std::strtoll(piece.c_str(), nullptr, 10);
+            indices[part] = index < 0 ? counts[part] + index : index - 1; // 0-based, as VTK
+          }
           if (slash == std::string::npos)
           {
             break;
@@ -538,123 +553,31 @@ void CheckObjIndices(const std::string& path)
         }
         firstForm = firstForm < 0 ? form : firstForm;
         ++corners;
+        for (int part = 1; part < 3 && keyword == "f"; ++part)
+        {
+          indicesDiffer = indicesDiffer || (indices[part] >= 0 && indices[part] != indices[0]);
+        }
       }
       if (corners == 0)
       {
         throw InputError(At(path, number) + "'" + keyword + "' without indices");
       }
-    }
-  }
-}
-
-namespace
-{
-/// Empty when `path` is an ASCII STL as the format defines it ("solid NAME", then facets of a
-/// normal and an outer loop of vertices, then "endsolid"); otherwise why not, with its line.
-std::string AsciiStlProblem(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line.compare(0, 5, "solid") != 0)
-  {
-    return "it does not start with 'solid'";
-  }
-  long long number = 1;
-  std::istringstream words;
-  auto next = [&](std::string& word) {
-    while (!(words >> word))
-    {
-      if (!std::getline(in, line))
+      const bool faceWithoutNormals = keyword == "f" && (firstForm & 4) == 0 && totals[2] > 0;
+      if (firstDropped == 0 && (keyword != "f" || faceWithoutNormals))
       {
-        return false;
-      }
-      ++number;
-      words.clear();
-      words.str(line);
-    }
-    return true;
-  };
-  auto at = [&](const std::string& what) { return "line " + std::to_string(number) + ": " + what; };
-  auto expect = [&](const char* keyword) {
-    std::string word;
-    return next(word) && word == keyword;
-  };
-  auto numbers = [&](int count) {
-    for (int k = 0; k < count; ++k)
-    {
-      std::string word;
-      char* end = nullptr;
-      if (!next(word) || (std::strtod(word.c_str(), &end), *end != '\0'))
-      {
-        return false;
+        firstDropped = number;
+        droppedWhat = keyword == "f" ? "a face without normals in a file that defines normals"
+                                     : "'" + keyword + "' (a " +
+                                       (keyword == "l" ? "line" : "point") + " element)";
       }
     }
-    return true;
-  };
-  std::string word;
-  long long facets = 0;
-  while (next(word))
-  {
-    if (word == "endsolid")
-    {
-      return facets > 0 ? std::string() : at("no facet before 'endsolid'");
-    }
-    if (word != "facet" || !expect("normal") || !numbers(3) || !expect("outer") || !expect("loop"))
-    {
-      return at("expected a facet with its normal and outer loop");
-    }
-    int vertices = 0;
-    while (next(word) && word == "vertex")
-    {
-      if (!numbers(3))
-      {
-        return at("a vertex needs three numbers");
-      }
-      ++vertices;
-    }
-    if (word != "endloop" || vertices < 3 || !expect("endfacet"))
-    {
-      return at("expected three or more vertices, 'endloop' and 'endfacet'");
-    }
-    ++facets;
   }
-  return at("no 'endsolid'");
-}
-}
-
-void CheckStlFile(const std::string& path)
-{
-  // VTK's reader chooses ASCII or binary by its own heuristics and falls back to binary when
-  // text does not parse; as binary it allocates the triangle count of bytes 80-83 before
-  // reading (fuzz-mesh-stl: text bytes read as 825,372,206 triangles, twice). So a file passes
-  // as ASCII only when it is a well-formed ASCII STL, and otherwise as a binary one whose
-  // count fits the file.
-  const std::string problem = AsciiStlProblem(path);
-  if (problem.empty())
+  if (indicesDiffer && firstDropped > 0)
   {
-    return;
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string head(84, '\0');
-  in.read(&head[0], static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  const std::string asText =
-    head.compare(0, 5, "solid") == 0 ? "; as ASCII STL, " + problem : std::string();
-  std::error_code ec;
-  const std::uint64_t size = std::filesystem::file_size(path, ec);
-  if (ec || size < 84)
-  {
-    throw InputError(path + ": truncated STL file (shorter than a binary STL header" + asText +
-                     ")");
-  }
-  std::uint32_t triangles = 0;
-  std::memcpy(&triangles, head.data() + 80, 4); // little-endian, as binary STL is
-  if (84 + 50 * static_cast<std::uint64_t>(triangles) > size)
-  {
-    throw InputError(path + ": truncated STL file (its header declares " +
-                     std::to_string(triangles) + " triangles, which need " +
-                     std::to_string(84 + 50 * static_cast<std::uint64_t>(triangles)) +
-                     " bytes; the file has " + std::to_string(size) + asText + ")");
+    throw InputError(At(path, firstDropped) + droppedWhat +
+                     ", which VTK's OBJ reader drops from a file whose texture coordinate or "
+                     "normal indices differ from its vertex indices (give every face normals, or "
+                     "none, and no lines or points)");
   }
 }
 

@@ -12,6 +12,8 @@
 #ifndef pvgMeshIOChecks_h
 #define pvgMeshIOChecks_h
 
+#include <vtkSmartPointer.h>
+
 #include <cstdint>
 #include <string>
 
@@ -33,9 +35,20 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
 /// normal) that the file defines. Throws naming the line.
 void CheckObjIndices(const std::string& path);
 
-/// A binary STL: its triangle count (header bytes 80-83) fits the file (84 + 50 bytes a
-/// triangle). ASCII STL ("solid" then "facet") is left to the reader.
-void CheckStlFile(const std::string& path);
+/// Who reads an STL file that CheckStlFile passed.
+enum class StlReading
+{
+  ByVtk,     ///< vtkSTLReader: a binary STL, or an ASCII one VTK takes for text
+  AsciiByPvg ///< ReadAsciiStl: a well-formed ASCII STL that vtkSTLReader would take for binary
+};
+
+/// An STL file as vtkSTLReader 9.1 will take it: a well-formed ASCII STL (pvgMeshIOStl.cxx has
+/// the grammar), or a binary one whose triangle count (header bytes 80-83) fits the file (84 +
+/// 50 bytes a triangle). Throws naming the file otherwise.
+StlReading CheckStlFile(const std::string& path);
+
+/// A well-formed ASCII STL read as vtkSTLReader reads ASCII (merged float points, triangles).
+vtkSmartPointer<vtkPolyData> ReadAsciiStl(const std::string& path);
 
 /// A mesh as read: finite point coordinates and every cell's point ids within the points.
 void CheckMesh(const std::string& path, vtkPolyData* mesh);

@@ -34,7 +34,8 @@ set(sanitize -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-o
 add_library(pvgfuzzed STATIC
   ${src}/Core/pvgAtomicFile.cxx ${src}/Core/pvgCamera.cxx ${src}/Core/pvgDataLocator.cxx
   ${src}/Core/pvgError.cxx ${src}/Core/pvgJsonFormats.cxx ${src}/Core/pvgJsonValue.cxx
-  ${src}/Core/pvgMeshIO.cxx ${src}/Core/pvgMeshIOChecks.cxx ${src}/Core/pvgStrokeGeometry.cxx
+  ${src}/Core/pvgMeshIO.cxx ${src}/Core/pvgMeshIOChecks.cxx ${src}/Core/pvgMeshIOStl.cxx
+  ${src}/Core/pvgStrokeGeometry.cxx
   ${src}/Core/pvgVTKErrorCatcher.cxx ${src}/Core/pvgVolumeIO.cxx ${src}/Core/pvgVolumeIOChecks.cxx
   ${src}/Core/pvgVolumeIOSLC.cxx ${src}/Core/pvgVolumeIOVTK.cxx
   ${src}/Topology/pvgContourStack.cxx ${src}/Sketch/pvgSketchScript.cxx

@@ -137,6 +137,17 @@ for name, writer, target, configure in (
     writer.SetInputConnection(sphere.GetOutputPort())
     through(writer, target, name, configure)
 put("mesh-obj", "texture.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 -1/1/1\nl 1 2\n")
+# Issue 9's last reader findings: an ASCII STL whose UTF-8 name VTK takes for binary (PVG reads
+# it as text), OBJ faces with and without normals whose indices differ (refused: VTK drops faces)
+# and with and without texture coordinates (every face reads).
+tri = (" facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n   vertex 0 1 0\n"
+       "  endloop\n endfacet\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 0 1 0\n"
+       "   vertex 0 0 1\n  endloop\n endfacet\n")
+put("mesh-stl", "ascii-utf8-name-vtk-takes-for-binary.stl",
+    ("solid 頭蓋骨の表面モデル\n" + tri + "endsolid 頭蓋骨の表面モデル\n").encode("utf-8"))
+tetra = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\nvt 1 1\nvn 0 0 1\nvn 0 1 0\nvn 1 0 0\nvn 1 1 1\n"
+put("mesh-obj", "faces-with-and-without-normals.obj", tetra + "f 1//2 2//3 3//1\nf 1 2 4\nf 1 3 4\n")
+put("mesh-obj", "faces-with-and-without-tcoords.obj", tetra + "f 1 2 3\nf 1/1 2/2 4/4\nf 1/3 3/2 4/1\n")
 points = sphere.GetOutput().GetPoints()
 off = f"OFF\n{points.GetNumberOfPoints()} 2 0\n"
 off += "".join("{} {} {}\n".format(*points.GetPoint(i)) for i in range(points.GetNumberOfPoints()))

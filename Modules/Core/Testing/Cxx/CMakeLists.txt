@@ -12,6 +12,7 @@ add_executable(PVGCoreUnitTests
   TestVolumeIOLimits.cxx
   TestMeshIO.cxx
   TestMeshIOLimits.cxx
+  TestMeshIOReaderAgreement.cxx
   TestOutputTransaction.cxx
   TestFilterError.cxx
   TestFuzzCorpus.cxx
@@ -19,7 +20,7 @@ add_executable(PVGCoreUnitTests
   TestPatientSpace.cxx)
 target_link_libraries(PVGCoreUnitTests PRIVATE PVG::Core
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::FiltersGeneral VTK::IOXML GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
+  VTK::FiltersGeneral VTK::IOGeometry VTK::IOXML GTest::gtest GTest::gtest_main ${ITK_LIBRARIES})
 # TestPatientSpace reads masks with ITK itself: ITK's index-to-physical mapping is the reference.
 target_include_directories(PVGCoreUnitTests PRIVATE ${ITK_INCLUDE_DIRS})
 # TestFuzzCorpus reads the readers' fuzz corpora in place.
