@@ -42,11 +42,55 @@ struct NiftiHeader
   float Srow[12];
 };
 
+/// Decodes a NIfTI-1 header as the NIfTI library ITK uses does: a header is NIfTI-1 when its
+/// sizeof_hdr is 348 or its magic (offset 344) is "n+1" or "ni1"; its byte order is the one in
+/// which dim[0] is 1-7 (sizeof_hdr decides only where dim[0] is 0: need_nhdr_swap). False for
+/// what is not NIfTI-1 (NIfTI-2, or no byte order fits), which ITK then checks itself.
+/// Found by fuzz-volume-nii: this took the byte order from sizeof_hdr alone and gave up where
+/// that was neither 348 nor its swap, while ITK read such a header on (magic and dim[0] fine),
+/// so a NaN in its sform (code 1285) reached vnl's assertion and aborted the process.
 bool DecodeNiftiHeader(const unsigned char* raw, NiftiHeader& h)
 {
   int size;
   std::memcpy(&size, raw, 4);
-  const bool swap = size != 348;
+  short dim0;
+  std::memcpy(&dim0, raw + 40, 2);
+  const auto swap16 = [](short v) {
+    return static_cast<short>(((v & 0xff) << 8) | ((v >> 8) & 0xff));
+  };
+  const auto swap32 = [](int v) {
+    const unsigned u = static_cast<unsigned>(v);
+    return static_cast<int>((u >> 24) | ((u >> 8) & 0xff00u) | ((u << 8) & 0xff0000u) | (u << 24));
+  };
+  const bool magic = (std::memcmp(raw + 344, "n+1", 4) == 0 || std::memcmp(raw + 344, "ni1", 4) == 0);
+  if (!magic && size != 348 && swap32(size) != 348)
+  {
+    return false;
+  }
+  bool swap;
+  if (dim0 != 0)
+  {
+    if (dim0 >= 1 && dim0 <= 7)
+    {
+      swap = false;
+    }
+    else if (swap16(dim0) >= 1 && swap16(dim0) <= 7)
+    {
+      swap = true;
+    }
+    else
+    {
+      return false;
+    }
+  }
+  else if (size == 348 || swap32(size) == 348)
+  {
+    swap = size != 348;
+  }
+  else
+  {
+    return false;
+  }
   auto get = [&](int offset, int bytes, void* out) {
     unsigned char value[8];
     std::memcpy(value, raw + offset, bytes);
@@ -56,11 +100,6 @@ bool DecodeNiftiHeader(const unsigned char* raw, NiftiHeader& h)
     }
     std::memcpy(out, value, bytes);
   };
-  get(0, 4, &size);
-  if (size != 348)
-  {
-    return false;
-  }
   for (int i = 0; i < 8; ++i)
   {
     get(40 + 2 * i, 2, &h.Dim[i]);

@@ -338,8 +338,39 @@ TEST(VolumeIOLimits, NiftiHeaderPvgCannotDecodeIsCheckedAfterITK)
   Write(path, bytes);
   const std::string message = ReadError(path);
   ExpectOneLineNaming(message, path);
-  // ITK takes the voxels as 4-byte values: 6 x 24576 x 64 x 4 bytes claimed.
-  EXPECT_NE(message.find("header claims 37748736 bytes of voxel data; the file holds 379 bytes"),
+  // Its magic is "n+1" and its dim[0] 3, so PVG now decodes it as the NIfTI library does and
+  // refuses it before ITK: 6 x 24576 x 64 one-byte voxels claimed.
+  EXPECT_NE(message.find("truncated file (expected 9437184 bytes of voxel data"),
             std::string::npos)
     << message;
+}
+
+TEST(VolumeIOLimits, NiftiHeaderWithGarbledSizeIsDecodedAsTheNiftiLibraryDoes)
+{
+  // Found by fuzz-volume-nii (an abort in vnl_svd under itk::NiftiImageIO): sizeof_hdr
+  // 0x03ef015c, sform_code 1285 and a NaN in srow_x. PVG decoded a header only where sizeof_hdr
+  // was 348 (or its swap) and left this one to ITK, which reads it by its magic and dim[0].
+  const fs::path folder = TestFolder("VolumeIOLimitsGarbledSize");
+  const std::string good = (folder / "good.nii").string();
+  pvg::WriteVolume(good, Ramp());
+  const std::string bytes = Bytes(good);
+  const int garbled = 0x03ef015c;
+  const short sformCode = 1285;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::string patched = bytes;
+  std::memcpy(&patched[0], &garbled, 4);
+  std::memcpy(&patched[254], &sformCode, 2);
+  std::memcpy(&patched[280], &nan, 4); // srow_x[0]
+  const std::string path = (folder / "garbled-size-nan-sform.nii").string();
+  Write(path, patched);
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("the sform holds a value that is not finite"), std::string::npos)
+    << message;
+  // The same garbled size with a finite sform reads as ITK reads it: the volume written.
+  std::string finite = bytes;
+  std::memcpy(&finite[0], &garbled, 4);
+  const std::string readable = (folder / "garbled-size.nii").string();
+  Write(readable, finite);
+  EXPECT_EQ(pvg::ReadVolume(readable)->GetNumberOfPoints(), Ramp()->GetNumberOfPoints());
 }
