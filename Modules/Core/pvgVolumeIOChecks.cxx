@@ -367,6 +367,42 @@ void CheckNiftiFile(const std::string& path)
   }
 }
 
+void CheckMetaImageHeader(const std::string& path)
+{
+  // MetaIO reads NDims as a number and then reads each array field (DimSize, ElementSpacing,
+  // ...) as that many values, unchecked: "NDims =-2pa= 1 0 1" (fuzz-volume-mha) looped in
+  // MET_Read past the 20 s bound. Each NDims line (keys before ElementDataFile, as MetaIO
+  // reads them: "Key = Value") must hold one whole number from 1 to 10.
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int i = 0; i < 4096 && std::getline(in, line); ++i)
+  {
+    const auto equals = line.find('=');
+    if (equals == std::string::npos)
+    {
+      continue;
+    }
+    const std::string key = Trim(line.substr(0, equals));
+    if (key == "ElementDataFile")
+    {
+      return; // the voxels (LOCAL) or the data file's name follow
+    }
+    if (key != "NDims")
+    {
+      continue;
+    }
+    const std::string value = Trim(line.substr(equals + 1));
+    char* end = nullptr;
+    errno = 0;
+    const long n = std::strtol(value.c_str(), &end, 10);
+    if (value.empty() || *end != '\0' || errno == ERANGE || n < 1 || n > 10)
+    {
+      throw InputError(path + ": bad MetaImage header (NDims = '" + value.substr(0, 40) +
+                       "', not a whole number from 1 to 10)");
+    }
+  }
+}
+
 void CheckNrrdFile(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);

@@ -380,6 +380,11 @@ vtkSmartPointer<vtkImageData> ReadWithITK(const std::string& path, Format format
     // gzip stream with a bad CRC would be read as voxels (or said to be no NIfTI at all).
     CheckNiftiFile(path);
   }
+  if (format == Format::MetaImage)
+  {
+    // Before ITK: MetaIO reads a negative NDims's worth of values without end.
+    CheckMetaImageHeader(path);
+  }
   if (format == Format::Nrrd)
   {
     // Before ITK: NrrdIO takes seconds over a header claiming hundreds of megabytes.

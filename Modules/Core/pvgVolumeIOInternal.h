@@ -92,6 +92,8 @@ void CheckNiftiFile(const std::string& path);
 /// A NRRD file (.nrrd or .nhdr), before ITK reads it: its sizes within the limits, and its
 /// data (attached or detached) large enough for them under its encoding.
 void CheckNrrdFile(const std::string& path);
+/// A MetaImage header (.mha or .mhd), before MetaIO reads it: NDims a whole number 1-10.
+void CheckMetaImageHeader(const std::string& path);
 /// A gzip file read to its end: throws unless the stream and its CRC are intact.
 void CheckGzipIntegrity(const std::string& path);
 }

@@ -291,7 +291,9 @@ void CheckDataArrayHeaders(const std::string& path)
     const std::string tag = text.substr(at, close - at);
     const std::string format = Attribute(tag, "format");
     const std::string name = Attribute(tag, "Name");
-    if (format == "appended")
+    // VTK 9.1 reads an array with an offset from the appended data whatever its format says
+    // (fuzz-volume-vti: format="jappended" with a garbled header, 2 GB allocated).
+    if (format == "appended" || !Attribute(tag, "offset").empty())
     {
       if (appended == std::string::npos)
       {

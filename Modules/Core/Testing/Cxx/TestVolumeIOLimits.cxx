@@ -176,6 +176,31 @@ TEST(VolumeIOLimits, SlcReadsAndRefusesWhatItCannotHold)
   EXPECT_NE(ReadError(negative).find("bad dimensions"), std::string::npos);
 }
 
+TEST(VolumeIOLimits, MetaImageNDimsIsAWholeNumberBeforeMetaIO)
+{
+  // Found by fuzz-volume-mha (a timeout): MetaIO read "NDims =-2pa= 1 0 1" as -2 and then its
+  // array fields as that many values, without end.
+  const fs::path folder = TestFolder("VolumeIOLimitsMetaNDims");
+  auto mha = [&](const std::string& name, const std::string& ndims) {
+    const std::string path = (folder / name).string();
+    Write(path, "ObjectType = Image\nNDims =" + ndims +
+                  "\nDimSize = 4 3 2\nElementSpacing = 1 1 1\nElementType = MET_UCHAR\n"
+                  "ElementDataFile = LOCAL\n" + std::string(24, '\x07'));
+    return path;
+  };
+  for (const auto& path : { mha("fuzz.mha", "-2pa= 1 0 1"), mha("negative.mha", " -2"),
+                            mha("zero.mha", " 0"), mha("eleven.mha", " 11"),
+                            mha("text.mha", " three") })
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = ReadError(path);
+    ExpectOneLineNaming(message, path);
+    EXPECT_NE(message.find("NDims"), std::string::npos) << message;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  }
+  EXPECT_EQ(pvg::ReadVolume(mha("good.mha", " 3"))->GetNumberOfPoints(), 24);
+}
+
 TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
 {
   const fs::path folder = TestFolder("VolumeIOLimitsMeta");

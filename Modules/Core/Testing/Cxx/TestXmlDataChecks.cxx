@@ -138,6 +138,18 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   pvg::testing::ExpectOneLineNaming(message, damaged);
   EXPECT_NE(message.find("'offsets'"), std::string::npos) << message;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // Found by fuzz-volume-vti (2 GB, a timeout): VTK takes an array with an offset for appended
+  // whatever its format says ("jappended" here), where PVG's check skipped it.
+  std::string garbled = bytes;
+  const std::size_t format = garbled.rfind("format=\"appended\"", offsetAt);
+  ASSERT_NE(format, std::string::npos);
+  garbled.replace(format, 17, "format=\"jappended\"");
+  const std::string garbledPath = (folder / "format-garbled.vtp").string();
+  std::ofstream(garbledPath, std::ios::binary) << garbled;
+  const std::string garbledMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(garbledPath); }, "reading " + garbledPath);
+  pvg::testing::ExpectOneLineNaming(garbledMessage, garbledPath);
+  EXPECT_NE(garbledMessage.find("'offsets'"), std::string::npos) << garbledMessage;
 
   // Found by fuzz-mesh-vtp: an offset into the middle of another array's data read a header of
   // no blocks of size 0, and VTK divided by it (SIGFPE). Here the offsets array's header is
