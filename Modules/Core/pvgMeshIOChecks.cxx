@@ -551,6 +551,14 @@ void CheckObjIndices(const std::string& path)
                            "'f' mixes corners with and without texture coordinates or normals ('" +
                            token + "')");
         }
+        // Found by fuzz-mesh-obj (session 5): a corner ending in '/' ("f 1/ 2 3", "1//", "1/1/")
+        // made vtkOBJReader 9.1 dereference null (a file without texture coordinates) or fail;
+        // OBJ's corner forms are v, v/vt, v//vn and v/vt/vn.
+        if (token.back() == '/')
+        {
+          throw InputError(At(path, number) + "'" + keyword + "' has a corner ('" + token +
+                           "') ending in '/' (corners are v, v/vt, v//vn or v/vt/vn)");
+        }
         firstForm = firstForm < 0 ? form : firstForm;
         ++corners;
         for (int part = 1; part < 3 && keyword == "f"; ++part)

@@ -239,6 +239,16 @@ TEST(MeshIOReaderAgreement, ObjFacesThatVtkWouldDropAreRefused)
   const std::string line = (folder / "with-line.obj").string();
   Write(line, obj([](vtkIdType) { return 2; }) + "l 1 2\n");
   EXPECT_NE(ReadError(line).find("'l' (a line element)"), std::string::npos) << ReadError(line);
+  // Found by fuzz-mesh-obj (a SEGV in vtkOBJReader::RequestData): "v t\"0 \nf 1/ 1", reduced
+  // here to a corner ending in '/' in a file without texture coordinates.
+  for (const char* corners : { "f 1/ 2 3\n", "f 1// 2// 3//\n", "f 1 2 3/\n", "l 1/ 2\n" })
+  {
+    const std::string path = (folder / "corner-ending-in-slash.obj").string();
+    Write(path, std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + corners);
+    const std::string slash = ReadError(path);
+    ExpectOneLineNaming(slash, path);
+    EXPECT_NE(slash.find("ending in '/'"), std::string::npos) << slash;
+  }
   // What VTK reads whole reads whole: every face the file holds.
   const struct
   {
