@@ -236,7 +236,16 @@ void CheckDataArrayHeaders(const std::string& path)
     const std::size_t close = text.find('>', appendedTag);
     const std::string tag = text.substr(appendedTag, close - appendedTag);
     appendedBase64 = Attribute(tag, "encoding") != "raw";
-    appended = text.find('_', close);
+    // Where VTK's parser starts it (vtkXMLDataParser::FindAppendedDataPosition): after the
+    // tag's '>' and any white space it skips one character, taken to be the '_', whatever it
+    // is. Found by fuzz-volume-vti (out of memory): "   enc_" there made VTK read the block
+    // count from "nc_\x01" (22,963,054 blocks) where this check had looked after the '_'.
+    appended = close == std::string::npos ? std::string::npos
+                                          : text.find_first_not_of(" \t\r\n", close + 1);
+    if (appended != std::string::npos && text[appended] != '_')
+    {
+      throw InputError(path + ": the appended data of this VTK XML file does not start with '_'");
+    }
     if (appended != std::string::npos)
     {
       ++appended;

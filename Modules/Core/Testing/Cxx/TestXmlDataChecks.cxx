@@ -151,6 +151,20 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   pvg::testing::ExpectOneLineNaming(garbledMessage, garbledPath);
   EXPECT_NE(garbledMessage.find("'offsets'"), std::string::npos) << garbledMessage;
 
+  // Found by fuzz-volume-vti (out of memory): text before the '_' that opens the appended data
+  // ("   enc_"); VTK skips one character after the white space, whatever it is, and read the
+  // block count from the text.
+  std::string shifted = Bytes(good);
+  const std::size_t underscore = shifted.find('_', shifted.find("<AppendedData"));
+  ASSERT_NE(underscore, std::string::npos);
+  shifted.insert(underscore, "enc");
+  const std::string shiftedPath = (folder / "text-before-underscore.vtp").string();
+  std::ofstream(shiftedPath, std::ios::binary) << shifted;
+  const std::string shiftedMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(shiftedPath); }, "reading " + shiftedPath);
+  pvg::testing::ExpectOneLineNaming(shiftedMessage, shiftedPath);
+  EXPECT_NE(shiftedMessage.find("does not start with '_'"), std::string::npos) << shiftedMessage;
+
   // Found by fuzz-mesh-vtp: an offset into the middle of another array's data read a header of
   // no blocks of size 0, and VTK divided by it (SIGFPE). Here the offsets array's header is
   // made (0 blocks, block size 0, last block 2): "AAAAAAAAAAACAAAA" in base64.
