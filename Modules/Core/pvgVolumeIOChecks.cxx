@@ -373,11 +373,19 @@ void CheckMetaImageHeader(const std::string& path)
   // ...) as that many values, unchecked: "NDims =-2pa= 1 0 1" (fuzz-volume-mha) looped in
   // MET_Read past the 20 s bound. Each NDims line (keys before ElementDataFile, as MetaIO
   // reads them: "Key = Value") must hold one whole number from 1 to 10.
+  // Each key is copied into MetaIO's 255-byte field name (MET_InitReadField, strcpy): a key of
+  // 255 bytes or more, or a line of as many without '=', overflowed it (fuzz-volume-mha: a
+  // fortified strcpy aborted the process).
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (int i = 0; i < 4096 && std::getline(in, line); ++i)
   {
     const auto equals = line.find('=');
+    if ((equals == std::string::npos ? line.size() : equals) >= 255)
+    {
+      throw InputError(path + ": bad MetaImage header (line " + std::to_string(i + 1) +
+                       " has a key of 255 bytes or more)");
+    }
     if (equals == std::string::npos)
     {
       continue;

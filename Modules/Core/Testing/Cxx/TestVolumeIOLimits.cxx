@@ -199,6 +199,18 @@ TEST(VolumeIOLimits, MetaImageNDimsIsAWholeNumberBeforeMetaIO)
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   }
   EXPECT_EQ(pvg::ReadVolume(mha("good.mha", " 3"))->GetNumberOfPoints(), 24);
+  // Found by fuzz-volume-mha (an abort in a fortified strcpy under MET_InitReadField): a key
+  // longer than MetaIO's 255-byte field name.
+  for (const std::string& key : { "ElementTy" + std::string(300, '\x8a') + " = 1",
+                                  std::string(260, 'K') })
+  {
+    const std::string path = (folder / "long-key.mha").string();
+    Write(path, "ObjectType = Image\nNDims = 3\n" + key + "\nDimSize = 4 3 2\n"
+                "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(24, '\x07'));
+    const std::string message = ReadError(path);
+    ExpectOneLineNaming(message, path);
+    EXPECT_NE(message.find("line 3 has a key of 255 bytes or more"), std::string::npos) << message;
+  }
 }
 
 TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
