@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,15 @@ namespace xmlio
 {
 namespace
 {
+/// A byte count held as a double, in whole digits. Header words sum beyond 2^64 (fuzz-volume-vti:
+/// 2.6e19 compressed bytes), where a cast to an integer type is undefined (UBSan).
+std::string Whole(double value)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(0) << value;
+  return out.str();
+}
+
 constexpr double DeflateMaximumRatio = 1032.0;
 
 /// The value of attribute `name` in the tag text `tag` ("" when absent).
@@ -166,7 +177,7 @@ void CheckHeader(const std::string& path, const std::string& name, const Layout&
     const double size = static_cast<double>(Word(head, 0, layout.WordSize, layout.BigEndian));
     if (size > capacity)
     {
-      fail("announces " + std::to_string(static_cast<std::uint64_t>(size)) +
+      fail("announces " + Whole(size) +
            " bytes, more than the file holds");
     }
     return;
@@ -185,8 +196,8 @@ void CheckHeader(const std::string& path, const std::string& name, const Layout&
   if (blockSize <= 0.0 || lastSize > blockSize || (blocks == 0 && lastSize != 0.0))
   {
     fail("has inconsistent block sizes (" + std::to_string(blocks) + " blocks of " +
-         std::to_string(static_cast<std::uint64_t>(blockSize)) + " bytes, the last " +
-         std::to_string(static_cast<std::uint64_t>(lastSize)) + ")");
+         Whole(blockSize) + " bytes, the last " +
+         Whole(lastSize) + ")");
   }
   double compressed = 0.0;
   for (std::size_t b = 0; b < blocks; ++b)
@@ -196,7 +207,7 @@ void CheckHeader(const std::string& path, const std::string& name, const Layout&
   const double left = capacity - (base64 ? static_cast<double>(consumed) * 3.0 / 4.0 : consumed);
   if (compressed > left)
   {
-    fail("announces " + std::to_string(static_cast<std::uint64_t>(compressed)) +
+    fail("announces " + Whole(compressed) +
          " compressed bytes, more than the file holds");
   }
   const double uncompressed = blocks == 0
@@ -204,8 +215,8 @@ void CheckHeader(const std::string& path, const std::string& name, const Layout&
     : (static_cast<double>(blocks) - 1.0) * blockSize + (lastSize > 0 ? lastSize : blockSize);
   if (uncompressed > DeflateMaximumRatio * compressed + 64.0)
   {
-    fail("announces " + std::to_string(static_cast<std::uint64_t>(uncompressed)) + " bytes from " +
-         std::to_string(static_cast<std::uint64_t>(compressed)) +
+    fail("announces " + Whole(uncompressed) + " bytes from " +
+         Whole(compressed) +
          " compressed, beyond deflate's 1032:1");
   }
 }

@@ -165,6 +165,22 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   pvg::testing::ExpectOneLineNaming(shiftedMessage, shiftedPath);
   EXPECT_NE(shiftedMessage.find("does not start with '_'"), std::string::npos) << shiftedMessage;
 
+  // Found by fuzz-volume-vti (UBSan, a float-to-integer conversion out of range): 64-bit block
+  // sizes summing beyond 2^64, printed through a cast in the message. Raw appended data with a
+  // UInt64 header; the first array's (offset 0) first compressed block size made 2^64 - 1.
+  const std::string raw64 = (folder / "raw64.vtp").string();
+  WriteSphere(raw64, Layout::AppendedRaw, true, true);
+  std::string huge = Bytes(raw64);
+  const std::size_t start = huge.find('_', huge.find("<AppendedData")) + 1;
+  huge.replace(start + 24, 8, std::string(8, '\xff'));
+  const std::string hugePath = (folder / "sizes-beyond-2-64.vtp").string();
+  std::ofstream(hugePath, std::ios::binary) << huge;
+  const std::string hugeMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(hugePath); }, "reading " + hugePath);
+  pvg::testing::ExpectOneLineNaming(hugeMessage, hugePath);
+  EXPECT_NE(hugeMessage.find("announces 18446744073709551616 compressed bytes"), std::string::npos)
+    << hugeMessage;
+
   // Found by fuzz-mesh-vtp: an offset into the middle of another array's data read a header of
   // no blocks of size 0, and VTK divided by it (SIGFPE). Here the offsets array's header is
   // made (0 blocks, block size 0, last block 2): "AAAAAAAAAAACAAAA" in base64.
