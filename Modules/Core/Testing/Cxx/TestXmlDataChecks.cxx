@@ -138,6 +138,48 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   pvg::testing::ExpectOneLineNaming(message, damaged);
   EXPECT_NE(message.find("'offsets'"), std::string::npos) << message;
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // Found by fuzz-volume-vti (2 GB, a timeout): VTK takes an array with an offset for appended
+  // whatever its format says ("jappended" here), where PVG's check skipped it.
+  std::string garbled = bytes;
+  const std::size_t format = garbled.rfind("format=\"appended\"", offsetAt);
+  ASSERT_NE(format, std::string::npos);
+  garbled.replace(format, 17, "format=\"jappended\"");
+  const std::string garbledPath = (folder / "format-garbled.vtp").string();
+  std::ofstream(garbledPath, std::ios::binary) << garbled;
+  const std::string garbledMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(garbledPath); }, "reading " + garbledPath);
+  pvg::testing::ExpectOneLineNaming(garbledMessage, garbledPath);
+  EXPECT_NE(garbledMessage.find("'offsets'"), std::string::npos) << garbledMessage;
+
+  // Found by fuzz-volume-vti (out of memory): text before the '_' that opens the appended data
+  // ("   enc_"); VTK skips one character after the white space, whatever it is, and read the
+  // block count from the text.
+  std::string shifted = Bytes(good);
+  const std::size_t underscore = shifted.find('_', shifted.find("<AppendedData"));
+  ASSERT_NE(underscore, std::string::npos);
+  shifted.insert(underscore, "enc");
+  const std::string shiftedPath = (folder / "text-before-underscore.vtp").string();
+  std::ofstream(shiftedPath, std::ios::binary) << shifted;
+  const std::string shiftedMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(shiftedPath); }, "reading " + shiftedPath);
+  pvg::testing::ExpectOneLineNaming(shiftedMessage, shiftedPath);
+  EXPECT_NE(shiftedMessage.find("does not start with '_'"), std::string::npos) << shiftedMessage;
+
+  // Found by fuzz-volume-vti (UBSan, a float-to-integer conversion out of range): 64-bit block
+  // sizes summing beyond 2^64, printed through a cast in the message. Raw appended data with a
+  // UInt64 header; the first array's (offset 0) first compressed block size made 2^64 - 1.
+  const std::string raw64 = (folder / "raw64.vtp").string();
+  WriteSphere(raw64, Layout::AppendedRaw, true, true);
+  std::string huge = Bytes(raw64);
+  const std::size_t start = huge.find('_', huge.find("<AppendedData")) + 1;
+  huge.replace(start + 24, 8, std::string(8, '\xff'));
+  const std::string hugePath = (folder / "sizes-beyond-2-64.vtp").string();
+  std::ofstream(hugePath, std::ios::binary) << huge;
+  const std::string hugeMessage =
+    pvg::testing::InputErrorOf([&] { pvg::ReadMesh(hugePath); }, "reading " + hugePath);
+  pvg::testing::ExpectOneLineNaming(hugeMessage, hugePath);
+  EXPECT_NE(hugeMessage.find("announces 18446744073709551616 compressed bytes"), std::string::npos)
+    << hugeMessage;
 
   // Found by fuzz-mesh-vtp: an offset into the middle of another array's data read a header of
   // no blocks of size 0, and VTK divided by it (SIGFPE). Here the offsets array's header is
