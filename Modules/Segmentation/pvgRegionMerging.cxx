@@ -11,7 +11,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <atomic>
 #include <memory>
+#include <thread>
 
 namespace pvg
 {
@@ -25,6 +27,51 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
   {
     throw Error("region merging: intensity/domain size does not match the grid");
   }
+}
+
+namespace
+{
+// Visits the pairs whose first voxel lies in slices [z0, z1), row by row with pointers: this
+// loop runs over every voxel twice (count, place), so it is kept free of per-voxel index
+// arithmetic. `D` (the domain) may be null: every voxel is in it.
+template<typename Visit>
+void ForEachPairInSlices(const std::uint8_t* I, const std::uint8_t* D, std::size_t nx,
+                         std::size_t ny, std::size_t nz, std::size_t z0, std::size_t z1,
+                         Visit&& visit)
+{
+  static const std::uint8_t everywhere = 1;
+  for (std::size_t z = z0; z < z1; ++z)
+  {
+    for (std::size_t y = 0; y < ny; ++y)
+    {
+      const std::size_t row = nx * (y + ny * z);
+      const std::uint8_t* in = I + row;
+      const std::uint8_t* dom = D ? D + row : &everywhere;
+      const std::size_t step = D ? 1 : 0; // without a domain, every voxel is in it
+      const bool hasY = y + 1 < ny, hasZ = z + 1 < nz;
+      for (std::size_t x = 0; x < nx; ++x)
+      {
+        if (!dom[x * step])
+        {
+          continue;
+        }
+        const int value = in[x];
+        if (x + 1 < nx && dom[(x + 1) * step])
+        {
+          visit(row + x, 0, std::abs(value - int(in[x + 1])));
+        }
+        if (hasY && dom[(x + nx) * step])
+        {
+          visit(row + x, 1, std::abs(value - int(in[x + nx])));
+        }
+        if (hasZ && dom[(x + nx * ny) * step])
+        {
+          visit(row + x, 2, std::abs(value - int(in[x + nx * ny])));
+        }
+      }
+    }
+  }
+}
 }
 
 RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
@@ -41,98 +88,129 @@ RegionMergingGraph::RegionMergingGraph(std::vector<std::uint8_t> levels,
   {
     throw Error("region merging: intensity/domain size does not match the grid");
   }
-  const std::vector<std::uint8_t>* domain = this->Domain.empty() ? nullptr : &this->Domain;
   if (count * 3 > std::numeric_limits<std::uint32_t>::max())
   {
     throw InputError("region merging: the volume has too many voxels (" + std::to_string(count) +
                      ")");
   }
-  auto inside = [&](std::size_t v) { return !domain || (*domain)[v] != 0; };
   const std::uint8_t* I = this->Levels.data();
+  const std::uint8_t* D = this->Domain.empty() ? nullptr : this->Domain.data();
 
-  // Counting sort by difference (0..255): one pass counts, one places. Stable, so within a
-  // difference the pairs stay in voxel order, which keeps the union-find walks cache-friendly.
-  // Both passes run in parallel over slabs of z: slab s places its pairs after those of the
-  // slabs before it in every bucket, which is exactly the sequential order.
-  // Visits the pairs whose first voxel lies in slices [z0, z1), row by row with pointers: this
-  // loop runs over every voxel twice, so it is kept free of per-voxel index arithmetic.
-  static const std::uint8_t everywhere = 1;
-  const std::uint8_t* D = domain ? domain->data() : nullptr;
-  auto forEachPair = [&](std::size_t z0, std::size_t z1, auto&& visit) {
-    for (std::size_t z = z0; z < z1; ++z)
-    {
-      for (std::size_t y = 0; y < ny; ++y)
-      {
-        const std::size_t row = nx * (y + ny * z);
-        const std::uint8_t* in = I + row;
-        const std::uint8_t* dom = D ? D + row : &everywhere;
-        const std::size_t step = D ? 1 : 0; // without a domain, every voxel is in it
-        const bool hasY = y + 1 < ny, hasZ = z + 1 < nz;
-        for (std::size_t x = 0; x < nx; ++x)
-        {
-          if (!dom[x * step])
-          {
-            continue;
-          }
-          const int value = in[x];
-          if (x + 1 < nx && dom[(x + 1) * step])
-          {
-            visit(row + x, 0, std::abs(value - int(in[x + 1])));
-          }
-          if (hasY && dom[(x + nx) * step])
-          {
-            visit(row + x, 1, std::abs(value - int(in[x + nx])));
-          }
-          if (hasZ && dom[(x + nx * ny) * step])
-          {
-            visit(row + x, 2, std::abs(value - int(in[x + nx * ny])));
-          }
-        }
-      }
-    }
-  };
-  const std::size_t slabs = std::max<std::size_t>(
-    1,
-    std::min<std::size_t>(
-      nz, 4 * static_cast<std::size_t>(vtkSMPTools::GetEstimatedNumberOfThreads())));
-  auto slabStart = [&](std::size_t s) { return nz * s / slabs; };
-  std::vector<std::array<std::size_t, 256>> counts(slabs);
-  std::vector<std::size_t> inDomain(slabs, 0);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
+  // Counting sort by difference (0..255): one pass counts, one places (PlaceSlab). Stable, so
+  // within a difference the pairs stay in voxel order, which keeps the union-find walks
+  // cache-friendly. Both passes run over slabs of z: slab s places its pairs after those of
+  // the slabs before it in every bucket, which is exactly the sequential order. The slabs are
+  // thin (a few slices) so that a merge following the placement (MergeRegions(&&)) waits little.
+  this->Slabs = std::max<std::size_t>(1, std::min<std::size_t>(nz, 64));
+  std::vector<std::array<std::size_t, 256>> counts(this->Slabs);
+  std::vector<std::size_t> inDomain(this->Slabs, 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->Slabs), [&](vtkIdType s0, vtkIdType s1) {
     for (vtkIdType s = s0; s < s1; ++s)
     {
       counts[s].fill(0);
-      forEachPair(slabStart(s), slabStart(s + 1), [&](std::size_t, int, int d) { ++counts[s][d]; });
-      for (std::size_t v = nx * ny * slabStart(s); v < nx * ny * slabStart(s + 1); ++v)
-      {
-        inDomain[s] += inside(v) ? 1 : 0;
-      }
+      ForEachPairInSlices(I, D, nx, ny, nz, this->SlabStart(s), this->SlabStart(s + 1),
+                          [&](std::size_t, int, int d) { ++counts[s][d]; });
+      const std::size_t v0 = nx * ny * this->SlabStart(s), v1 = nx * ny * this->SlabStart(s + 1);
+      inDomain[s] = D ? static_cast<std::size_t>(std::count_if(
+                          D + v0, D + v1, [](std::uint8_t b) { return b != 0; }))
+                      : v1 - v0;
     }
   });
+  // Starts[d * Slabs + s]: where slab s's pairs of difference d begin in the sorted list.
+  this->Starts.resize(256 * this->Slabs + 1);
   std::size_t total = 0;
-  for (int d = 0; d < 256; ++d)
+  for (std::size_t d = 0; d < 256; ++d)
   {
-    for (std::size_t s = 0; s < slabs; ++s)
+    for (std::size_t s = 0; s < this->Slabs; ++s)
     {
-      const std::size_t n = counts[s][d];
-      counts[s][d] = total; // from now on: where slab s writes its next pair of difference d
-      total += n;
+      this->Starts[d * this->Slabs + s] = total;
+      total += counts[s][d];
     }
   }
+  this->Starts.back() = total;
   for (std::size_t n : inDomain)
   {
     this->InDomain += n;
   }
   AssignLarge(this->Pairs, total);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(slabs), [&](vtkIdType s0, vtkIdType s1) {
-    for (vtkIdType s = s0; s < s1; ++s)
+}
+
+std::size_t RegionMergingGraph::SlabStart(std::size_t s) const
+{
+  return std::size_t(this->Dims[2]) * s / this->Slabs;
+}
+
+void RegionMergingGraph::PlaceSlab(std::size_t s)
+{
+  std::array<std::size_t, 256> next;
+  for (std::size_t d = 0; d < 256; ++d)
+  {
+    next[d] = this->Starts[d * this->Slabs + s];
+  }
+  std::uint32_t* pairs = this->Pairs.data();
+  ForEachPairInSlices(this->Levels.data(), this->Domain.empty() ? nullptr : this->Domain.data(),
+                      std::size_t(this->Dims[0]), std::size_t(this->Dims[1]),
+                      std::size_t(this->Dims[2]), this->SlabStart(s), this->SlabStart(s + 1),
+                      [&](std::size_t v, int axis, int d) {
+                        pairs[next[d]++] = static_cast<std::uint32_t>(v * 3 + axis);
+                      });
+}
+
+const std::vector<std::uint32_t>& RegionMergingGraph::SortedPairs() const
+{
+  if (!this->Placed)
+  {
+    auto* self = const_cast<RegionMergingGraph*>(this);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(this->Slabs), [&](vtkIdType s0, vtkIdType s1) {
+      for (vtkIdType s = s0; s < s1; ++s)
+      {
+        self->PlaceSlab(static_cast<std::size_t>(s));
+      }
+    });
+    self->Placed = true;
+  }
+  return this->Pairs;
+}
+
+void RegionMergingGraph::VisitSortedPairsWhilePlacing(
+  const std::function<void(const std::uint32_t*, std::size_t, std::size_t)>& visit)
+{
+  const std::size_t total = this->Pairs.size();
+  if (this->Placed || this->Slabs < 2 || total == 0)
+  {
+    const std::vector<std::uint32_t>& pairs = this->SortedPairs();
+    visit(pairs.data(), 0, total);
+    return;
+  }
+  // The list is ordered by difference, then slab. Entries of difference 0 of slab s are ready
+  // once slab s is placed; those of any larger difference come after every slab's difference-0
+  // entries, so by the time the merge reaches them the whole list is placed. Until then the
+  // merge follows the placement through the difference-0 entries.
+  std::atomic<std::size_t> placed{ 0 };
+  std::thread placer([&]() {
+    for (std::size_t s = 0; s < this->Slabs; ++s)
     {
-      std::array<std::size_t, 256>& next = counts[s];
-      forEachPair(slabStart(s), slabStart(s + 1), [&](std::size_t v, int axis, int d) {
-        this->Pairs[next[d]++] = static_cast<std::uint32_t>(v * 3 + axis);
-      });
+      this->PlaceSlab(s);
+      placed.store(s + 1, std::memory_order_release);
     }
   });
+  std::size_t done = 0;
+  while (done < total)
+  {
+    const std::size_t p = placed.load(std::memory_order_acquire);
+    const std::size_t ready = p == this->Slabs ? total : this->Starts[p];
+    if (ready > done)
+    {
+      visit(this->Pairs.data(), done, ready);
+      done = ready;
+    }
+    else
+    {
+      std::this_thread::yield();
+    }
+  }
+  placer.join();
+  this->Placed = true;
 }
 
 namespace
@@ -185,27 +263,45 @@ private:
   std::array<std::pair<std::uint32_t, double>, CacheSize> Cache;
 };
 
-// One region node in 12 bytes, so that a root's fields share a cache line: the pair loop is
-// bound by the memory walks of Find. The seed label lives in the top two bits of the size.
+// One region node in 8 bytes, so that eight share a cache line: the pair loop is bound by the
+// memory walks of Find. A root needs its size, seed label and mean, any other node only its
+// parent, so one word holds either: with the top bit set it is a root's size (29 bits) and
+// label (2 bits), without it the parent's index. The mean is read at roots only.
 struct Node
 {
-  std::uint32_t Parent;
-  std::uint32_t SizeAndLabel;
+  std::uint32_t Link;
   float Mean;
 
-  std::uint32_t Size() const { return this->SizeAndLabel & SizeMask; }
-  std::uint8_t Label() const { return static_cast<std::uint8_t>(this->SizeAndLabel >> 30); }
-  static constexpr std::uint32_t SizeMask = (1u << 30) - 1;
+  static constexpr std::uint32_t RootBit = 1u << 31;
+  static constexpr std::uint32_t SizeMask = (1u << 29) - 1;
+  bool IsRoot() const { return (this->Link & RootBit) != 0; }
+  std::uint32_t Size() const { return this->Link & SizeMask; }
+  std::uint8_t Label() const { return static_cast<std::uint8_t>((this->Link >> 29) & 3u); }
+  static std::uint32_t RootLink(std::uint32_t size, std::uint32_t label)
+  {
+    return RootBit | (label << 29) | size;
+  }
 };
 
 std::uint32_t Find(Node* nodes, std::uint32_t v)
 {
-  while (nodes[v].Parent != v)
+  while (!nodes[v].IsRoot())
   {
-    nodes[v].Parent = nodes[nodes[v].Parent].Parent; // path halving
-    v = nodes[v].Parent;
+    const std::uint32_t parent = nodes[v].Link;
+    if (nodes[parent].IsRoot())
+    {
+      return parent;
+    }
+    nodes[v].Link = nodes[parent].Link; // path halving: v to its grandparent
+    v = nodes[v].Link;
   }
   return v;
+}
+
+// The root of v in a flat forest (every node a root or a root's child).
+std::uint32_t FlatRoot(const Node* nodes, std::uint32_t v)
+{
+  return nodes[v].IsRoot() ? v : nodes[v].Link;
 }
 
 // Joins roots a and b: the smaller under the larger, the mean and size summed, the seed label
@@ -220,9 +316,8 @@ void Union(Node* nodes, std::uint32_t a, std::uint32_t b)
   const double total = double(big.Size()) + small.Size();
   big.Mean =
     static_cast<float>((double(big.Mean) * big.Size() + double(small.Mean) * small.Size()) / total);
-  big.SizeAndLabel =
-    (big.Size() + small.Size()) | (std::uint32_t(std::max(na.Label(), nb.Label())) << 30);
-  small.Parent = aBigger ? a : b;
+  big.Link = Node::RootLink(big.Size() + small.Size(), std::max(na.Label(), nb.Label()));
+  small.Link = aBigger ? a : b;
 }
 
 // Visits the in-domain neighbour pairs (v, axis) whose first voxel lies in slices [z0, z1).
@@ -275,8 +370,8 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, Node* nodes)
     return std::min(buckets - 1, static_cast<int>(d * 4.0));
   };
   auto wanted = [&](std::size_t v, std::size_t n, std::uint32_t& ra, std::uint32_t& rb) {
-    ra = nodes[v].Parent;
-    rb = nodes[n].Parent;
+    ra = FlatRoot(nodes, static_cast<std::uint32_t>(v));
+    rb = FlatRoot(nodes, static_cast<std::uint32_t>(n));
     return ra != rb && (nodes[ra].Label() == NoSeed || nodes[rb].Label() == NoSeed);
   };
   std::vector<std::vector<std::size_t>> counts(slabs, std::vector<std::size_t>(buckets, 0));
@@ -340,7 +435,8 @@ std::size_t CompleteMerging(const RegionMergingGraph& graph, Node* nodes)
 
 namespace
 {
-// Constrained SRM; `pairsDone` (if any) is called once the sorted pairs are no longer needed.
+// Constrained SRM; `pairsDone` (if any) is the graph used once: its pairs are placed while SRM
+// merges them, and freed as soon as SRM is done with them.
 RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std::uint8_t>& seeds,
                           const RegionMergingOptions& options, RegionMergingGraph* pairsDone)
 {
@@ -368,48 +464,58 @@ RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std
     for (vtkIdType v = begin; v < end; ++v)
     {
       const std::uint32_t label = graph.InDomainAt(v) ? seeds[v] : std::uint8_t(NoSeed);
-      nodes[v] = { static_cast<std::uint32_t>(v), 1u | (label << 30), static_cast<float>(I[v]) };
+      nodes[v] = { Node::RootLink(1u, label), static_cast<float>(I[v]) };
     }
   });
   MergeBound bound(options.Q, options.Levels, graph.DomainCount());
 
   RegionMergingResult result;
   std::size_t merges = 0;
-  const std::vector<std::uint32_t>& pairs = graph.SortedPairs();
-  const std::size_t pairCount = pairs.size();
   // The walks of Find are memory-latency bound: the pairs to come are known, so their two
-  // voxels' nodes are fetched a few pairs ahead.
-  constexpr std::size_t ahead = 12;
-  for (std::size_t i = 0; i < pairCount; ++i)
+  // voxels' nodes are fetched a few pairs ahead (within the range that is ready).
+  auto mergeRange = [&](const std::uint32_t* pairs, std::size_t begin, std::size_t end) {
+    constexpr std::size_t ahead = 12;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (i + ahead < end)
+      {
+        const std::uint32_t next = pairs[i + ahead];
+        __builtin_prefetch(&nodes[next / 3]);
+        __builtin_prefetch(&nodes[graph.Neighbour(next)]);
+      }
+      const std::uint32_t pair = pairs[i];
+      const std::uint32_t a = Find(nodes, pair / 3);
+      const std::uint32_t b = Find(nodes, static_cast<std::uint32_t>(graph.Neighbour(pair)));
+      if (a == b)
+      {
+        continue;
+      }
+      Node& na = nodes[a];
+      Node& nb = nodes[b];
+      const double difference = double(na.Mean) - double(nb.Mean);
+      if (difference * difference > bound(na.Size()) + bound(nb.Size()))
+      {
+        continue;
+      }
+      const std::uint8_t la = na.Label(), lb = nb.Label();
+      if (la != NoSeed && lb != NoSeed && la != lb)
+      {
+        ++result.RefusedBySeeds; // the constrained variant: never join foreground and background
+        continue;
+      }
+      Union(nodes, a, b);
+      ++merges;
+    }
+  };
+  if (pairsDone)
   {
-    if (i + ahead < pairCount)
-    {
-      const std::uint32_t next = pairs[i + ahead];
-      __builtin_prefetch(&nodes[next / 3]);
-      __builtin_prefetch(&nodes[graph.Neighbour(next)]);
-    }
-    const std::uint32_t pair = pairs[i];
-    const std::uint32_t a = Find(nodes, pair / 3);
-    const std::uint32_t b = Find(nodes, static_cast<std::uint32_t>(graph.Neighbour(pair)));
-    if (a == b)
-    {
-      continue;
-    }
-    Node& na = nodes[a];
-    Node& nb = nodes[b];
-    const double difference = double(na.Mean) - double(nb.Mean);
-    if (difference * difference > bound(na.Size()) + bound(nb.Size()))
-    {
-      continue;
-    }
-    const std::uint8_t la = na.Label(), lb = nb.Label();
-    if (la != NoSeed && lb != NoSeed && la != lb)
-    {
-      ++result.RefusedBySeeds; // the constrained variant: never join foreground and background
-      continue;
-    }
-    Union(nodes, a, b);
-    ++merges;
+    // A graph used once: SRM's serial loop follows the pairs' placement on another thread.
+    pairsDone->VisitSortedPairsWhilePlacing(mergeRange);
+  }
+  else
+  {
+    const std::vector<std::uint32_t>& pairs = graph.SortedPairs();
+    mergeRange(pairs.data(), 0, pairs.size());
   }
   result.Regions = graph.DomainCount() - merges;
   if (pairsDone)
@@ -419,18 +525,24 @@ RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std
 
   // Flatten every chain, each node then pointing at its root, in parallel. A thread walking a
   // chain through v reads v's parent while another may be replacing it by v's root; both are
-  // ancestors of v, so every walk ends at the same root (roots are never written). The parent
-  // fields are therefore read and written atomically (relaxed: free on x86) to make that race
-  // well defined.
+  // ancestors of v, so every walk ends at the same root (roots are never written). The links
+  // are therefore read and written atomically (relaxed: free on x86) to make that race well
+  // defined.
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
-      std::uint32_t root = __atomic_load_n(&nodes[v].Parent, __ATOMIC_RELAXED);
-      for (std::uint32_t up; (up = __atomic_load_n(&nodes[root].Parent, __ATOMIC_RELAXED)) != root;)
+      std::uint32_t link = __atomic_load_n(&nodes[v].Link, __ATOMIC_RELAXED);
+      if (link & Node::RootBit)
+      {
+        continue;
+      }
+      std::uint32_t root = link;
+      for (std::uint32_t up; !((up = __atomic_load_n(&nodes[root].Link, __ATOMIC_RELAXED)) &
+                               Node::RootBit);)
       {
         root = up;
       }
-      __atomic_store_n(&nodes[v].Parent, root, __ATOMIC_RELAXED);
+      __atomic_store_n(&nodes[v].Link, root, __ATOMIC_RELAXED);
     }
   });
   if (options.AssignUnseeded)
@@ -441,10 +553,10 @@ RegionMergingResult Merge(const RegionMergingGraph& graph, const std::vector<std
   vtkSMPTools::For(0, static_cast<vtkIdType>(count), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
-      std::uint32_t root = nodes[v].Parent;
-      while (nodes[root].Parent != root)
+      std::uint32_t root = static_cast<std::uint32_t>(v);
+      while (!nodes[root].IsRoot())
       {
-        root = nodes[root].Parent;
+        root = nodes[root].Link;
       }
       result.Foreground[v] = nodes[root].Label() == ForegroundSeed;
     }

@@ -15,7 +15,7 @@
  * holding a background seed is refused. The result is the union of regions holding a
  * foreground seed.
  *
- * Memory: about 26 bytes per voxel (pair list up to 12, union-find 12, intensity 1, domain 1);
+ * Memory: about 22 bytes per voxel (pair list up to 12, union-find 8, intensity 1, domain 1);
  * continuing to completion (AssignUnseeded) adds 4 bytes per pair between distinct regions of
  * which one holds no seed (a small fraction of the pairs: most lie inside regions); a graph
  * used once (MergeRegions(RegionMergingGraph&&)) frees its pair list before that.
@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace pvg
@@ -69,7 +70,11 @@ public:
                      std::vector<std::uint8_t>&& domain);
 
   /// Frees the sorted pair list (SortedPairs() is empty afterwards); see MergeRegions(&&).
-  void ReleasePairs() { std::vector<std::uint32_t>().swap(this->Pairs); }
+  void ReleasePairs()
+  {
+    std::vector<std::uint32_t>().swap(this->Pairs);
+    this->Placed = true;
+  }
 
   const std::array<int, 3>& Dimensions() const { return this->Dims; }
   std::size_t VoxelCount() const { return this->Levels.size(); }
@@ -78,7 +83,16 @@ public:
   const std::vector<std::uint8_t>& Intensities() const { return this->Levels; }
 
   /// Pair code p = voxel * 3 + axis (0: +x, 1: +y, 2: +z neighbour), sorted by difference.
-  const std::vector<std::uint32_t>& SortedPairs() const { return this->Pairs; }
+  /// The constructor counts the pairs; the first call places them (in parallel).
+  const std::vector<std::uint32_t>& SortedPairs() const;
+  /**
+   * The sorted pairs, placed on a helper thread while `visit(pairs, begin, end)` is called on
+   * the calling thread for consecutive ranges [begin, end) of the sorted list as they become
+   * ready, in order (MergeRegions(&&): SRM's serial loop overlaps the placement). Where the
+   * pairs are already placed, one call covers them all.
+   */
+  void VisitSortedPairsWhilePlacing(
+    const std::function<void(const std::uint32_t*, std::size_t, std::size_t)>& visit);
   std::size_t Neighbour(std::uint32_t pair) const
   {
     const std::size_t v = pair / 3, axis = pair - 3 * v;
@@ -95,6 +109,12 @@ private:
   std::array<std::size_t, 3> Strides; ///< voxel index steps to the +x, +y, +z neighbour
   std::size_t InDomain = 0;
   std::vector<std::uint32_t> Pairs;
+  std::size_t Slabs = 1;           ///< slabs of z the pairs are counted and placed by
+  std::vector<std::size_t> Starts; ///< [d * Slabs + s]: slab s's first pair of difference d
+  bool Placed = false;             ///< whether Pairs holds the sorted list yet
+
+  std::size_t SlabStart(std::size_t slab) const;
+  void PlaceSlab(std::size_t slab);
 };
 
 struct RegionMergingResult
@@ -114,8 +134,9 @@ PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(const RegionMergingGraph
                                                         const RegionMergingOptions& options);
 
 /**
- * The same on a graph used once: its pair list (4 bytes per pair, about 12 per voxel) is freed
- * as soon as SRM's pass over it ends, before the completion (AssignUnseeded) and the labelling
+ * The same on a graph used once: its pairs are placed in sorted order on a helper thread while
+ * SRM's serial loop follows the placement, and the list (4 bytes per pair, about 12 per voxel)
+ * is freed as soon as SRM's pass over it ends, before the completion (AssignUnseeded) and the labelling
  * allocate theirs, which lowers the peak memory. The result is the same as MergeRegions'.
  */
 PVGSEGMENTATION_EXPORT RegionMergingResult MergeRegions(RegionMergingGraph&& graph,

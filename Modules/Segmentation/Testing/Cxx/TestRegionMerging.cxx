@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <string>
 
 namespace
 {
@@ -298,5 +301,167 @@ TEST(RegionMerging, ParallelPairConstructionEqualsTheSerialStableSort)
       return difference(a) < difference(b);
     });
     ASSERT_EQ(graph.SortedPairs(), expected) << (withDomain ? "with" : "without") << " a domain";
+  }
+}
+
+namespace
+{
+// Constrained SRM written plainly, as the paper states it, for comparison with the optimised
+// MergeRegions (packed nodes, tabulated bounds, prefetching, parallel flattening): separate
+// arrays for parent, size, mean and label, the bound b^2 computed anew for every test, the
+// pairs and the completion's edges sorted by std::stable_sort.
+pvg::RegionMergingResult ReferenceMerge(const std::vector<std::uint8_t>& levels,
+                                        const std::array<int, 3>& d,
+                                        const std::vector<std::uint8_t>& domain,
+                                        const std::vector<std::uint8_t>& seeds,
+                                        const pvg::RegionMergingOptions& options)
+{
+  const std::size_t n = levels.size();
+  const std::size_t strides[3] = { 1, std::size_t(d[0]), std::size_t(d[0]) * d[1] };
+  auto in = [&](std::size_t v) { return domain.empty() || domain[v]; };
+  std::vector<std::pair<std::size_t, std::size_t>> pairs; // (voxel, neighbour) in voxel order
+  std::size_t domainCount = 0;
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const std::size_t v = Index(d, x, y, z);
+        domainCount += in(v);
+        const bool has[3] = { x + 1 < d[0], y + 1 < d[1], z + 1 < d[2] };
+        for (int axis = 0; axis < 3; ++axis)
+          if (in(v) && has[axis] && in(v + strides[axis]))
+            pairs.emplace_back(v, v + strides[axis]);
+      }
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const auto& a, const auto& b) {
+    return std::abs(levels[a.first] - levels[a.second]) <
+      std::abs(levels[b.first] - levels[b.second]);
+  });
+  std::vector<std::size_t> parent(n), size(n, 1);
+  std::vector<float> mean(n);
+  std::vector<std::uint8_t> label(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    parent[v] = v;
+    mean[v] = levels[v];
+    label[v] = in(v) ? seeds[v] : std::uint8_t(pvg::NoSeed);
+  }
+  auto find = [&](std::size_t v) {
+    while (parent[v] != v)
+      v = parent[v];
+    return v;
+  };
+  auto unite = [&](std::size_t a, std::size_t b) {
+    const std::size_t big = size[a] >= size[b] ? a : b, small = big == a ? b : a;
+    mean[big] = static_cast<float>((double(mean[big]) * size[big] + double(mean[small]) * size[small]) /
+                                   (double(size[big]) + size[small]));
+    size[big] += size[small];
+    label[big] = std::max(label[big], label[small]);
+    parent[small] = big;
+  };
+  const double g = options.Levels;
+  auto b2 = [&](std::size_t r) {
+    const double s = double(r);
+    return g * g / (2.0 * options.Q) / s *
+      (std::min(g, s) * std::log1p(s) + std::log(6.0) + 2.0 * std::log(double(domainCount)));
+  };
+  pvg::RegionMergingResult result;
+  std::size_t merges = 0;
+  for (const auto& [v, w] : pairs)
+  {
+    const std::size_t a = find(v), b = find(w);
+    if (a == b)
+      continue;
+    const double difference = double(mean[a]) - double(mean[b]);
+    if (difference * difference > b2(size[a]) + b2(size[b]))
+      continue;
+    if (label[a] != pvg::NoSeed && label[b] != pvg::NoSeed && label[a] != label[b])
+    {
+      ++result.RefusedBySeeds;
+      continue;
+    }
+    unite(a, b);
+    ++merges;
+  }
+  result.Regions = domainCount - merges;
+  if (options.AssignUnseeded)
+  {
+    // Edges between distinct regions, one unseeded, by the difference of their SRM means in
+    // quarter levels (voxel pairs in voxel order within a quarter level).
+    std::vector<std::pair<int, std::pair<std::size_t, std::size_t>>> edges;
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x)
+        {
+          const std::size_t v = Index(d, x, y, z);
+          const bool has[3] = { x + 1 < d[0], y + 1 < d[1], z + 1 < d[2] };
+          for (int axis = 0; axis < 3; ++axis)
+          {
+            if (!in(v) || !has[axis] || !in(v + strides[axis]))
+              continue;
+            const std::size_t a = find(v), b = find(v + strides[axis]);
+            if (a != b && (label[a] == pvg::NoSeed || label[b] == pvg::NoSeed))
+            {
+              const double diff = std::abs(double(mean[a]) - double(mean[b]));
+              edges.push_back({ std::min(1023, int(diff * 4.0)), { v, v + strides[axis] } });
+            }
+          }
+        }
+    std::stable_sort(edges.begin(), edges.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& edge : edges)
+    {
+      const std::size_t a = find(edge.second.first), b = find(edge.second.second);
+      if (a == b || (label[a] != pvg::NoSeed && label[b] != pvg::NoSeed))
+        continue;
+      result.Assigned += (label[a] == pvg::NoSeed) != (label[b] == pvg::NoSeed);
+      unite(a, b);
+    }
+  }
+  result.Foreground.resize(n);
+  for (std::size_t v = 0; v < n; ++v)
+    result.Foreground[v] = label[find(v)] == pvg::ForegroundSeed;
+  return result;
+}
+}
+
+TEST(RegionMerging, EqualsThePlainReferenceImplementation)
+{
+  // The optimised SRM (8-byte packed nodes, tabulated bounds, prefetching, parallel flattening
+  // and completion) must give exactly the plain implementation's segmentation: the same
+  // foreground, region count, refusals and assignments, with and without a domain and the
+  // completion, over volumes with regions larger than the bound's table.
+  std::mt19937 random(5);
+  for (const auto& d : { std::array<int, 3>{ 23, 17, 13 }, std::array<int, 3>{ 80, 60, 30 } })
+  {
+    std::vector<std::uint8_t> levels = TwoBlocks(d, random, 25.0);
+    std::vector<std::uint8_t> domain(levels.size()), seeds(levels.size(), pvg::NoSeed);
+    std::bernoulli_distribution keep(0.9);
+    std::uniform_int_distribution<int> coin(0, 300);
+    for (std::size_t v = 0; v < levels.size(); ++v)
+    {
+      domain[v] = keep(random);
+      const int c = coin(random);
+      seeds[v] = c == 0 ? pvg::ForegroundSeed : c == 1 ? pvg::BackgroundSeed : pvg::NoSeed;
+    }
+    for (const bool withDomain : { false, true })
+      for (const bool complete : { false, true })
+        for (const double q : { 8.0, 256.0 })
+        {
+          pvg::RegionMergingOptions options;
+          options.Q = q;
+          options.AssignUnseeded = complete;
+          const std::vector<std::uint8_t> noDomain;
+          const auto expected =
+            ReferenceMerge(levels, d, withDomain ? domain : noDomain, seeds, options);
+          pvg::RegionMergingGraph graph(levels, d, withDomain ? &domain : nullptr);
+          const auto got = pvg::MergeRegions(std::move(graph), seeds, options);
+          const std::string what = std::to_string(d[0]) + (withDomain ? " domain" : "") +
+            (complete ? " completed" : "") + " Q " + std::to_string(q);
+          ASSERT_EQ(got.Regions, expected.Regions) << what;
+          ASSERT_EQ(got.RefusedBySeeds, expected.RefusedBySeeds) << what;
+          ASSERT_EQ(got.Assigned, expected.Assigned) << what;
+          ASSERT_EQ(got.Foreground, expected.Foreground) << what;
+          EXPECT_GT(expected.Regions, 1u) << what;
+        }
   }
 }
