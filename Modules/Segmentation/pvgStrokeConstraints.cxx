@@ -273,3 +273,63 @@ std::vector<std::uint8_t> OutsideBandMask(const ScalarGrid& grid, const Stroke& 
   return ProjectZones(grid, frame, zone, w, h);
 }
 }
+
+namespace pvg
+{
+std::size_t BoundZonesAlongView(const ScalarGrid& grid, const Camera& camera,
+                                const std::vector<Vec3>& path, double factor,
+                                std::vector<std::uint8_t>& zones)
+{
+  if (!(factor > 0.0) || path.size() < 3 || zones.size() != grid.Count())
+  {
+    return 0;
+  }
+  const CameraFrame frame(camera);
+  const Vec3& right = frame.Right();
+  const Vec3& up = frame.Up();
+  const Vec3& forward = frame.ViewDirection();
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (const Vec3& p : path)
+  {
+    const Vec3 q = Sub(p, frame.Eye());
+    const double c[3] = { Dot(q, right), Dot(q, up), Dot(q, forward) };
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], c[a]);
+      hi[a] = std::max(hi[a], c[a]);
+    }
+  }
+  const double reach = factor * 0.5 * std::min(hi[0] - lo[0], hi[1] - lo[1]);
+  const double nearest = lo[2] - reach, farthest = hi[2] + reach;
+  const std::size_t nx = grid.Dims[0], ny = grid.Dims[1];
+  const double stepDepth = grid.Spacing[0] * forward[0];
+  std::vector<std::size_t> changed(static_cast<std::size_t>(grid.Dims[2]), 0);
+  vtkSMPTools::For(0, grid.Dims[2], [&](vtkIdType k0, vtkIdType k1) {
+    for (vtkIdType k = k0; k < k1; ++k)
+    {
+      for (std::size_t j = 0; j < ny; ++j)
+      {
+        const Vec3 start = Sub({ grid.Origin[0], grid.Origin[1] + grid.Spacing[1] * j,
+                                 grid.Origin[2] + grid.Spacing[2] * k },
+                               frame.Eye());
+        double z = Dot(start, forward);
+        std::uint8_t* row = zones.data() + nx * (j + ny * k);
+        for (std::size_t i = 0; i < nx; ++i, z += stepDepth)
+        {
+          if ((row[i] == InsideZone || row[i] == MarginZone) && (z < nearest || z > farthest))
+          {
+            row[i] = RingZone;
+            ++changed[k];
+          }
+        }
+      }
+    }
+  });
+  std::size_t total = 0;
+  for (const std::size_t n : changed)
+  {
+    total += n;
+  }
+  return total;
+}
+}

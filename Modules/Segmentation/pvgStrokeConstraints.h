@@ -76,6 +76,21 @@ PVGSEGMENTATION_EXPORT std::vector<std::uint8_t> InsideStrokeMask(const ScalarGr
                                                                   double ringPixels);
 
 /**
+ * The depth bound along the view (issue 14, precision): a closed stroke says where the object
+ * is across the view; along it, the 3D path (the silhouette, where the view grazes the object)
+ * says where it is. The object is taken to be no deeper than it is wide: zone voxels (inside
+ * or within the margin) whose depth along the view lies more than `factor` times half the
+ * path's smaller extent across the view (along the camera's right or up axis) in front of the
+ * path's nearest point or behind its farthest become RingZone (background seeds). Returns
+ * how many changed; `factor` <= 0 changes nothing.
+ */
+PVGSEGMENTATION_EXPORT std::size_t BoundZonesAlongView(const ScalarGrid& grid,
+                                                       const Camera& camera,
+                                                       const std::vector<Vec3>& path,
+                                                       double factor,
+                                                       std::vector<std::uint8_t>& zones);
+
+/**
  * For an open stroke: RingZone for each voxel whose centre projects into the band from
  * `marginPixels` to `marginPixels + widthPixels` on the left of the drawing direction (the
  * outside: the right-hand side is inside), OutsideZone elsewhere.

@@ -410,6 +410,11 @@ CatcherResult CatchVolume(CatcherInput input, const CatcherOptions& options,
     // 6 pixels wide beyond the error margin is barrier enough; SRM runs inside it.
     inside = InsideStrokeMask(grid, input.TheStroke, options.ErrorMarginPixels,
                               options.ErrorMarginPixels + 6.0);
+    if (options.SeedOutsideStroke && options.DepthBound > 0.0)
+    {
+      result.DepthBounded = BoundZonesAlongView(grid, input.TheStroke.Camera,
+                                                result.Constraints.Path, options.DepthBound, inside);
+    }
     if (options.SeedOutsideStroke)
     {
       ForEachVoxel(count, [&](std::size_t v) {

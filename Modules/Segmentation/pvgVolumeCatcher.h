@@ -77,6 +77,12 @@ struct CatcherOptions
   /// and skull caught in front of and behind the structure along the view): PeelDarkBoundary.
   /// Measured on the tuning strokes only (Documentation/volume-catcher.md). Not with KeepHoles.
   bool PeelBoundary = true;
+  /// For closed strokes, off (0) by default: zone voxels deeper along the view than this
+  /// factor times half the silhouette path's smaller width beyond the path's depth range are
+  /// background seeds (BoundZonesAlongView). Measured, not adopted: 1.5 raised the view from
+  /// above from Dice 0.88 to 0.93, 1.0 collapsed two views (seeds inside the brain), 2.0 did
+  /// nothing (Documentation/volume-catcher.md).
+  double DepthBound = 0.0;
 };
 
 struct CatcherInput
@@ -118,6 +124,7 @@ struct CatcherResult
   std::size_t ClosedVoxels = 0;    ///< added by the closing
   std::size_t FilledVoxels = 0;    ///< added by filling enclosed holes
   std::size_t PeeledVoxels = 0;    ///< removed by the boundary peel
+  std::size_t DepthBounded = 0;    ///< zone voxels beyond the depth bound made background
   std::vector<StageTiming> Timings;
 };
 

@@ -45,6 +45,7 @@ vtkPVGVolumeCatcher::vtkPVGVolumeCatcher()
   this->DropInvisibleSeeds = defaults.DropInvisibleSeeds;
   this->KeepHoles = defaults.KeepHoles;
   this->PeelBoundary = defaults.PeelBoundary;
+  this->DepthBound = defaults.DepthBound;
   this->SetNumberOfOutputPorts(3);
 }
 
@@ -202,6 +203,7 @@ int vtkPVGVolumeCatcher::RequestData(vtkInformation*, vtkInformationVector** inp
     options.AssignUnseeded = this->AssignUnseededRegions;
     options.KeepHoles = this->KeepHoles;
     options.PeelBoundary = this->PeelBoundary;
+    options.DepthBound = this->DepthBound;
     options.DropInvisibleSeeds = this->DropInvisibleSeeds;
     const pvg::CatcherResult result =
       pvg::CatchVolume(std::move(in), options, [this](double f, const char* stage) {
@@ -271,6 +273,7 @@ void vtkPVGVolumeCatcher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DropInvisibleSeeds: " << this->DropInvisibleSeeds << "\n";
   os << indent << "KeepHoles: " << this->KeepHoles << "\n";
   os << indent << "PeelBoundary: " << this->PeelBoundary << "\n";
+  os << indent << "DepthBound: " << this->DepthBound << "\n";
   os << indent << "Mode: " << this->Mode << "\n";
   os << indent << "GenerateSurface: " << this->GenerateSurface << "\n";
 }

@@ -128,6 +128,11 @@ public:
   vtkSetMacro(PeelBoundary, bool);
   vtkGetMacro(PeelBoundary, bool);
   vtkBooleanMacro(PeelBoundary, bool);
+
+  /// The depth bound along the view, as a factor of half the silhouette path's smaller width
+  /// (pvg::BoundZonesAlongView; an experiment, measured in volume-catcher.md). Default 0: off.
+  vtkSetClampMacro(DepthBound, double, 0.0, 100.0);
+  vtkGetMacro(DepthBound, double);
   ///@}
 
   ///@{
@@ -185,6 +190,7 @@ protected:
   bool DropInvisibleSeeds;
   bool KeepHoles;
   bool PeelBoundary;
+  double DepthBound;
   int Mode = REPLACE;
   bool GenerateSurface = true;
 

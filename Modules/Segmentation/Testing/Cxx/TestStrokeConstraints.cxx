@@ -137,3 +137,49 @@ TEST(StrokeConstraints, OpenStrokesHaveABackgroundBandOnTheirLeft)
   EXPECT_EQ(zoneAt(40, 40 - 4), pvg::OutsideZone) << "the right-hand side is inside";
   EXPECT_EQ(zoneAt(10, 40 + 4), pvg::OutsideZone) << "not beyond the stroke's ends";
 }
+
+TEST(StrokeConstraints, DepthBoundMakesZoneVoxelsFarAlongTheViewBackground)
+{
+  // A 40^3 grid seen along +x by a parallel camera; a square silhouette path 10 wide across
+  // the view at depths 18..22. Factor 1: reach 5, so zone voxels nearer than 13 or farther
+  // than 27 along the view become RingZone; others, and voxels of other zones, stay.
+  pvg::ScalarGrid grid;
+  grid.Dims = { 40, 40, 40 };
+  grid.Spacing = { 1, 1, 1 };
+  grid.Origin = { 0, 0, 0 };
+  pvg::Camera camera;
+  camera.Position = { -100, 20, 20 };
+  camera.FocalPoint = { 20, 20, 20 };
+  camera.ViewUp = { 0, 0, 1 };
+  camera.ParallelProjection = true;
+  camera.ParallelScale = 30;
+  camera.WindowSize = { 400, 400 };
+  std::vector<pvg::Vec3> path;
+  for (int i = 0; i <= 10; ++i)
+  {
+    path.push_back({ 18.0 + 0.4 * i, 15.0 + i, 15.0 });
+    path.push_back({ 20.0, 25.0, 15.0 + i });
+  }
+  std::vector<std::uint8_t> zones(grid.Count(), pvg::InsideZone);
+  for (std::size_t v = 0; v < zones.size(); v += 7)
+    zones[v] = pvg::OutsideZone;
+  const std::vector<std::uint8_t> before = zones;
+  EXPECT_EQ(pvg::BoundZonesAlongView(grid, camera, path, 0.0, zones), 0u);
+  EXPECT_EQ(zones, before);
+  const std::size_t changed = pvg::BoundZonesAlongView(grid, camera, path, 1.0, zones);
+  std::size_t expected = 0;
+  for (int k = 0; k < 40; ++k)
+    for (int j = 0; j < 40; ++j)
+      for (int i = 0; i < 40; ++i)
+      {
+        const std::size_t v = i + 40 * (j + 40 * std::size_t(k));
+        const double depth = i + 100.0; // from the eye at x = -100
+        const bool far = depth < 118.0 - 5.0 || depth > 122.0 + 5.0;
+        const std::uint8_t want =
+          before[v] == pvg::InsideZone && far ? std::uint8_t(pvg::RingZone) : before[v];
+        expected += want != before[v];
+        ASSERT_EQ(zones[v], want) << i << " " << j << " " << k;
+      }
+  EXPECT_EQ(changed, expected);
+  EXPECT_GT(changed, 0u);
+}

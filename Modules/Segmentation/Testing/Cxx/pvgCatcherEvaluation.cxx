@@ -24,6 +24,7 @@
 //   --all-seeds    keep foreground seeds where the transfer function shows nothing
 //   --no-peel      keep the dark layer at the solid region's boundary (no PeelBoundary)
 //   --gradient-weighting W   the silhouette's gradient weighting (default: the filter's)
+//   --depth-bound F          background beyond F x half the path's width along the view (off)
 #include "pvgDataLocator.h"
 #include "pvgEvaluationViews.h"
 #include "pvgOutlineStroke.h"
@@ -109,6 +110,7 @@ int main(int argc, char* argv[])
   double weighting = -1.0;
   bool allSeeds = false;
   bool noPeel = false;
+  double depthBound = 0.0;
   std::vector<double> ladder{ 8, 16, 32, 64, 128 };
   for (int i = 1; i < argc; ++i)
   {
@@ -126,6 +128,8 @@ int main(int argc, char* argv[])
       seeds = std::max(1, std::atoi(next().c_str()));
     else if (a == "--no-peel")
       noPeel = true;
+    else if (a == "--depth-bound")
+      depthBound = std::atof(next().c_str());
     else if (a == "--all-seeds")
       allSeeds = true;
     else if (a == "--gradient-weighting")
@@ -197,6 +201,7 @@ int main(int argc, char* argv[])
         catcher->SetSeedOutsideStroke(!faithful);
         catcher->SetKeepHoles(keepHoles);
         catcher->SetPeelBoundary(!noPeel);
+        catcher->SetDepthBound(depthBound);
         catcher->SetAssignUnseededRegions(!rawSRM);
         catcher->SetDropInvisibleSeeds(!allSeeds);
         if (weighting >= 0.0)
