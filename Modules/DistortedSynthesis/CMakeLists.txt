@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # PVG::DistortedSynthesis: patch-based distorted texture synthesis on irregularly sampled images
 # (dissertation, appendix A). CGAL is included only by pvgAlphaShape.cxx, Boost.Graph only by
-# pvgGraphCut.cxx.
+# pvgGraphCutBoost.cxx (the reference cut).
 set(classes
   vtkPVGImageToISI
   vtkPVGDistortedSynthesis
@@ -15,16 +15,19 @@ set(sources
   pvgDistortionMeasure.cxx
   pvgDistortionField.cxx
   pvgGraphCut.cxx
+  pvgGraphCutBoost.cxx
   pvgISI.cxx
   pvgISISeam.cxx
   pvgISIVTK.cxx
-  pvgPatchDistortion.cxx)
+  pvgPatchDistortion.cxx
+  pvgPlanarCut.cxx)
 set(headers
   pvgAlphaShape.h
   pvgDistortedSynthesis.h
   pvgDistortionMeasure.h
   pvgDistortionField.h
   pvgGraphCut.h
+  pvgGraphCutInput.h
   pvgISI.h
   pvgISISeam.h
   pvgISIVTK.h

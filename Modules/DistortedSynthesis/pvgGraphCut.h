@@ -3,8 +3,10 @@
 /**
  * @file pvgGraphCut.h
  * @brief Minimum s-t cut of an undirected graph with terminal links, by Boykov & Kolmogorov's
- *        max-flow ("An experimental comparison of min-cut/max-flow algorithms", PAMI 2004)
- *        from Boost.Graph (`boost::boykov_kolmogorov_max_flow`). Boost stays in pvgGraphCut.cxx.
+ *        max-flow ("An experimental comparison of min-cut/max-flow algorithms", PAMI 2004):
+ *        PVG's own implementation on flat arrays (pvgGraphCut.cxx), and Boost.Graph's
+ *        `boost::boykov_kolmogorov_max_flow` as the reference it is tested and timed against
+ *        (pvgGraphCutBoost.cxx, the one file that includes Boost.Graph).
  */
 #ifndef pvgGraphCut_h
 #define pvgGraphCut_h
@@ -42,6 +44,34 @@ PVGDISTORTEDSYNTHESIS_EXPORT CutResult MinimumCut(std::size_t nodes,
                                                   const std::vector<CutEdge>& edges,
                                                   const std::vector<double>& source,
                                                   const std::vector<double>& sink);
+
+/**
+ * The minimum cut of a seam graph drawn in the plane: `xy` holds each node's position (x, y),
+ * and the edges, taken in the angular order around each node, must form a planar embedding
+ * (checked by Euler's formula on the faces they trace, V - E + F = 2). When every tied node lies
+ * once on the outer face, the source-tied ones in one run along it and the sink-tied ones in
+ * another, and every link is 0 or infinite, the cut is a shortest path in the dual graph
+ * between the two stretches of the outer face that separate the runs (Reif 1983; Hassin
+ * 1981), found by Dijkstra; the partition is the source nodes' side of the path's edges.
+ * Otherwise, or if a check fails, the cut is pvg::MinimumCut's. `dual` (optional) says which
+ * was used. Throws as MinimumCut does, and for `xy` of the wrong size.
+ */
+PVGDISTORTEDSYNTHESIS_EXPORT CutResult MinimumCutPlanar(std::size_t nodes,
+                                                        const std::vector<double>& xy,
+                                                        const std::vector<CutEdge>& edges,
+                                                        const std::vector<double>& source,
+                                                        const std::vector<double>& sink,
+                                                        bool* dual = nullptr);
+
+/**
+ * The same cut by Boost.Graph's boykov_kolmogorov_max_flow (same value; where several minimum
+ * cuts exist the partition may differ). The reference for tests and benchmarks: about 5 times
+ * slower on the seam graphs (its adjacency list and property maps; see benchmarks.md).
+ */
+PVGDISTORTEDSYNTHESIS_EXPORT CutResult MinimumCutBoost(std::size_t nodes,
+                                                       const std::vector<CutEdge>& edges,
+                                                       const std::vector<double>& source,
+                                                       const std::vector<double>& sink);
 }
 
 #endif

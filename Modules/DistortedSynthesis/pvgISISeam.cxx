@@ -209,7 +209,14 @@ StitchResult StitchISIs(const ISI& old, const ISI& patch, const StitchOptions& o
   }
   result.GraphNodes = n;
   result.GraphEdges = edges.size();
-  const CutResult cut = MinimumCut(n, edges, own, others);
+  std::vector<double> positions(2 * n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    positions[2 * k] = nodesISI.Points[2 * pointOf[k]];
+    positions[2 * k + 1] = nodesISI.Points[2 * pointOf[k] + 1];
+  }
+  // The overlap's alpha-shape edges are planar: the dual shortest path where the ties allow it.
+  const CutResult cut = MinimumCutPlanar(n, positions, edges, own, others, &result.DualCut);
   result.CutCost = cut.Value;
 
   // Merging (appendix A.2.6): nodes on the other's side go; the other ISI's points inside the

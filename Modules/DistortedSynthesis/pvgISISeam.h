@@ -65,6 +65,7 @@ struct PVGDISTORTEDSYNTHESIS_EXPORT StitchResult
   std::size_t OverlapNew = 0;  ///< new points in the old ISI's shape
   std::size_t GraphNodes = 0;
   std::size_t GraphEdges = 0;
+  bool DualCut = false; ///< the cut was the dual graph's shortest path (pvg::MinimumCutPlanar)
 };
 
 /**

@@ -92,9 +92,12 @@ void BM_DistortedAlphaShape(benchmark::State& state)
 }
 
 // The seam graph of a 100 x 200 overlap (2 x 10^4 nodes, alpha-shape edges, costs from random
-// colours), tied on its left and right columns; only the cut is timed.
+// colours), tied on its left and right columns; only the cut is timed. Arg 0: the seam's cut,
+// the dual shortest path (pvg::MinimumCutPlanar); arg 1: PVG's Boykov-Kolmogorov
+// (pvg::MinimumCut); arg 2: Boost's (pvg::MinimumCutBoost), the reference.
 void BM_DistortedGraphCut(benchmark::State& state)
 {
+  const int method = static_cast<int>(state.range(0));
   const int w = 100, h = 200;
   std::vector<double> xy;
   for (int y = 0; y < h; ++y)
@@ -127,10 +130,22 @@ void BM_DistortedGraphCut(benchmark::State& state)
   }
   for (auto _ : state)
   {
-    const pvg::CutResult cut = pvg::MinimumCut(cost.size(), edges, source, sink);
+    bool dual = false;
+    const pvg::CutResult cut =
+      method == 0 ? pvg::MinimumCutPlanar(cost.size(), xy, edges, source, sink, &dual)
+      : method == 1 ? pvg::MinimumCut(cost.size(), edges, source, sink)
+                    : pvg::MinimumCutBoost(cost.size(), edges, source, sink);
     benchmark::DoNotOptimize(cut.Value);
+    if (method == 0 && !dual)
+    {
+      state.SkipWithError("the planar cut fell back to Boykov-Kolmogorov");
+      break;
+    }
   }
-  state.SetLabel(std::to_string(cost.size()) + " nodes, " + std::to_string(edges.size()) + " edges");
+  const char* names[] = { "dual shortest path, ", "PVG Boykov-Kolmogorov, ",
+                          "Boost Boykov-Kolmogorov, " };
+  state.SetLabel(names[method] + std::to_string(cost.size()) + " nodes, " +
+                 std::to_string(edges.size()) + " edges");
 }
 
 // Two arcs across the output: the curvy field of the documentation's example.
@@ -197,6 +212,6 @@ void BM_DistortedPixelMethod256(benchmark::State& state)
 
 BENCHMARK(BM_DistortedReferenceSmooth256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DistortedAlphaShape)->Arg(317)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_DistortedGraphCut)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_DistortedGraphCut)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_DistortedSynthesis256)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DistortedPixelMethod256)->Unit(benchmark::kMillisecond)->Iterations(1);
