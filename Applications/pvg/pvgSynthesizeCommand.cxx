@@ -381,10 +381,12 @@ int SynthesizePatch(const pvg::cli::ParsedArguments& parsed, const std::string& 
   const pvg::ISI isi = pvg::ISIFromVTKImage(exemplar, exemplarPath);
   std::unique_ptr<pvg::DistortionField> field;
   std::string fieldKind = "none";
+  std::vector<double> pinnedLevel; // the kiwi constraint's level per output pixel
   if (const auto curves = parsed.Value("curves"))
   {
-    field = pvg::ParseCurvesJson(pvg::ReadTextFile(*curves), *curves, width, height);
-    fieldKind = "curves";
+    const pvg::CurvesSpec spec = pvg::ParseCurvesSpec(pvg::ReadTextFile(*curves), *curves);
+    field = pvg::MakeCurvesField(spec, *curves, width, height, exemplarDims[1], pinnedLevel);
+    fieldKind = spec.PinnedRows ? "curves, rows pinned" : "curves";
   }
   else if (const auto given = parsed.Value("field"))
   {
@@ -395,6 +397,7 @@ int SynthesizePatch(const pvg::cli::ParsedArguments& parsed, const std::string& 
   options.Height = height;
   options.Seed = static_cast<std::uint64_t>(static_cast<unsigned int>(seed));
   options.Field = field.get();
+  options.TargetLevel = pinnedLevel.empty() ? nullptr : &pinnedLevel;
   const double maxScale = field ? field->MaxScale() : 1.0;
   // About one covering patch per (patch size x 3/4 x scale)^2 of output, and a quarter more.
   const double patchArea = std::pow(0.75 * options.PatchSize, 2.0);
@@ -428,6 +431,7 @@ int SynthesizePatch(const pvg::cli::ParsedArguments& parsed, const std::string& 
   figures["covering_patches"] = result.CoveringPatches;
   figures["refinement_patches"] = result.RefinementPatches;
   figures["seam_cost"] = result.SeamCost;
+  figures["graph_cuts"] = { { "total", result.Cuts }, { "dual_shortest_path", result.DualCuts } };
   figures["seam_nodes_left"] = result.Seams.size();
   figures["covered_fraction"] = result.CoveredFraction;
   figures["seconds"] = seconds;

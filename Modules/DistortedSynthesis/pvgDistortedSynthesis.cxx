@@ -8,6 +8,8 @@
 #include "pvgPatchDistortion.h"
 
 #include <algorithm>
+#include <array>
+#include <memory>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -82,6 +84,79 @@ struct PointGrid
     }
   }
 };
+
+// Rows pinned: a point belongs to the band when its level lies in [0, 1], give or take half a
+// row (the level at the nearest pixel centre).
+bool InBand(double level, int rows)
+{
+  const double half = 0.5 / rows;
+  return level >= -half && level <= 1.0 + half;
+}
+
+// The exemplar blocks (origins) a patch may take, by the level of their centre (32 bins):
+// appendix A.3's constraint that the exemplar's rows follow the curves (figure A.6).
+struct BlockBins
+{
+  static constexpr int Bins = 32;
+  std::vector<std::vector<std::array<int, 2>>> ByLevel;
+
+  BlockBins(const std::vector<double>* level, int w, int h, int size)
+    : ByLevel(Bins)
+  {
+    // Usable pixels counted by a summed-area table, so that a block is checked in O(1).
+    std::vector<int> sum(static_cast<std::size_t>(w + 1) * (h + 1), 0);
+    for (int y = 0; y < h; ++y)
+    {
+      for (int x = 0; x < w; ++x)
+      {
+        const bool usable = !level || (*level)[static_cast<std::size_t>(y) * w + x] >= 0.0;
+        sum[static_cast<std::size_t>(y + 1) * (w + 1) + x + 1] = (usable ? 1 : 0) +
+          sum[static_cast<std::size_t>(y) * (w + 1) + x + 1] +
+          sum[static_cast<std::size_t>(y + 1) * (w + 1) + x] -
+          sum[static_cast<std::size_t>(y) * (w + 1) + x];
+      }
+    }
+    auto at = [&](int x, int y) { return sum[static_cast<std::size_t>(y) * (w + 1) + x]; };
+    for (int oy = 0; oy + size <= h; ++oy)
+    {
+      for (int ox = 0; ox + size <= w; ++ox)
+      {
+        if (at(ox + size, oy + size) - at(ox, oy + size) - at(ox + size, oy) + at(ox, oy) !=
+            size * size)
+        {
+          continue;
+        }
+        const int cx = ox + size / 2, cy = oy + size / 2;
+        const double l =
+          level ? (*level)[static_cast<std::size_t>(cy) * w + cx] : (cy + 0.5) / h;
+        this->ByLevel[std::clamp(static_cast<int>(l * Bins), 0, Bins - 1)].push_back({ ox, oy });
+      }
+    }
+  }
+
+  bool Empty() const
+  {
+    return std::all_of(this->ByLevel.begin(), this->ByLevel.end(),
+                       [](const auto& b) { return b.empty(); });
+  }
+
+  // The non-empty bin nearest the level.
+  const std::vector<std::array<int, 2>>& Nearest(double level) const
+  {
+    const int b = std::clamp(static_cast<int>(level * Bins), 0, Bins - 1);
+    for (int d = 0;; ++d)
+    {
+      if (b - d >= 0 && !this->ByLevel[b - d].empty())
+      {
+        return this->ByLevel[b - d];
+      }
+      if (b + d < Bins && !this->ByLevel[b + d].empty())
+      {
+        return this->ByLevel[b + d];
+      }
+    }
+  }
+};
 }
 
 DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWidth,
@@ -122,7 +197,57 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
   {
     throw InputError("the exemplar must be at least 4x4 pixels");
   }
+  const std::size_t exemplarPixels = static_cast<std::size_t>(exemplarWidth) * exemplarHeight;
+  const std::size_t outputPixels = static_cast<std::size_t>(options.Width) * options.Height;
+  if ((options.TargetLevel && options.TargetLevel->size() != outputPixels) ||
+      (options.Mask && options.Mask->size() != outputPixels) ||
+      (options.ExemplarLevel && options.ExemplarLevel->size() != exemplarPixels))
+  {
+    throw InputError("a level map does not have one value per pixel");
+  }
+  // Constrained blocks (kiwi constraint, or an exemplar with unusable pixels).
+  std::unique_ptr<BlockBins> blocks;
+  if (options.TargetLevel || options.ExemplarLevel)
+  {
+    blocks = std::make_unique<BlockBins>(options.ExemplarLevel, exemplarWidth, exemplarHeight,
+                                         size);
+    if (blocks->Empty())
+    {
+      throw InputError("no " + std::to_string(size) + "x" + std::to_string(size) +
+                       " block of the exemplar lies wholly in its usable part");
+    }
+    if (!options.TargetLevel)
+    {
+      // Usable blocks only, any level: one bin.
+      for (int b = 1; b < BlockBins::Bins; ++b)
+      {
+        auto& all = blocks->ByLevel[0];
+        all.insert(all.end(), blocks->ByLevel[b].begin(), blocks->ByLevel[b].end());
+        blocks->ByLevel[b].clear();
+      }
+    }
+  }
   const PatchGeometry geometry(size);
+  // Rows pinned: the level and its gradient (central differences) at a position.
+  const bool pinned = options.TargetLevel && !options.ExemplarLevel;
+  auto levelAt = [&](double x, double y, double* gx, double* gy) {
+    const int px = std::clamp(static_cast<int>(x), 0, options.Width - 1);
+    const int py = std::clamp(static_cast<int>(y), 0, options.Height - 1);
+    const auto at = [&](int i, int j) {
+      return (*options.TargetLevel)[static_cast<std::size_t>(j) * options.Width + i];
+    };
+    if (gx && gy)
+    {
+      const int xa = std::max(px - 1, 0), xb = std::min(px + 1, options.Width - 1);
+      const int ya = std::max(py - 1, 0), yb = std::min(py + 1, options.Height - 1);
+      *gx = xb > xa ? (at(xb, py) - at(xa, py)) / (xb - xa) : 0.0;
+      *gy = yb > ya ? (at(px, yb) - at(px, ya)) / (yb - ya) : 0.0;
+    }
+    return at(px, py);
+  };
+  // The levels of the blocks' centres span [low, high] (rows pinned).
+  const double lowLevel = (size / 2 + 0.5) / exemplarHeight;
+  const double highLevel = (exemplarHeight - size + size / 2 + 0.5) / exemplarHeight;
   const int width = options.Width, height = options.Height;
   DistortedSynthesisResult result;
   const double alpha = options.AlphaFactor * field.MaxScale();
@@ -132,6 +257,21 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
   std::vector<SeamNode>& seams = result.Seams;
   std::vector<unsigned char> covered(static_cast<std::size_t>(width) * height, 0);
   std::size_t cursor = 0;
+  if (options.Mask)
+  {
+    for (std::size_t i = 0; i < covered.size(); ++i)
+    {
+      covered[i] = (*options.Mask)[i] ? 0 : 1; // not to be covered
+    }
+  }
+  if (pinned)
+  {
+    for (std::size_t i = 0; i < covered.size(); ++i)
+    {
+      const double l = (*options.TargetLevel)[i];
+      covered[i] = covered[i] || !(l >= 0.0 && l <= 1.0); // outside the band: not synthesized
+    }
+  }
   std::mt19937_64 random(options.Seed);
   std::uniform_int_distribution<int> pickX(0, exemplarWidth - size);
   std::uniform_int_distribution<int> pickY(0, exemplarHeight - size);
@@ -148,6 +288,23 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
 
   // One patch centred at (cx, cy); `refine` ties its centre to it.
   auto place = [&](double cx, double cy, bool refine) {
+    if (pinned)
+    {
+      // Move the centre along the level's gradient until a block's centre level matches.
+      for (int step = 0; step < 3; ++step)
+      {
+        double gx = 0.0, gy = 0.0;
+        const double l = levelAt(cx, cy, &gx, &gy);
+        const double target = std::clamp(l, lowLevel, highLevel);
+        const double g2 = gx * gx + gy * gy;
+        if (target == l || !(g2 > 0.0))
+        {
+          break;
+        }
+        cx += (target - l) * gx / g2;
+        cy += (target - l) * gy / g2;
+      }
+    }
     auto start = Clock::now();
     const DistortedPatch distorted = DistortPatch(geometry, field, cx, cy, distortion);
     result.DistortSeconds += Since(start);
@@ -159,7 +316,8 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
     for (std::size_t j = 0; j < distorted.Positions.size() / 2; ++j)
     {
       const double x = distorted.Positions[2 * j], y = distorted.Positions[2 * j + 1];
-      if (x >= -alpha && x <= width + alpha && y >= -alpha && y <= height + alpha)
+      if (x >= -alpha && x <= width + alpha && y >= -alpha && y <= height + alpha &&
+          (!pinned || InBand(levelAt(x, y, nullptr, nullptr), exemplarHeight)))
       {
         inside.push_back(j);
         x0 = std::min(x0, x);
@@ -210,13 +368,46 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
         }
       }
     }
-    int bestX = pickX(random), bestY = pickY(random);
+    // Candidate blocks: anywhere, or among those of the level wanted at the centre.
+    const std::vector<std::array<int, 2>>* allowed = nullptr;
+    if (blocks)
+    {
+      double level = 0.0;
+      if (options.TargetLevel)
+      {
+        const int px = std::clamp(static_cast<int>(cx), 0, width - 1);
+        const int py = std::clamp(static_cast<int>(cy), 0, height - 1);
+        level = std::clamp((*options.TargetLevel)[static_cast<std::size_t>(py) * width + px],
+                           0.0, 1.0);
+      }
+      allowed = &blocks->Nearest(level);
+    }
+    auto pick = [&](int& ox, int& oy) {
+      if (allowed)
+      {
+        const auto& b = (*allowed)[std::uniform_int_distribution<std::size_t>(
+          0, allowed->size() - 1)(random)];
+        ox = b[0];
+        oy = b[1];
+      }
+      else
+      {
+        ox = pickX(random);
+        oy = pickY(random);
+      }
+    };
+    int bestX = 0, bestY = 0;
+    pick(bestX, bestY);
     if (!overlap.empty())
     {
       double bestCost = std::numeric_limits<double>::infinity();
       for (int c = 0; c < options.Candidates; ++c)
       {
-        const int ox = c == 0 ? bestX : pickX(random), oy = c == 0 ? bestY : pickY(random);
+        int ox = bestX, oy = bestY;
+        if (c > 0)
+        {
+          pick(ox, oy);
+        }
         double cost = 0.0;
         for (const auto& [j, k] : overlap)
         {
@@ -277,6 +468,11 @@ DistortedSynthesisResult SynthesizeDistorted(const ISI& exemplar, int exemplarWi
     const StitchResult stitch = StitchISIs(old, patch, stitchOptions);
     result.StitchSeconds += Since(start);
     result.SeamCost += std::isfinite(stitch.CutCost) ? stitch.CutCost : 0.0;
+    if (stitch.GraphNodes > 0)
+    {
+      ++result.Cuts;
+      result.DualCuts += stitch.DualCut ? 1 : 0;
+    }
 
     start = Clock::now();
     std::vector<unsigned char> keep(out.Size(), 1);

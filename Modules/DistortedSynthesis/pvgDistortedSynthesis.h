@@ -48,6 +48,24 @@ struct PVGDISTORTEDSYNTHESIS_EXPORT DistortedSynthesisOptions
   int RefinementPatches = -1;  ///< patches over the worst seams; -1: a quarter of the covering ones
   std::uint64_t Seed = 0;
   const DistortionField* Field = nullptr; ///< null: no distortion
+  /**
+   * The kiwi constraint (appendix A.3, figure A.6): per output pixel (Width x Height, top row
+   * first) the exemplar level a patch centred there must come from; the patch's exemplar block
+   * is drawn among those whose centre's level is nearest (in 1/32 bins). With ExemplarLevel null
+   * the levels are rows ("rows pinned"): an exemplar pixel's level is (v + 0.5) / height, the
+   * output is only the band where the level lies in [0, 1] (other pixels are not covered and
+   * patch points there are dropped), and a patch whose centre is too near the band's edge for a
+   * block to match is moved along the level's gradient until one does, so that the exemplar's
+   * top row lies on level 0 and its bottom row on level 1 (the field's scale should then be
+   * 1 / (|grad level| height): pvg::PinnedCurvyField). Null: blocks drawn anywhere.
+   */
+  const std::vector<double>* TargetLevel = nullptr;
+  /// Per exemplar pixel (row-major, top row first) its level in [0, 1], or a negative value
+  /// where the exemplar may not be used (blocks are drawn only where every pixel is usable).
+  const std::vector<double>* ExemplarLevel = nullptr;
+  /// Output pixels to cover (Width x Height, non-zero: cover); null: all. Patches still reach
+  /// past it by their own extent.
+  const std::vector<unsigned char>* Mask = nullptr;
   /// Called after each patch (the output so far, patches placed); return false to stop.
   std::function<bool(const ISI&, int)> PatchDone;
 };
@@ -61,6 +79,8 @@ struct PVGDISTORTEDSYNTHESIS_EXPORT DistortedSynthesisResult
   int CoveringPatches = 0;
   int RefinementPatches = 0;
   double SeamCost = 0.0;     ///< sum of the placed patches' cut costs
+  int Cuts = 0;              ///< graph cuts made (patches that overlapped the output)
+  int DualCuts = 0;          ///< of which by the dual shortest path (the rest Boykov-Kolmogorov)
   double MeanDistortionEnergy = 0.0;
   double CoveredFraction = 0.0; ///< of output pixel centres inside the output's alpha shape
   // Seconds per stage.

@@ -244,8 +244,12 @@ std::vector<double> CurvyValue(const Curve& first, const Curve& second, int widt
   return f;
 }
 
-std::unique_ptr<GridField> CurvyField(const Curve& first, const Curve& second, int width,
-                                      int height, bool along, double scale)
+namespace
+{
+// The curvy field; exemplarRows > 0: pinned (scale 1 / (|grad f| rows), f returned in `level`).
+std::unique_ptr<GridField> MakeCurvy(const Curve& first, const Curve& second, int width,
+                                     int height, bool along, double scale, int exemplarRows,
+                                     std::vector<double>* level)
 {
   if (!(scale > 0.0))
   {
@@ -285,15 +289,61 @@ std::unique_ptr<GridField> CurvyField(const Curve& first, const Curve& second, i
   for (std::size_t i = 0; i < n; ++i)
   {
     const double relative = std::isfinite(inverse[i]) ? inverse[i] / median : 4.0;
-    s[i] = std::clamp(scale * std::clamp(relative, 0.25, 4.0), MinScale, MaxScaleLimit);
+    if (exemplarRows > 0)
+    {
+      // Pinned: one exemplar row per 1/rows of f, so that the band holds the exemplar's height.
+      s[i] = std::clamp(median * std::clamp(relative, 0.25, 4.0) / exemplarRows, MinScale,
+                        MaxScaleLimit);
+    }
+    else
+    {
+      s[i] = std::clamp(scale * std::clamp(relative, 0.25, 4.0), MinScale, MaxScaleLimit);
+    }
+  }
+  if (level)
+  {
+    level->resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      (*level)[i] = f[i]; // beyond the curves below 0 or above 1
+    }
   }
   return std::make_unique<GridField>(width, height, width, height, std::move(s),
                                      std::move(angle));
+}
+}
+
+std::unique_ptr<GridField> CurvyField(const Curve& first, const Curve& second, int width,
+                                      int height, bool along, double scale)
+{
+  return MakeCurvy(first, second, width, height, along, scale, 0, nullptr);
+}
+
+std::unique_ptr<GridField> PinnedCurvyField(const Curve& first, const Curve& second, int width,
+                                            int height, int exemplarRows,
+                                            std::vector<double>& level)
+{
+  if (exemplarRows <= 0)
+  {
+    throw InputError("pinned rows need an exemplar of at least one row");
+  }
+  return MakeCurvy(first, second, width, height, false, 1.0, exemplarRows, &level);
 }
 
 std::array<Curve, 2> ParseCurves(const std::string& text, const std::string& source, bool& along,
                                  double& scale)
 {
+  const CurvesSpec spec = ParseCurvesSpec(text, source);
+  along = spec.Along;
+  scale = spec.Scale;
+  return spec.Curves;
+}
+
+CurvesSpec ParseCurvesSpec(const std::string& text, const std::string& source)
+{
+  CurvesSpec spec;
+  bool& along = spec.Along;
+  double& scale = spec.Scale;
   const nlohmann::json doc = ParseJson(text, source);
   if (!doc.is_object() || !doc.contains("curves"))
   {
@@ -304,7 +354,7 @@ std::array<Curve, 2> ParseCurves(const std::string& text, const std::string& sou
   {
     throw InputError(source + ": field 'curves' must hold exactly two curves");
   }
-  std::array<Curve, 2> result;
+  std::array<Curve, 2>& result = spec.Curves;
   for (int c = 0; c < 2; ++c)
   {
     if (!curves[c].is_array())
@@ -339,6 +389,20 @@ std::array<Curve, 2> ParseCurves(const std::string& text, const std::string& sou
   {
     throw InputError(source + ": field 'scale' must be from 0.05 to 20");
   }
+  if (doc.contains("rows"))
+  {
+    const nlohmann::json& r = doc["rows"];
+    if (!r.is_string() || (r != "free" && r != "pinned"))
+    {
+      throw InputError(source + ": field 'rows' must be \"free\" or \"pinned\"");
+    }
+    spec.PinnedRows = r == "pinned";
+    if (spec.PinnedRows && (along || doc.contains("scale")))
+    {
+      throw InputError(source + ": \"rows\": \"pinned\" sets the scale and orientation itself "
+                                "(no 'scale', orientation \"across\")");
+    }
+  }
   try
   {
     CheckCurves(result[0], result[1]);
@@ -347,18 +411,39 @@ std::array<Curve, 2> ParseCurves(const std::string& text, const std::string& sou
   {
     throw InputError(source + ": " + error.what());
   }
-  return result;
+  return spec;
+}
+
+std::unique_ptr<GridField> MakeCurvesField(const CurvesSpec& spec, const std::string& source,
+                                           int width, int height, int exemplarRows,
+                                           std::vector<double>& level)
+{
+  try
+  {
+    if (spec.PinnedRows)
+    {
+      return PinnedCurvyField(spec.Curves[0], spec.Curves[1], width, height, exemplarRows, level);
+    }
+    level.clear();
+    return CurvyField(spec.Curves[0], spec.Curves[1], width, height, spec.Along, spec.Scale);
+  }
+  catch (const InputError& error)
+  {
+    throw InputError(source + ": " + error.what());
+  }
 }
 
 std::unique_ptr<GridField> ParseCurvesJson(const std::string& text, const std::string& source,
                                            int width, int height)
 {
-  bool along = false;
-  double scale = 1.0;
-  const std::array<Curve, 2> curves = ParseCurves(text, source, along, scale);
+  const CurvesSpec spec = ParseCurvesSpec(text, source);
+  if (spec.PinnedRows)
+  {
+    throw InputError(source + ": \"rows\": \"pinned\" needs the exemplar (pvg synthesize)");
+  }
   try
   {
-    return CurvyField(curves[0], curves[1], width, height, along, scale);
+    return CurvyField(spec.Curves[0], spec.Curves[1], width, height, spec.Along, spec.Scale);
   }
   catch (const InputError& error)
   {

@@ -94,6 +94,36 @@ PVGDISTORTEDSYNTHESIS_EXPORT std::unique_ptr<GridField> CurvyField(const Curve& 
                                                                    int height, bool along,
                                                                    double scale = 1.0);
 
+/**
+ * The curvy field with the exemplar's rows pinned to the curves (the kiwi constraint, appendix
+ * A.3, figure A.6): orientation "across", and the scale 1 / (|grad f| exemplarRows), so that the
+ * exemplar's height spans the band between the curves wherever it is (clamped to [0.05, 20]).
+ * `level` receives f per output pixel (below 0 beyond the first curve, above 1 beyond the
+ * second): the exemplar level a patch there must come from (DistortedSynthesisOptions::
+ * TargetLevel; the output is then the band between the curves).
+ */
+PVGDISTORTEDSYNTHESIS_EXPORT std::unique_ptr<GridField> PinnedCurvyField(
+  const Curve& first, const Curve& second, int width, int height, int exemplarRows,
+  std::vector<double>& level);
+
+/// A CURVES.json file's content.
+struct PVGDISTORTEDSYNTHESIS_EXPORT CurvesSpec
+{
+  std::array<Curve, 2> Curves;
+  bool Along = false;
+  double Scale = 1.0;
+  bool PinnedRows = false; ///< "rows": "pinned"
+};
+
+/// Parses CURVES.json (as ParseCurves, plus "rows": "free" | "pinned").
+PVGDISTORTEDSYNTHESIS_EXPORT CurvesSpec ParseCurvesSpec(const std::string& text,
+                                                        const std::string& source);
+
+/// The field of a CURVES.json: curvy, or pinned (then `level` is filled; see PinnedCurvyField).
+PVGDISTORTEDSYNTHESIS_EXPORT std::unique_ptr<GridField> MakeCurvesField(
+  const CurvesSpec& spec, const std::string& source, int width, int height, int exemplarRows,
+  std::vector<double>& level);
+
 /// The curvy field's scalar f (width x height, top row first) before differentiation.
 PVGDISTORTEDSYNTHESIS_EXPORT std::vector<double> CurvyValue(const Curve& first,
                                                             const Curve& second, int width,
@@ -101,7 +131,9 @@ PVGDISTORTEDSYNTHESIS_EXPORT std::vector<double> CurvyValue(const Curve& first,
 
 /**
  * CURVES.json (Documentation/formats.md): {"curves": [[[x, y], ...], [[x, y], ...]],
- * "orientation": "along"|"across", "scale": s}, orientation default "across", scale default 1.
+ * "orientation": "along"|"across", "scale": s, "rows": "free"|"pinned"}, orientation default
+ * "across", scale default 1, rows default "free" (a pinned file refused here: it needs the
+ * exemplar's height, MakeCurvesField).
  * `source` names the file in errors.
  */
 PVGDISTORTEDSYNTHESIS_EXPORT std::unique_ptr<GridField> ParseCurvesJson(const std::string& text,

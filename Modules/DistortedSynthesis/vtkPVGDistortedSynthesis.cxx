@@ -82,9 +82,13 @@ int vtkPVGDistortedSynthesis::RequestData(vtkInformation*, vtkInformationVector*
     options.RefinementPatches = this->RefinementPatches;
     options.Seed = this->Seed;
     std::unique_ptr<pvg::DistortionField> field;
+    std::vector<double> pinnedLevel; // "rows": "pinned": the kiwi constraint
     if (!this->CurvesJson.empty())
     {
-      field = pvg::ParseCurvesJson(this->CurvesJson, "CurvesJson", options.Width, options.Height);
+      field = pvg::MakeCurvesField(pvg::ParseCurvesSpec(this->CurvesJson, "CurvesJson"),
+                                   "CurvesJson", options.Width, options.Height, dims[1],
+                                   pinnedLevel);
+      options.TargetLevel = pinnedLevel.empty() ? nullptr : &pinnedLevel;
     }
     else if (!this->FieldJson.empty())
     {

@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 namespace
@@ -171,4 +173,77 @@ TEST(DistortedSynthesis, BadInput)
   pvg::SynthesisImage grey(4, 4, 1, 0.5f);
   EXPECT_THROW(pvg::ISIFromImage(grey, false), pvg::InputError);
   EXPECT_THROW(pvg::ISIFromImage(pvg::SynthesisImage(), false), pvg::InputError);
+}
+
+// The kiwi constraint (appendix A.3, figure A.6): with the rows pinned, the exemplar's top rows
+// lie along the first curve and its bottom rows along the second; without, rows are anywhere.
+TEST(DistortedSynthesis, PinnedRowsFollowTheCurves)
+{
+  const pvg::SynthesisImage image = Exemplar();
+  const pvg::ISI exemplar = pvg::ISIFromImage(image, false);
+  pvg::Curve outer, inner;
+  for (int i = 0; i <= 12; ++i)
+  {
+    const double x = 120.0 * i / 12;
+    const double bump = std::sin(Pi * i / 12);
+    outer.push_back({ x, 25.0 - 12.0 * bump });
+    inner.push_back({ x, 85.0 - 20.0 * bump });
+  }
+  std::vector<double> level;
+  const auto field = pvg::PinnedCurvyField(outer, inner, 120, 100, image.Height, level);
+  pvg::DistortedSynthesisOptions options;
+  options.Width = 120;
+  options.Height = 100;
+  options.PatchSize = 16;
+  options.Seed = 3;
+  options.Field = field.get();
+  auto meanRows = [&](bool pinned, double& nearOuter, double& nearInner, std::size_t& outside) {
+    options.TargetLevel = pinned ? &level : nullptr;
+    const auto result = pvg::SynthesizeDistorted(exemplar, image.Width, image.Height, options);
+    const pvg::ISI& out = result.Output;
+    double sumOuter = 0.0, sumInner = 0.0;
+    std::size_t countOuter = 0, countInner = 0;
+    outside = 0;
+    for (std::size_t i = 0; i < out.Size(); ++i)
+    {
+      const int px = std::clamp(static_cast<int>(out.Points[2 * i]), 0, 119);
+      const int py = std::clamp(static_cast<int>(out.Points[2 * i + 1]), 0, 99);
+      const double f = level[static_cast<std::size_t>(py) * 120 + px];
+      const double v = (out.Source[2 * i + 1] + 0.5) / image.Height; // source row, 0 to 1
+      if (f >= 0.0 && f < 0.1)
+      {
+        sumOuter += v;
+        ++countOuter;
+      }
+      else if (f > 0.9 && f <= 1.0)
+      {
+        sumInner += v;
+        ++countInner;
+      }
+      outside += (f < -0.05 || f > 1.05) ? 1 : 0;
+    }
+    ASSERT_GT(countOuter, 100u);
+    ASSERT_GT(countInner, 100u);
+    nearOuter = sumOuter / countOuter;
+    nearInner = sumInner / countInner;
+    if (pinned)
+    {
+      EXPECT_GT(result.CoveredFraction, 0.4); // the band, about half of the output
+    }
+  };
+  double pinnedOuter = 0, pinnedInner = 0, freeOuter = 0, freeInner = 0;
+  std::size_t pinnedOutside = 0, freeOutside = 0;
+  meanRows(true, pinnedOuter, pinnedInner, pinnedOutside);
+  meanRows(false, freeOuter, freeInner, freeOutside);
+  std::cout << "mean source row (0 top, 1 bottom) within 0.1 of the outer / inner curve: pinned "
+            << pinnedOuter << " / " << pinnedInner << ", free " << freeOuter << " / "
+            << freeInner << "\n";
+  // Within 0.1 of a curve in f, the source rows lie within about 0.1 of the exemplar's edge.
+  EXPECT_LT(pinnedOuter, 0.15);
+  EXPECT_GT(pinnedInner, 0.85);
+  EXPECT_EQ(pinnedOutside, 0u); // nothing beyond the curves
+  // Free rows: the same field, rows from anywhere (a mean near the middle).
+  EXPECT_GT(freeOuter, 0.25);
+  EXPECT_LT(freeInner, 0.75);
+  EXPECT_GT(freeOutside, 100u);
 }
