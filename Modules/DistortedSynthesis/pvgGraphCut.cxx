@@ -365,8 +365,8 @@ CutResult MinimumCut(std::size_t nodes, const std::vector<CutEdge>& edges,
   if (nodes >= static_cast<std::size_t>(std::numeric_limits<Index>::max() / 2) ||
       edges.size() >= static_cast<std::size_t>(std::numeric_limits<Index>::max() / 2))
   {
-    throw InputError("the graph has too many nodes or edges for the cut (" +
-                     std::to_string(nodes) + " nodes, " + std::to_string(edges.size()) + " edges)");
+    throw InputError("the graph has too many nodes or edges for the cut (" + std::to_string(nodes) +
+                     " nodes, " + std::to_string(edges.size()) + " edges)");
   }
   MaxFlow flow(nodes, edges, source, sink, infinite);
   const double value = flow.Run();

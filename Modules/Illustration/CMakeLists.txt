@@ -11,6 +11,7 @@ set(classes
 set(sources
   pvgIllustrationModel.cxx
   pvgIllustrationModelWriter.cxx
+  pvgIllustrationPatch.cxx
   pvgIllustrationScript.cxx
   pvgIllustrationQuality.cxx
   pvgIllustrationSection.cxx
@@ -25,6 +26,7 @@ set(sources
 set(headers
   pvgIllustrationModel.h
   pvgIllustrationModelWriter.h
+  pvgIllustrationPatch.h
   pvgIllustrationScript.h
   pvgIllustrationQuality.h
   pvgIllustrationSection.h

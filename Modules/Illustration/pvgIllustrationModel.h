@@ -58,6 +58,14 @@ enum class TextureType
 /// "isotropic", "layered", "oriented".
 PVGILLUSTRATION_EXPORT const char* TextureTypeName(TextureType type);
 
+/// How a texture's section pixels are made: pixel-based (Wei-Levoy with k-coherence, chapter 4)
+/// or patch-based on irregularly sampled images (appendix A; isotropic and layered only).
+enum class TextureMethod
+{
+  Pixel,
+  Patch
+};
+
 /// A layered texture's bound on the model: a region's surface, or a 3D polyline.
 struct PVGILLUSTRATION_EXPORT ModelBound
 {
@@ -88,6 +96,7 @@ struct PVGILLUSTRATION_EXPORT RegionTexture
   std::string LabelsPath;        ///< resolved
   SynthesisImage LabelImage;     ///< aligned with Reference (same size), rows top first
   double Scale = 1.0;            ///< the reference is resampled by this factor before use
+  TextureMethod Method = TextureMethod::Pixel; ///< "method": "pixel" (default) or "patch"
 };
 
 struct PVGILLUSTRATION_EXPORT IllustrationRegion

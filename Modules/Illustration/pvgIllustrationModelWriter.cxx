@@ -50,6 +50,10 @@ json Texture(const RegionTexture& t)
   json out = json::object();
   out["type"] = TextureTypeName(t.Type);
   out["image"] = t.Image;
+  if (t.Method == TextureMethod::Patch)
+  {
+    out["method"] = "patch";
+  }
   if (t.Type == TextureType::Layered)
   {
     out["image_upper"] = Points(t.ImageUpper);
@@ -101,7 +105,7 @@ std::string Relocated(const std::string& spec, const fs::path& from, const fs::p
 const std::vector<std::string>& KeyOrder()
 {
   static const std::vector<std::string> order = { "format", "version", "regions", "actions",
-    "op", "name", "mesh", "inside_of", "region", "type", "image", "rect", "image_upper",
+    "op", "name", "mesh", "inside_of", "region", "type", "method", "image", "rect", "image_upper",
     "image_lower", "upper", "lower", "bound", "surface", "polyline", "points", "at", "direction",
     "arrows", "labels", "scale", "path", "camera", "stroke", "texture" };
   return order;

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgIllustrationSection.h"
 
+#include "pvgIllustrationPatch.h"
+
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
 #include "pvgStrokeCutSurface.h"
@@ -153,6 +155,43 @@ void ToRGB(const float* in, int channels, float* out)
   for (int k = 0; k < 3; ++k)
   {
     out[k] = in[channels >= 3 ? k : 0];
+  }
+}
+
+// The section's pixels of region r from the patch method's source map (full-size pixels; a
+// coarse level takes the full pixel at each of its pixels' centres).
+void FillFromPatch(const PatchRegionResult& patch, const RegionTexture& t, int r, int f, int W,
+                   int H, const SynthesisImage* control, IllustrationSection& section,
+                   RegionSectionReport& report)
+{
+  const int w = section.Width;
+  for (std::size_t i = 0; i < section.Region.size(); ++i)
+  {
+    if (section.Region[i] != r)
+    {
+      continue;
+    }
+    const int fx = std::min(static_cast<int>(i % w) * f + f / 2, W - 1);
+    const int fy = std::min(static_cast<int>(i / w) * f + f / 2, H - 1);
+    const std::size_t full = static_cast<std::size_t>(fy) * W + fx;
+    const int ix = patch.SourceX[full], iy = patch.SourceY[full];
+    if (ix < 0)
+    {
+      continue;
+    }
+    ++report.Pixels;
+    ToRGB(t.Reference.Pixel(ix, iy), t.Reference.Channels, section.Colour.Values.data() + i * 3);
+    section.SourceX[i] = ix;
+    section.SourceY[i] = iy;
+    if (control)
+    {
+      section.Control[i] = control->Values[full];
+    }
+    if (!section.Labels.Empty() && !t.LabelImage.Empty())
+    {
+      ToRGB(t.LabelImage.Pixel(ix, iy), t.LabelImage.Channels,
+            section.Labels.Values.data() + i * 3);
+    }
   }
 }
 }
@@ -420,6 +459,34 @@ IllustrationSection SynthesizeSection(const PreparedIllustration& prepared, cons
                                direction, report.SingularPixels);
       }
       report.GuidanceSeconds = SecondsSince(guidanceStart);
+    }
+    if (region.Texture.Method == TextureMethod::Patch)
+    {
+      // Appendix A's patch method (pvgIllustrationPatch.h): original reference pixels only.
+      std::function<bool(double)> patchProgress;
+      if (options.Progress)
+      {
+        const double base = static_cast<double>(donePixels) / std::max<std::size_t>(1, totalPixels);
+        const double span =
+          static_cast<double>(fullPixels[r]) / std::max<std::size_t>(1, totalPixels);
+        patchProgress = [&options, base, span](double done) {
+          return options.Progress(base + span * done);
+        };
+      }
+      const PatchRegionResult patch =
+        SynthesizePatchRegion(region.Texture, "region '" + region.Name + "'", mask, W, H,
+                              ready.Field ? &control.Values : nullptr, report.Seed,
+                              options.Guidance, patchProgress);
+      donePixels += fullPixels[r];
+      FillFromPatch(patch, region.Texture, static_cast<int>(r), f, W, H,
+                    ready.Field ? &control : nullptr, section, report);
+      report.Note = "patch method: " + std::to_string(patch.Patches) + " patches of " +
+        std::to_string(patch.PatchSize) + " px, " + std::to_string(patch.DualCuts) + " of " +
+        std::to_string(patch.Cuts) + " cuts by the dual path" +
+        (patch.Unfilled ? ", " + std::to_string(patch.Unfilled) + " pixels unfilled" : "");
+      report.Seconds = SecondsSince(regionStart);
+      section.Reports.push_back(report);
+      continue;
     }
     SynthesisOptions so;
     so.Width = W;

@@ -159,6 +159,24 @@ RegionTexture ParseTexture(const json& value, const std::string& source, const s
          "field '" + field + ".type': unknown texture type '" + type +
            "' (isotropic, layered or oriented)");
   }
+  if (Find(value, "method"))
+  {
+    const std::string method = String(value, "method", source, field + ".method");
+    if (method == "patch")
+    {
+      t.Method = TextureMethod::Patch;
+    }
+    else if (method != "pixel")
+    {
+      Fail(source, "field '" + field + ".method': unknown method '" + method +
+                     "' (pixel or patch)");
+    }
+    if (t.Method == TextureMethod::Patch && t.Type == TextureType::Oriented)
+    {
+      Fail(source, "field '" + field + ".method': \"patch\" is for isotropic and layered "
+                   "textures (an oriented texture is synthesized by pixels)");
+    }
+  }
   t.Image = String(value, "image", source, field + ".image");
   t.ImagePath = ResolveModelPath(t.Image, base, source, field + ".image");
   try

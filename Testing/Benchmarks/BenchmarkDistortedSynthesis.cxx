@@ -212,6 +212,11 @@ void BM_DistortedPixelMethod256(benchmark::State& state)
 
 BENCHMARK(BM_DistortedReferenceSmooth256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DistortedAlphaShape)->Arg(317)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_DistortedGraphCut)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_DistortedGraphCut)
+  ->Arg(0)
+  ->Arg(1)
+  ->Arg(2)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(5);
 BENCHMARK(BM_DistortedSynthesis256)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DistortedPixelMethod256)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -163,9 +163,10 @@ TEST(GraphCut, EqualsBoostOnSeamGraphs)
   for (int trial = 0; trial < 6; ++trial)
   {
     const bool benchmarkGraph = trial == 0;
-    const SeamGraph g = benchmarkGraph ? GridSeamGraph(100, 200, 3, false)
-                                       : GridSeamGraph(20 + 7 * trial, 15 + 11 * trial,
-                                                       static_cast<std::uint32_t>(trial), trial % 2);
+    const auto seed = static_cast<std::uint32_t>(trial);
+    const SeamGraph g = benchmarkGraph
+      ? GridSeamGraph(100, 200, 3, false)
+      : GridSeamGraph(20 + 7 * trial, 15 + 11 * trial, seed, trial % 2);
     const pvg::CutResult cut = pvg::MinimumCut(g.Nodes, g.Edges, g.Source, g.Sink);
     const pvg::CutResult reference = pvg::MinimumCutBoost(g.Nodes, g.Edges, g.Source, g.Sink);
     ASSERT_TRUE(std::isfinite(cut.Value));
@@ -263,7 +264,8 @@ TEST(GraphCut, PlanarDualEqualsBruteForce)
     {
       mask |= cut.SourceSide[i] ? (1u << i) : 0u;
     }
-    EXPECT_NEAR(CutValue(edges, source, sink, mask), best, 1e-9 * (1.0 + best)) << "trial " << trial;
+    EXPECT_NEAR(CutValue(edges, source, sink, mask), best, 1e-9 * (1.0 + best))
+      << "trial " << trial;
   }
   // Most of these graphs qualify for the dual (the rest, e.g. a dropped hull edge exposing an
   // inner node between two runs, fall back to Boykov-Kolmogorov).

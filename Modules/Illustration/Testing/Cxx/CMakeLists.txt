@@ -14,6 +14,7 @@ add_executable(PVGIllustrationUnitTests
   TestIllustrationModel.cxx
   TestSectionGrid.cxx
   TestIllustrationSection.cxx
+  TestIllustrationPatch.cxx
   TestOrientedSynthesis.cxx
   TestIllustrationExamples.cxx)
 target_link_libraries(PVGIllustrationUnitTests PRIVATE PVGIllustrationTestSupport
