@@ -97,6 +97,20 @@ class DistortedSynthesisPython(unittest.TestCase):
         self.assertLess(n, 2 * 64 * 64)
         self.assertGreater(out.GetFieldData().GetArray("GraphNodes").GetValue(0), 500)
 
+    def test_pinned_rows(self):
+        # The kiwi constraint: the 64-row exemplar's top rows on the first line, bottom rows on
+        # the second, nothing beyond.
+        pinned = {"curves": [[[0, 10], [120, 10]], [[0, 90], [120, 90]]], "rows": "pinned"}
+        _, synthesis = self.synthesize(2, pinned)
+        self.assertEqual(synthesis.GetErrorMessage(), "")
+        out = synthesis.GetOutput()
+        y = vtk_to_numpy(out.GetPoints().GetData())[:, 1]
+        rows = (vtk_to_numpy(out.GetPointData().GetArray("SourcePixel"))[:, 1] + 0.5) / 64.0
+        f = (y - 10.0) / 80.0
+        self.assertEqual(int(np.count_nonzero((f < -0.01) | (f > 1.01))), 0)
+        self.assertLess(rows[f < 0.1].mean(), 0.15)
+        self.assertGreater(rows[f > 0.9].mean(), 0.85)
+
     def test_bad_input(self):
         vtkObject.GlobalWarningDisplayOff()
         _, synthesis = self.synthesize(0, {"curves": [[[0, 10], [120, 90]], [[0, 90], [120, 10]]]})
