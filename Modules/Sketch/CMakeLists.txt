@@ -19,6 +19,7 @@ set(sources
   pvgSketchCut.cxx
   pvgSketchExtrude.cxx
   pvgSketchGrid.cxx
+  pvgSketchMarch.cxx
   pvgSketchModel.cxx
   pvgSketchProjection.cxx
   pvgSketchRaster.cxx
@@ -32,6 +33,7 @@ set(headers
   pvgSketchCut.h
   pvgSketchExtrude.h
   pvgSketchGrid.h
+  pvgSketchMarch.h
   pvgSketchModel.h
   pvgSketchProjection.h
   pvgSketchRaster.h

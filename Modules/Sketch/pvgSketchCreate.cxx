@@ -92,41 +92,76 @@ std::size_t ApplyCreate(SketchGrid& grid, const std::vector<Stroke>& contours)
     ScreenBoxToVoxels(grid, frame, x0 - 1.0, y0 - 1.0, x1 + 2.0, y1 + 2.0,
                       focalDepth - maxHalf - grid.Spacing(), focalDepth + maxHalf + grid.Spacing());
   const Field2& height = shape.Height;
-  // Camera coordinates (right, up, depth from the eye) are linear in the voxel indices, so
-  // each voxel costs nine multiply-adds instead of a world point and three dot products.
-  const Vec3 origin = Sub(grid.World(0, 0, 0), frame.Eye());
-  const double h0 = grid.Spacing();
-  const Vec3 base = { Dot(origin, frame.Right()), Dot(origin, frame.Up()),
-                      Dot(origin, frame.ViewDirection()) };
-  Vec3 step[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    Vec3 axis = { 0.0, 0.0, 0.0 };
-    axis[a] = h0;
-    step[a] = { Dot(axis, frame.Right()), Dot(axis, frame.Up()), Dot(axis, frame.ViewDirection()) };
-  }
-  const std::size_t added =
-    grid.Modify(box, [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-      if (old != VoxelEmpty)
+  const VoxelCameraMap map(grid, frame);
+  // A voxel is inside when its distance from the focal plane is below the union of balls'
+  // half height over its screen point: dz < h(screen) * scale.
+  const auto rule = [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
+    if (old != VoxelEmpty)
+    {
+      return old;
+    }
+    const Vec3 c = map.At(i, j, k);
+    if (c[2] <= 0.0)
+    {
+      return old;
+    }
+    const double dz = std::abs(c[2] - focalDepth);
+    if (dz >= maxHalf)
+    {
+      return old;
+    }
+    const auto screen = frame.ProjectCameraCoordinates(c[0], c[1], c[2]);
+    const double h = height.Interpolate(screen[0], screen[1], 0.0) * scale;
+    return dz < h ? VoxelActive : old;
+  };
+  // Per brick first: the bilinear height over the brick's screen rectangle lies between the
+  // least and the greatest height of the cells around it (0 beyond the raster), and dz between
+  // its values at the brick's depth range. A brick wholly within the shape is filled, one
+  // wholly outside is not read (only the bricks on the shape's boundary run the rule).
+  const auto classify = [&](const int* lo, const int* hi) -> BrickCover {
+    double screen[4], depth[2];
+    if (!ScreenBoundsOfBox(frame, map, lo, hi, screen, depth))
+    {
+      return BrickCover::Partial;
+    }
+    const double c = height.Cell;
+    const int x0 = int(std::floor((screen[0] - height.X0) / c - 0.5)) - 1,
+              x1 = int(std::floor((screen[2] - height.X0) / c - 0.5)) + 2,
+              y0 = int(std::floor((screen[1] - height.Y0) / c - 0.5)) - 1,
+              y1 = int(std::floor((screen[3] - height.Y0) / c - 0.5)) + 2;
+    double least = 1e300, most = 0.0;
+    if (x0 < 0 || y0 < 0 || x1 >= height.Width || y1 >= height.Height)
+    {
+      least = 0.0;
+    }
+    for (int y = std::max(0, y0); y <= std::min(height.Height - 1, y1); ++y)
+    {
+      const float* row = &height.Values[std::size_t(y) * height.Width];
+      for (int x = std::max(0, x0); x <= std::min(height.Width - 1, x1); ++x)
       {
-        return old;
+        least = std::min(least, double(row[x]));
+        most = std::max(most, double(row[x]));
       }
-      const double depth = base[2] + i * step[0][2] + j * step[1][2] + k * step[2][2];
-      if (depth <= 0.0)
-      {
-        return old;
-      }
-      const double dz = std::abs(depth - focalDepth);
-      if (dz >= maxHalf)
-      {
-        return old;
-      }
-      const auto screen = frame.ProjectCameraCoordinates(
-        base[0] + i * step[0][0] + j * step[1][0] + k * step[2][0],
-        base[1] + i * step[0][1] + j * step[1][1] + k * step[2][1], depth);
-      const double h = height.Interpolate(screen[0], screen[1], 0.0) * scale;
-      return dz < h ? VoxelActive : old;
-    });
+    }
+    const double dzFar = std::max(std::abs(depth[0] - focalDepth), std::abs(depth[1] - focalDepth));
+    const double dzNear = depth[0] <= focalDepth && focalDepth <= depth[1]
+      ? 0.0
+      : std::min(std::abs(depth[0] - focalDepth), std::abs(depth[1] - focalDepth));
+    // Margins of a millionth of a voxel keep rounding in the per-voxel sums on the safe side.
+    const double eps = 1e-6 * grid.Spacing();
+    if (dzNear >= std::min(most * scale, maxHalf) + eps)
+    {
+      return BrickCover::Outside;
+    }
+    if (dzFar + eps < std::min(least * scale, maxHalf))
+    {
+      return BrickCover::Inside;
+    }
+    return BrickCover::Partial;
+  };
+  const std::size_t added = grid.ModifyBricks(box, classify, rule, [](std::uint8_t old) {
+    return old == VoxelEmpty ? std::uint8_t(VoxelActive) : old;
+  });
   return added;
 }
 }

@@ -67,12 +67,21 @@ std::size_t ApplyDeactivate(SketchGrid& grid, const Stroke& stroke)
 
 std::size_t ApplyReactivate(SketchGrid& grid)
 {
-  return grid.Modify(
-    grid.All(),
-    [](int, int, int, std::uint8_t old) -> std::uint8_t {
-      return old == VoxelDeactivated ? VoxelActive : old;
-    },
-    true);
+  // The new state follows from the old alone: every brick is Inside, and a wholly deactivated
+  // brick comes back by one uniform diff.
+  const auto back = [](std::uint8_t old) -> std::uint8_t {
+    return old == VoxelDeactivated ? VoxelActive : old;
+  };
+  const int b = grid.BricksPerAxis();
+  const auto classify = [&](const int* lo, const int*) {
+    const int brick =
+      ((lo[2] / SketchBrickSize) * b + lo[1] / SketchBrickSize) * b + lo[0] / SketchBrickSize;
+    return grid.BrickStateCount(brick, VoxelDeactivated) > 0 ? BrickCover::Inside
+                                                             : BrickCover::Outside;
+  };
+  return grid.ModifyBricks(
+    grid.All(), classify,
+    [&](int, int, int, std::uint8_t old) { return back(old); }, back, true);
 }
 
 Camera CameraFacingCut(const Stroke& stroke)

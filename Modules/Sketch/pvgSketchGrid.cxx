@@ -15,7 +15,7 @@ std::size_t HistoryEntry::ChangedVoxels() const
   {
     for (const BrickDiff& diff : pass)
     {
-      n += diff.Words.size();
+      n += diff.Changed();
     }
   }
   return n;
@@ -173,6 +173,11 @@ void SketchGrid::ApplyPass(const std::vector<BrickDiff>& pass, bool forward)
     for (vtkIdType t = first; t < last; ++t)
     {
       const BrickDiff& diff = pass[t];
+      if (diff.Uniform > 0)
+      {
+        this->FillBrick(diff.Brick, forward ? diff.UniformTo : diff.UniformFrom);
+        continue;
+      }
       std::array<int, 3> lo, hi;
       this->BrickRange(diff.Brick, lo, hi);
       for (std::uint16_t word : diff.Words)
@@ -202,6 +207,11 @@ void SketchGrid::MarkDirty(const BrickDiff& diff)
   // of a brick face (SketchSurfaceReach: up to Reach voxels into the brick above a lower
   // neighbour's cells, Reach + 1 below an upper neighbour's).
   int lo[3] = { SketchBrickSize, SketchBrickSize, SketchBrickSize }, hi[3] = { -1, -1, -1 };
+  if (diff.Uniform > 0)
+  {
+    lo[0] = lo[1] = lo[2] = 0;
+    hi[0] = hi[1] = hi[2] = SketchBrickSize - 1;
+  }
   for (std::uint16_t word : diff.Words)
   {
     const int local = word >> 4;
@@ -231,6 +241,23 @@ void SketchGrid::MarkDirty(const BrickDiff& diff)
       }
     }
   }
+}
+
+void SketchGrid::FillBrick(int brick, std::uint8_t state)
+{
+  std::array<int, 3> lo, hi;
+  this->BrickRange(brick, lo, hi);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (int j = lo[1]; j <= hi[1]; ++j)
+    {
+      std::uint8_t* row = &this->Voxels[this->Offset(lo[0], j, k)];
+      std::fill(row, row + (hi[0] - lo[0] + 1), state);
+    }
+  }
+  const int voxels = this->BrickVoxels(brick);
+  this->Occupancy[brick] = state == VoxelEmpty ? 0 : voxels;
+  this->ActiveCount[brick] = state == VoxelActive ? voxels : 0;
 }
 
 bool SketchGrid::Undo()

@@ -65,10 +65,24 @@ struct VoxelBox
 };
 
 /// The changed voxels of one brick in one pass: 16-bit words, offset << 4 | old << 2 | new.
+/// A brick that held one state throughout and took another throughout (the inside of a large
+/// create, deactivate or reactivate) is recorded by that pair alone: Uniform voxels changed,
+/// no words (a few bytes for 4096 voxels, and undo is a fill).
 struct BrickDiff
 {
   int Brick = 0;
   std::vector<std::uint16_t> Words;
+  int Uniform = 0; ///< voxels of a uniform change (then Words is empty)
+  std::uint8_t UniformFrom = 0, UniformTo = 0;
+  std::size_t Changed() const { return this->Words.size() + std::size_t(this->Uniform); }
+};
+
+/// What an operation does to one brick (SketchGrid::ModifyBricks).
+enum class BrickCover : std::uint8_t
+{
+  Outside, ///< the rule changes no voxel of the brick
+  Partial, ///< the rule must run voxel by voxel
+  Inside   ///< every voxel's new state follows from its old state alone
 };
 
 /// One operation of the history: its passes in order, each a list of brick diffs.
@@ -139,6 +153,18 @@ public:
    */
   template<class Rule>
   std::size_t Modify(const VoxelBox& box, Rule rule, bool occupiedOnly = false);
+  /**
+   * Modify() with a brick-level test first: `classify(lo, hi)` (the brick's voxels within the
+   * box, inclusive index ranges) returns a BrickCover. Outside bricks are not read; Inside
+   * bricks take `inside(old)` per voxel without the rule, and when such a brick lies whole in
+   * the box and holds one state throughout (per-brick counts), it changes by one uniform diff
+   * (a fill, no per-voxel work or history). A Partial brick is classified again in cells of
+   * 4^3 voxels. `classify` must be conservative: Outside or Inside only where the rule would
+   * give exactly that for every voxel of the box it is given.
+   */
+  template<class Classify, class Rule, class InsideRule>
+  std::size_t ModifyBricks(const VoxelBox& box, Classify classify, Rule rule, InsideRule inside,
+                           bool occupiedOnly = false);
   /// Whether a brick holds any non-empty voxel.
   bool BrickOccupied(int brick) const { return this->Occupancy[brick] > 0; }
   /// Voxels of `state` in a brick (kept up to date by every change, undo and redo).
@@ -173,6 +199,8 @@ private:
   void RecordPass(std::vector<BrickDiff>&& pass);
   void ApplyPass(const std::vector<BrickDiff>& pass, bool forward);
   void MarkDirty(const BrickDiff& diff);
+  /// Sets every voxel of a brick to `state` and its counts to match (a uniform diff).
+  void FillBrick(int brick, std::uint8_t state);
 
   int N;
   int B;
@@ -190,6 +218,15 @@ private:
 
 template<class Rule>
 std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly)
+{
+  return this->ModifyBricks(
+    box, [](const int*, const int*) { return BrickCover::Partial; }, rule,
+    [](std::uint8_t old) { return old; }, occupiedOnly);
+}
+
+template<class Classify, class Rule, class InsideRule>
+std::size_t SketchGrid::ModifyBricks(const VoxelBox& box, Classify classify, Rule rule,
+                                     InsideRule inside, bool occupiedOnly)
 {
   if (box.Empty())
   {
@@ -223,22 +260,72 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
         std::min({ box.Max[1], by * SketchBrickSize + SketchBrickSize - 1, this->N - 1 }),
         std::min({ box.Max[2], bz * SketchBrickSize + SketchBrickSize - 1, this->N - 1 })
       };
+      const BrickCover cover = classify(lo, hi);
+      if (cover == BrickCover::Outside)
+      {
+        continue;
+      }
+      if (cover == BrickCover::Inside)
+      {
+        // The whole brick in one state (from the counts, without reading a voxel)?
+        const int voxels = this->BrickVoxels(diff.Brick);
+        const bool whole = lo[0] == bx * SketchBrickSize && lo[1] == by * SketchBrickSize &&
+          lo[2] == bz * SketchBrickSize &&
+          (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1) == voxels;
+        const int occupied = this->Occupancy[diff.Brick], act = this->ActiveCount[diff.Brick];
+        const int state = occupied == 0 ? VoxelEmpty
+          : act == voxels               ? VoxelActive
+          : occupied == voxels && act == 0 ? VoxelDeactivated
+                                           : -1;
+        if (whole && state >= 0)
+        {
+          const std::uint8_t from = std::uint8_t(state);
+          const std::uint8_t to = static_cast<std::uint8_t>(inside(from));
+          if (to != from)
+          {
+            diff.Uniform = voxels;
+            diff.UniformFrom = from;
+            diff.UniformTo = to;
+            this->FillBrick(diff.Brick, to);
+          }
+          continue;
+        }
+      }
       // Two passes over the brick: the rule once per voxel into a local buffer, then the
       // words, allocated once at their exact size (no growth, no shrink_to_fit copy).
+      // A Partial brick is classified again in cells of 4^3 voxels, so that only the cells
+      // on the region's boundary run the rule voxel by voxel.
       std::uint8_t now[SketchBrickSize * SketchBrickSize * SketchBrickSize];
       std::size_t changes = 0;
-      for (int k = lo[2]; k <= hi[2]; ++k)
+      constexpr int Cell = 4;
+      for (int ck = lo[2]; ck <= hi[2]; ck += Cell)
       {
-        for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int cj = lo[1]; cj <= hi[1]; cj += Cell)
         {
-          const std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
-          std::uint8_t* local = now +
-            ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) * SketchBrickSize;
-          for (int i = lo[0]; i <= hi[0]; ++i)
+          for (int ci = lo[0]; ci <= hi[0]; ci += Cell)
           {
-            const std::uint8_t value = static_cast<std::uint8_t>(rule(i, j, k, row[i]));
-            local[i % SketchBrickSize] = value;
-            changes += value != row[i];
+            const int clo[3] = { ci, cj, ck };
+            const int chi[3] = { std::min(ci + Cell - 1, hi[0]), std::min(cj + Cell - 1, hi[1]),
+                                 std::min(ck + Cell - 1, hi[2]) };
+            const BrickCover cell = cover == BrickCover::Inside ? cover : classify(clo, chi);
+            for (int k = clo[2]; k <= chi[2]; ++k)
+            {
+              for (int j = clo[1]; j <= chi[1]; ++j)
+              {
+                const std::uint8_t* row = &this->Voxels[this->Offset(0, j, k)];
+                std::uint8_t* local = now +
+                  ((k % SketchBrickSize) * SketchBrickSize + (j % SketchBrickSize)) *
+                    SketchBrickSize;
+                for (int i = clo[0]; i <= chi[0]; ++i)
+                {
+                  const std::uint8_t value = cell == BrickCover::Outside ? row[i]
+                    : cell == BrickCover::Inside ? static_cast<std::uint8_t>(inside(row[i]))
+                                                 : static_cast<std::uint8_t>(rule(i, j, k, row[i]));
+                  local[i % SketchBrickSize] = value;
+                  changes += value != row[i];
+                }
+              }
+            }
           }
         }
       }
@@ -277,9 +364,9 @@ std::size_t SketchGrid::Modify(const VoxelBox& box, Rule rule, bool occupiedOnly
   std::size_t changed = 0;
   for (BrickDiff& diff : diffs)
   {
-    if (!diff.Words.empty())
+    if (diff.Changed() > 0)
     {
-      changed += diff.Words.size();
+      changed += diff.Changed();
       pass.push_back(std::move(diff));
     }
   }

@@ -317,41 +317,102 @@ Mask2 LeftOfStroke(const SketchGrid& grid, const Stroke& stroke)
   return mask;
 }
 
+VoxelCameraMap::VoxelCameraMap(const SketchGrid& grid, const CameraFrame& frame)
+{
+  const Vec3 origin = Sub(grid.World(0, 0, 0), frame.Eye());
+  this->Base = { Dot(origin, frame.Right()), Dot(origin, frame.Up()),
+                 Dot(origin, frame.ViewDirection()) };
+  for (int a = 0; a < 3; ++a)
+  {
+    Vec3 axis = { 0.0, 0.0, 0.0 };
+    axis[a] = grid.Spacing();
+    this->Step[a] = { Dot(axis, frame.Right()), Dot(axis, frame.Up()),
+                      Dot(axis, frame.ViewDirection()) };
+  }
+}
+
+bool ScreenBoundsOfBox(const CameraFrame& frame, const VoxelCameraMap& map, const int lo[3],
+                       const int hi[3], double screen[4], double depth[2])
+{
+  screen[0] = screen[1] = depth[0] = 1e300;
+  screen[2] = screen[3] = depth[1] = -1e300;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const Vec3 c = map.At(corner & 1 ? hi[0] : lo[0], corner & 2 ? hi[1] : lo[1],
+                          corner & 4 ? hi[2] : lo[2]);
+    if (!(c[2] > 0.0))
+    {
+      return false;
+    }
+    const auto p = frame.ProjectCameraCoordinates(c[0], c[1], c[2]);
+    screen[0] = std::min(screen[0], p[0]);
+    screen[1] = std::min(screen[1], p[1]);
+    screen[2] = std::max(screen[2], p[0]);
+    screen[3] = std::max(screen[3], p[1]);
+    depth[0] = std::min(depth[0], c[2]);
+    depth[1] = std::max(depth[1], c[2]);
+  }
+  return true;
+}
+
 std::size_t ApplyScreenRegion(SketchGrid& grid, const Camera& camera, const Mask2& region,
                               std::uint8_t from, std::uint8_t to, bool inside)
 {
   const CameraFrame frame(camera);
   const std::uint8_t hit = inside ? 1 : 0;
-  // Camera coordinates are linear in the voxel indices (as in ApplyCreate): nine multiply-adds
-  // per voxel instead of a world point and three dot products.
-  const Vec3 origin = Sub(grid.World(0, 0, 0), frame.Eye());
-  const Vec3 base = { Dot(origin, frame.Right()), Dot(origin, frame.Up()),
-                      Dot(origin, frame.ViewDirection()) };
-  Vec3 step[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    Vec3 axis = { 0.0, 0.0, 0.0 };
-    axis[a] = grid.Spacing();
-    step[a] = { Dot(axis, frame.Right()), Dot(axis, frame.Up()), Dot(axis, frame.ViewDirection()) };
-  }
-  return grid.Modify(
-    grid.All(),
+  const VoxelCameraMap map(grid, frame);
+  const auto change = [&](std::uint8_t old) -> bool {
+    return !(old == VoxelEmpty || old == to || (from != 0 && old != from));
+  };
+  // A brick whose screen rectangle sees only `hit` cells of the region changes throughout, one
+  // that sees none of them not at all (Lookup reads the cell holding a point; the rectangle is
+  // widened by a cell for rounding, and cells beyond the raster read as 1 - hit).
+  const auto classify = [&](const int* lo, const int* hi) -> BrickCover {
+    double screen[4], depth[2];
+    if (!ScreenBoundsOfBox(frame, map, lo, hi, screen, depth))
+    {
+      return BrickCover::Partial;
+    }
+    const double c = region.Cell;
+    const int x0 = int(std::floor((screen[0] - region.X0) / c)) - 1,
+              x1 = int(std::floor((screen[2] - region.X0) / c)) + 1,
+              y0 = int(std::floor((screen[1] - region.Y0) / c)) - 1,
+              y1 = int(std::floor((screen[3] - region.Y0) / c)) + 1;
+    const bool beyond = x0 < 0 || y0 < 0 || x1 >= region.Width || y1 >= region.Height;
+    bool anyHit = false, anyMiss = beyond;
+    for (int y = std::max(0, y0); y <= std::min(region.Height - 1, y1) && !(anyHit && anyMiss); ++y)
+    {
+      const std::uint8_t* row = &region.Values[std::size_t(y) * region.Width];
+      for (int x = std::max(0, x0); x <= std::min(region.Width - 1, x1); ++x)
+      {
+        if (row[x] == hit)
+        {
+          anyHit = true;
+        }
+        else
+        {
+          anyMiss = true;
+        }
+      }
+    }
+    return !anyHit ? BrickCover::Outside : !anyMiss ? BrickCover::Inside : BrickCover::Partial;
+  };
+  return grid.ModifyBricks(
+    grid.All(), classify,
     [&](int i, int j, int k, std::uint8_t old) -> std::uint8_t {
-      if (old == VoxelEmpty || old == to || (from != 0 && old != from))
+      if (!change(old))
       {
         return old;
       }
-      const double depth = base[2] + i * step[0][2] + j * step[1][2] + k * step[2][2];
-      if (depth <= 0.0)
+      const Vec3 c = map.At(i, j, k);
+      if (c[2] <= 0.0)
       {
         return old;
       }
-      const auto screen = frame.ProjectCameraCoordinates(
-        base[0] + i * step[0][0] + j * step[1][0] + k * step[2][0],
-        base[1] + i * step[0][1] + j * step[1][1] + k * step[2][1], depth);
+      const auto screen = frame.ProjectCameraCoordinates(c[0], c[1], c[2]);
       return region.Lookup(screen[0], screen[1], 1 - hit) == hit ? to : old;
     },
-    true);
+    [&](std::uint8_t old) -> std::uint8_t { return change(old) ? to : old; }, true);
 }
 
 void FitPlane(const std::vector<Vec3>& points, Vec3& centroid, Vec3& normal)

@@ -29,6 +29,33 @@ PVGSKETCH_EXPORT VoxelBox ScreenBoxToVoxels(const SketchGrid& grid, const Camera
                                             double x0, double y0, double x1, double y1, double near,
                                             double far);
 
+/// Camera coordinates (right, up, depth from the eye) of voxel (i, j, k): linear in the indices,
+/// so an operation walks them with nine multiply-adds per voxel instead of a world point and
+/// three dot products.
+struct PVGSKETCH_EXPORT VoxelCameraMap
+{
+  VoxelCameraMap(const SketchGrid& grid, const CameraFrame& frame);
+  Vec3 At(double i, double j, double k) const
+  {
+    return { this->Base[0] + i * this->Step[0][0] + j * this->Step[1][0] + k * this->Step[2][0],
+             this->Base[1] + i * this->Step[0][1] + j * this->Step[1][1] + k * this->Step[2][1],
+             this->Base[2] + i * this->Step[0][2] + j * this->Step[1][2] + k * this->Step[2][2] };
+  }
+  Vec3 Base;
+  Vec3 Step[3];
+};
+
+/**
+ * The screen rectangle and the depth range that the voxels of an inclusive index box project
+ * to: screen = {x0, y0, x1, y1}, depth = {near, far}. The projection of a box in front of the
+ * eye lies in the convex hull of its corners' projections (a perspective projection keeps
+ * segments straight), so the corners bound it. Returns false when a corner is not in front of
+ * the eye (depth <= 0): then nothing is bounded.
+ */
+PVGSKETCH_EXPORT bool ScreenBoundsOfBox(const CameraFrame& frame, const VoxelCameraMap& map,
+                                        const int lo[3], const int hi[3], double screen[4],
+                                        double depth[2]);
+
 /// The voxels within a world-space box given by corner points (any number of them).
 PVGSKETCH_EXPORT VoxelBox PointsToVoxels(const SketchGrid& grid, const std::vector<Vec3>& points,
                                          int margin = 2);

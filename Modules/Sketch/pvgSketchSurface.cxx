@@ -2,11 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pvgSketchSurface.h"
 
+#include "pvgSketchMarch.h"
+
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkIdTypeArray.h>
-#include <vtkImageData.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -65,11 +65,13 @@ struct Box3
   }
 };
 
-// One pass of a separable integer kernel (2 r + 1 taps) along `axis`: the box shrinks by
-// `crop` >= r on both sides of that axis, out(i) = sum_t taps[t] in(i + crop - r + t). Integer
-// sums of the binary indicator are exact, so every brick computes bit for bit the same field
-// values where their boxes overlap (seams coincide).
-void Pass(const Box3<std::int32_t>& in, int axis, const int* taps, int r, int crop,
+// One pass of a separable integer kernel (2 R + 1 taps, known at compile time so that the
+// loop over a row unrolls and vectorises) along `axis`: the box shrinks by `crop` >= R on both
+// sides of that axis, out(i) = sum_t taps[t] in(i + crop - R + t). Integer sums of the binary
+// indicator are exact, so every brick computes bit for bit the same field values where their
+// boxes overlap (seams coincide).
+template<int R>
+void Pass(const Box3<std::int32_t>& in, int axis, const int (&taps)[2 * R + 1], int crop,
           Box3<std::int32_t>& out)
 {
   int d[3] = { in.D[0], in.D[1], in.D[2] };
@@ -77,18 +79,18 @@ void Pass(const Box3<std::int32_t>& in, int axis, const int* taps, int r, int cr
   out.Resize(d);
   const std::size_t stride =
     axis == 0 ? 1 : axis == 1 ? std::size_t(in.D[0]) : std::size_t(in.D[0]) * in.D[1];
-  const int shift[3] = { axis == 0 ? crop - r : 0, axis == 1 ? crop - r : 0,
-                         axis == 2 ? crop - r : 0 };
+  const int shift[3] = { axis == 0 ? crop - R : 0, axis == 1 ? crop - R : 0,
+                         axis == 2 ? crop - R : 0 };
   for (int k = 0; k < d[2]; ++k)
   {
     for (int j = 0; j < d[1]; ++j)
     {
-      std::int32_t* o = &out(0, j, k);
-      const std::int32_t* src = in.Row(shift[0], j + shift[1], k + shift[2]);
+      std::int32_t* __restrict o = &out(0, j, k);
+      const std::int32_t* __restrict src = in.Row(shift[0], j + shift[1], k + shift[2]);
       for (int i = 0; i < d[0]; ++i)
       {
         std::int32_t sum = 0;
-        for (int t = 0; t <= 2 * r; ++t)
+        for (int t = 0; t <= 2 * R; ++t)
         {
           sum += taps[t] * src[i + t * stride];
         }
@@ -100,14 +102,15 @@ void Pass(const Box3<std::int32_t>& in, int axis, const int* taps, int r, int cr
 
 // The indicator filtered by a separable kernel along x, y and z, cropped by `crop` on every
 // side, scaled by `scale` into floats.
-void Filter(const Box3<std::int32_t>& indicator, const int* taps, int r, int crop, float scale,
-            Box3<float>& out)
+template<int R>
+void Filter(const Box3<std::int32_t>& indicator, const int (&taps)[2 * R + 1], int crop,
+            float scale, Box3<float>& out)
 {
   // Scratch boxes kept per thread: a brick's extraction allocates no field memory.
   thread_local Box3<std::int32_t> x, y, z;
-  Pass(indicator, 0, taps, r, crop, x);
-  Pass(x, 1, taps, r, crop, y);
-  Pass(y, 2, taps, r, crop, z);
+  Pass<R>(indicator, 0, taps, crop, x);
+  Pass<R>(x, 1, taps, crop, y);
+  Pass<R>(y, 2, taps, crop, z);
   out.Resize(z.D);
   for (std::size_t v = 0; v < z.V.size(); ++v)
   {
@@ -151,7 +154,11 @@ float Sample(const Box3<float>& f, const double x[3], double gradient[3])
 
 void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) const
 {
-  piece = Piece();
+  // Cleared, not reallocated: a brick's arrays keep their memory from one edit to the next.
+  piece.Points.clear();
+  piece.Normals.clear();
+  piece.Keys.clear();
+  piece.Triangles.clear();
   const int n = grid.Size(), bricks = grid.BricksPerAxis();
   const int b[3] = { brick % bricks, (brick / bricks) % bricks, brick / (bricks * bricks) };
   int lo[3], hi[3]; // owned cells (lower corners), inclusive
@@ -231,35 +238,22 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
     return;
   }
   thread_local Box3<float> surfaceField, smoothField;
-  Filter(indicator, Taps121, 1, A - F, 1.0f / 64.0f, surfaceField);
-  vtkNew<vtkFloatArray> scalars;
+  Filter<1>(indicator, Taps121, A - F, 1.0f / 64.0f, surfaceField);
+  // The surface's field on the brick's points [lo, hi + 1], marched (pvgSketchMarch.h).
+  thread_local std::vector<float> values;
+  thread_local MarchedBox marched;
   int pd[3];
   for (int a = 0; a < 3; ++a)
   {
     pd[a] = hi[a] - lo[a] + 2;
   }
-  scalars->SetNumberOfTuples(vtkIdType(pd[0]) * pd[1] * pd[2]);
-  float* out = scalars->GetPointer(0);
+  values.resize(std::size_t(pd[0]) * pd[1] * pd[2]);
   for (int k = 0; k < pd[2]; ++k)
     for (int j = 0; j < pd[1]; ++j)
       for (int i = 0; i < pd[0]; ++i)
-        out[(std::size_t(k) * pd[1] + j) * pd[0] + i] = surfaceField(i + F, j + F, k + F);
-
-  vtkNew<vtkImageData> image;
-  image->SetExtent(lo[0], hi[0] + 1, lo[1], hi[1] + 1, lo[2], hi[2] + 1);
-  image->SetOrigin(-1.0, -1.0, -1.0);
-  image->SetSpacing(grid.Spacing(), grid.Spacing(), grid.Spacing());
-  image->GetPointData()->SetScalars(scalars);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, IsoValue);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  contour->InterpolateAttributesOff();
-  contour->Update();
-  vtkPolyData* mesh = contour->GetOutput();
-  const vtkIdType points = mesh->GetNumberOfPoints();
+        values[(std::size_t(k) * pd[1] + j) * pd[0] + i] = surfaceField(i + F, j + F, k + F);
+  MarchBox(values.data(), pd, float(IsoValue), marched);
+  const std::size_t points = marched.Points.size() / 3;
   if (points == 0)
   {
     return;
@@ -267,22 +261,20 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
   const Box3<float>& field = this->Smooth ? smoothField : surfaceField;
   if (this->Smooth)
   {
-    Filter(indicator, Taps121Cubed, 3, A - F, 1.0f / 262144.0f, smoothField);
+    Filter<3>(indicator, Taps121Cubed, A - F, 1.0f / 262144.0f, smoothField);
   }
   piece.Points.resize(std::size_t(points) * 3);
   piece.Normals.resize(std::size_t(points) * 3);
   piece.Keys.assign(std::size_t(points), -1);
   const double h = grid.Spacing();
   const std::int64_t side = n + 2;
-  for (vtkIdType p = 0; p < points; ++p)
+  for (std::size_t p = 0; p < points; ++p)
   {
-    double x[3];
-    mesh->GetPoint(p, x);
     double f[3];
     bool seam = false;
     for (int a = 0; a < 3; ++a)
     {
-      f[a] = (x[a] + 1.0) / h;
+      f[a] = marched.Points[3 * p + a] + lo[a];
       seam = seam || std::abs(f[a] - lo[a]) < 1e-3 || std::abs(f[a] - (hi[a] + 1)) < 1e-3;
     }
     if (seam)
@@ -340,17 +332,7 @@ void SketchSurface::Extract(const SketchGrid& grid, int brick, Piece& piece) con
       piece.Normals[3 * p + a] = gn > 0.0 ? float(-g[a] / gn) : 0.0f; // the field rises inwards
     }
   }
-  vtkCellArray* polys = mesh->GetPolys();
-  piece.Triangles.reserve(std::size_t(polys->GetNumberOfCells()) * 3);
-  vtkIdType count;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-  {
-    if (count == 3)
-    {
-      piece.Triangles.insert(piece.Triangles.end(), ids, ids + 3);
-    }
-  }
+  piece.Triangles.assign(marched.Triangles.begin(), marched.Triangles.end());
 }
 
 std::size_t SketchSurface::Update(const SketchGrid& grid, const std::vector<int>& bricks)

@@ -6,6 +6,7 @@
 #include "vtkPVGSketchModel.h"
 
 #include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -14,6 +15,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -80,15 +82,29 @@ struct PreparedMesh
     smooth->BoundarySmoothingOn();
     smooth->FeatureEdgeSmoothingOff();
     smooth->NonManifoldSmoothingOff();
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputConnection(iterations > 0 ? smooth->GetOutputPort()
-                                               : triangles->GetOutputPort());
-    normals->SplittingOff();
-    normals->ConsistencyOff();
-    normals->AutoOrientNormalsOff();
-    normals->ComputeCellNormalsOff();
-    normals->Update();
-    this->Mesh = normals->GetOutput();
+    vtkAlgorithmOutput* shaped =
+      iterations > 0 ? smooth->GetOutputPort() : triangles->GetOutputPort();
+    if (source->GetPointData()->GetNormals())
+    {
+      // The sketch model's own normals (the gradient of its smoothed field, issue 15): the
+      // triangle and smoothing filters pass point data through, and those normals are smoother
+      // than any the smoothed triangles would give (no terraces).
+      vtkAlgorithm* last = iterations > 0 ? static_cast<vtkAlgorithm*>(smooth.GetPointer())
+                                          : static_cast<vtkAlgorithm*>(triangles.GetPointer());
+      last->Update();
+      this->Mesh = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+    }
+    else
+    {
+      vtkNew<vtkPolyDataNormals> normals;
+      normals->SetInputConnection(shaped);
+      normals->SplittingOff();
+      normals->ConsistencyOff();
+      normals->AutoOrientNormalsOff();
+      normals->ComputeCellNormalsOff();
+      normals->Update();
+      this->Mesh = normals->GetOutput();
+    }
 
     vtkPoints* points = this->Mesh->GetPoints();
     const vtkIdType n = points ? points->GetNumberOfPoints() : 0;

@@ -7,6 +7,7 @@ target_include_directories(PVGSketchTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_D
 
 add_executable(PVGSketchUnitTests
   TestFeatureLines.cxx
+  TestSketchBricks.cxx
   TestSketchGestures.cxx
   TestSketchGrid.cxx
   TestSketchOperations.cxx
@@ -14,7 +15,7 @@ add_executable(PVGSketchUnitTests
   TestSketchScript.cxx
   TestSketchShading.cxx)
 target_link_libraries(PVGSketchUnitTests PRIVATE PVG::Sketch PVG::Core PVGSketchTestSupport
-  VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
+  VTK::CommonDataModel VTK::FiltersCore VTK::RenderingCore VTK::RenderingOpenGL2 GTest::gtest GTest::gtest_main)
 vtk_module_autoinit(TARGETS PVGSketchUnitTests MODULES VTK::RenderingOpenGL2)
 target_compile_definitions(PVGSketchUnitTests PRIVATE "PVG_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 gtest_discover_tests(PVGSketchUnitTests
@@ -31,6 +32,7 @@ target_link_libraries(pvg-sketch-scripts PRIVATE PVGSketchTestSupport)
 vtk_add_test_cxx(PVGSketchCxxTests image_tests
   TestSketchNPRGeometry.cxx
   TestSketchNPRModel.cxx
+  TestSketchNPRTorus.cxx
   TestSketchSmoothSphere.cxx)
 vtk_test_cxx_executable(PVGSketchCxxTests image_tests)
 target_link_libraries(PVGSketchCxxTests PRIVATE PVGSketchTestSupport VTK::RenderingOpenGL2)
