@@ -9,11 +9,19 @@
 #include "pvgAtomicFile.h"
 #include "pvgError.h"
 #include "pvgJsonFormats.h"
+#include "pvgIllustrationModel.h"
+#include "pvgIllustrationSection.h"
+#include "pvgKnifeCapTexture.h"
+#include "pvgKnifeIllustration.h"
 #include "pvgKnifePieces.h"
 #include "pvgKnifeScript.h"
 #include "pvgKnifeSession.h"
+#include "pvgKnifeTarget.h"
 #include "pvgMeshCut.h"
+#include "pvgKnifeVolumeColours.h"
 #include "pvgMeshIO.h"
+#include "pvgPatientSpace.h"
+#include "pvgVolumeIO.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgSolidMesh.h"
 #include "pvgSolidOverlap.h"
@@ -21,6 +29,10 @@
 #include "vtkActor.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPointData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
@@ -30,8 +42,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 namespace
@@ -39,7 +53,7 @@ namespace
 const char* Usage =
   "usage: pvg knife MODEL (--stroke STROKE.json | --script KNIFE.json) [--out OUT.vtp|.ply|.stl]\n"
   "                 [--discarded OUT] [--png OUT.png [--camera CAMERA.json]] [--report R.json]\n"
-  "                 [--target TARGET.ply]\n"
+  "                 [--target NAME|TARGET.ply] [--volume VOLUME [--preset PRESET]]\n"
   "\n"
   "Cuts a closed triangle mesh the way the dissertation's knife does (chapter 7). --stroke: the\n"
   "stroke swept along its view splits the model and the part on its left is thrown away.\n"
@@ -51,8 +65,16 @@ const char* Usage =
   "none), --png a picture (kept pieces with orange caps, the thrown-away part translucent and\n"
   "lifted off; seen from the view after the gestures, or from the direction of --camera, fitted\n"
   "to the pieces), --report the mode, r, path length, volumes, pieces and timings. --target (a\n"
-  "closed mesh): the cutting game's score, the intersection over union of the kept pieces'\n"
-  "volume with the target's (exact), printed and in the report as 'score'.\n";
+  "preset of the model's own box: half (x >= its centre), quarter (x, y >= the centre), wedge\n"
+  "(60 degrees about its z axis towards +x), slab (the middle third along x); or a closed mesh):\n"
+  "the cutting game's score, the intersection over union of the kept pieces' volume with the\n"
+  "target's (exact), printed and in the report as 'score'. --volume (the volume\n"
+  "MODEL was made from, e.g. by `pvg catch`; a mesh tagged LPS or RAS is placed by the volume's\n"
+  "header): the caps are coloured by the volume sampled trilinearly through --preset (a preset\n"
+  "file or shipped name; default as `pvg render` chooses), written as point and cell scalars\n"
+  "'Colour' (RGB) in --out and --discarded and drawn by --png. MODEL may be a volumetric\n"
+  "illustration model (.json, Documentation/volumetric-illustration.md): its outer surface is\n"
+  "cut and every cap textured by the illustration section of its cut.\n";
 
 double Since(std::chrono::steady_clock::time_point start)
 {
@@ -68,7 +90,8 @@ vtkSmartPointer<vtkPolyData> Pieces(const pvg::KnifeOutcome& outcome, bool kept)
   return data;
 }
 
-void AddPieces(vtkRenderer* renderer, vtkPolyData* data, double opacity, const double offset[3])
+void AddPieces(vtkRenderer* renderer, vtkPolyData* data, double opacity, const double offset[3],
+               const pvg::Colour3& surface)
 {
   if (data->GetNumberOfCells() == 0)
   {
@@ -96,11 +119,22 @@ void AddPieces(vtkRenderer* renderer, vtkPolyData* data, double opacity, const d
     }
     part->SetPoints(data->GetPoints());
     part->SetPolys(polys);
+    vtkDataArray* colours = cap ? data->GetPointData()->GetArray(pvg::arrays::Colour) : nullptr;
+    if (colours)
+    {
+      part->GetPointData()->SetScalars(colours); // textured caps
+    }
     vtkNew<vtkPolyDataNormals> partNormals;
     partNormals->SetInputData(part);
     partNormals->SetFeatureAngle(cap ? 89.0 : 40.0);
     vtkNew<vtkPolyDataMapper> partMapper;
     partMapper->SetInputConnection(partNormals->GetOutputPort());
+    partMapper->SetScalarVisibility(colours != nullptr);
+    if (colours)
+    {
+      partMapper->SetScalarModeToUsePointData();
+      partMapper->SetColorModeToDirectScalars();
+    }
     vtkNew<vtkActor> actor;
     actor->SetMapper(partMapper);
     if (cap)
@@ -109,22 +143,22 @@ void AddPieces(vtkRenderer* renderer, vtkPolyData* data, double opacity, const d
     }
     else
     {
-      actor->GetProperty()->SetColor(0.55, 0.75, 0.35);
+      actor->GetProperty()->SetColor(surface[0], surface[1], surface[2]);
     }
     actor->GetProperty()->SetOpacity(opacity);
-    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecular(colours ? 0.0 : 0.3);
     actor->SetPosition(offset[0], offset[1], offset[2]);
     renderer->AddActor(actor);
   }
 }
 
 void WriteKnifePicture(vtkPolyData* kept, vtkPolyData* discarded, const pvg::Camera& camera,
-                       const std::string& path)
+                       const pvg::Colour3& surface, const std::string& path)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   const double none[3] = { 0, 0, 0 };
-  AddPieces(renderer, kept, 1.0, none);
+  AddPieces(renderer, kept, 1.0, none, surface);
   // The thrown-away part lifted off the kept one, away from its centre, by a fifth of the size.
   double offset[3] = { 0, 0, 0 };
   if (discarded->GetNumberOfPoints() > 0)
@@ -144,7 +178,7 @@ void WriteKnifePicture(vtkPolyData* kept, vtkPolyData* discarded, const pvg::Cam
       offset[k] = length > 0 ? 0.2 * size * away[k] / length : 0.0;
     }
   }
-  AddPieces(renderer, discarded, 0.35, offset);
+  AddPieces(renderer, discarded, 0.35, offset, surface);
   pvg::ApplyCamera(camera, renderer->GetActiveCamera());
   renderer->ResetCamera();
   pvg::cli::WritePicture(renderer, camera.WindowSize[0], camera.WindowSize[1], path);
@@ -153,7 +187,9 @@ void WriteKnifePicture(vtkPolyData* kept, vtkPolyData* discarded, const pvg::Cam
 int Knife(const pvg::cli::Arguments& args)
 {
   const pvg::cli::ParsedArguments parsed(
-    args, { "stroke", "script", "out", "discarded", "png", "report", "camera", "target" }, {});
+    args, { "stroke", "script", "out", "discarded", "png", "report", "camera", "target", "volume",
+            "preset" },
+    {});
   parsed.ExpectPositionals(1, 1, "MODEL (see 'pvg knife --help')");
   const auto strokePath = parsed.Value("stroke");
   const auto scriptPath = parsed.Value("script");
@@ -170,6 +206,10 @@ int Knife(const pvg::cli::Arguments& args)
   if (pngPath)
   {
     pvg::cli::RequireDisplay(); // before the work, not after it
+  }
+  if (parsed.Value("preset") && !parsed.Value("volume"))
+  {
+    throw pvg::InputError("--preset colours the caps by a volume: give --volume VOLUME too");
   }
   std::optional<pvg::Camera> pictureCamera;
   if (const auto cameraPath = parsed.Value("camera"))
@@ -191,20 +231,167 @@ int Knife(const pvg::cli::Arguments& args)
     stroke = pvg::ReadStrokeFile(*strokePath);
   }
   const auto loadStart = std::chrono::steady_clock::now();
-  vtkSmartPointer<vtkPolyData> data = pvg::ReadMesh(modelPath);
-  const pvg::SolidMesh model =
-    pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(data, modelPath), modelPath);
-  std::optional<pvg::SolidMesh> target;
-  if (const auto targetPath = parsed.Value("target"))
+  // MODEL: a closed mesh, or an illustration model whose outer surface is cut.
+  const bool illustration = modelPath.size() > 5 &&
+    (modelPath.compare(modelPath.size() - 5, 5, ".json") == 0 ||
+     modelPath.compare(modelPath.size() - 5, 5, ".JSON") == 0);
+  std::optional<pvg::IllustrationModel> illustrationModel;
+  vtkSmartPointer<vtkPolyData> data;
+  std::optional<pvg::SolidMesh> solid;
+  if (illustration)
   {
-    target = pvg::SolidMesh::FromIndexedMesh(
-      pvg::IndexedMeshFromPolyData(pvg::ReadMesh(*targetPath), *targetPath), *targetPath);
+    if (parsed.Value("volume"))
+    {
+      throw pvg::InputError("--volume colours the caps of a mesh; an illustration model's caps "
+                            "are textured by its regions");
+    }
+    illustrationModel = pvg::ReadIllustrationModel(modelPath);
+    solid = pvg::SolidMesh::FromIndexedMesh(pvg::IllustrationOuterSurface(*illustrationModel),
+                                            modelPath);
+  }
+  else
+  {
+    data = pvg::ReadMesh(modelPath);
+    solid =
+      pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(data, modelPath), modelPath);
+  }
+  const pvg::SolidMesh& model = *solid;
+  // The game's target: a preset of the model's own box (half, quarter, wedge, slab) or a mesh.
+  std::optional<pvg::SolidMesh> target;
+  std::optional<pvg::KnifeTarget> targetPreset;
+  if (const auto targetName = parsed.Value("target"))
+  {
+    if (pvg::IsKnifeTargetPreset(*targetName))
+    {
+      targetPreset = pvg::KnifeTargetPreset(*targetName, model.Bounds());
+    }
+    else if (targetName->find('.') == std::string::npos)
+    {
+      pvg::KnifeTargetPreset(*targetName, model.Bounds()); // throws, listing the presets
+    }
+    else
+    {
+      target = pvg::SolidMesh::FromIndexedMesh(
+        pvg::IndexedMeshFromPolyData(pvg::ReadMesh(*targetName), *targetName), *targetName);
+    }
+  }
+  // The volume MODEL was made from: its colour map and the model's place in its data frame.
+  vtkSmartPointer<vtkImageData> volumeImage;
+  std::optional<pvg::ScalarVolume> volume;
+  std::unique_ptr<pvg::VolumeColourMap> colourMap;
+  std::array<double, 16> toData = pvg::IdentityMatrix4();
+  std::string modelSpace = "data";
+  if (const auto volumePath = parsed.Value("volume"))
+  {
+    volumeImage = pvg::ReadVolume(*volumePath);
+    volume = pvg::ScalarVolumeFromImage(volumeImage, *volumePath);
+    colourMap = std::make_unique<pvg::VolumeColourMap>(
+      parsed.Value("preset").value_or(""), volume->Range,
+      volumeImage->GetNumberOfScalarComponents());
+    if (const std::optional<pvg::MeshSpace> space = pvg::MeshFileSpace(modelPath, data))
+    {
+      // A mesh in the volume's patient frame (as `pvg catch` writes it): back to data.
+      const std::array<double, 16> m = pvg::DataToSpaceMatrix(volumeImage, *space);
+      vtkNew<vtkMatrix4x4> matrix;
+      matrix->DeepCopy(m.data());
+      matrix->Invert();
+      for (int k = 0; k < 16; ++k)
+      {
+        toData[k] = matrix->GetElement(k / 4, k % 4);
+      }
+      modelSpace = pvg::MeshSpaceName(*space);
+    }
   }
   const double loadMs = Since(loadStart);
 
-  const pvg::KnifeOutcome outcome = script ? pvg::ReplayKnifeScript(model, *script, *scriptPath)
+  pvg::KnifeOutcome outcome = script ? pvg::ReplayKnifeScript(model, *script, *scriptPath)
                                            : pvg::StrokeKnifeCut(model, *stroke, *strokePath);
   const pvg::KnifeCutRecord& last = outcome.Cuts.back();
+
+  // Textured cross-sections (section 7.2): the caps refined and coloured by the volume.
+  double textureMs = 0.0;
+  nlohmann::json caps;
+  pvg::Colour3 surfaceColour = pvg::KnifeCapTextureOptions().SurfaceColour;
+  if (illustrationModel)
+  {
+    // Each cap textured by the illustration section of its cut (section 7.2 after 4.4).
+    const auto start = std::chrono::steady_clock::now();
+    const pvg::PreparedIllustration prepared(*illustrationModel, pvg::IllustrationOptions());
+    const std::vector<pvg::KnifeSection> sections =
+      pvg::KnifeSections(prepared, outcome, stroke ? &*stroke : nullptr);
+    pvg::KnifeCapTextureOptions options;
+    options.EdgeLength = pvg::SectionEdgeLength(sections);
+    options.SurfaceColour = surfaceColour = pvg::IllustrationSurfaceColour(*illustrationModel);
+    const std::size_t coloured =
+      pvg::TextureKnifeCaps(outcome, pvg::IllustrationCapColours(sections), options);
+    // Which region each cap vertex shows (the tests check them against the model).
+    nlohmann::json regions = nlohmann::json::object();
+    for (const pvg::IllustrationRegion& region : illustrationModel->Regions)
+    {
+      regions[region.Name] = 0;
+    }
+    std::size_t none = 0;
+    for (const pvg::KnifePiece& piece : outcome.Pieces)
+    {
+      std::vector<char> onCap(piece.Mesh.Points.size(), 0);
+      for (std::size_t t = 0; t < piece.Mesh.Triangles.size(); ++t)
+      {
+        if (piece.Mesh.Patches[t] == pvg::CapPatch)
+        {
+          for (int v : piece.Mesh.Triangles[t])
+          {
+            onCap[v] = 1;
+          }
+        }
+      }
+      for (std::size_t v = 0; v < onCap.size(); ++v)
+      {
+        if (onCap[v])
+        {
+          const int r = pvg::SampleSections(sections, piece.Mesh.Points[v]).Region;
+          if (r >= 0)
+          {
+            regions[illustrationModel->Regions[r].Name] =
+              regions[illustrationModel->Regions[r].Name].get<std::size_t>() + 1;
+          }
+          else
+          {
+            ++none;
+          }
+        }
+      }
+    }
+    nlohmann::json sectionList = nlohmann::json::array();
+    for (const pvg::KnifeSection& section : sections)
+    {
+      sectionList.push_back({ { "width", section.Section.Width },
+                              { "height", section.Section.Height },
+                              { "pixel", section.Grid->PixelWorld() },
+                              { "synthesis_ms", 1000.0 * section.Section.Seconds } });
+    }
+    textureMs = Since(start);
+    caps = { { "source", "illustration" },
+             { "sections", sectionList },
+             { "edge_length", options.EdgeLength },
+             { "coloured_vertices", coloured },
+             { "vertex_regions", regions },
+             { "vertices_without_region", none } };
+  }
+  if (volume)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    pvg::KnifeCapTextureOptions options;
+    options.EdgeLength = volume->SmallestSpacing();
+    const std::size_t coloured = pvg::TextureKnifeCaps(
+      outcome, pvg::VolumeCapColours(*volume, *colourMap, toData), options);
+    textureMs = Since(start);
+    caps = { { "source", "volume" },
+             { "volume", *parsed.Value("volume") },
+             { "preset", colourMap->PresetName() },
+             { "model_space", modelSpace },
+             { "edge_length", options.EdgeLength },
+             { "coloured_vertices", coloured } };
+  }
 
   nlohmann::json report;
   report["model"] = modelPath;
@@ -258,9 +445,13 @@ int Knife(const pvg::cli::Arguments& args)
     deformation += record.DeformationMs;
   }
   report["cuts"] = cuts;
+  if (!caps.is_null())
+  {
+    report["caps"] = caps;
+  }
   double scoreMs = 0.0;
   std::optional<pvg::OverlapScore> score;
-  if (target)
+  if (target || targetPreset)
   {
     // The game (section 7.2): the kept pieces against the target, exactly.
     const auto start = std::chrono::steady_clock::now();
@@ -269,7 +460,7 @@ int Knife(const pvg::cli::Arguments& args)
     {
       if (piece.Kept)
       {
-        keptSolids.push_back(pvg::SolidMesh::FromIndexedMesh(piece.Mesh, "a kept piece"));
+        keptSolids.push_back(pvg::KnifePieceSolid(piece));
       }
     }
     std::vector<const pvg::SolidMesh*> solids;
@@ -277,9 +468,11 @@ int Knife(const pvg::cli::Arguments& args)
     {
       solids.push_back(&solid);
     }
-    score = pvg::ScoreOverlap(solids, *target);
+    score = targetPreset ? pvg::ScoreKnifeTarget(solids, model, *targetPreset)
+                         : pvg::ScoreOverlap(solids, *target);
     scoreMs = Since(start);
     report["target"] = *parsed.Value("target");
+    report["target_kind"] = targetPreset ? "preset" : "mesh";
     report["score"] = score->IntersectionOverUnion;
     report["target_volume"] = score->Target;
     report["intersection_volume"] = score->Intersection;
@@ -308,12 +501,14 @@ int Knife(const pvg::cli::Arguments& args)
   if (pngPath)
   {
     const auto start = std::chrono::steady_clock::now();
-    WriteKnifePicture(kept, discarded, pictureCamera.value_or(outcome.Camera), *pngPath);
+    WriteKnifePicture(kept, discarded, pictureCamera.value_or(outcome.Camera), surfaceColour,
+                      *pngPath);
     pictureMs = Since(start);
   }
   report["timings_ms"] = { { "load", loadMs },       { "path", path },
                            { "cut", cut },           { "deformation", deformation },
                            { "picture", pictureMs }, { "score", scoreMs },
+                           { "texture", textureMs },
                            { "total", Since(totalStart) } };
   if (const auto reportPath = parsed.Value("report"))
   {
@@ -323,8 +518,8 @@ int Knife(const pvg::cli::Arguments& args)
             << keptVolume << " of " << outcome.OriginalVolume << ", cut in " << cut << " ms\n";
   if (score)
   {
-    std::cout << "score (intersection over union with the target): "
-              << score->IntersectionOverUnion << "\n";
+    std::cout << "score (intersection over union with the target " << *parsed.Value("target")
+              << "): " << score->IntersectionOverUnion << "\n";
   }
   return pvg::cli::ExitSuccess;
 }

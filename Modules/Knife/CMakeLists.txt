@@ -5,6 +5,7 @@
 # cut goes through pvg::CutSolids.
 set(classes
   vtkPVGKnifeCut
+  vtkPVGKnifeCapColors
   vtkPVGInteractorStyleKnife)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
@@ -17,7 +18,11 @@ set(sources
   pvgKnifePreview.cxx
   pvgKnifeSession.cxx
   pvgKnifeGestures.cxx
-  pvgKnifePieces.cxx)
+  pvgKnifePieces.cxx
+  pvgKnifeCapTexture.cxx
+  pvgKnifeVolumeColours.cxx
+  pvgKnifeIllustration.cxx
+  pvgKnifeTarget.cxx)
 set(headers
   pvgKnifeScript.h
   pvgKnifeFrame.h
@@ -27,7 +32,11 @@ set(headers
   pvgKnifePreview.h
   pvgKnifeSession.h
   pvgKnifeGestures.h
-  pvgKnifePieces.h)
+  pvgKnifePieces.h
+  pvgKnifeCapTexture.h
+  pvgKnifeVolumeColours.h
+  pvgKnifeIllustration.h
+  pvgKnifeTarget.h)
 
 vtk_module_add_module(PVG::Knife
   CLASSES ${classes}

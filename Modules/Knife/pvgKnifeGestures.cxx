@@ -340,6 +340,7 @@ public:
       }
       pieces[i].Mesh = deformation.Apply(kappa);
       pieces[i].Deformed = true;
+      pieces[i].Solid.reset(); // no longer the solid the cut made
       any = true;
     }
     if (!any)

@@ -15,10 +15,17 @@ class vtkPolyData;
 
 namespace pvg
 {
+namespace arrays
+{
+/// Textured caps (pvgKnifeCapTexture.h): point and cell scalars, unsigned char RGB.
+constexpr const char* Colour = "Colour";
+}
+
 /**
  * The pieces whose Kept flag equals `kept`, appended into `output` (replaced) with the cell
  * arrays pvg::arrays::Cap (1 on a cap, 0 on the surface) and pvg::arrays::PieceId (the index of
- * the piece in `outcome.Pieces`).
+ * the piece in `outcome.Pieces`); when the pieces' caps are textured (pvg::TextureKnifeCaps),
+ * also the point and cell scalars pvg::arrays::Colour (unsigned char RGB).
  */
 PVGKNIFE_EXPORT void KnifePiecesToPolyData(const KnifeOutcome& outcome, bool kept,
                                            vtkPolyData* output);

@@ -35,7 +35,13 @@ KnifePiece ToKnifePiece(const CutPiece& piece, bool kept)
   out.Side = piece.Side;
   out.Volume = piece.Volume;
   out.Closed = piece.Solid.IsClosedManifold();
+  out.Solid = std::make_shared<const SolidMesh>(piece.Solid);
   return out;
+}
+
+SolidMesh KnifePieceSolid(const KnifePiece& piece)
+{
+  return piece.Solid ? *piece.Solid : SolidMesh::FromIndexedMesh(piece.Mesh, "a kept piece");
 }
 
 double MillisecondsSince(std::chrono::steady_clock::time_point start)

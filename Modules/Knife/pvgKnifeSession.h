@@ -34,7 +34,9 @@
 #include "pvgSolidMesh.h"
 #include "pvgStrokeGeometry.h"
 
+#include <array>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -62,7 +64,17 @@ struct PVGKNIFE_EXPORT KnifePiece
   double Volume = 0.0; ///< of the solid (before any deformation)
   bool Closed = true;  ///< closed and manifold
   bool Deformed = false;
+  /// Textured cross-sections (pvg::TextureKnifeCaps): RGB in [0, 1] per point of Mesh and per
+  /// triangle; empty when the caps are not textured.
+  std::vector<std::array<float, 3>> PointColours, CellColours;
+  /// The exact solid the cut made (shared; reset when the piece is deformed). Mesh is it in
+  /// doubles, where a cut through vertices may leave zero-area slivers that a new SolidMesh
+  /// refuses: the game scores this one.
+  std::shared_ptr<const SolidMesh> Solid;
 };
+
+/// The piece's exact solid if it has one, else one made from its mesh.
+PVGKNIFE_EXPORT SolidMesh KnifePieceSolid(const KnifePiece& piece);
 
 struct CutPiece; // pvgMeshCut.h
 

@@ -12,6 +12,9 @@ add_executable(PVGKnifeUnitTests
   TestKnifeSession.cxx
   TestInteractorStyleKnife.cxx
   TestKnifeGame.cxx
+  TestKnifeCapTexture.cxx
+  TestKnifeTarget.cxx
+  TestKnifeIllustration.cxx
   pvgKnifeTestSupport.cxx)
 target_link_libraries(PVGKnifeUnitTests PRIVATE PVG::Knife PVG::Cutting PVGCuttingTestSupport
   VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest GTest::gtest_main)

@@ -114,6 +114,42 @@ KnifeScript SphereScript(double px, double py, double length, double pause = 0.0
 }
 }
 
+KnifeScript ViewSliceScript(const Camera& camera, const Vec3& front, double length,
+                            double pause, double motion, double stopAt)
+{
+  Gestures g(camera);
+  const Point2 click = Display(camera, front);
+  g.Click(click[0], click[1]);
+  g.Wait(0.3);
+  const double w = camera.WindowSize[0], h = camera.WindowSize[1];
+  // A right drag of -0.45 w pixels: azimuth +90 degrees (VTK's trackball: -200 dx / w).
+  g.Drag(KnifeButton::Right, 0.5 * w, 0.5 * h, 0.05 * w, 0.5 * h, 10.0);
+  g.Wait(0.3);
+  const Camera turned = RotateView(camera, -0.45 * w, 0.0);
+  const Point2 start = Display(turned, front);
+  const double pixels = 0.5 * h / camera.ParallelScale; // display pixels per world unit
+  if (pause > 0.0)
+  {
+    const double x1 = start[0] + stopAt * pixels;
+    g.DragPauseDrag(start[0], start[1], x1, start[1], x1 + motion * pixels, start[1], pause);
+  }
+  else
+  {
+    g.Drag(KnifeButton::Left, start[0], start[1], start[0] + length * pixels, start[1]);
+  }
+  return g.Script;
+}
+
+IndexedMesh KiwiEllipsoid(double ax, double ay, double az)
+{
+  IndexedMesh mesh = Sphere(1.0, 48, 96);
+  for (Vec3& p : mesh.Points)
+  {
+    p = { ax * p[0], ay * p[1], az * p[2] };
+  }
+  return mesh;
+}
+
 KnifeScript SpherePeelScript(double r, double length)
 {
   const double px = 0.75 - r;

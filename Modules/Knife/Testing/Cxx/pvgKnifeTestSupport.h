@@ -58,6 +58,19 @@ KnifeScript SphereSliceScript();
 /// world units more along +y (negative: against it) before the release.
 KnifeScript SphereFlapScript(double pause, double motion);
 
+/**
+ * Normal mode on any model seen by a parallel `camera` looking down -z with view up +y (as
+ * pvg::test::TopCamera): a click on the model at the display position of `front`, the view
+ * turned by 90 degrees about its up, a drag of `length` world units; with `pause` > 0 the drag
+ * stops after `stopAt`, pauses and moves `motion` more (the snick and the flap).
+ */
+KnifeScript ViewSliceScript(const Camera& camera, const Vec3& front, double length,
+                            double pause = 0.0, double motion = 0.0, double stopAt = -1.0);
+
+/// An ellipsoid of semi-axes (ax, ay, az) at the origin (the unit sphere of 48 rings and 96
+/// segments scaled): the kiwi's skin, flesh and core in Data/Knife.
+IndexedMesh KiwiEllipsoid(double ax, double ay, double az);
+
 /// The shared pepper (../shared/data/pepper.ply), holes closed if it has any; empty if absent.
 IndexedMesh LoadPepper();
 /**
