@@ -30,6 +30,8 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkPVGCloseHoles.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
@@ -54,6 +56,7 @@ const char* Usage =
   "usage: pvg knife MODEL (--stroke STROKE.json | --script KNIFE.json) [--out OUT.vtp|.ply|.stl]\n"
   "                 [--discarded OUT] [--png OUT.png [--camera CAMERA.json]] [--report R.json]\n"
   "                 [--target NAME|TARGET.ply] [--volume VOLUME [--preset PRESET]]\n"
+  "                 [--close-holes]\n"
   "\n"
   "Cuts a closed triangle mesh the way the dissertation's knife does (chapter 7). --stroke: the\n"
   "stroke swept along its view splits the model and the part on its left is thrown away.\n"
@@ -74,7 +77,9 @@ const char* Usage =
   "file or shipped name; default as `pvg render` chooses), written as point and cell scalars\n"
   "'Colour' (RGB) in --out and --discarded and drawn by --png. MODEL may be a volumetric\n"
   "illustration model (.json, Documentation/volumetric-illustration.md): its outer surface is\n"
-  "cut and every cap textured by the illustration section of its cut.\n";
+  "cut and every cap textured by the illustration section of its cut. --close-holes fills the\n"
+  "holes of an open mesh first (vtkPVGCloseHoles: a surface caught where its region meets the\n"
+  "volume's border, a scan).\n";
 
 double Since(std::chrono::steady_clock::time_point start)
 {
@@ -189,7 +194,7 @@ int Knife(const pvg::cli::Arguments& args)
   const pvg::cli::ParsedArguments parsed(
     args, { "stroke", "script", "out", "discarded", "png", "report", "camera", "target", "volume",
             "preset" },
-    {});
+    { "close-holes" });
   parsed.ExpectPositionals(1, 1, "MODEL (see 'pvg knife --help')");
   const auto strokePath = parsed.Value("stroke");
   const auto scriptPath = parsed.Value("script");
@@ -238,6 +243,7 @@ int Knife(const pvg::cli::Arguments& args)
   std::optional<pvg::IllustrationModel> illustrationModel;
   vtkSmartPointer<vtkPolyData> data;
   std::optional<pvg::SolidMesh> solid;
+  int holesClosed = 0;
   if (illustration)
   {
     if (parsed.Value("volume"))
@@ -252,6 +258,22 @@ int Knife(const pvg::cli::Arguments& args)
   else
   {
     data = pvg::ReadMesh(modelPath);
+    if (parsed.Has("close-holes"))
+    {
+      // A surface open where it met its volume's border (a caught organ), or a scan.
+      vtkNew<vtkPVGCloseHoles> close;
+      close->SetInputData(data);
+      close->Update();
+      if (close->GetErrorMessage()[0] != '\0')
+      {
+        throw pvg::InputError(modelPath + ": " + close->GetErrorMessage());
+      }
+      holesClosed = close->GetNumberOfHolesClosed();
+      vtkSmartPointer<vtkPolyData> closed = vtkSmartPointer<vtkPolyData>::New();
+      closed->DeepCopy(close->GetOutput());
+      closed->GetFieldData()->ShallowCopy(data->GetFieldData()); // the SPACE tag
+      data = closed;
+    }
     solid =
       pvg::SolidMesh::FromIndexedMesh(pvg::IndexedMeshFromPolyData(data, modelPath), modelPath);
   }
@@ -400,6 +422,10 @@ int Knife(const pvg::cli::Arguments& args)
   report["r"] = last.R;
   report["path_length"] = last.PathLength;
   report["original_volume"] = outcome.OriginalVolume;
+  if (parsed.Has("close-holes"))
+  {
+    report["holes_closed"] = holesClosed;
+  }
   report["pieces"] = nlohmann::json::array();
   double keptVolume = 0.0, discardedVolume = 0.0;
   for (const pvg::KnifePiece& piece : outcome.Pieces)

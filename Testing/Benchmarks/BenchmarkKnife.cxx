@@ -5,11 +5,15 @@
 // and its distance transform, once per put), the preview under the moving knife (<= 30 ms per
 // mouse move at 100k), and the deformation (>= 30 updates a second at 50k: one update is
 // every vertex turned and written into the vtkPoints a renderer draws). Reference pass in the
-// same run: vtkClipPolyData of the same mesh by the knife's plane.
+// same run: vtkClipPolyData of the same mesh by the knife's plane. Textured caps: the cut's caps
+// refined and coloured by a volume through a preset.
 #include "pvgCuttingTestMeshes.h"
+#include "pvgKnifeCapTexture.h"
 #include "pvgKnifeDeformation.h"
 #include "pvgKnifePath.h"
 #include "pvgKnifePreview.h"
+#include "pvgKnifeSession.h"
+#include "pvgKnifeVolumeColours.h"
 #include "pvgMeshCut.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgSolidMesh.h"
@@ -174,6 +178,62 @@ void BM_KnifeDeformation(benchmark::State& state)
     benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_KnifeDeformation)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/**
+ * Textured caps (section 7.2): the normal knife's pieces of the 100k sphere (cut once), their
+ * caps refined and coloured by a 128^3 volume (a smooth field, spacing 2/127 over the sphere's
+ * box, like a head MRI's 2 mm over 25 cm) through the grey-ramp preset: one iteration is
+ * pvg::TextureKnifeCaps of both pieces, copied in.
+ */
+void BM_KnifeCapTexture(benchmark::State& state)
+{
+  KnifeModel& model = Sphere(224);
+  KnifePath path(model.Mesh, Put(false), KnifePathOptions());
+  path.AdvanceTo(0.8);
+  const CutResult cut = CutSolids({ model.Solid.get() }, path.CuttingSurface(path.Finished()));
+  KnifeOutcome cutOutcome;
+  for (const CutPiece& piece : cut.Pieces)
+  {
+    cutOutcome.Pieces.push_back(ToKnifePiece(piece, true));
+  }
+  ScalarVolume volume;
+  volume.Dimensions = { 128, 128, 128 };
+  volume.Origin = { -1, -1, -1 };
+  volume.Spacing = { 2.0 / 127, 2.0 / 127, 2.0 / 127 };
+  volume.Values.resize(std::size_t(128) * 128 * 128);
+  for (int z = 0, i = 0; z < 128; ++z)
+  {
+    for (int y = 0; y < 128; ++y)
+    {
+      for (int x = 0; x < 128; ++x, ++i)
+      {
+        volume.Values[i] = static_cast<float>(100 + 50 * std::sin(0.2 * x) * std::cos(0.15 * y) + z);
+      }
+    }
+  }
+  volume.Range = { 0, 300 };
+  const VolumeColourMap map("grey-ramp", volume.Range);
+  KnifeCapTextureOptions options;
+  options.EdgeLength = volume.SmallestSpacing();
+  std::size_t coloured = 0, triangles = 0;
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    KnifeOutcome outcome = cutOutcome;
+    state.ResumeTiming();
+    coloured = TextureKnifeCaps(outcome, VolumeCapColours(volume, map, IdentityMatrix4()), options);
+    triangles = 0;
+    for (const KnifePiece& piece : outcome.Pieces)
+    {
+      triangles += piece.Mesh.Triangles.size();
+    }
+    benchmark::DoNotOptimize(coloured);
+  }
+  state.counters["cap_vertices"] = static_cast<double>(coloured);
+  state.counters["triangles_after"] = static_cast<double>(triangles);
+  state.counters["triangles"] = static_cast<double>(model.Solid->NumberOfTriangles());
+}
+BENCHMARK(BM_KnifeCapTexture)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Reference: vtkClipPolyData of the 100k sphere by the normal-mode knife's plane, no caps.
 void BM_KnifeReferenceClip(benchmark::State& state)

@@ -75,6 +75,10 @@ pvg_add_e2e_test(e2e.cli.illustrate test_cli_illustrate.py)
 # pvg knife: the Data/Knife scripts replayed (the shared pepper peeled; the sphere sliced,
 # peeled, flapped, cut by a stroke); bad input (open, non-manifold, never touching, malformed).
 pvg_add_e2e_test(e2e.cli.knife test_cli_knife.py)
+# pvg knife on the Data/Knife examples with textured caps (the kiwi illustration model sliced
+# and flapped; the brain caught from the default head with its MRI on the cap; the pepper) and
+# the game's target presets; bad cap options.
+pvg_add_e2e_test(e2e.cli.knife-examples test_cli_knife_examples.py)
 # pvg synthesize --method patch and pvg stitch: no resampling (the ISI's colours are its source
 # pixels'), a curvy field followed, two crops stitched, bad input (gimp-data patterns).
 pvg_add_e2e_test(e2e.cli.distorted-synthesis test_cli_distorted_synthesis.py)

@@ -10,7 +10,8 @@
 // (kiwi.json: kiwi-skin.ply, kiwi-flesh.ply, kiwi-core.ply, textured from gimp-data patterns)
 // with kiwi-slice.json (normal mode across its long axis) and kiwi-flap.json (snick and
 // flap); head-brain-slice.json (normal mode through a hemisphere of the brain caught from the
-// default head, framed by that head's box: written only when the head is found).
+// default head, framed by that head's box in its LPS frame, where `pvg catch` writes surfaces:
+// written only when the head is found).
 #include "pvgAtomicFile.h"
 #include "pvgCuttingTestMeshes.h"
 #include "pvgJsonFormats.h"
@@ -19,7 +20,11 @@
 #include "pvgMeshIO.h"
 #include "pvgPolyDataMesh.h"
 #include "pvgDataLocator.h"
+#include "pvgPatientSpace.h"
 #include "pvgVolumeIO.h"
+
+#include <algorithm>
+#include <array>
 
 #include "vtkImageData.h"
 
@@ -103,11 +108,23 @@ int main(int argc, char* argv[])
     const std::string head = pvg::FindDataFile("KmeansTest_T1UCharRaw.nii.gz");
     if (!head.empty())
     {
-      // Seen from above the volume's z, framed by its box; the knife put at a sixth of the
+      // Seen from above (LPS z), framed by the head's box; the knife put at a sixth of the
       // box's width right of its centre (inside one hemisphere), sliced through along z.
+      // In the head's LPS frame, where `pvg catch` writes surfaces by default.
       const vtkSmartPointer<vtkImageData> volume = pvg::ReadVolume(head);
-      double b[6];
-      volume->GetBounds(b);
+      const std::array<double, 16> m = pvg::DataToSpaceMatrix(volume, pvg::MeshSpace::LPS);
+      double d[6], b[6] = { 1e300, -1e300, 1e300, -1e300, 1e300, -1e300 };
+      volume->GetBounds(d);
+      for (int c = 0; c < 8; ++c)
+      {
+        const double p[3] = { d[c & 1], d[2 + ((c >> 1) & 1)], d[4 + ((c >> 2) & 1)] };
+        for (int r = 0; r < 3; ++r)
+        {
+          const double q = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+          b[2 * r] = std::min(b[2 * r], q);
+          b[2 * r + 1] = std::max(b[2 * r + 1], q);
+        }
+      }
       const pvg::Vec3 centre{ 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
       const double half = 0.6 * std::max(b[1] - b[0], b[3] - b[2]);
       const pvg::Camera camera = pvg::test::TopCamera(centre, half);
