@@ -80,23 +80,35 @@ double AngleAt(const Vec3& apex, const Vec3& p, const Vec3& q)
  * diagonal is an edge already. The exact cut's caps are fans of slivers; bisection alone keeps
  * their small angles, the flips let refinement make well-shaped triangles.
  */
-void FlipCapsToDelaunay(IndexedMesh& mesh)
+void FlipCapsToDelaunay(IndexedMesh& mesh, int sweeps)
 {
-  // Every edge of the mesh, to refuse a flip onto an existing one (kept up to date).
-  std::unordered_set<std::uint64_t, EdgeHash> edges;
+  // Every edge between two cap vertices, to refuse a flip onto an existing one (a flip's new
+  // edge joins two cap vertices; kept up to date).
   std::vector<int> caps;
+  std::vector<char> capVertex(mesh.Points.size(), 0);
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
-    for (int e = 0; e < 3; ++e)
-    {
-      edges.insert(EdgeKey(mesh.Triangles[t][e], mesh.Triangles[t][(e + 1) % 3]));
-    }
     if (IsCap(mesh, t))
     {
       caps.push_back(static_cast<int>(t));
+      for (int v : mesh.Triangles[t])
+      {
+        capVertex[v] = 1;
+      }
     }
   }
-  for (int sweep = 0; sweep < 6; ++sweep)
+  std::unordered_set<std::uint64_t, EdgeHash> edges;
+  for (const auto& tri : mesh.Triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      if (capVertex[tri[e]] && capVertex[tri[(e + 1) % 3]])
+      {
+        edges.insert(EdgeKey(tri[e], tri[(e + 1) % 3]));
+      }
+    }
+  }
+  for (int sweep = 0; sweep < sweeps; ++sweep)
   {
     std::unordered_map<std::uint64_t, std::array<int, 2>, EdgeHash> faces; // cap edge -> its triangles
     faces.reserve(caps.size() * 2);
@@ -201,7 +213,9 @@ int RefineCaps(IndexedMesh& mesh, double edgeLength, std::size_t maximumTriangle
   int passes = 0;
   for (;; ++passes)
   {
-    FlipCapsToDelaunay(mesh);
+    // The cut's fans made Delaunay first; later passes keep it up with one sweep (each sweep
+    // is a hash map of the cap's edges: most of the cost).
+    FlipCapsToDelaunay(mesh, passes == 0 ? 50 : 1);
     // Mark cap edges longer than the sampling length; a midpoint is shared by the two
     // triangles across it, so the refined mesh stays conforming (closed and manifold).
     std::unordered_map<std::uint64_t, int, EdgeHash> midpoint;
@@ -285,9 +299,11 @@ int RefineCaps(IndexedMesh& mesh, double edgeLength, std::size_t maximumTriangle
     {
       return passes;
     }
+    std::vector<char> endpoint(mesh.Points.size(), 0); // of a marked edge
     for (auto& [key, index] : midpoint)
     {
       const int a = static_cast<int>(key >> 32), b = static_cast<int>(key & 0xffffffffu);
+      endpoint[a] = endpoint[b] = 1;
       const Vec3& p = mesh.Points[a];
       const Vec3& q = mesh.Points[b];
       index = static_cast<int>(mesh.Points.size());
@@ -301,6 +317,18 @@ int RefineCaps(IndexedMesh& mesh, double edgeLength, std::size_t maximumTriangle
     {
       const int label = mesh.Patches[t];
       const int parent = origin ? (*origin)[t] : -1;
+      const auto& tri = mesh.Triangles[t];
+      if (endpoint[tri[0]] + endpoint[tri[1]] + endpoint[tri[2]] < 2)
+      {
+        // No marked edge (both ends of one would be endpoints): kept as it is, no lookups.
+        triangles.push_back(tri);
+        patches.push_back(label);
+        if (origin)
+        {
+          parents.push_back(parent);
+        }
+        continue;
+      }
       // Bisect by the longest marked edge, then each half by its own marked edge (the
       // triangle's other marked edges; the halves and the new median are never marked), the
       // winding kept.
