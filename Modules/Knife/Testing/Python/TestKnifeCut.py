@@ -10,6 +10,8 @@ import subprocess
 import unittest
 
 from vtkmodules.vtkFiltersCore import vtkFeatureEdges, vtkMassProperties, vtkConnectivityFilter
+from vtkmodules.vtkCommonCore import vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkIOPLY import vtkPLYReader
 from vtkmodules.vtkRenderingCore import vtkCamera
@@ -107,6 +109,50 @@ class KnifeCut(unittest.TestCase):
                                        places=6)
             if mode == "skin-peel":
                 self.assertAlmostEqual(knife.GetRadius(), 0.15, delta=0.01)
+
+    def test_cap_colors_from_a_volume(self):
+        """vtkPVGKnifeCapColors: the slice's caps coloured by a linear ramp through grey-ramp
+        (the colour is the value's fraction of the range), the pieces still closed."""
+        model = locate("Knife/sphere.ply")
+        if not model:
+            raise unittest.SkipTest("Data/Knife/sphere.ply not found")
+        reader = vtkPLYReader()
+        reader.SetFileName(model)
+        knife = pvg.vtkPVGKnifeCut()
+        knife.SetInputConnection(reader.GetOutputPort())
+        self.assertTrue(knife.LoadScript(locate("Knife/sphere-slice.json")))
+        ramp = vtkImageData()
+        ramp.SetDimensions(26, 26, 26)
+        ramp.SetOrigin(-1.25, -1.25, -1.25)
+        ramp.SetSpacing(0.1, 0.1, 0.1)
+        values = vtkFloatArray()
+        values.SetNumberOfTuples(ramp.GetNumberOfPoints())
+        for i in range(ramp.GetNumberOfPoints()):
+            values.SetValue(i, 10.0 * ramp.GetPoint(i)[1])  # along y
+        ramp.GetPointData().SetScalars(values)
+        caps = pvg.vtkPVGKnifeCapColors()
+        caps.SetInputConnection(knife.GetOutputPort(0))
+        caps.SetVolumeData(ramp)
+        caps.SetPreset("grey-ramp")
+        caps.Update()
+        self.assertEqual(caps.GetErrorMessage(), "")
+        self.assertEqual(caps.GetPresetUsed(), "grey-ramp")
+        out = caps.GetOutput()
+        self.assertEqual(open_edges(out), 0)
+        self.assertAlmostEqual(volume(out), volume(knife.GetOutput(0)), places=9)
+        colours = out.GetPointData().GetArray("Colour")
+        cap = out.GetCellData().GetArray("Cap")
+        self.assertIsNotNone(out.GetCellData().GetArray("PieceId"))
+        checked = 0
+        for c in range(out.GetNumberOfCells()):
+            if cap.GetValue(c) != 1:
+                continue
+            for k in range(3):
+                p = out.GetCell(c).GetPointId(k)
+                grey = (10.0 * out.GetPoint(p)[1] + 12.5) / 25.0
+                self.assertAlmostEqual(colours.GetComponent(p, 0) / 255.0, grey, delta=0.6 / 255)
+                checked += 1
+        self.assertGreater(checked, 1000)
 
     def test_malformed_script(self):
         sphere = vtkSphereSource()
