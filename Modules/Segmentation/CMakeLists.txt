@@ -17,6 +17,7 @@ set(sources
   pvgLatticeGrid.cxx
   pvgMaskMorphology.cxx
   pvgRegionMerging.cxx
+  pvgRegionMergingGraph.cxx
   pvgSilhouette.cxx
   pvgStrokeConstraints.cxx
   pvgVolumeCatcher.cxx)
