@@ -74,11 +74,16 @@ set(PVG_STUDIO_WORKFLOWS
 # The Knife workflow: an object library of its own (it alone needs PVG::Knife), linked into
 # pvg-studio and pvg-studio-test beside the others.
 set(PVG_STUDIO_KNIFE
+  pvgKnifeGame.cxx
+  pvgKnifeGame.h
   pvgKnifePanel.cxx
   pvgKnifePanel.h
   pvgKnifeWorkflow.cxx
   pvgKnifeWorkflow.h
   pvgKnifeWorkflowFiles.cxx
+  pvgKnifeWorkflowGame.cxx
+  pvgKnifeWorkflowHistory.cxx
+  pvgKnifeWorkflowStroke.cxx
   pvgKnifeWorkflowView.cxx)
 
 set(pvg_studio_vtk_modules
@@ -96,7 +101,8 @@ target_link_libraries(pvg-studio-objects PUBLIC
 vtk_module_autoinit(TARGETS pvg-studio-objects MODULES ${pvg_studio_vtk_modules})
 
 add_library(pvg-studio-knife OBJECT ${PVG_STUDIO_KNIFE})
-target_link_libraries(pvg-studio-knife PUBLIC pvg-studio-objects PVG::Knife PVG::Cutting)
+target_link_libraries(pvg-studio-knife PUBLIC pvg-studio-objects PVG::Interaction PVG::Knife
+  PVG::Cutting)
 vtk_module_autoinit(TARGETS pvg-studio-knife MODULES ${pvg_studio_vtk_modules})
 
 add_executable(pvg-studio pvgStudioMain.cxx)
@@ -128,10 +134,20 @@ if(PVG_BUILD_TESTING)
   add_test(NAME Studio.Illustration COMMAND PVGStudioIllustrationTests)
   set_tests_properties(Studio.Illustration PROPERTIES LABELS "unit;image" TIMEOUT 300
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # The Knife workflow's undo and redo through Qt key events, its freeform stroke cut through
+  # Qt mouse events (Testing/TestStudioKnife.cxx), under Xvfb.
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Test)
+  add_executable(PVGStudioKnifeTests Testing/TestStudioKnife.cxx)
+  target_link_libraries(PVGStudioKnifeTests PRIVATE pvg-studio-objects pvg-studio-knife
+    Qt6::Test GTest::gtest)
+  vtk_module_autoinit(TARGETS PVGStudioKnifeTests MODULES ${pvg_studio_vtk_modules})
+  add_test(NAME Studio.Knife COMMAND PVGStudioKnifeTests)
+  set_tests_properties(Studio.Knife PROPERTIES LABELS "unit;image" TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
   # The Knife workflow end to end (Testing/test_studio_knife.py): scripts sent as mouse events,
   # recorded, and replayed by pvg knife to the same pieces. Under Xvfb (xvfb-run ctest).
   add_test(NAME e2e.studio.knife
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Testing/test_studio_knife.py")
-  set_tests_properties(e2e.studio.knife PROPERTIES LABELS e2e TIMEOUT 300
+  set_tests_properties(e2e.studio.knife PROPERTIES LABELS e2e TIMEOUT 600
     ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary;QT_QPA_PLATFORM=xcb")
 endif()

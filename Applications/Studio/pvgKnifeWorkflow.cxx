@@ -18,6 +18,7 @@
 #include "pvgStudioScene.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -80,6 +81,14 @@ KnifeWorkflow::KnifeWorkflow()
   onRecorded->SetCallback(&KnifeWorkflow::OnRecorded);
   onRecorded->SetClientData(this);
   this->Style->AddObserver(vtkPVGInteractorStyleKnife::RecordedEvent, onRecorded);
+  vtkNew<vtkCallbackCommand> onStroke;
+  onStroke->SetCallback(&KnifeWorkflow::OnStroke);
+  onStroke->SetClientData(this);
+  this->Style->AddObserver(vtkPVGInteractorStyleKnife::StrokeEvent, onStroke);
+  vtkNew<vtkCallbackCommand> onStrokeChanged;
+  onStrokeChanged->SetCallback(&KnifeWorkflow::OnStrokeChanged);
+  onStrokeChanged->SetClientData(this);
+  this->Style->AddObserver(vtkPVGInteractorStyleKnife::StrokeChangedEvent, onStrokeChanged);
   this->Main->SetBackground(0.80, 0.84, 0.89);
   this->setUpActors();
 }
@@ -89,6 +98,7 @@ KnifeWorkflow::~KnifeWorkflow()
   this->Style->RemoveAllObservers();
   delete this->Fade;
   delete this->Pause;
+  delete this->Tick;
 }
 
 void KnifeWorkflow::OnRecorded(vtkObject*, unsigned long, void* clientData, void*)
@@ -139,11 +149,13 @@ bool KnifeWorkflow::startModel(QString* error)
   const auto b = this->Model->Bounds();
   this->Size = std::sqrt(std::pow(b[1] - b[0], 2) + std::pow(b[3] - b[2], 2) +
                          std::pow(b[5] - b[4], 2));
-  this->Style->ClearScript();
-  this->CutEnds.clear();
-  this->Undone.clear();
+  this->forgetHistory();
   this->SavedEvents = 0;
   this->Main->ResetCamera(b.data());
+  if (!this->TargetName.isEmpty() && !this->setTarget(this->TargetName, error))
+  {
+    return false;
+  }
   return this->rebuild(error);
 }
 
@@ -166,7 +178,9 @@ bool KnifeWorkflow::rebuild(QString* error)
   QString failure;
   try
   {
-    this->Live = std::make_unique<KnifeGestures>(*this->Model, start,
+    this->Live.reset();
+    this->Previewer.reset();
+    this->Live = std::make_unique<KnifeGestures>(this->base(), start,
                                                  this->ModelName.toStdString());
     for (const KnifeEvent& e : script.Events)
     {
@@ -183,7 +197,7 @@ bool KnifeWorkflow::rebuild(QString* error)
     // Cannot happen for events that were handled once; start afresh rather than show a lie.
     this->Style->ClearScript();
     this->CutEnds.clear();
-    this->Live = std::make_unique<KnifeGestures>(*this->Model, start,
+    this->Live = std::make_unique<KnifeGestures>(this->base(), start,
                                                  this->ModelName.toStdString());
     this->status(QStringLiteral("Knife: %1").arg(failure));
   }
@@ -192,19 +206,20 @@ bool KnifeWorkflow::rebuild(QString* error)
     ApplyCamera(this->Live->View(), this->Main->GetActiveCamera());
     this->Style->SetScript(this->Style->GetScript(), this->Live->View());
   }
-  this->Shown = KnifeOutcome();
+  KnifeOutcome live;
   if (this->Live->NumberOfCuts() > 0)
   {
-    this->Shown = this->Live->Outcome();
+    live = this->Live->Outcome();
   }
   else
   {
     KnifePiece whole;
-    whole.Mesh = this->Model->ToIndexedMesh();
-    whole.Volume = this->Model->Volume();
-    this->Shown.OriginalVolume = whole.Volume;
-    this->Shown.Pieces.push_back(std::move(whole));
+    whole.Mesh = this->base().ToIndexedMesh();
+    whole.Volume = this->base().Volume();
+    live.OriginalVolume = whole.Volume;
+    live.Pieces.push_back(std::move(whole));
   }
+  this->Shown = this->withStages(std::move(live));
   this->ShownDiscarded = 0;
   for (const KnifePiece& piece : this->Shown.Pieces)
   {
@@ -231,6 +246,10 @@ void KnifeWorkflow::recorded()
   }
   const KnifeEvent event = script.Events.back();
   const std::size_t cuts = this->Live->NumberOfCuts();
+  if (event.Type == KnifeEventType::Press && event.Button == KnifeButton::Left)
+  {
+    this->startClock();
+  }
   try
   {
     BusyCursor busy;
@@ -249,8 +268,10 @@ void KnifeWorkflow::recorded()
   {
     this->CutEnds.push_back(script.Events.size());
     this->Undone.clear();
-    this->Shown = this->Live->Outcome();
+    this->Shown = this->withStages(this->Live->Outcome());
+    this->Previewer.reset();
     this->showPieces(this->Animate);
+    this->scoreCut();
     const KnifeCutRecord& cut = this->Shown.Cuts.back();
     this->status(QStringLiteral("Cut %1 (%2%3): %4 ms")
                    .arg(this->Shown.Cuts.size())
@@ -291,44 +312,6 @@ void KnifeWorkflow::recorded()
   this->render();
 }
 
-void KnifeWorkflow::undo()
-{
-  if (this->CutEnds.empty() || !this->Live)
-  {
-    return;
-  }
-  const std::size_t end = this->CutEnds.back();
-  this->CutEnds.pop_back();
-  const std::size_t begin = this->CutEnds.empty() ? 0 : this->CutEnds.back();
-  const auto& events = this->Style->GetScript().Events;
-  this->Undone.emplace_back(events.begin() + static_cast<std::ptrdiff_t>(begin),
-                            events.begin() + static_cast<std::ptrdiff_t>(end));
-  this->Style->TruncateScript(static_cast<int>(begin));
-  std::vector<std::vector<KnifeEvent>> undone = std::move(this->Undone);
-  this->rebuild(nullptr);
-  this->Undone = std::move(undone);
-  this->status(QStringLiteral("Undid cut %1").arg(this->CutEnds.size() + 1));
-}
-
-void KnifeWorkflow::redo()
-{
-  if (this->Undone.empty() || !this->Live)
-  {
-    return;
-  }
-  KnifeScript script = this->Style->GetScript();
-  script.Events.resize(this->CutEnds.empty() ? 0 : this->CutEnds.back());
-  const std::vector<KnifeEvent> events = std::move(this->Undone.back());
-  this->Undone.pop_back();
-  script.Events.insert(script.Events.end(), events.begin(), events.end());
-  this->CutEnds.push_back(script.Events.size());
-  this->Style->SetScript(script, this->Live->View());
-  std::vector<std::vector<KnifeEvent>> undone = std::move(this->Undone);
-  this->rebuild(nullptr);
-  this->Undone = std::move(undone);
-  this->status(QStringLiteral("Redid cut %1").arg(this->CutEnds.size()));
-}
-
 void KnifeWorkflow::updatePanel()
 {
   if (!this->Panel)
@@ -343,7 +326,7 @@ void KnifeWorkflow::updatePanel()
     (piece.Kept ? kept : gone) += piece.Volume;
   }
   state.Figures = QStringLiteral("Cuts: %1\nKept volume: %2\nThrown away: %3")
-                    .arg(this->CutEnds.size())
+                    .arg(this->Shown.Cuts.size())
                     .arg(kept, 0, 'g', 6)
                     .arg(gone, 0, 'g', 6);
   if (!this->Shown.Cuts.empty())
@@ -354,11 +337,12 @@ void KnifeWorkflow::updatePanel()
                        .arg(cut.R, 0, 'g', 3)
                        .arg(cut.PathLength, 0, 'g', 3);
   }
+  state.Game = this->gameFigures();
   if (!this->Last.isEmpty())
   {
     state.Figures += QStringLiteral("\n%1").arg(this->Last);
   }
-  state.CanUndo = !this->CutEnds.empty();
+  state.CanUndo = !this->CutEnds.empty() || !this->Stages.empty();
   state.CanRedo = !this->Undone.empty();
   this->Panel->showState(state);
 }
@@ -367,11 +351,14 @@ QWidget* KnifeWorkflow::createPanel(QWidget* parent)
 {
   auto* panel = new KnifePanel(parent);
   this->Panel = panel;
+  panel->setProperty("pvgKnifeWorkflow", QVariant::fromValue<void*>(this)); // for tests
   auto undo = [this]() { this->undo(); };
   auto redo = [this]() { this->redo(); };
   AddUndoRedoShortcuts(panel, undo, redo);
   QObject::connect(panel->UndoButton, &QPushButton::clicked, panel, undo);
   QObject::connect(panel->RedoButton, &QPushButton::clicked, panel, redo);
+  QObject::connect(panel->StrokeBox, &QCheckBox::toggled, panel,
+                   [this](bool on) { this->Style->SetStrokeMode(on); });
   QObject::connect(panel->SaveButton, &QPushButton::clicked, panel, [this]() {
     const QString path = this->Host ? AskSavePath(*this->Host, QStringLiteral("Save knife script"),
                                                   QStringLiteral("PVG knife script (*.json)"))
@@ -455,6 +442,7 @@ void KnifeWorkflow::documentChanged(StudioHost& host)
 
 bool KnifeWorkflow::hasUnsavedResults() const
 {
-  return this->Style->GetScript().Events.size() != this->SavedEvents && !this->CutEnds.empty();
+  return !this->Stages.empty() ||
+    (this->Style->GetScript().Events.size() != this->SavedEvents && !this->CutEnds.empty());
 }
 }

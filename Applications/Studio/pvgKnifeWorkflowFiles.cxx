@@ -7,6 +7,8 @@
 #include "pvgAtomicFile.h"
 #include "pvgCamera.h"
 #include "pvgError.h"
+#include "pvgMeshIO.h"
+#include "pvgPolyDataMesh.h"
 #include "pvgQVTKOpenGLWidget.h"
 #include "pvgStudioKit.h"
 #include "pvgStudioRegistry.h"
@@ -19,9 +21,13 @@
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderWindowInteractor.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -56,9 +62,7 @@ bool KnifeWorkflow::sendScript(const QString& path, QString* error)
   {
     return Fail(error, QStringLiteral("the view is not ready for the knife's events"));
   }
-  this->Style->ClearScript();
-  this->CutEnds.clear();
-  this->Undone.clear();
+  this->forgetHistory();
   ApplyCamera(script.Camera, this->Main->GetActiveCamera());
   if (!this->rebuild(error))
   {
@@ -127,7 +131,46 @@ bool KnifeWorkflow::writeReport(const QString& path, QString* error)
 {
   QJsonObject report;
   report.insert(QStringLiteral("original_volume"), this->Shown.OriginalVolume);
-  report.insert(QStringLiteral("cuts"), static_cast<int>(this->CutEnds.size()));
+  report.insert(QStringLiteral("cuts"), static_cast<int>(this->Shown.Cuts.size()));
+  QJsonArray modes;
+  for (const KnifeCutRecord& cut : this->Shown.Cuts)
+  {
+    modes.append(QString::fromStdString(cut.Mode));
+  }
+  report.insert(QStringLiteral("modes"), modes);
+  if (this->Target)
+  {
+    report.insert(QStringLiteral("target"), this->TargetName);
+    report.insert(QStringLiteral("target_volume"), this->Target->Volume());
+    if (this->Score)
+    {
+      report.insert(QStringLiteral("score"), this->Score->IntersectionOverUnion);
+      report.insert(QStringLiteral("score_ms"), this->ScoreMs);
+    }
+    report.insert(QStringLiteral("panel_game"), this->gameFigures());
+  }
+  if (!this->PreviewMs.empty())
+  {
+    // The preview curve's time per move (finishing the path, the section, the polydata).
+    std::vector<double> ms = this->PreviewMs;
+    std::sort(ms.begin(), ms.end());
+    QJsonObject preview;
+    preview.insert(QStringLiteral("moves"), static_cast<int>(ms.size()));
+    preview.insert(QStringLiteral("median_ms"), ms[ms.size() / 2]);
+    preview.insert(QStringLiteral("p90_ms"), ms[ms.size() * 9 / 10]);
+    preview.insert(QStringLiteral("max_ms"), ms.back());
+    preview.insert(QStringLiteral("model_triangles"),
+                   static_cast<qint64>(this->Model->ToIndexedMesh().Triangles.size()));
+    {
+      // A reference pass in the same run, for loaded machines: the model made into a
+      // vtkPolyData (what every frame of it starts from), timed once.
+      const auto start = std::chrono::steady_clock::now();
+      vtkNew<vtkPolyData> reference;
+      IndexedMeshToPolyData(this->Model->ToIndexedMesh(), reference);
+      preview.insert(QStringLiteral("reference_polydata_ms"), MillisecondsSince(start));
+    }
+    report.insert(QStringLiteral("preview"), preview);
+  }
   QJsonArray pieces;
   double kept = 0.0, gone = 0.0;
   for (const KnifePiece& piece : this->Shown.Pieces)
@@ -171,6 +214,11 @@ bool KnifeWorkflow::runArguments(StudioHost& host, const WorkflowArguments& argu
   {
     return false;
   }
+  const auto target = arguments.find(QStringLiteral("--knife-target"));
+  if (target != arguments.end() && !this->setTarget(target->second.last(), error))
+  {
+    return false;
+  }
   const auto script = arguments.find(QStringLiteral("--knife-script"));
   if (script != arguments.end() && !this->sendScript(script->second.last(), error))
   {
@@ -178,6 +226,8 @@ bool KnifeWorkflow::runArguments(StudioHost& host, const WorkflowArguments& argu
   }
   // Written when the studio quits (at once in --screenshot mode).
   for (const QString option : { QStringLiteral("--save-knife-script"),
+                                QStringLiteral("--save-knife-stroke"),
+                                QStringLiteral("--save-knife-target"),
                                 QStringLiteral("--knife-report") })
   {
     const auto found = arguments.find(option);
@@ -186,18 +236,32 @@ bool KnifeWorkflow::runArguments(StudioHost& host, const WorkflowArguments& argu
       continue;
     }
     const QString path = found->second.last();
-    const bool isScript = option == QStringLiteral("--save-knife-script");
+    auto write = [this, path, option](QString* why) {
+      if (option == QStringLiteral("--save-knife-script"))
+      {
+        return this->saveScript(path, why);
+      }
+      if (option == QStringLiteral("--save-knife-stroke"))
+      {
+        return this->saveStroke(path, why);
+      }
+      if (option == QStringLiteral("--save-knife-target"))
+      {
+        return this->saveTarget(path, why);
+      }
+      return this->writeReport(path, why);
+    };
     if (host.batchMode())
     {
-      if (!(isScript ? this->saveScript(path, error) : this->writeReport(path, error)))
+      if (!write(error))
       {
         return false;
       }
       continue;
     }
-    QObject::connect(qApp, &QCoreApplication::aboutToQuit, [this, path, isScript]() {
+    QObject::connect(qApp, &QCoreApplication::aboutToQuit, [write]() {
       QString why;
-      if (!(isScript ? this->saveScript(path, &why) : this->writeReport(path, &why)))
+      if (!write(&why))
       {
         std::cerr << "pvg-studio: " << why.toStdString() << std::endl;
       }
@@ -240,7 +304,28 @@ const StudioWorkflowRegistration Registration({
       QStringLiteral("write the pieces (kept, volume, closed) to OUT (JSON) when the studio\n"
                      "quits"),
       false,
-      [](const QString& value) { CheckJsonName(QStringLiteral("--knife-report"), value); } } },
+      [](const QString& value) { CheckJsonName(QStringLiteral("--knife-report"), value); } },
+    { QStringLiteral("--save-knife-stroke"), QStringLiteral("OUT"),
+      QStringLiteral("write the last freeform stroke cut (Shift+left drag) to OUT (stroke JSON,\n"
+                     "what `pvg knife MODEL --stroke OUT` replays) when the studio quits"),
+      false,
+      [](const QString& value) { CheckJsonName(QStringLiteral("--save-knife-stroke"), value); } },
+    { QStringLiteral("--knife-target"), QStringLiteral("NAME|FILE"),
+      QStringLiteral("play the cutting game: the target is a preset of the model (half, wedge)\n"
+                     "or a closed mesh FILE, drawn as a ghost; the score is shown after each cut"),
+      false,
+      [](const QString&) {} },
+    { QStringLiteral("--save-knife-target"), QStringLiteral("OUT"),
+      QStringLiteral("write the game's target mesh to OUT (for `pvg knife --target`) when the\n"
+                     "studio quits"),
+      false,
+      [](const QString& value) {
+        if (!IsMeshPath(value.toStdString()))
+        {
+          throw InputError("--save-knife-target: '" + value.toStdString() +
+                           "' must name a mesh file (" + MeshExtensionList() + ")");
+        }
+      } } },
   {},
   []() { return std::make_unique<KnifeWorkflow>(); },
 });

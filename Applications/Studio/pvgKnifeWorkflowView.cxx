@@ -1,12 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
-// What the Knife workflow draws: the pieces, the blade, the orienting plane, and the part
-// thrown away sliding off (see pvgKnifeWorkflow.h).
+// What the Knife workflow draws: the pieces, the blade, the orienting plane, the preview
+// curve under the moving knife, the freeform stroke being drawn, the game's target as a ghost,
+// and the part thrown away sliding off (see pvgKnifeWorkflow.h).
 #include "pvgKnifeWorkflow.h"
 
 #include "pvgKnifePieces.h"
 #include "pvgPolyDataMesh.h"
 
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include <vtkCellArray.h>
@@ -14,7 +16,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
+#include <vtkProperty2D.h>
 
 #include <algorithm>
 
@@ -70,7 +74,8 @@ void Box(const Vec3& c, const Vec3& a, const Vec3& b, const Vec3& d, vtkPolyData
 
 void KnifeWorkflow::setUpActors()
 {
-  for (vtkActor* actor : { this->Kept.Get(), this->Gone.Get(), this->Blade.Get(), this->Plane.Get() })
+  for (vtkActor* actor : { this->Kept.Get(), this->Gone.Get(), this->Blade.Get(),
+                           this->Plane.Get(), this->Curve.Get(), this->Ghost.Get() })
   {
     vtkNew<vtkPolyDataMapper> mapper;
     vtkNew<vtkPolyData> empty;
@@ -93,6 +98,24 @@ void KnifeWorkflow::setUpActors()
   this->Plane->GetProperty()->SetOpacity(0.3);
   this->Plane->PickableOff();
   this->Plane->VisibilityOff();
+  // The preview curve lies on the surface: the surface is pushed back a little for it.
+  MapperOf(this->Kept)->SetRelativeCoincidentTopologyPolygonOffsetParameters(1.0, 1.0);
+  this->Curve->GetProperty()->SetColor(0.85, 0.10, 0.10);
+  this->Curve->GetProperty()->SetLineWidth(3.0);
+  this->Curve->GetProperty()->LightingOff();
+  this->Curve->PickableOff();
+  this->Curve->VisibilityOff();
+  this->Ghost->GetProperty()->SetColor(0.35, 0.55, 0.95);
+  this->Ghost->GetProperty()->SetOpacity(0.25);
+  this->Ghost->PickableOff();
+  this->Ghost->VisibilityOff();
+  vtkNew<vtkPolyDataMapper2D> strokeMapper;
+  strokeMapper->SetInputData(vtkNew<vtkPolyData>());
+  this->StrokeLine->SetMapper(strokeMapper);
+  this->StrokeLine->GetProperty()->SetColor(0.85, 0.10, 0.10);
+  this->StrokeLine->GetProperty()->SetLineWidth(2.0);
+  this->StrokeLine->VisibilityOff();
+  this->Main->AddActor2D(this->StrokeLine);
 }
 
 /// The kept pieces (with the flap as turned); the pieces thrown away by the last cut slide
@@ -173,6 +196,7 @@ void KnifeWorkflow::showKnife()
   this->Plane->VisibilityOff();
   if (!this->Live)
   {
+    this->Curve->VisibilityOff();
     return;
   }
   const KnifeGestures::Phase now = this->Live->Now();
@@ -195,7 +219,16 @@ void KnifeWorkflow::showKnife()
   const KnifePath* path = this->Live->Path();
   if (!path)
   {
+    this->Curve->VisibilityOff();
     return;
+  }
+  if (now == KnifeGestures::Phase::Put || now == KnifeGestures::Phase::Moving)
+  {
+    this->showPreview(*path);
+  }
+  else
+  {
+    this->Curve->VisibilityOff();
   }
   // The blade: its edge along x through the blade's point, its body behind it (-y), thin.
   const KnifeFrame& f = path->Frame();
@@ -207,5 +240,83 @@ void KnifeWorkflow::showKnife()
   Box(corner, Scale(f.X, L), Scale(f.Y, width), Scale(f.Z, thick), blade);
   MapperOf(this->Blade)->SetInputData(blade);
   this->Blade->VisibilityOn();
+}
+}
+
+namespace pvg
+{
+/**
+ * The preview curve (pvg::KnifePreview): where the surface swept along the path the release
+ * would finish (pvg::KnifePath::Finished: what was traced plus the finishing rule) meets the
+ * model. The model's vertices are put in the knife's frame once per put; each move then
+ * finishes the path and clips it against the triangles it reaches. Timed per move.
+ */
+void KnifeWorkflow::showPreview(const KnifePath& path)
+{
+  QElapsedTimer timer;
+  timer.start();
+  const KnifeFrame& f = path.Frame();
+  if (!this->Previewer || this->PreviewLive != this->Live.get() ||
+      this->PreviewCuts != this->Live->NumberOfCuts() || this->PreviewOrigin != f.Origin)
+  {
+    this->Previewer = std::make_unique<KnifePreview>(this->Live->ModelMesh(), f);
+    this->PreviewLive = this->Live.get();
+    this->PreviewCuts = this->Live->NumberOfCuts();
+    this->PreviewOrigin = f.Origin;
+  }
+  const std::vector<std::array<Vec3, 2>> segments = this->Previewer->Section(path.Finished());
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  points->Allocate(static_cast<vtkIdType>(2 * segments.size()));
+  for (const auto& s : segments)
+  {
+    const vtkIdType ids[2] = { points->InsertNextPoint(s[0].data()),
+                               points->InsertNextPoint(s[1].data()) };
+    lines->InsertNextCell(2, ids);
+  }
+  vtkNew<vtkPolyData> curve;
+  curve->SetPoints(points);
+  curve->SetLines(lines);
+  MapperOf(this->Curve)->SetInputData(curve);
+  this->Curve->SetVisibility(!segments.empty());
+  this->PreviewMs.push_back(timer.nsecsElapsed() * 1e-6);
+}
+
+/// The freeform stroke while it is drawn (display pixels, over the view).
+void KnifeWorkflow::showStroke()
+{
+  const bool drawing = this->Style->IsDrawingStroke();
+  this->StrokeLine->SetVisibility(drawing);
+  if (!drawing)
+  {
+    return;
+  }
+  const Polyline2& stroke = this->Style->GetStroke().Points;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> line;
+  line->InsertNextCell(static_cast<vtkIdType>(stroke.size()));
+  for (const Point2& p : stroke)
+  {
+    line->InsertCellPoint(points->InsertNextPoint(p[0], p[1], 0.0));
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(line);
+  vtkPolyDataMapper2D::SafeDownCast(this->StrokeLine->GetMapper())->SetInputData(data);
+}
+
+/// The game's target as a translucent ghost.
+void KnifeWorkflow::showTarget()
+{
+  if (!this->Target)
+  {
+    this->Ghost->VisibilityOff();
+    return;
+  }
+  vtkNew<vtkPolyData> ghost;
+  IndexedMeshToPolyData(this->Target->ToIndexedMesh(), ghost);
+  MapperOf(this->Ghost)->SetInputData(ghost);
+  MapperOf(this->Ghost)->ScalarVisibilityOff();
+  this->Ghost->VisibilityOn();
 }
 }

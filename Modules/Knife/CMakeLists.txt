@@ -3,9 +3,9 @@
 # PVG::Knife: the knife of the dissertation's chapter 7 (cut, peel and deform a closed model by
 # recorded mouse gestures), on top of PVG::Cutting's exact cuts. No CGAL include here: every
 # cut goes through pvg::CutSolids.
+# The knife's interactor style is in PVG::Interaction (which depends on this module).
 set(classes
-  vtkPVGKnifeCut
-  vtkPVGInteractorStyleKnife)
+  vtkPVGKnifeCut)
 
 # Plain C++ cores (namespace pvg), tested directly with GoogleTest; not wrapped.
 set(sources

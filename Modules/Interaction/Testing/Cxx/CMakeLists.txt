@@ -12,3 +12,20 @@ foreach(test IN LISTS interaction_tests)
   set_tests_properties("PVG::InteractionCxx-${test_name}" PROPERTIES
     LABELS image SKIP_RETURN_CODE 125)
 endforeach()
+
+# vtkPVGInteractorStyleKnife (GoogleTest, label "unit"; an offscreen window: run under Xvfb):
+# synthesized interactor events recorded as the knife script the replay cuts with. The
+# gestures come from PVG::Knife's test support (the scenarios of Data/Knife).
+set(pvg_knife_test_support "${PROJECT_SOURCE_DIR}/Modules/Knife/Testing/Cxx")
+add_executable(PVGInteractionKnifeTests
+  TestInteractorStyleKnife.cxx
+  "${pvg_knife_test_support}/pvgKnifeTestSupport.cxx")
+target_link_libraries(PVGInteractionKnifeTests PRIVATE PVG::Interaction PVG::Knife PVG::Cutting
+  PVGCuttingTestSupport VTK::RenderingOpenGL2 VTK::InteractionStyle GTest::gtest GTest::gtest_main)
+vtk_module_autoinit(TARGETS PVGInteractionKnifeTests
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_include_directories(PVGInteractionKnifeTests PRIVATE "${pvg_knife_test_support}")
+gtest_discover_tests(PVGInteractionKnifeTests
+  TEST_PREFIX "Interaction."
+  DISCOVERY_MODE PRE_TEST
+  PROPERTIES LABELS unit TIMEOUT 300)

@@ -2,15 +2,14 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # PVG::Knife: unit tests of the cores (GoogleTest, label "unit"): the script format, the knife
 # frame and view, the depth image and its distance transform, knife paths (normal, skin peel,
-# finishing), stroke and knife cuts of a sphere and the shared pepper, deformation, bad input,
-# the interactor style's recording (an offscreen window: run under Xvfb).
+# finishing), stroke and knife cuts of a sphere and the shared pepper, deformation, bad input.
+# (The interactor style's test moved with the style to PVG::Interaction.)
 # Test meshes come from PVG::Cutting's test support (cube, sphere, torus, PLY reader).
 add_executable(PVGKnifeUnitTests
   TestKnifeScript.cxx
   TestKnifeImage.cxx
   TestKnifePath.cxx
   TestKnifeSession.cxx
-  TestInteractorStyleKnife.cxx
   TestKnifeGame.cxx
   pvgKnifeTestSupport.cxx)
 target_link_libraries(PVGKnifeUnitTests PRIVATE PVG::Knife PVG::Cutting PVGCuttingTestSupport

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) the PVG developers
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkPVGInteractorStyleKnife: the gestures of the sphere slice, synthesized as interactor
-// events, are recorded as the same script (times, buttons, positions, camera); the view is
+// vtkPVGInteractorStyleKnife (PVG::Interaction): the gestures of the sphere slice, synthesized
+// as interactor events, are recorded as the same script (times, buttons, positions, camera); the view is
 // turned as the replay turns it; the recording replays to the slice's result.
 #include "pvgKnifeScript.h"
 #include "pvgKnifeSession.h"

@@ -14,6 +14,12 @@
  * replay computes. The knife's own drawing (blade, translucent plane, preview) is the
  * application's: it can replay the script so far after every event.
  *
+ * The freeform stroke cut (section 7.2, figure 7.3): with StrokeMode on, or Shift held at the
+ * left press, a left drag draws a stroke instead (display pixels, the camera and window at the
+ * press; the stroke JSON of `pvg knife --stroke`). Its events are not part of the knife script;
+ * StrokeChangedEvent fires at each new point and StrokeEvent on release (two points or more),
+ * for the application to cut with pvg::StrokeKnifeCut.
+ *
  * Times come from a steady clock unless SetEventTime() gives the next events' time (tests,
  * replays of recorded input).
  *
@@ -22,7 +28,7 @@
 #ifndef vtkPVGInteractorStyleKnife_h
 #define vtkPVGInteractorStyleKnife_h
 
-#include "PVGKnifeModule.h"
+#include "PVGInteractionModule.h"
 #include "vtkCommand.h"
 #include "vtkInteractorStyle.h"
 
@@ -31,6 +37,7 @@ namespace pvg
 {
 struct Camera;
 struct KnifeScript;
+struct Stroke;
 }
 #endif
 
@@ -38,7 +45,7 @@ struct KnifeScript;
 #include <memory>
 #include <string>
 
-class PVGKNIFE_EXPORT vtkPVGInteractorStyleKnife : public vtkInteractorStyle
+class PVGINTERACTION_EXPORT vtkPVGInteractorStyleKnife : public vtkInteractorStyle
 {
 public:
   static vtkPVGInteractorStyleKnife* New();
@@ -62,6 +69,25 @@ public:
 
   /// Fired after each event was recorded (the studio feeds it to its live pvg::KnifeGestures).
   static constexpr unsigned long RecordedEvent = vtkCommand::UserEvent + 712;
+  /// Fired on the release of a freeform stroke of two points or more (GetStroke()).
+  static constexpr unsigned long StrokeEvent = vtkCommand::UserEvent + 713;
+  /// Fired at each point a freeform stroke gains while it is drawn.
+  static constexpr unsigned long StrokeChangedEvent = vtkCommand::UserEvent + 714;
+
+  ///@{
+  /// Whether a left drag draws a freeform stroke (true) or handles the knife (false, the
+  /// default). Shift held at the left press draws a stroke in either case.
+  vtkSetMacro(StrokeMode, bool);
+  vtkGetMacro(StrokeMode, bool);
+  vtkBooleanMacro(StrokeMode, bool);
+  ///@}
+
+  /// Whether a freeform stroke is being drawn (the left button is down).
+  bool IsDrawingStroke();
+  /// The last freeform stroke (being drawn, or finished) as stroke JSON; "" before any.
+  std::string GetStrokeText();
+  /// Points of the last freeform stroke.
+  int GetNumberOfStrokePoints();
 
 #ifndef __VTK_WRAP__
   /// The recording (empty before the first event).
@@ -69,6 +95,8 @@ public:
   /// Continues from `script` (redo restores a cut's gestures); the view for right drags is
   /// `view`, the view after its events.
   void SetScript(const pvg::KnifeScript& script, const pvg::Camera& view);
+  /// The last freeform stroke (being drawn, or finished).
+  const pvg::Stroke& GetStroke() const;
 #endif
 
   ///@{
@@ -83,9 +111,11 @@ protected:
   ~vtkPVGInteractorStyleKnife() override;
 
   double EventTime = -1.0;
+  bool StrokeMode = false;
 
 private:
   void Record(int type, int button);
+  void AddStrokePoint();
   struct Recording;
   std::unique_ptr<Recording> Data;
   vtkPVGInteractorStyleKnife(const vtkPVGInteractorStyleKnife&) = delete;

@@ -5,6 +5,8 @@
 #include "pvgCamera.h"
 #include "pvgKnifeFrame.h"
 #include "pvgKnifeScript.h"
+#include "pvgJsonFormats.h"
+#include "pvgStrokeGeometry.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -23,6 +25,9 @@ struct vtkPVGInteractorStyleKnife::Recording
   pvg::Camera View; ///< the view now (turned by right drags exactly as the replay turns it)
   bool RightDown = false;
   int Last[2] = { 0, 0 };
+  pvg::Stroke Freeform; ///< the last freeform stroke
+  bool Drawing = false; ///< a freeform stroke is being drawn
+  bool HasStroke = false;
 };
 
 vtkPVGInteractorStyleKnife::vtkPVGInteractorStyleKnife()
@@ -71,14 +76,55 @@ void vtkPVGInteractorStyleKnife::Record(int type, int button)
   this->InvokeEvent(RecordedEvent);
 }
 
+void vtkPVGInteractorStyleKnife::AddStrokePoint()
+{
+  const int* position = this->Interactor->GetEventPosition();
+  pvg::Polyline2& points = this->Data->Freeform.Points;
+  const pvg::Point2 p{ static_cast<double>(position[0]), static_cast<double>(position[1]) };
+  if (points.empty() || points.back() != p)
+  {
+    points.push_back(p);
+    this->InvokeEvent(StrokeChangedEvent);
+  }
+}
+
 void vtkPVGInteractorStyleKnife::OnLeftButtonDown()
 {
+  if (this->Interactor && (this->StrokeMode || this->Interactor->GetShiftKey()))
+  {
+    // A freeform stroke: the view's camera and window now, the points as they come.
+    const int* position = this->Interactor->GetEventPosition();
+    this->FindPokedRenderer(position[0], position[1]);
+    if (!this->CurrentRenderer || !this->Interactor->GetRenderWindow())
+    {
+      return;
+    }
+    const int* size = this->Interactor->GetRenderWindow()->GetSize();
+    Recording& r = *this->Data;
+    r.Freeform = pvg::Stroke();
+    r.Freeform.Camera = pvg::CameraFromVTK(this->CurrentRenderer->GetActiveCamera(), size[0], size[1]);
+    r.Freeform.Closed = false; // a cut, never a closed outline
+    r.Drawing = true;
+    r.HasStroke = true;
+    this->AddStrokePoint();
+    return;
+  }
   this->Record(static_cast<int>(pvg::KnifeEventType::Press),
                static_cast<int>(pvg::KnifeButton::Left));
 }
 
 void vtkPVGInteractorStyleKnife::OnLeftButtonUp()
 {
+  if (this->Data->Drawing)
+  {
+    this->AddStrokePoint();
+    this->Data->Drawing = false;
+    if (this->Data->Freeform.Points.size() >= 2)
+    {
+      this->InvokeEvent(StrokeEvent);
+    }
+    return;
+  }
   this->Record(static_cast<int>(pvg::KnifeEventType::Release),
                static_cast<int>(pvg::KnifeButton::Left));
 }
@@ -102,6 +148,11 @@ void vtkPVGInteractorStyleKnife::OnRightButtonUp()
 
 void vtkPVGInteractorStyleKnife::OnMouseMove()
 {
+  if (this->Data->Drawing)
+  {
+    this->AddStrokePoint();
+    return;
+  }
   this->Record(static_cast<int>(pvg::KnifeEventType::Move),
                static_cast<int>(pvg::KnifeButton::None));
   Recording& r = *this->Data;
@@ -163,9 +214,31 @@ void vtkPVGInteractorStyleKnife::SetScript(const pvg::KnifeScript& script, const
   }
 }
 
+bool vtkPVGInteractorStyleKnife::IsDrawingStroke()
+{
+  return this->Data->Drawing;
+}
+
+std::string vtkPVGInteractorStyleKnife::GetStrokeText()
+{
+  return this->Data->HasStroke ? pvg::FormatStroke(this->Data->Freeform) : std::string();
+}
+
+int vtkPVGInteractorStyleKnife::GetNumberOfStrokePoints()
+{
+  return static_cast<int>(this->Data->Freeform.Points.size());
+}
+
+const pvg::Stroke& vtkPVGInteractorStyleKnife::GetStroke() const
+{
+  return this->Data->Freeform;
+}
+
 void vtkPVGInteractorStyleKnife::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EventTime: " << this->EventTime << "\n";
   os << indent << "NumberOfEvents: " << this->Data->Script.Events.size() << "\n";
+  os << indent << "StrokeMode: " << this->StrokeMode << "\n";
+  os << indent << "StrokePoints: " << this->Data->Freeform.Points.size() << "\n";
 }
