@@ -148,6 +148,6 @@ if(PVG_BUILD_TESTING)
   # recorded, and replayed by pvg knife to the same pieces. Under Xvfb (xvfb-run ctest).
   add_test(NAME e2e.studio.knife
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Testing/test_studio_knife.py")
-  set_tests_properties(e2e.studio.knife PROPERTIES LABELS e2e TIMEOUT 600
+  set_tests_properties(e2e.studio.knife PROPERTIES LABELS e2e TIMEOUT 300
     ENVIRONMENT "PVG_BIN=$<TARGET_FILE:pvg>;PVG_STUDIO_BIN=$<TARGET_FILE:pvg-studio>;PVG_SOURCE_DIR=${PROJECT_SOURCE_DIR};PVG_TEST_TMP=${PROJECT_BINARY_DIR}/Testing/Temporary;QT_QPA_PLATFORM=xcb")
 endif()
