@@ -171,8 +171,8 @@ TEST(XmlDataChecks, DamagedBlockCountIsOneLineNotAnAllocation)
   const std::string raw64 = (folder / "raw64.vtp").string();
   WriteSphere(raw64, Layout::AppendedRaw, true, true);
   std::string huge = Bytes(raw64);
-  const std::size_t start = huge.find('_', huge.find("<AppendedData")) + 1;
-  huge.replace(start + 24, 8, std::string(8, '\xff'));
+  const std::size_t rawStart = huge.find('_', huge.find("<AppendedData")) + 1;
+  huge.replace(rawStart + 24, 8, std::string(8, '\xff'));
   const std::string hugePath = (folder / "sizes-beyond-2-64.vtp").string();
   std::ofstream(hugePath, std::ios::binary) << huge;
   const std::string hugeMessage =
