@@ -130,6 +130,41 @@ std::uintmax_t AsciiDataValues(const std::string& path)
   return values;
 }
 
+// The component counts of a legacy VTK file's SCALARS (4th word, 1 when absent) and
+// COLOR_SCALARS (3rd word) lines must be whole numbers from 1 to 4, as the format defines them:
+// VTK reads as many values a point as they say before anything checks them (fuzz-volume-vtk:
+// "COLOR_SCALARS ImageS0.784314 08784314" read 8,784,314 values a point past the 20 s bound).
+void CheckLegacyComponents(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long long number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    std::string keyword, name, third, fourth;
+    words >> keyword;
+    const bool color = keyword == "COLOR_SCALARS";
+    if (!color && keyword != "SCALARS")
+    {
+      continue;
+    }
+    words >> name >> third >> fourth;
+    const std::string count = color ? third : fourth;
+    if (!color && count.empty())
+    {
+      continue; // SCALARS name type: one component
+    }
+    char* end = nullptr;
+    const long n = std::strtol(count.c_str(), &end, 10);
+    if (count.empty() || *end != '\0' || n < 1 || n > 4)
+    {
+      throw InputError(path + ":" + std::to_string(number) + ": " + keyword +
+                       " has a component count ('" + count.substr(0, 20) +
+                       "') that is not a whole number from 1 to 4");
+    }
+  }
+}
+
 // DIMENSIONS of a legacy VTK structured points file, read from its header (-1 when absent).
 std::array<std::int64_t, 3> LegacyDimensions(const std::string& path)
 {
@@ -192,6 +227,7 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
                        ", not a volume (structured points)");
     }
   }
+  CheckLegacyComponents(path);
   const std::array<std::int64_t, 3> dims = LegacyDimensions(path);
   if (dims[0] != -1)
   {

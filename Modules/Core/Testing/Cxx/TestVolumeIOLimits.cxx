@@ -213,6 +213,41 @@ TEST(VolumeIOLimits, MetaImageNDimsIsAWholeNumberBeforeMetaIO)
   }
 }
 
+TEST(VolumeIOLimits, LegacyVtkComponentCountsAreOneToFour)
+{
+  // Found by fuzz-volume-vtk (a timeout): VTK read "COLOR_SCALARS ImageS0.784314 08784314" as
+  // 8,784,314 values a point before anything checked them.
+  const fs::path folder = TestFolder("VolumeIOLimitsLegacyComponents");
+  auto vtk = [&](const std::string& name, const std::string& attribute) {
+    const std::string path = (folder / name).string();
+    std::string values;
+    for (int i = 0; i < 24; ++i)
+    {
+      values += std::to_string(i) + (i % 6 == 5 ? "\n" : " ");
+    }
+    Write(path, "# vtk DataFile Version 3.0\nramp\nASCII\nDATASET STRUCTURED_POINTS\n"
+                "DIMENSIONS 4 3 2\nSPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 24\n" + attribute +
+                "\n" + values);
+    return path;
+  };
+  for (const auto& path : { vtk("fuzz.vtk", "COLOR_SCALARS ImageS0.784314 08784314"),
+                            vtk("zero.vtk", "COLOR_SCALARS c 0"),
+                            vtk("scalars.vtk", "SCALARS s float 9\nLOOKUP_TABLE default") })
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const std::string message = ReadError(path);
+    ExpectOneLineNaming(message, path);
+    EXPECT_NE(message.find("component count"), std::string::npos) << message;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  }
+  EXPECT_EQ(pvg::ReadVolume(vtk("good.vtk", "SCALARS s float 1\nLOOKUP_TABLE default"))
+              ->GetNumberOfPoints(),
+            24);
+  EXPECT_EQ(pvg::ReadVolume(vtk("plain.vtk", "SCALARS s float\nLOOKUP_TABLE default"))
+              ->GetNumberOfPoints(),
+            24);
+}
+
 TEST(VolumeIOLimits, MetaImageDimensionsAndDataFile)
 {
   const fs::path folder = TestFolder("VolumeIOLimitsMeta");
