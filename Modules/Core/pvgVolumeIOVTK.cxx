@@ -143,8 +143,11 @@ void CheckLegacyComponents(const std::string& path)
     std::istringstream words(line);
     std::string keyword, name, third, fourth;
     words >> keyword;
-    const bool color = keyword == "COLOR_SCALARS";
-    if (!color && keyword != "SCALARS")
+    // VTK matches keywords by their first letters, in any case ("COLOR_SCALARS%" is one).
+    std::transform(keyword.begin(), keyword.end(), keyword.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool color = keyword.compare(0, 13, "color_scalars") == 0;
+    if (!color && keyword.compare(0, 7, "scalars") != 0)
     {
       continue;
     }
@@ -158,8 +161,8 @@ void CheckLegacyComponents(const std::string& path)
     const long n = std::strtol(count.c_str(), &end, 10);
     if (count.empty() || *end != '\0' || n < 1 || n > 4)
     {
-      throw InputError(path + ":" + std::to_string(number) + ": " + keyword +
-                       " has a component count ('" + count.substr(0, 20) +
+      throw InputError(path + ":" + std::to_string(number) + ": " +
+                       (color ? "COLOR_SCALARS" : "SCALARS") + " has a component count ('" + count.substr(0, 20) +
                        "') that is not a whole number from 1 to 4");
     }
   }

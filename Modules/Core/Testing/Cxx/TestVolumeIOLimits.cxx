@@ -232,6 +232,8 @@ TEST(VolumeIOLimits, LegacyVtkComponentCountsAreOneToFour)
   };
   for (const auto& path : { vtk("fuzz.vtk", "COLOR_SCALARS ImageS0.784314 08784314"),
                             vtk("zero.vtk", "COLOR_SCALARS c 0"),
+                            vtk("prefix.vtk", "COLOR_SCALARS% ImageS0.784314 08784314"),
+                            vtk("lower.vtk", "scalars s float 9\nLOOKUP_TABLE default"),
                             vtk("scalars.vtk", "SCALARS s float 9\nLOOKUP_TABLE default") })
   {
     const auto start = std::chrono::steady_clock::now();
