@@ -130,6 +130,44 @@ std::uintmax_t AsciiDataValues(const std::string& path)
   return values;
 }
 
+// The component counts of a legacy VTK file's SCALARS (4th word, 1 when absent) and
+// COLOR_SCALARS (3rd word) lines must be whole numbers from 1 to 4, as the format defines them:
+// VTK reads as many values a point as they say before anything checks them (fuzz-volume-vtk:
+// "COLOR_SCALARS ImageS0.784314 08784314" read 8,784,314 values a point past the 20 s bound).
+void CheckLegacyComponents(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (long long number = 1; std::getline(in, line); ++number)
+  {
+    std::istringstream words(line);
+    std::string keyword, name, third, fourth;
+    words >> keyword;
+    // VTK matches keywords by their first letters, in any case ("COLOR_SCALARS%" is one).
+    std::transform(keyword.begin(), keyword.end(), keyword.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const bool color = keyword.compare(0, 13, "color_scalars") == 0;
+    if (!color && keyword.compare(0, 7, "scalars") != 0)
+    {
+      continue;
+    }
+    words >> name >> third >> fourth;
+    const std::string count = color ? third : fourth;
+    if (!color && count.empty())
+    {
+      continue; // SCALARS name type: one component
+    }
+    char* end = nullptr;
+    const long n = std::strtol(count.c_str(), &end, 10);
+    if (count.empty() || *end != '\0' || n < 1 || n > 4)
+    {
+      throw InputError(path + ":" + std::to_string(number) + ": " +
+                       (color ? "COLOR_SCALARS" : "SCALARS") + " has a component count ('" + count.substr(0, 20) +
+                       "') that is not a whole number from 1 to 4");
+    }
+  }
+}
+
 // DIMENSIONS of a legacy VTK structured points file, read from its header (-1 when absent).
 std::array<std::int64_t, 3> LegacyDimensions(const std::string& path)
 {
@@ -192,6 +230,7 @@ vtkSmartPointer<vtkImageData> ReadLegacyVtk(const std::string& path)
                        ", not a volume (structured points)");
     }
   }
+  CheckLegacyComponents(path);
   const std::array<std::int64_t, 3> dims = LegacyDimensions(path);
   if (dims[0] != -1)
   {
