@@ -49,7 +49,8 @@ struct PreparedMesh
   std::vector<pvg::MeshEdge> Edges;
 
   /// True when it was rebuilt.
-  bool Prepare(vtkPolyData* source, int iterations, double passBand, double featureAngle)
+  bool Prepare(vtkPolyData* source, int iterations, double passBand, double featureAngle,
+               bool ownNormals)
   {
     const vtkMTimeType time = source ? source->GetMTime() : 0;
     if (source == this->Source && time == this->SourceTime && iterations == this->Iterations &&
@@ -84,7 +85,7 @@ struct PreparedMesh
     smooth->NonManifoldSmoothingOff();
     vtkAlgorithmOutput* shaped =
       iterations > 0 ? smooth->GetOutputPort() : triangles->GetOutputPort();
-    if (source->GetPointData()->GetNormals())
+    if (ownNormals && source->GetPointData()->GetNormals())
     {
       // The sketch model's own normals (the gradient of its smoothed field, issue 15): the
       // triangle and smoothing filters pass point data through, and those normals are smoother
@@ -390,9 +391,10 @@ void vtkPVGSketchNPRScene::Update()
   vtkPolyData* deactivated =
     d.Model ? d.Model->GetDeactivatedSurface() : d.Deactivated.GetPointer();
   bool changed =
-    d.ActiveMesh.Prepare(active, this->SmoothingIterations, this->PassBand, this->FeatureAngle);
+    d.ActiveMesh.Prepare(active, this->SmoothingIterations, this->PassBand, this->FeatureAngle,
+                         d.Model != nullptr);
   changed |= d.DeactivatedMesh.Prepare(deactivated, this->SmoothingIterations, this->PassBand,
-                                       this->FeatureAngle);
+                                       this->FeatureAngle, d.Model != nullptr);
   if (changed)
   {
     if (d.ActiveMesh.Mesh)

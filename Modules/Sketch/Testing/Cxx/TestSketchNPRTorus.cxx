@@ -26,19 +26,20 @@
 
 namespace
 {
-// Runs of dark pixels (all channels below 0.5 of full) down column x, each as its middle row.
+bool Dark(vtkUnsignedCharArray* pixels, int width, int x, int y)
+{
+  const unsigned char* p = pixels->GetPointer(3 * (std::size_t(y) * width + x));
+  return p[0] < 128 && p[1] < 128 && p[2] < 128;
+}
+
+// Runs of dark pixels (all channels below half of full) up column x, each as its middle row.
 std::vector<int> DarkRuns(vtkUnsignedCharArray* pixels, int width, int height, int x)
 {
   std::vector<int> runs;
   int start = -1;
   for (int y = 0; y <= height; ++y)
   {
-    bool dark = false;
-    if (y < height)
-    {
-      const unsigned char* p = pixels->GetPointer(3 * (std::size_t(y) * width + x));
-      dark = p[0] < 128 && p[1] < 128 && p[2] < 128;
-    }
+    const bool dark = y < height && Dark(pixels, width, x, y);
     if (dark && start < 0)
     {
       start = y;
@@ -50,6 +51,32 @@ std::vector<int> DarkRuns(vtkUnsignedCharArray* pixels, int width, int height, i
     }
   }
   return runs;
+}
+
+// How many columns a dark line starting at (x, y) runs on unbroken in direction dx, moving at
+// most two rows a column: a solid line runs on, a dashed one (5 px gaps) stops within a dash.
+int Unbroken(vtkUnsignedCharArray* pixels, int width, int height, int x, int y, int dx, int most)
+{
+  int run = 0;
+  for (int c = x + dx; run < most && c >= 0 && c < width; c += dx)
+  {
+    int found = -1;
+    for (int d : { 0, -1, 1, -2, 2 })
+    {
+      if (y + d >= 0 && y + d < height && Dark(pixels, width, c, y + d))
+      {
+        found = y + d;
+        break;
+      }
+    }
+    if (found < 0)
+    {
+      break;
+    }
+    y = found;
+    ++run;
+  }
+  return run;
 }
 }
 
@@ -83,22 +110,26 @@ int TestSketchNPRTorus(int argc, char* argv[])
 
   vtkNew<vtkUnsignedCharArray> pixels;
   window->GetPixelData(0, 0, size - 1, size - 1, 0, pixels);
-  // Columns a little off the middle too, so that one gap in a line does not decide.
-  int good = 0;
-  for (int dx = -6; dx <= 6; dx += 3)
+  // Down the middle column: the outer silhouette at the top and the bottom, and between them
+  // the near tube's inner silhouette, which must be solid (visible) for 30 px either side of
+  // the middle. The hidden lines between them are dashed and stop within a few pixels.
+  const int middle = size / 2, span = 30;
+  const std::vector<int> runs = DarkRuns(pixels, size, size, middle);
+  std::cout << runs.size() << " dark lines down the middle column, at rows";
+  int solid = 0;
+  for (std::size_t r = 0; r < runs.size(); ++r)
   {
-    const std::vector<int> runs = DarkRuns(pixels, size, size, size / 2 + dx);
-    std::cout << "column " << size / 2 + dx << ": " << runs.size() << " dark lines at rows";
-    for (int r : runs)
-    {
-      std::cout << " " << r;
-    }
-    std::cout << "\n";
-    good += runs.size() >= 4;
+    const int left = Unbroken(pixels, size, size, middle, runs[r], -1, span);
+    const int right = Unbroken(pixels, size, size, middle, runs[r], 1, span);
+    std::cout << " " << runs[r] << " (unbroken " << left << " | " << right << ")";
+    const bool inner = r > 0 && r + 1 < runs.size();
+    solid += inner && left == span && right == span;
   }
-  if (good < 4)
+  std::cout << "\n";
+  if (runs.size() < 3 || solid != 1)
   {
-    std::cerr << "the inner silhouettes are missing: " << good << " of 5 columns cross 4 lines\n";
+    std::cerr << "the near tube's inner silhouette is not drawn as one solid line across the "
+                 "hole (" << solid << " solid inner lines)\n";
     return EXIT_FAILURE;
   }
   const int result = vtkRegressionTestImage(window);
