@@ -32,6 +32,8 @@
  * - The surfaces are smoothed before drawing by vtkWindowedSincPolyDataFilter
  *   (SmoothingIterations, PassBand), which does not shrink them; the model's brick-wise
  *   [1 2 1] kernel leaves faint terraces whose facing flips would make spurious silhouettes.
+ *   A model's surface is shaded with the model's own normals (the gradient of its smoothed
+ *   field, passed through the smoothing); other surfaces get normals from their triangles.
  *
  * Works on any vtkPolyData (polygons are triangulated) or on a vtkPVGSketchModel, whose
  * surfaces are fetched at each render. The shared camera's clipping range is widened at each
