@@ -132,6 +132,27 @@ class DistortedSynthesisTest(unittest.TestCase):
         agreement = load(report)["field_agreement"]
         self.assertGreater(agreement["fraction_within_10_percent_10_degrees"], 0.8)
 
+    def test_pinned_rows(self):
+        # The kiwi constraint (figure A.6): the exemplar's top rows along the first line, its
+        # bottom rows along the second, nothing beyond them.
+        curves = self.out("pinned.json")
+        save({"curves": [[[0, 20], [160, 20]], [[0, 100], [160, 100]]], "rows": "pinned"}, curves)
+        vtp, report = self.out("pinned.vtp"), self.out("pinned-report.json")
+        result = run("synthesize", PATTERN, "--size", "160x120", "--method", "patch", "--curves", curves,
+                     "--seed", "1", "--points", vtp, "--report", report)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(load(report)["field"], "curves, rows pinned")
+        points, colours, source, _ = read_points(vtp)
+        f = (points[:, 1] - 20.0) / 80.0
+        rows = (source[:, 1] + 0.5) / 128.0
+        self.assertEqual(int(np.count_nonzero((f < -0.01) | (f > 1.01))), 0)
+        self.assertLess(rows[f < 0.1].mean(), 0.15)
+        self.assertGreater(rows[f > 0.9].mean(), 0.85)
+        bad = self.out("pinned-scale.json")
+        save({"curves": [[[0, 20], [160, 20]], [[0, 100], [160, 100]]], "rows": "pinned", "scale": 2}, bad)
+        self.assert_bad("synthesize", PATTERN, "--size", "160x120", "--method", "patch", "--curves", bad,
+                        words=("pinned-scale.json", "pinned"))
+
     def test_stitch_two_crops(self):
         exemplar = read_pattern(PATTERN)
         a, b = self.out("a.png"), self.out("b.png")
