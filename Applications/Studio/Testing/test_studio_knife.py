@@ -173,8 +173,10 @@ class StudioKnifeTest(StudioTestCase):
         # The preview curve was drawn (and timed) while the knife moved.
         self.assertGreater(studio["preview"]["moves"], 0)
         result = self.knife("--script", recording, "--target", target)
-        printed = float(re.search(r"score \(intersection over union with the target\): (\S+)",
-                                  result.stdout).group(1))
+        # pvg knife names the target in the line: "... with the target NAME): SCORE".
+        printed = float(re.search(
+            r"score \(intersection over union with the target[^)]*\): (\S+)",
+            result.stdout).group(1))
         self.assertAlmostEqual(self.panel_score(studio), printed, delta=5e-7)
         self.assertAlmostEqual(studio["score"], printed, delta=1e-6 * printed)
         # The saved target as a FILE: the same score.
