@@ -128,6 +128,11 @@ void StrokeAcross(pvg::StudioMainWindow& window, const pvg::KnifeWorkflow& wf, d
 
 void Key(pvg::StudioMainWindow& window, Qt::KeyboardModifiers modifiers)
 {
+  // Ctrl+Z is a window shortcut: it fires only in the active window. The suite runs its
+  // studio tests side by side on one X server, where another test's window may take the
+  // focus at any time, so this window is made Qt's active one right before the key, which is
+  // delivered synchronously (no focus event can come between).
+  QApplication::setActiveWindow(&window);
   QTest::keyClick(window.view(), Qt::Key_Z, modifiers);
   QApplication::processEvents();
 }
