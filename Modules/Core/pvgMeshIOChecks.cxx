@@ -131,6 +131,13 @@ void CheckPlyHeader(const std::string& path, std::int64_t& vertices, std::int64_
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    // VTK's header parser takes the first word of every line without checking that there is
+    // one: a blank line made vtkPLY::find_element read through a bad pointer (fuzz-mesh-ply).
+    if (keyword.empty())
+    {
+      throw InputError(path + ": bad PLY header (line " + std::to_string(number) +
+                       " is blank)");
+    }
     if (keyword == "end_header")
     {
       ended = true;

@@ -269,6 +269,23 @@ TEST(MeshIOLimits, PlyHeaderLineWithANulByte)
   EXPECT_NE(message.find("not text"), std::string::npos) << message;
 }
 
+TEST(MeshIOLimits, PlyHeaderWithABlankLine)
+{
+  // Found by fuzz-mesh-ply: blank lines among the properties of a binary PLY; VTK's header
+  // parser reads the first word of every line without checking there is one (SEGV in
+  // vtkPLY::find_element). A header line must hold a keyword.
+  const fs::path folder = TestFolder("MeshIOLimitsPlyBlank");
+  const std::string path = (folder / "blank.ply").string();
+  Write(path, std::string("ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                          "property float x\n\n  \nproperty float y\nproperty float z\n"
+                          "element face 1\nproperty list uchar int vertex_indices\n"
+                          "end_header\n") +
+                std::string(3 * 12 + 1 + 3 * 4, '\0'));
+  const std::string message = ReadError(path);
+  ExpectOneLineNaming(message, path);
+  EXPECT_NE(message.find("line 5 is blank"), std::string::npos) << message;
+}
+
 TEST(MeshIOLimits, PlyElementWithoutPropertiesAndUnknownLines)
 {
   // Found by fuzz-mesh-ply: "element fac\\ 36" followed by a garbled property line (which VTK's
