@@ -63,30 +63,11 @@ TEST(IllustrationPatch, EveryPixelAReferencePixelAndTheYolkFollowsItsDepth)
   const pvg::IllustrationCut cut =
     pvg::CutIllustration(prepared, pvg::test::EggStroke(0.05), "stroke");
   const pvg::IllustrationSection& s = cut.Section;
-  std::size_t region = 0, copies = 0, yolk = 0, within = 0;
-  for (std::size_t i = 0; i < s.Region.size(); ++i)
-  {
-    if (s.Region[i] < 0)
-    {
-      EXPECT_EQ(s.SourceX[i], -1);
-      continue;
-    }
-    ++region;
-    ASSERT_GE(s.SourceX[i], 0) << "pixel " << i << " of region " << s.Region[i] << " unfilled";
-    const pvg::SynthesisImage& ref = model.Regions[s.Region[i]].Texture.Reference;
-    const float* p = ref.Pixel(s.SourceX[i], s.SourceY[i]);
-    copies += p[0] == s.Colour.Values[3 * i] && p[1] == s.Colour.Values[3 * i + 1] &&
-      p[2] == s.Colour.Values[3 * i + 2];
-    if (s.Region[i] == 1)
-    {
-      ++yolk;
-      const int target =
-        std::clamp(static_cast<int>(std::floor(s.Control[i] * Bands)), 0, Bands - 1);
-      const int band = pvg::test::BandOfRed(s.Colour.Values[3 * i], Bands);
-      within += band >= 0 && std::abs(band - target) <= 1;
-    }
-  }
-  EXPECT_EQ(copies, region); // every colour is a reference colour, at the pixel named
+  const pvg::test::EggSectionCounts n = pvg::test::CountEggSection(model, s, Bands);
+  const std::size_t yolk = n.Yolk, within = n.Within;
+  EXPECT_EQ(n.SourceOutside, 0u) << "pixels outside every region name no source";
+  ASSERT_EQ(n.Unfilled, 0u) << "region pixels without a source";
+  EXPECT_EQ(n.Copies, n.Region); // every colour is a reference colour, at the pixel named
   EXPECT_GT(yolk, 3000u);
   std::cout << "patch method, layered faithfulness: " << within << " of " << yolk
             << " yolk pixels within one band of their depth\n";

@@ -68,33 +68,12 @@ TEST(IllustrationSection, PiecesSourcesAndLayeredDepth)
   const pvg::IllustrationSection& s = cut.Section;
   ASSERT_EQ(s.Width, cut.Grid->Width());
   ASSERT_EQ(s.Region, cut.Grid->Regions());
-  std::size_t within = 0, yolk = 0, copies = 0, region = 0;
-  for (std::size_t i = 0; i < s.Region.size(); ++i)
-  {
-    if (s.Region[i] < 0)
-    {
-      EXPECT_EQ(s.SourceX[i], -1);
-      continue;
-    }
-    ++region;
-    ASSERT_GE(s.SourceX[i], 0) << "pixel " << i << " of region " << s.Region[i]
-                               << " not synthesized";
-    // Every pixel is a copy of the reference pixel its source map names.
-    const pvg::SynthesisImage& ref = model.Regions[s.Region[i]].Texture.Reference;
-    const float* p = ref.Pixel(s.SourceX[i], s.SourceY[i]);
-    copies += p[0] == s.Colour.Values[3 * i] && p[1] == s.Colour.Values[3 * i + 1] &&
-      p[2] == s.Colour.Values[3 * i + 2];
-    if (s.Region[i] == 1)
-    {
-      // Layered faithfulness: the source's band within one band of the target depth's.
-      ++yolk;
-      const int target =
-        std::clamp(static_cast<int>(std::floor(s.Control[i] * Bands)), 0, Bands - 1);
-      const int band = pvg::test::BandOfRed(s.Colour.Values[3 * i], Bands);
-      within += band >= 0 && std::abs(band - target) <= 1;
-    }
-  }
-  EXPECT_EQ(copies, region);
+  const pvg::test::EggSectionCounts n = pvg::test::CountEggSection(model, s, Bands);
+  const std::size_t yolk = n.Yolk, within = n.Within;
+  EXPECT_EQ(n.SourceOutside, 0u) << "pixels outside every region name no source";
+  ASSERT_EQ(n.Unfilled, 0u) << "region pixels not synthesized";
+  // Every pixel is a copy of the reference pixel its source map names.
+  EXPECT_EQ(n.Copies, n.Region);
   EXPECT_GT(yolk, 3000u);
   EXPECT_GE(static_cast<double>(within), 0.95 * yolk) << within << " of " << yolk;
   std::cout << "layered faithfulness: " << within << " of " << yolk

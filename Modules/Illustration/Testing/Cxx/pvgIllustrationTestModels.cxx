@@ -13,6 +13,7 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -129,6 +130,40 @@ int BandOfRed(float red, int bands)
 {
   const int band = static_cast<int>(std::lround((red - 20.0f) / 20.0f));
   return band >= 0 && band < bands ? band : -1;
+}
+
+EggSectionCounts CountEggSection(const IllustrationModel& model, const IllustrationSection& s,
+                                 int bands)
+{
+  EggSectionCounts n;
+  for (std::size_t i = 0; i < s.Region.size(); ++i)
+  {
+    if (s.Region[i] < 0)
+    {
+      n.SourceOutside += s.SourceX[i] != -1;
+      continue;
+    }
+    ++n.Region;
+    if (s.SourceX[i] < 0)
+    {
+      ++n.Unfilled;
+      continue;
+    }
+    const SynthesisImage& ref = model.Regions[s.Region[i]].Texture.Reference;
+    const float* p = ref.Pixel(s.SourceX[i], s.SourceY[i]);
+    const float* c = &s.Colour.Values[3 * i];
+    n.Copies += p[0] == c[0] && p[1] == c[1] && p[2] == c[2];
+    if (s.Region[i] == 1)
+    {
+      // Layered faithfulness: the source's band within one band of the target depth's.
+      ++n.Yolk;
+      const int target =
+        std::clamp(static_cast<int>(std::floor(s.Control[i] * bands)), 0, bands - 1);
+      const int band = BandOfRed(c[0], bands);
+      n.Within += band >= 0 && std::abs(band - target) <= 1;
+    }
+  }
+  return n;
 }
 
 EggFiles WriteEgg(const std::string& folder, const SynthesisImage& whiteImage,

@@ -6,6 +6,7 @@
 #define pvgIllustrationTestModels_h
 
 #include "pvgIllustrationModel.h"
+#include "pvgIllustrationSection.h"
 #include "pvgSynthesisImage.h"
 
 #include <string>
@@ -29,6 +30,19 @@ SynthesisImage NoiseImage(int width, int height, std::uint64_t seed);
 SynthesisImage BandImage(int width, int height, int upper, int lower, int bands);
 /// The band of a band image's red value (-1 when it is none).
 int BandOfRed(float red, int bands);
+
+/// What the egg's section tests count over a section of a model made by WriteEgg.
+struct EggSectionCounts
+{
+  std::size_t Region = 0;   ///< pixels in a region
+  std::size_t Unfilled = 0; ///< pixels in a region without a source pixel
+  std::size_t SourceOutside = 0; ///< pixels in no region that name a source pixel
+  std::size_t Copies = 0;   ///< region pixels whose colour is the reference pixel they name
+  std::size_t Yolk = 0;     ///< pixels of region 1, the layered yolk
+  std::size_t Within = 0;   ///< yolk pixels whose band is within one of their depth's band
+};
+EggSectionCounts CountEggSection(const IllustrationModel& model, const IllustrationSection& s,
+                                 int bands);
 
 struct EggFiles
 {
